@@ -1,0 +1,115 @@
+"""The Plan contract: a day's time-of-day signal timings for a district, as versioned JSON.
+
+A plan holds, per intersection, a list of periods covering the day; each period is one fixed-time
+program: cycle, offset and ordered phases (green, yellow, all-red). The plan id is a hash of the
+content, so the same inputs give the same id.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from pipeline.errors import UserError
+
+SCHEMA_VERSION = 1
+
+
+@dataclass(frozen=True)
+class PhaseTiming:
+    name: str          # one of NTST, NLSL, ETWT, ELWL (or PED for a pedestrian phase)
+    green_s: int
+    yellow_s: int
+    all_red_s: int
+
+    @property
+    def duration_s(self) -> int:
+        return self.green_s + self.yellow_s + self.all_red_s
+
+
+@dataclass(frozen=True)
+class PeriodProgram:
+    start: str         # "HH:MM" local time, inclusive
+    end: str           # "HH:MM" local time, exclusive; "24:00" for the end of the day
+    cycle_s: int
+    offset_s: int
+    phases: tuple[PhaseTiming, ...]
+
+    def __post_init__(self):
+        total = sum(p.duration_s for p in self.phases)
+        if total != self.cycle_s:
+            raise ValueError(f"period {self.start}-{self.end}: phases sum to {total} s, cycle is {self.cycle_s} s")
+
+
+@dataclass(frozen=True)
+class IntersectionPlan:
+    intersection_id: str
+    periods: tuple[PeriodProgram, ...]
+
+
+@dataclass(frozen=True)
+class Plan:
+    district: str
+    target_date: str                     # ISO date the plan is for
+    name: str                            # what produced it: "incumbent", "webster", "policy-distilled"...
+    inputs: dict[str, str]               # input name -> sha256
+    policy: dict[str, str]               # policy / backend / model identity that drove the plan
+    intersections: tuple[IntersectionPlan, ...]
+    notes: tuple[str, ...] = field(default=())
+    schema_version: int = SCHEMA_VERSION
+
+    @property
+    def plan_id(self) -> str:
+        body = json.dumps(self._body(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(body.encode()).hexdigest()[:16]
+
+    def _body(self) -> dict:
+        return asdict(self)
+
+    def to_dict(self) -> dict:
+        return {"plan_id": self.plan_id, **self._body()}
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2, sort_keys=True)
+
+    def write(self, path: Path) -> Path:
+        path.write_text(self.to_json() + "\n")
+        return path
+
+    def intersection(self, intersection_id: str) -> IntersectionPlan:
+        for ip in self.intersections:
+            if ip.intersection_id == intersection_id:
+                return ip
+        raise KeyError(intersection_id)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Plan":
+        if d.get("schema_version") != SCHEMA_VERSION:
+            raise UserError(f"plan schema_version {d.get('schema_version')!r}; this version reads {SCHEMA_VERSION}")
+        inters = tuple(
+            IntersectionPlan(ip["intersection_id"], tuple(
+                PeriodProgram(p["start"], p["end"], p["cycle_s"], p["offset_s"],
+                              tuple(PhaseTiming(**ph) for ph in p["phases"]))
+                for p in ip["periods"]))
+            for ip in d["intersections"])
+        plan = cls(district=d["district"], target_date=d["target_date"], name=d["name"],
+                   inputs=dict(d["inputs"]), policy=dict(d["policy"]), intersections=inters,
+                   notes=tuple(d.get("notes", ())))
+        if "plan_id" in d and d["plan_id"] != plan.plan_id:
+            raise UserError(f"plan {d['plan_id']}: content does not match its id (it was edited)")
+        return plan
+
+    @classmethod
+    def read(cls, path: Path) -> "Plan":
+        try:
+            return cls.from_dict(json.loads(Path(path).read_text()))
+        except (OSError, json.JSONDecodeError, KeyError, TypeError) as exc:
+            raise UserError(f"{path}: not a readable plan ({exc})") from exc
+
+
+def minutes(hhmm: str) -> int:
+    """Minutes after local midnight of an "HH:MM" string ("24:00" allowed)."""
+    h, m = hhmm.split(":")
+    return int(h) * 60 + int(m)

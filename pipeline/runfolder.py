@@ -1,0 +1,85 @@
+"""The run folder: `runs/<district>/<target-date>/<run-id>/`, where every stage leaves its output.
+
+Files (each written by one stage, read by the later ones and by the report):
+
+- `inputs.json`      run id, district, target date, input hashes, versions, policy identity,
+                     seeds and demand levels
+- `findings.json`    data-quality findings: list of {check, intersection_id, approach, movement,
+                     day, rows, detail, action}
+- `forecast.parquet` the Forecast contract for the target day
+- `plan.json`        the candidate plan (Plan contract); `plan.add.xml` the same as SUMO programs
+- `incumbent.json`   the plan on the street today, as a Plan
+- `rollouts.json`    green time the policy gave each phase, per period and intersection
+- `decisions.jsonl`  one policy decision per line: {period, time_s, intersection_id, phase,
+                     fallback, reasoning, prompt_sha256, observation}
+- `validation.json`  {"network": [per (variant, demand, seed) metrics], "approaches": [per
+                     (variant, demand, seed, intersection, approach) delay, queue, LOS]}
+- `verdict.json`     {plan_id, verdict: "recommended" | "not recommended", reasons: [...]}
+- `summary.json`     stage wall seconds and headline figures
+- `report.html`, `run.log`
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+INPUTS = "inputs.json"
+FINDINGS = "findings.json"
+FORECAST = "forecast.parquet"
+PLAN = "plan.json"
+PLAN_SUMO = "plan.add.xml"
+INCUMBENT = "incumbent.json"
+ROLLOUTS = "rollouts.json"
+DECISIONS = "decisions.jsonl"
+VALIDATION = "validation.json"
+VERDICT = "verdict.json"
+SUMMARY = "summary.json"
+REPORT = "report.html"
+LOG = "run.log"
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def sha256_tree(path: Path) -> str:
+    """Hash of a file, or of every file under a folder (names and contents, in sorted order)."""
+    path = Path(path)
+    if path.is_file():
+        return sha256_file(path)
+    h = hashlib.sha256()
+    for f in sorted(p for p in path.rglob("*") if p.is_file()):
+        h.update(str(f.relative_to(path)).encode())
+        h.update(sha256_file(f).encode())
+    return h.hexdigest()
+
+
+def run_id_for(inputs: dict[str, str], settings: dict[str, Any]) -> str:
+    """Same inputs and settings give the same run id, so a rerun lands in the same folder."""
+    body = json.dumps({"inputs": inputs, "settings": settings}, sort_keys=True, default=str)
+    return hashlib.sha256(body.encode()).hexdigest()[:12]
+
+
+def run_dir(out_root: Path, district: str, target_date: str, run_id: str) -> Path:
+    d = Path(out_root) / district / target_date / run_id
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def write_json(path: Path, obj: Any) -> Path:
+    """Write JSON atomically: a run killed mid-write never leaves half a file."""
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n")
+    tmp.replace(path)
+    return path
+
+
+def read_json(path: Path) -> Any:
+    return json.loads(Path(path).read_text())

@@ -1,0 +1,35 @@
+"""The table contracts between stages, declared once as pyarrow schemas.
+
+Counts: movement-level detector counts, one row per (intersection, approach, movement,
+interval). Forecast: the same keys for the target day with quantiles instead of a count.
+Timestamps are timezone-aware (UTC on disk; local time comes from the district's timezone).
+"""
+
+from __future__ import annotations
+
+import pyarrow as pa
+
+KEYS = ["intersection_id", "approach", "movement"]
+QUALITY = ("ok", "imputed", "missing")
+INTERVAL_S = 900
+
+COUNTS = pa.schema([
+    pa.field("intersection_id", pa.string(), nullable=False),
+    pa.field("approach", pa.string(), nullable=False),      # N/E/S/W: where traffic comes from
+    pa.field("movement", pa.string(), nullable=False),      # L/T/R
+    pa.field("interval_start", pa.timestamp("s", tz="UTC"), nullable=False),
+    pa.field("interval_s", pa.int32(), nullable=False),
+    pa.field("count", pa.int32(), nullable=False),          # vehicles in the interval
+    pa.field("quality", pa.string(), nullable=False),       # ok / imputed / missing
+])
+
+FORECAST = pa.schema([
+    pa.field("intersection_id", pa.string(), nullable=False),
+    pa.field("approach", pa.string(), nullable=False),
+    pa.field("movement", pa.string(), nullable=False),
+    pa.field("interval_start", pa.timestamp("s", tz="UTC"), nullable=False),
+    pa.field("interval_s", pa.int32(), nullable=False),
+    pa.field("p10", pa.float64(), nullable=False),
+    pa.field("p50", pa.float64(), nullable=False),
+    pa.field("p90", pa.float64(), nullable=False),
+])

@@ -1,0 +1,99 @@
+"""Plan <-> SUMO additional file: one static `tlLogic` per (intersection, period), `WAUT` switching.
+
+Phase names carry the plan's phase and its part (`NTST`, `NTST:y`, `NTST:r`), so the file converts
+back to the same plan without loss. Simulation time 0 is local midnight of the plan's day.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from pipeline.errors import UserError
+from pipeline.network import Network
+from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
+
+
+def program_id(plan_name: str, period: PeriodProgram) -> str:
+    return f"{plan_name}@{period.start}"
+
+
+def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
+    """Write the plan as a SUMO additional file that `sumo -a` loads."""
+    root = ET.Element("additional")
+    root.set("plan_id", plan.plan_id)
+    for ip in plan.intersections:
+        inter = network.intersections.get(ip.intersection_id)
+        if inter is None:
+            raise UserError(f"plan {plan.plan_id}: intersection {ip.intersection_id!r} is not a "
+                            f"signal of {network.path.name}")
+        for period in ip.periods:
+            tl = ET.SubElement(root, "tlLogic", id=inter.tls_id, type="static",
+                               programID=program_id(plan.name, period), offset=str(period.offset_s))
+            for ph in period.phases:
+                if ph.name == "PED":
+                    green, yellow = inter.red_state(), inter.red_state()
+                else:
+                    green, yellow = inter.green_state(ph.name), inter.yellow_state(ph.name)
+                ET.SubElement(tl, "phase", duration=str(ph.green_s), state=green, name=ph.name)
+                if ph.yellow_s:
+                    ET.SubElement(tl, "phase", duration=str(ph.yellow_s), state=yellow, name=f"{ph.name}:y")
+                if ph.all_red_s:
+                    ET.SubElement(tl, "phase", duration=str(ph.all_red_s), state=inter.red_state(),
+                                  name=f"{ph.name}:r")
+            ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
+        if len(ip.periods) > 1:
+            waut = ET.SubElement(root, "WAUT", id=f"waut_{inter.tls_id}", refTime="0",
+                                 startProg=program_id(plan.name, ip.periods[0]))
+            for period in ip.periods:
+                ET.SubElement(waut, "wautSwitch", time=str(minutes(period.start) * 60),
+                              to=program_id(plan.name, period))
+            ET.SubElement(root, "wautJunction", wautID=f"waut_{inter.tls_id}", junctionID=inter.tls_id)
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out
+
+
+def additional_to_periods(path: Path, network: Network) -> dict[str, list[PeriodProgram]]:
+    """Read the programs of a SUMO additional file back as periods per intersection."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
+    by_tls = {i.tls_id: i.id for i in network.intersections.values()}
+    out: dict[str, list[PeriodProgram]] = {}
+    for tl in root.iter("tlLogic"):
+        iid = by_tls.get(tl.get("id"))
+        if iid is None:
+            continue
+        params = {p.get("key"): p.get("value") for p in tl.iter("param")}
+        start, end = params.get("period", "00:00-24:00").split("-")
+        phases: list[PhaseTiming] = []
+        for ph in tl.iter("phase"):
+            name = ph.get("name") or ""
+            dur = int(float(ph.get("duration")))
+            base, _, part = name.partition(":")
+            if not part:
+                phases.append(PhaseTiming(base, dur, 0, 0))
+            elif part == "y":
+                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, dur, phases[-1].all_red_s)
+            elif part == "r":
+                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, phases[-1].yellow_s, dur)
+        if not phases or any(not p.name for p in phases):
+            raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')} has unnamed "
+                            "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")
+        cycle = sum(p.duration_s for p in phases)
+        out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
+                                                     tuple(phases)))
+    for periods in out.values():
+        periods.sort(key=lambda p: minutes(p.start))
+    return out
+
+
+def plan_from_additional(path: Path, network: Network, *, district: str, target_date: str, name: str,
+                         inputs: dict[str, str] | None = None, policy: dict[str, str] | None = None) -> Plan:
+    """A Plan from a SUMO additional file written by `plan_to_additional` (or an incumbent file)."""
+    periods = additional_to_periods(path, network)
+    return Plan(district=district, target_date=target_date, name=name, inputs=inputs or {},
+                policy=policy or {}, intersections=tuple(
+                    IntersectionPlan(iid, tuple(ps)) for iid, ps in sorted(periods.items())))

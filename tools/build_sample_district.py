@@ -1,0 +1,52 @@
+"""Build the bundled sample district: network, incumbent plan and count history.
+
+    python tools/build_sample_district.py [--out districts/sample]
+
+The outputs are committed; a nightly run never needs this script. The network is SUMO's own
+netgenerate/netconvert output: two parallel east-west arterials of five signals each, blocks of
+650-780 m, every approach with two through lanes and a dedicated left-turn lane.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from pipeline.network import load_network
+from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
+from pipeline.sumo.programs import plan_to_additional
+from pipeline.synthetic.network import build_grid_network
+
+COLUMN_GAPS_M = [650, 780, 700, 620]   # along the arterials
+ROW_GAPS_M = [720]                     # between the two arterials
+# The plan on the street today: one 120 s cycle all day, no coordination, arterial-heavy splits.
+INCUMBENT_GREENS = {"ETWT": 42, "ELWL": 14, "NTST": 30, "NLSL": 14}
+
+
+def incumbent_plan(intersection_ids: list[str]) -> Plan:
+    phases = tuple(PhaseTiming(name, g, 3, 2) for name, g in INCUMBENT_GREENS.items())
+    cycle = sum(p.duration_s for p in phases)
+    period = PeriodProgram("00:00", "24:00", cycle, 0, phases)
+    return Plan(district="sample", target_date="", name="incumbent", inputs={},
+                policy={"policy": "fixed-time", "source": "engineer, all day"},
+                intersections=tuple(IntersectionPlan(i, (period,)) for i in intersection_ids))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "districts" / "sample")
+    ap.add_argument("--seed", type=int, default=20261019)
+    args = ap.parse_args()
+    net_file = build_grid_network(COLUMN_GAPS_M, ROW_GAPS_M, args.out / "network.net.xml")
+    network = load_network(net_file)
+    plan_to_additional(incumbent_plan(sorted(network.intersections)), network, args.out / "incumbent.add.xml")
+    try:
+        from pipeline.synthetic.demand import write_sample_history
+    except ImportError:
+        print("demand model not available yet; network and incumbent written")
+        return
+    write_sample_history(network, args.out, seed=args.seed)
+
+
+if __name__ == "__main__":
+    main()
