@@ -51,6 +51,8 @@ class Intersection:
     approach_edges: dict[str, str]  # approach -> incoming edge id at the stop line
     links: list[Link]
     exit_edges: dict[tuple[str, str], str] = field(default_factory=dict)  # (approach, movement) -> edge
+    approach_chains: dict[str, list[str]] = field(default_factory=dict)  # approach -> edges back to the last junction
+    crossing_m: dict[str, float] = field(default_factory=dict)  # approach -> crosswalk length over that leg
 
     @property
     def n_links(self) -> int:
@@ -206,5 +208,42 @@ def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:
             if (app, mov) not in exit_edges:
                 return None, f"approach {app} has no {'left' if mov == 'L' else 'through'} movement"
     x, y = node.getCoord()
-    return Intersection(id=node.getID(), tls_id=tls.getID(), x=x, y=y,
-                        approach_edges=approach_edges, links=links, exit_edges=exit_edges), ""
+    chains = {app: _chain_back(net.getEdge(e)) for app, e in approach_edges.items()}
+    crossing = {app: _leg_width(net.getEdge(e), node) for app, e in approach_edges.items()}
+    return Intersection(id=node.getID(), tls_id=tls.getID(), x=x, y=y, approach_edges=approach_edges,
+                        links=links, exit_edges=exit_edges, approach_chains=chains,
+                        crossing_m=crossing), ""
+
+
+def _leg_width(in_edge, node) -> float:
+    """Kerb-to-kerb width of one leg (its incoming and outgoing lanes): what a pedestrian crosses."""
+    width = sum(lane.getWidth() for lane in in_edge.getLanes())
+    back = in_edge.getFromNode()
+    for out in node.getOutgoing():
+        if out.getToNode() == back or _approach_of_reverse(out) == _approach_of(in_edge):
+            width += sum(lane.getWidth() for lane in out.getLanes())
+            break
+    return round(width, 1)
+
+
+def _approach_of_reverse(out_edge) -> str:
+    """Side an outgoing edge leaves towards, from the heading of its first shape segment."""
+    (x0, y0), (x1, y1) = out_edge.getShape()[0], out_edge.getShape()[1]
+    return _direction_from(x0, y0, x1, y1)
+
+
+def _chain_back(edge) -> list[str]:
+    """The approach edge and the edges before it up to the previous junction: where a queue can grow.
+
+    A turn-lane pocket splits a road into two edges at a plain node; queues spill back past it.
+    """
+    chain = [edge.getID()]
+    start = edge.getToNode()
+    node = edge.getFromNode()
+    while len(node.getIncoming()) == 1 and len(node.getOutgoing()) == 1 and len(chain) < 10:
+        edge = node.getIncoming()[0]
+        if edge.getFromNode() == start:
+            break  # a dead-end fringe: the only way in is out of this same junction
+        chain.append(edge.getID())
+        node = edge.getFromNode()
+    return chain

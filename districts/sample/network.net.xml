@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T21:35:24.855982+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T21:40:14.350520+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/tmp/tmpl7huqwtr/moved.nod.xml"/>
-        <edge-files value="/tmp/tmpl7huqwtr/moved.edg.xml"/>
-        <connection-files value="/tmp/tmpl7huqwtr/plain.con.xml"/>
+        <node-files value="/tmp/tmp3ub06e2d/moved.nod.xml"/>
+        <edge-files value="/tmp/tmp3ub06e2d/moved.edg.xml"/>
+        <connection-files value="/tmp/tmp3ub06e2d/plain.con.xml"/>
     </input>
 
     <output>

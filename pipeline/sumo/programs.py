@@ -31,8 +31,8 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
             tl = ET.SubElement(root, "tlLogic", id=inter.tls_id, type="static",
                                programID=program_id(plan.name, period), offset=str(period.offset_s))
             for ph in period.phases:
-                if ph.name == "PED":
-                    green, yellow = inter.red_state(), inter.red_state()
+                if ph.name == "PED":  # exclusive walk: no right turn on red across the crosswalks
+                    green = yellow = "r" * inter.n_links
                 else:
                     green, yellow = inter.green_state(ph.name), inter.yellow_state(ph.name)
                 ET.SubElement(tl, "phase", duration=str(ph.green_s), state=green, name=ph.name)

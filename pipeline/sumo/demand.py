@@ -1,0 +1,92 @@
+"""Demand for SUMO from movement counts, with SUMO's own tools.
+
+Counts (or a forecast quantile) become turn counts, `<edgeRelation from to count>` per interval,
+and `routeSampler.py` picks routes from a candidate set so that every interval's counts are met.
+Candidates come from `randomTrips.py --fringe-factor max --validate`: trips that enter and leave
+at the district's edge, routed by duarouter.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.network import Network
+from pipeline.runfolder import sha256_file
+from pipeline.sumo import run_tool
+
+CANDIDATE_TRIPS_PER_HOUR = 20000
+RANDOM_ROUTING_FACTOR = 4.0
+
+
+def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
+    """Routes that routeSampler may choose from; built once per network and cached by its hash."""
+    out = Path(cache_dir) / f"candidates-{sha256_file(network.path)[:12]}.rou.xml"
+    if out.is_file():
+        return out
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".tmp.xml")
+    run_tool("randomTrips.py", [
+        "-n", str(network.path), "-r", str(tmp), "-o", str(out.with_suffix(".trips.xml")),
+        "--fringe-factor", "max", "--validate", "--min-distance", "300", "-b", "0", "-e", "3600",
+        "-p", f"{3600 / CANDIDATE_TRIPS_PER_HOUR:.3f}", "--seed", str(seed), "--remove-loops",
+        # disturbed edge weights give detours and double turns, not only each pair's shortest path
+        "--random-routing-factor", str(RANDOM_ROUTING_FACTOR),
+    ])
+    _keep_unique_routes(tmp, out)
+    tmp.unlink()
+    out.with_suffix(".trips.xml").unlink(missing_ok=True)
+    for extra in out.parent.glob(out.stem.split(".")[0] + "*.alt.xml"):
+        extra.unlink(missing_ok=True)
+    return out
+
+
+def _keep_unique_routes(src: Path, out: Path) -> None:
+    """One candidate per distinct edge sequence: routeSampler only needs the set of routes."""
+    seen: dict[str, None] = {}
+    for _, el in ET.iterparse(src):
+        if el.tag == "route" and el.get("edges"):
+            seen.setdefault(el.get("edges"), None)
+        el.clear()
+    root = ET.Element("routes")
+    for k, edges in enumerate(seen):
+        ET.SubElement(root, "route", id=f"c{k}", edges=edges)
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+
+
+def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, timezone: str,
+                      out: Path, value: str = "count", scale: float = 1.0) -> Path:
+    """Turn counts of one local day as routeSampler's edgeRelation intervals (seconds from midnight)."""
+    edges = {(r["intersection_id"], r["approach"], r["movement"]): (r["from_edge"], r["to_edge"])
+             for r in network.movement_table}
+    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
+    df = counts.copy()
+    df["begin"] = ((df["interval_start"] - midnight).dt.total_seconds()).astype(int)
+    df = df[(df["begin"] >= 0) & (df["begin"] < 86400)]
+    root = ET.Element("data")
+    for begin, grp in df.groupby("begin", sort=True):
+        iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin),
+                           end=str(begin + int(grp["interval_s"].iloc[0])))
+        for r in grp.itertuples(index=False):
+            key = (r.intersection_id, r.approach, r.movement)
+            n = int(round(float(getattr(r, value)) * scale))
+            if key in edges and n > 0:
+                ET.SubElement(iv, "edgeRelation", attrib={"from": edges[key][0], "to": edges[key][1],
+                                                          "count": str(n)})
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out
+
+
+def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = False) -> Path:
+    """Routes with departure times whose turn counts match `turn_counts` (routeSampler.py)."""
+    args = ["-r", str(candidates), "-t", str(turn_counts), "-o", str(out), "--seed", str(seed),
+            "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
+    if optimize:
+        args += ["--optimize", "full"]
+    run_tool("routeSampler.py", args)
+    return out
