@@ -1,0 +1,32 @@
+"""Fixed-time control: phases in a fixed order, one 15 s green each, whatever the traffic."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from planner.messaging import Message
+from planner.observation import PROMPT_PHASES, Observation
+from planner.policies.base import Decision
+
+
+class FixedTimePolicy:
+    """The paper's FixedTime baseline: cycle ETWT, ELWL, NTST, NLSL."""
+
+    name = "fixed-time"
+
+    def __init__(self, order: Sequence[str] = PROMPT_PHASES):
+        self.order = tuple(order)
+
+    def identity(self) -> dict:
+        return {"policy": self.name, "backend": "fixed-time", "model": None, "order": list(self.order)}
+
+    def decide(self, observations: Sequence[Observation],
+               messages: Sequence[Sequence[Message]] = ()) -> list[Decision]:
+        out = []
+        for obs in observations:
+            if obs.current_phase in self.order:
+                phase = self.order[(self.order.index(obs.current_phase) + 1) % len(self.order)]
+            else:
+                phase = self.order[0]
+            out.append(Decision(phase, reasoning="next phase of the fixed cycle"))
+        return out

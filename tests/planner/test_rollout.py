@@ -1,0 +1,66 @@
+"""Closed-loop rollouts of the bundled district with the rule policies, on real SUMO."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from pipeline.network import PHASES, load_network
+from pipeline.sumo import run_tool
+from planner.policies.fixed_time import FixedTimePolicy
+from planner.policies.max_pressure import MaxPressurePolicy
+from planner.rollout import GREEN_S, decisions_sha256, run_rollout
+
+NET = Path(__file__).resolve().parents[2] / "districts" / "sample" / "network.net.xml"
+
+
+@pytest.fixture(scope="module")
+def network():
+    return load_network(NET)
+
+
+@pytest.fixture(scope="module")
+def routes(tmp_path_factory) -> Path:
+    """A small random demand over the sample district (randomTrips.py, fixed seed)."""
+    d = tmp_path_factory.mktemp("demand")
+    out = d / "demand.rou.xml"
+    run_tool("randomTrips.py", ["-n", str(NET), "-r", str(out), "-o", str(d / "trips.xml"), "-b", "0",
+                                "-e", "900", "-p", "1.0", "--fringe-factor", "max", "--validate",
+                                "--seed", "7"])
+    return out
+
+
+def test_max_pressure_rollout_logs_every_decision(network, routes):
+    r = run_rollout(network, routes, 0, 600, MaxPressurePolicy(), seed=1, period="test")
+    assert r.fallbacks == 0
+    assert r.metrics.network.vehicles_loaded > 100
+    assert r.att_s == r.metrics.network.mean_travel_time_s > 0
+    first = [d for d in r.decisions if d["time_s"] == 0]
+    assert sorted(d["intersection_id"] for d in first) == sorted(network.intersections)
+    d = r.decisions[-1]
+    assert {"period", "time_s", "intersection_id", "phase", "fallback", "reasoning", "prompt_sha256",
+            "observation"} <= set(d)
+    assert d["period"] == "test" and d["phase"] in PHASES
+    assert d["policy"] == r.policy_identity == {"policy": "max-pressure", "backend": "max-pressure",
+                                                "model": None}
+
+
+def test_timing_greens_and_transitions_fill_the_horizon(network, routes):
+    """Each green is 15 s; each phase change costs 3 s yellow + 2 s all-red; nothing else."""
+    r = run_rollout(network, routes, 0, 600, FixedTimePolicy(), seed=1)
+    for iid, greens in r.green_s.items():
+        mine = [d for d in r.decisions if d["intersection_id"] == iid]
+        changes = sum(1 for a, b in zip(mine, mine[1:]) if a["phase"] != b["phase"])
+        times = [d["time_s"] for d in mine]
+        assert times[1] - times[0] == GREEN_S  # the first green needs no clearance
+        assert all(b - a == GREEN_S + 5 for a, b in zip(times[1:], times[2:]))  # fixed time always changes
+        assert sum(greens.values()) + 5 * changes == pytest.approx(600, abs=GREEN_S + 5)
+        assert min(greens.values()) > 0
+
+
+def test_same_seed_same_decisions(network, routes):
+    a = run_rollout(network, routes, 0, 300, MaxPressurePolicy(), seed=3)
+    b = run_rollout(network, routes, 0, 300, MaxPressurePolicy(), seed=3)
+    assert decisions_sha256(a) == decisions_sha256(b)
+    assert a.att_s == b.att_s
