@@ -158,7 +158,7 @@ class Simulation:
             for el in ET.parse(edgedata).getroot().iter("edge"):
                 tl, left = float(el.get("timeLoss", 0)), int(float(el.get("left", 0)))
                 a, b = loss.get(el.get("id"), (0.0, 0))
-                loss[el.get("id")] = (a + tl * left, b + left)  # timeLoss is per vehicle
+                loss[el.get("id")] = (a + tl, b + left)  # edgeData timeLoss is summed over vehicles
         out = []
         n = max(self._samples, 1)
         for inter in self.network.intersections.values():

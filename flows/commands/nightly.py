@@ -1,0 +1,46 @@
+"""`signalplan nightly`: plan tomorrow for a district, validate it in SUMO and write the report."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+from flows.runtime import quiet_prefect
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("nightly", help="forecast tomorrow, plan, validate in SUMO, write the HTML report",
+                       description="Run the nightly planning flow on one district: check the count "
+                                   "history, forecast the next day, plan per time-of-day period, "
+                                   "validate against the incumbent in SUMO, and write the report.")
+    p.add_argument("--district", metavar="DIR", help="district folder with district.toml "
+                                                     "(default: the bundled sample district)")
+    p.add_argument("--date", metavar="YYYY-MM-DD", help="day to plan (default: the day after the history)")
+    p.add_argument("--out", metavar="DIR", default="runs", help="runs root (default: ./runs)")
+    p.add_argument("--json", action="store_true", help="print a one-line JSON summary at the end")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.date:
+        import datetime as dt
+        from pipeline.errors import UserError
+        try:
+            dt.date.fromisoformat(args.date)
+        except ValueError:
+            raise UserError(f"--date {args.date!r}: expected YYYY-MM-DD")
+    quiet_prefect()
+    from flows.nightly import nightly
+    t0 = time.perf_counter()
+    summary = nightly(district_dir=args.district, target_date=args.date, out=args.out, echo=not args.json)
+    summary["wall_s"] = round(time.perf_counter() - t0, 1)
+    if args.json:
+        print(json.dumps({k: summary[k] for k in ("run_dir", "verdict", "stage_seconds", "wall_s",
+                                                   "plan_id", "report")}))
+    else:
+        print(f"verdict: {summary['verdict']}")
+        for r in summary.get("reasons", []):
+            print(f"  - {r}")
+        print(f"report: {summary.get('report')}")
+    return 0

@@ -1,0 +1,268 @@
+"""The nightly flow: history -> forecast -> policy rollouts -> plan -> SUMO validation -> report.
+
+Thin orchestration: each task calls plain functions of `pipeline`, `forecasting`, `planner` and
+`reports`. Simulations are submitted to Prefect's process-pool task runner, one libsumo
+simulation per worker process.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import logging
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+from prefect import flow, get_run_logger, task
+from prefect.task_runners import ProcessPoolTaskRunner
+
+from pipeline import runfolder as rf
+from pipeline.district import District, load_district
+from pipeline.errors import UserError
+from pipeline.history import history_window, partition_dates
+from pipeline.network import load_network
+from pipeline.plan import Plan, minutes
+from pipeline.schema import FORECAST
+from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+from pipeline.sumo.programs import plan_from_additional, plan_to_additional
+from pipeline.sumo.simulation import cpu_workers, run_fixed_time
+
+STAGES = ("load", "forecast", "demand", "plan", "validate", "report")
+
+
+@dataclass
+class StageClock:
+    """Wall seconds per stage, printed as the run goes so an operator sees progress."""
+
+    echo: bool = True
+    seconds: dict[str, float] = field(default_factory=dict)
+    _t0: float = 0.0
+
+    def start(self, stage: str) -> None:
+        self._t0 = time.perf_counter()
+        if self.echo:
+            print(f"[{STAGES.index(stage) + 1}/{len(STAGES)}] {stage} ...", flush=True, end="")
+
+    def stop(self, stage: str, detail: str = "") -> None:
+        self.seconds[stage] = round(time.perf_counter() - self._t0, 2)
+        if self.echo:
+            print(f" {self.seconds[stage]:.1f} s {detail}", flush=True)
+
+
+def default_target_date(district: District) -> dt.date:
+    """The day after the last day of history: what a nightly run plans for."""
+    dates = partition_dates(district.history_dir)
+    if not dates:
+        raise UserError(f"{district.history_dir}: no history partitions (expected date=YYYY-MM-DD folders)")
+    return dates[-1] + dt.timedelta(days=1)
+
+
+def _policy(district: District):
+    """The policy that drives the planning rollouts, as the district config names it."""
+    try:
+        from planner.policies import make_policy
+    except ImportError:
+        make_policy = None
+    if make_policy is not None:
+        return make_policy(district.planning.policy, backend=district.planning.backend,
+                           model=district.planning.model)
+    if district.planning.policy != "max-pressure":
+        raise UserError(f"[planning] policy={district.planning.policy!r} is not available here")
+    from planner.policies.max_pressure import MaxPressurePolicy
+    return MaxPressurePolicy()
+
+
+# -- tasks: each a thin wrapper of plain functions ------------------------------------------
+@task(name="load-and-check-history")
+def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tuple[pd.DataFrame, list[dict]]:
+    from forecasting.quality import check_and_repair
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    counts = history_window(district.history_dir, target, district.planning.history_days, network)
+    repaired, findings = check_and_repair(counts, district, network)
+    rf.write_json(run / rf.FINDINGS, findings)
+    return repaired, findings
+
+
+@task(name="forecast")
+def forecast_task(district_dir: str | None, history: pd.DataFrame, target: dt.date, run: Path) -> pd.DataFrame:
+    from forecasting.model import forecast_day
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    fc = forecast_day(history, target, district, network)
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    pq.write_table(pa.Table.from_pandas(fc[FORECAST.names], schema=FORECAST, preserve_index=False),
+                   run / rf.FORECAST)
+    return fc
+
+
+@task(name="demand")
+def demand_task(district_dir: str | None, forecast: pd.DataFrame, target: dt.date, level: str,
+                seed: int, run: Path, cache: Path) -> str:
+    """Routes for the target day at one forecast level, via routeSampler."""
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    cands = candidate_routes(network, cache)
+    (run / "demand").mkdir(exist_ok=True)
+    turns = write_turn_counts(forecast, network, target, district.timezone,
+                              run / "demand" / f"turns-{level}.xml", value=level)
+    out = sample_routes(turns, cands, run / "demand" / f"routes-{level}-s{seed}.rou.xml", seed)
+    return str(out)
+
+
+@task(name="policy-rollout")
+def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
+                 period: str) -> dict:
+    """Closed-loop policy run of one period's design hour: green seconds per phase and decisions."""
+    from planner.rollout import run_rollout
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    res = run_rollout(network, Path(routes), begin_s, end_s, _policy(district), seed, period=period)
+    return {"period": period, "begin_s": begin_s, "end_s": end_s, "green_s": res.green_s,
+            "decisions": res.decisions, "fallbacks": res.fallbacks, "policy": res.policy_identity,
+            "att_s": res.att_s, "awt_s": res.awt_s}
+
+
+@task(name="simulate-plan")
+def simulate_task(district_dir: str | None, variant: str, additional: str, routes: str, demand: str,
+                  seed: int) -> tuple[dict, list[dict]]:
+    """One full-day fixed-time simulation of a plan variant."""
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    res = run_fixed_time(network, Path(routes), [Path(additional)], 0, 86400, seed)
+    return res.to_rows(variant=variant, demand=demand, seed=seed)
+
+
+# -- the flow -------------------------------------------------------------------------------
+@flow(name="nightly-plan", log_prints=False,
+      task_runner=ProcessPoolTaskRunner(max_workers=cpu_workers()))
+def nightly(district_dir: str | None = None, target_date: str | None = None, out: str = "runs",
+            echo: bool = True) -> dict:
+    """Plan tomorrow's signal timings for one district and write the run folder and report."""
+    clock = StageClock(echo)
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    if not network.intersections:
+        raise UserError(f"{district.network_file}: no signal the planner can handle: " +
+                        "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
+    target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
+    seeds = list(district.planning.seeds)
+    levels = ["p50", "p90"]
+    inputs = {"network": rf.sha256_file(district.network_file),
+              "incumbent": rf.sha256_file(district.incumbent_file),
+              "history": rf.sha256_tree(district.history_dir),
+              "config": rf.sha256_file(district.root / "district.toml")}
+    settings = {"target_date": target.isoformat(), "seeds": seeds, "levels": levels}
+    run_id = rf.run_id_for(inputs, settings)
+    run = rf.run_dir(Path(out), district.name, target.isoformat(), run_id)
+    _log_to(run / rf.LOG)
+    policy = _policy(district)
+    rf.write_json(run / rf.INPUTS, {
+        "run_id": run_id, "district": district.name, "target_date": target.isoformat(),
+        "inputs": inputs, "versions": _versions(), "policy": policy.identity(), "seeds": seeds,
+        "demand_levels": levels, "history": str(district.history_dir.resolve()),
+        "created_utc": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
+        "flow_run_id": _flow_run_id()})
+
+    clock.start("load")
+    history, findings = load_and_check(district_dir, target, run)
+    clock.stop("load", f"({len(history):,} counts, {len(findings)} findings)")
+
+    clock.start("forecast")
+    fc = forecast_task(district_dir, history, target, run)
+    clock.stop("forecast", f"({fc['p50'].sum():,.0f} movement-vehicles at P50)")
+
+    clock.start("demand")
+    cache = Path(out) / ".cache"
+    routes = {(lvl, s): demand_task.submit(district_dir, fc, target, lvl, s, run, cache)
+              for lvl in levels for s in seeds}
+    routes = {k: f.result() for k, f in routes.items()}
+    clock.stop("demand", f"({len(routes)} route sets)")
+
+    clock.start("plan")
+    from planner.distill import design_hour, distill_plan
+    from planner.periods import periods_from_forecast
+    midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
+    periods = periods_from_forecast(fc, district.planning.period_boundaries)
+    futures = []
+    for start, end in periods:
+        b, e = design_hour(fc, start, end, midnight)
+        futures.append(rollout_task.submit(district_dir, routes[("p50", seeds[0])], b, e, seeds[0],
+                                           f"{start}-{end}"))
+    rollouts = [f.result() for f in futures]
+    with open(run / rf.DECISIONS, "w") as f:
+        for ro in rollouts:
+            for d in ro.pop("decisions"):
+                f.write(json.dumps(d, default=str) + "\n")
+    rf.write_json(run / rf.ROLLOUTS, rollouts)
+    plan = distill_plan(network, district, fc, target, periods,
+                        {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
+                        policy=policy.identity())
+    plan.write(run / rf.PLAN)
+    plan_to_additional(plan, network, run / rf.PLAN_SUMO)
+    incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
+                                     target_date=target.isoformat(), name="incumbent")
+    incumbent.write(run / rf.INCUMBENT)
+    clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, "
+                       f"{sum(r['fallbacks'] for r in rollouts)} fallbacks)")
+
+    clock.start("validate")
+    variants = {"incumbent": str(district.incumbent_file), "candidate": str(run / rf.PLAN_SUMO)}
+    sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s)
+            for v, add in variants.items() for lvl in levels for s in seeds]
+    net_rows, app_rows = [], []
+    for fut in sims:
+        n, a = fut.result()
+        net_rows.append(n)
+        app_rows += a
+    rf.write_json(run / rf.VALIDATION, {"network": net_rows, "approaches": app_rows})
+    from planner.verdict import judge
+    verdict = judge(plan, network, district, net_rows, app_rows)
+    rf.write_json(run / rf.VERDICT, verdict)
+    clock.stop("validate", f"({verdict['verdict']})")
+
+    clock.start("report")
+    summary = {"run_dir": str(run), "run_id": run_id, "plan_id": plan.plan_id,
+               "target_date": target.isoformat(), "verdict": verdict["verdict"],
+               "reasons": verdict["reasons"], "stage_seconds": clock.seconds}
+    rf.write_json(run / rf.SUMMARY, summary)
+    report = _render(run)
+    clock.stop("report")
+    summary["stage_seconds"] = clock.seconds
+    summary["report"] = str(report) if report else None
+    rf.write_json(run / rf.SUMMARY, summary)
+    return summary
+
+
+def _render(run: Path) -> Path | None:
+    from reports.render import render_report
+    return render_report(run)
+
+
+def _versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+    out = {}
+    for pkg in ("signalplan", "eclipse-sumo", "lightgbm", "prefect", "pandas", "pyarrow"):
+        try:
+            out[pkg] = version(pkg)
+        except PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+def _flow_run_id() -> str | None:
+    try:
+        from prefect.runtime import flow_run
+        return str(flow_run.id) if flow_run.id else None
+    except Exception:
+        return None
+
+
+def _log_to(path: Path) -> None:
+    handler = logging.FileHandler(path)
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s %(message)s"))
+    for name in ("prefect", "signalplan"):
+        logging.getLogger(name).addHandler(handler)
