@@ -48,22 +48,31 @@ def write_counts(df: pd.DataFrame, dataset_dir: Path | str, timezone: str | None
                         "expected timestamps with a timezone (UTC or the district's zone)")
     local = ts.dt.tz_convert(ZoneInfo(timezone)) if timezone else ts
     dates = local.dt.tz_localize(None).dt.normalize()  # wall-clock midnight: the local date
-    out = df[COUNTS.names].copy()
-    out["interval_start"] = ts.dt.tz_convert("UTC")
     written = []
-    for midnight, part in out.groupby(dates.to_numpy(), sort=True):
+    for midnight, part in df.groupby(dates.to_numpy(), sort=True):
         day = pd.Timestamp(midnight).strftime("%Y-%m-%d")
-        part = part.sort_values(_SORT, kind="stable")
         try:
-            table = pa.Table.from_pandas(part, schema=COUNTS, preserve_index=False, safe=True)
-        except (pa.ArrowInvalid, pa.ArrowTypeError, ValueError, TypeError) as exc:
+            table = pa.Table.from_arrays([_arrow_column(part[f.name], f) for f in COUNTS], schema=COUNTS)
+        except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError, ValueError, TypeError) as exc:
             raise UserError(f"counts to write for {day}: do not fit the Counts schema ({exc}); "
                             f"expected types {_schema_text()}") from None
+        table = table.sort_by([(k, "ascending") for k in _SORT])  # runs of one key compress well
         path = dataset_dir / f"date={day}" / PART_FILE
         path.parent.mkdir(parents=True, exist_ok=True)
         pq.write_table(table, path, compression=_COMPRESSION)
         written.append(path)
     return written
+
+
+def _arrow_column(values: pd.Series, f: pa.Field) -> pa.Array:
+    """One pandas column as the Counts field's arrow type; categoricals become plain strings."""
+    if f.name == "interval_start":
+        secs = values.dt.tz_convert("UTC").dt.tz_localize(None).to_numpy(dtype="datetime64[s]")
+        return pa.array(secs).cast(f.type)
+    if values.isna().any():
+        raise ValueError(f"field '{f.name}' has empty values")
+    arr = pa.array(values.to_numpy() if not isinstance(values.dtype, pd.CategoricalDtype) else values)
+    return arr.cast(f.type, safe=True)
 
 
 def partition_dates(dataset_dir: Path | str) -> list[dt.date]:
@@ -76,7 +85,7 @@ def read_counts(dataset_dir: Path | str, network: Network | None = None,
     """Read and validate the partitions of local dates `start`..`end` (both inclusive).
 
     With a network, every (intersection, approach, movement) must be one of its movements.
-    Returns the Counts columns, `interval_start` as tz-aware UTC, sorted by key and time.
+    Returns the Counts columns, `interval_start` as tz-aware UTC, in local-date order.
     """
     dataset_dir = Path(dataset_dir)
     parts = _partitions(dataset_dir)
@@ -88,8 +97,9 @@ def read_counts(dataset_dir: Path | str, network: Network | None = None,
                         f"{hi or 'the end'}; the history holds {span}")
     keys = _network_keys(network) if network is not None else None
     tables = [_read_partition(parts[d], d, keys) for d in chosen]
-    table = pa.concat_tables(tables).sort_by([(k, "ascending") for k in _SORT])
-    return table.to_pandas()
+    # partitions come in date order, each sorted by key and time when write_counts wrote it;
+    # a global re-sort would cost more than the whole validation on a large district
+    return pa.concat_tables(tables).to_pandas()
 
 
 def history_window(dataset_dir: Path | str, target_date: dt.date | str, days: int,
@@ -154,7 +164,10 @@ def _read_partition(path: Path, day: dt.date, keys: set[tuple[str, str, str]] | 
             row = _first(pc.is_null(table.column(name)))
             raise UserError(f"{path}: row {row}: field '{name}' is empty; expected a value in every row")
     try:
-        table = table.cast(COUNTS, safe=True)
+        if table.schema.field("interval_start").type != COUNTS.field("interval_start").type:
+            table = table.set_column(COUNTS.get_field_index("interval_start"), COUNTS.field("interval_start"),
+                                     table.column("interval_start").cast(COUNTS.field("interval_start").type))
+        table = table.cast(COUNTS)  # only nullability is left to change
     except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as exc:
         raise UserError(f"{path}: field 'interval_start' has times that are not whole seconds "
                         f"({exc}); expected interval starts on the second") from None
@@ -215,20 +228,20 @@ def _check_values(path: Path, table: pa.Table, name: str, allowed: tuple[str, ..
 def _check_keys(path: Path, table: pa.Table, keys: set[tuple[str, str, str]]) -> None:
     """Every row's intersection must be in the network, and its movement one of that signal's."""
     ids = {k[0] for k in keys}
-    inter = table.column("intersection_id")
-    unknown = pc.invert(pc.is_in(inter, value_set=pa.array(sorted(ids))))
-    if pc.any(unknown).as_py():
-        row = _first(unknown)
-        raise UserError(f"{path}: row {row}: intersection_id {inter[row].as_py()!r} is not in the "
-                        f"network; expected one of its {len(ids)} signals ({', '.join(sorted(ids)[:5])}, ...)")
+    names = ["intersection_id", "approach", "movement"]
     # few distinct keys per partition: check those, then find the row of a bad one
-    combo = pc.binary_join_element_wise(inter, table.column("approach"), table.column("movement"), "/")
-    for key in pc.unique(combo).to_pylist():
-        i, a, m = key.split("/")
+    for r in table.select(names).group_by(names).aggregate([]).to_pylist():
+        i, a, m = (r[n] for n in names)
+        if i not in ids:
+            row = _first(pc.equal(table.column("intersection_id"), i))
+            raise UserError(f"{path}: row {row}: intersection_id {i!r} is not in the network; expected "
+                            f"one of its {len(ids)} signals ({', '.join(sorted(ids)[:5])}, ...)")
         if (i, a, m) not in keys:
-            row = _first(pc.equal(combo, key))
-            raise UserError(f"{path}: row {row}: intersection {i} has no movement {m} on approach "
-                            f"{a} in the network; expected one of its movements")
+            hit = pc.and_(pc.and_(pc.equal(table.column("intersection_id"), i),
+                                  pc.equal(table.column("approach"), a)),
+                          pc.equal(table.column("movement"), m))
+            raise UserError(f"{path}: row {_first(hit)}: intersection {i} has no movement {m} on "
+                            f"approach {a} in the network; expected one of its movements")
 
 
 def _network_keys(network: Network) -> set[tuple[str, str, str]]:

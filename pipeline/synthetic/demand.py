@@ -338,14 +338,17 @@ def _frame(keys: list[tuple[str, str, str]], starts: np.ndarray, counts: np.ndar
     n_keys, n_t = counts.shape
     mask = keep.ravel()
     key_idx = np.repeat(np.arange(n_keys), n_t)[mask]
-    cols = {name: np.array([k[j] for k in keys], dtype=object)[key_idx]
-            for j, name in enumerate(("intersection_id", "approach", "movement"))}
+    cols = {}
+    for j, name in enumerate(("intersection_id", "approach", "movement")):
+        labels = sorted({k[j] for k in keys})
+        codes = np.array([labels.index(k[j]) for k in keys])[key_idx]
+        cols[name] = pd.Categorical.from_codes(codes, categories=labels)
     return pd.DataFrame({
         **cols,
         "interval_start": pd.to_datetime(np.tile(starts, n_keys)[mask], unit="s", utc=True),
         "interval_s": np.int32(INTERVAL_S),
         "count": counts.ravel()[mask],
-        "quality": "ok",
+        "quality": pd.Categorical.from_codes(np.zeros(len(key_idx), dtype=np.int8), categories=["ok"]),
     })
 
 
