@@ -63,6 +63,7 @@ def test_round_trip_keeps_schema_and_values(tmp_path, network):
     key = ["intersection_id", "approach", "movement", "interval_start"]
     want = df.assign(interval_start=df["interval_start"].dt.tz_convert("UTC")).sort_values(key).reset_index(drop=True)
     naive = {"interval_start": lambda f: f["interval_start"].dt.tz_convert(None)}
+    back = back.sort_values(key).reset_index(drop=True)
     pd.testing.assert_frame_equal(back[COUNTS.names].assign(**naive), want[COUNTS.names].assign(**naive),
                                   check_dtype=False)
     assert partition_dates(tmp_path / "h") == [dt.date(2026, 9, d) for d in (1, 2, 3)]
