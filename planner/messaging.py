@@ -18,9 +18,10 @@ Message syntax a model writes after its answer (outside `<think>`):
     <message to="B0">Heavy eastbound platoon leaving towards you.</message>
     <message to="all">Queue spilling back on my west approach.</message>
 
-`to` is a neighbour id or `all` (every eligible neighbour). Parsing is bounded: at most
-MAX_MESSAGES tags, each text cut to MAX_MESSAGE_CHARS, tags and control characters removed;
-a message to an intersection that is not an eligible neighbour is dropped.
+`to` is a neighbour id or `all` (every eligible neighbour). Parsing is bounded: only the last
+4,000 characters are read, at most MAX_MESSAGES tags, a body over 2,000 characters is dropped and
+any other cut to MAX_MESSAGE_CHARS, tags and control characters removed; a message to an
+intersection that is not an eligible neighbour is dropped.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ NEIGHBOUR_RANGE_M = 2000.0
 MAX_MESSAGES = 4
 MAX_MESSAGE_CHARS = 300
 _SCAN_CHARS = 4000   # only the tail of an answer is searched: a runaway answer costs nothing
-_TAG = re.compile(r"<message\s+to\s*=\s*[\"']?([A-Za-z0-9_.:#-]{1,64}|all)[\"']?\s*>(.*?)</message>",
+_TAG = re.compile(r"<message\s+to\s*=\s*[\"']?([A-Za-z0-9_.:#-]{1,64}|all)[\"']?\s*>(.{0,2000}?)</message>",
                   re.DOTALL | re.IGNORECASE)
 _MARKUP = re.compile(r"<[^>]{0,200}>")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f]")

@@ -1,0 +1,148 @@
+"""An LLM as a signal-control policy: the paper's prompt in, a parsed phase out, max-pressure as fallback.
+
+Backends (transformers, vllm, openai) only turn a batch of prompts into texts; this module owns
+the prompt, the parsing, the fallback accounting and the identity recorded with each decision.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Protocol, Sequence
+
+from pipeline.network import PHASES
+from planner.answer import parse_answer
+from planner.messaging import MAX_MESSAGE_CHARS, Message
+from planner.observation import Observation
+from planner.policies.base import Decision
+from planner.policies.max_pressure import max_pressure_phase
+from planner.prompt import Prompt, build_prompt
+
+TRAFFIC_R1_NAMES = ("traffic-r1",)
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """Decoding settings; recorded with every decision so a plan can be reproduced."""
+
+    max_new_tokens: int = 512          # the paper's answers average 437 output tokens
+    temperature: float = 0.0           # greedy: the same observation gives the same phase
+    top_p: float = 1.0
+    seed: int = 0
+
+
+@dataclass
+class Generation:
+    """One backend output: the text and how many tokens it took."""
+
+    text: str
+    output_tokens: int
+    finish_reason: str = ""
+
+
+class Generator(Protocol):
+    """A backend: many prompts in, one generation each out, in order."""
+
+    def generate(self, prompts: Sequence[Prompt]) -> list[Generation]: ...
+
+    def identity(self) -> dict: ...
+
+
+def answer_regex(recipients: Sequence[str], max_new_tokens: int) -> str:
+    """The answer format as a regex, for constrained decoding: think text, one legal phase, an optional message.
+
+    The think text is bounded in characters so that the answer closes within the token budget.
+    """
+    think = max(16, 2 * (max_new_tokens - 48))
+    rx = r"<think>[^<>\\]{1,%d}</think>\n?\\boxed\{(%s)\}" % (think, "|".join(PHASES))
+    if recipients:
+        to = "|".join([*(_re_escape(r) for r in recipients), "all"])
+        rx += r'(\n<message to="(%s)">[^<>\\\n]{1,%d}</message>)?' % (to, min(MAX_MESSAGE_CHARS, 200))
+    return rx
+
+
+def _re_escape(s: str) -> str:
+    import re
+    return re.escape(s)
+
+
+def model_identity(path: Path, backend: str, sampling: Sampling, **extra) -> dict:
+    """Who answered: model name, path, weights' sha256, backend and sampling."""
+    path = Path(path)
+    name = path.stem if path.is_file() else path.name
+    return {"policy": "llm", "backend": backend, "model": name, "model_path": str(path),
+            "model_sha256": weights_sha256(path), "is_traffic_r1": is_traffic_r1(name),
+            "sampling": asdict(sampling), **extra}
+
+
+def is_traffic_r1(model_name: str) -> bool:
+    """Only weights named Traffic-R1 are reported as Traffic-R1; any other model by its own name."""
+    return any(n in model_name.lower() for n in TRAFFIC_R1_NAMES)
+
+
+_SHA_CACHE: dict[tuple[str, int, float], str] = {}
+
+
+def weights_sha256(path: Path) -> str:
+    """sha256 of a weights file, or of a model folder's weight files in name order."""
+    path = Path(path)
+    files = [path] if path.is_file() else sorted(
+        p for p in path.iterdir() if p.suffix in (".safetensors", ".bin", ".gguf", ".pt")) if path.is_dir() else []
+    if not files:
+        return ""
+    key = (str(path), sum(f.stat().st_size for f in files), max(f.stat().st_mtime for f in files))
+    if key not in _SHA_CACHE:
+        h = hashlib.sha256()
+        for f in files:
+            with open(f, "rb") as fh:
+                for chunk in iter(lambda: fh.read(1 << 20), b""):
+                    h.update(chunk)
+        _SHA_CACHE[key] = h.hexdigest()
+    return _SHA_CACHE[key]
+
+
+class LLMPolicy:
+    """The Traffic-R1 control policy with any model behind any backend."""
+
+    name = "llm"
+
+    def __init__(self, generator: Generator, allow_messages: bool = True):
+        self.generator = generator
+        self.allow_messages = allow_messages
+        self._identity = generator.identity()
+
+    def identity(self) -> dict:
+        return self._identity
+
+    def prompts(self, observations: Sequence[Observation],
+                messages: Sequence[Sequence[Message]] = ()) -> list[Prompt]:
+        msgs = list(messages) or [[] for _ in observations]
+        return [build_prompt(o, m, self.allow_messages) for o, m in zip(observations, msgs)]
+
+    def decide(self, observations: Sequence[Observation],
+               messages: Sequence[Sequence[Message]] = ()) -> list[Decision]:
+        if not observations:
+            return []
+        prompts = self.prompts(observations, messages)
+        gens = self.generator.generate(prompts)
+        out = []
+        for obs, prompt, gen in zip(observations, prompts, gens):
+            parsed = parse_answer(gen.text, obs.intersection_id, prompt.recipients, obs.time_s)
+            if parsed.phase is None:
+                reason = parsed.error if gen.finish_reason != "length" else f"{parsed.error} (token budget reached)"
+                out.append(Decision(max_pressure_phase(obs), fallback=True, reasoning=parsed.reasoning,
+                                    prompt_sha256=prompt.sha256, output_tokens=gen.output_tokens,
+                                    fallback_reason=reason))
+            else:
+                out.append(Decision(parsed.phase, reasoning=parsed.reasoning, prompt_sha256=prompt.sha256,
+                                    messages_out=parsed.messages, output_tokens=gen.output_tokens))
+        return out
+
+
+def offline_hub() -> None:
+    """No model hub is reachable from the planning machines: never try."""
+    os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
+    os.environ.setdefault("HF_HUB_DISABLE_TELEMETRY", "1")

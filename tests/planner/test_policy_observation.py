@@ -1,0 +1,73 @@
+"""The paper's observation read from a real libsumo simulation of the sample district."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import pipeline.sumo  # noqa: F401
+import libsumo
+
+from pipeline.errors import UserError
+from pipeline.network import PHASE_MOVEMENTS, load_network
+from pipeline.sumo import run_binary, run_tool
+from pipeline.sumo.simulation import Simulation
+from planner.observation import Observer, observer_for
+
+NET = Path(__file__).resolve().parents[2] / "districts" / "sample" / "network.net.xml"
+
+
+@pytest.fixture(scope="module")
+def network():
+    return load_network(NET)
+
+
+@pytest.fixture(scope="module")
+def routes(tmp_path_factory) -> Path:
+    d = tmp_path_factory.mktemp("demand")
+    out = d / "demand.rou.xml"
+    run_tool("randomTrips.py", ["-n", str(NET), "-r", str(out), "-o", str(d / "trips.xml"), "-b", "0",
+                                "-e", "300", "-p", "0.5", "--fringe-factor", "max", "--validate", "--seed", "3"])
+    return out
+
+
+def test_observation_counts_every_vehicle_on_through_and_left_lanes(network, routes):
+    inter = network.intersections["B0"]
+    obs_ = Observer(inter)
+    with Simulation(network, routes, None, 0, 400, 1) as sim:
+        libsumo.trafficlight.setRedYellowGreenState(inter.tls_id, inter.red_state())  # queues build
+        sim.step(150)
+        obs = obs_.observe(sim.time_s, None)
+        for phase, (apps, mov) in PHASE_MOVEMENTS.items():
+            po = obs.phases[phase]
+            assert po.directions == apps
+            for app, counts in zip(apps, po.counts):
+                lanes = inter.movement_lanes(app, mov)
+                on_lanes = sum(libsumo.lane.getLastStepVehicleNumber(ln) for ln in lanes)
+                assert counts.early_queued + counts.segment_1 + counts.segment_2 + counts.segment_3 == on_lanes
+                assert counts.early_queued == sum(libsumo.lane.getLastStepHaltingNumber(ln) for ln in lanes)
+        assert sum(po.total("early_queued") for po in obs.phases.values()) > 0   # red for 150 s
+        assert max(po.pressure for po in obs.phases.values()) > 0
+        assert obs.to_dict()["phases"]["ETWT"]["counts"][0].keys() >= {"early_queued", "segment_3"}
+        sim.result()
+
+
+def test_right_turn_only_lanes_are_not_observed(network):
+    inter = network.intersections["B0"]
+    right_only = {lk.from_lane for lk in inter.links if lk.movement == "R"} - {
+        lk.from_lane for lk in inter.links if lk.movement != "R"}
+    observed = {ln for lanes in Observer(inter)._in.values() for ln in lanes}
+    assert observed and not (observed & right_only)
+
+
+def test_a_three_leg_junction_is_a_clear_error(tmp_path):
+    net = tmp_path / "t.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "200", "--grid.attach-length", "0",
+                               "--default-junction-type", "traffic_light", "--no-turnarounds", "true", "-o", str(net)])
+    n = load_network(net)
+    three_leg = next(i for i, why in n.skipped.items() if "3-leg" in why)
+    with pytest.raises(UserError, match="3-leg junction"):
+        observer_for(n, three_leg)
+    with pytest.raises(UserError, match="no signalised intersection"):
+        observer_for(n, "nowhere")
