@@ -158,7 +158,10 @@ def write_history(network: Network, out_dir: Path, start: dt.date, days: int, se
     app_index = {ap: k for k, ap in enumerate(approaches)}
     mean = inflow[[app_index[(i, a)] for i, a, _ in keys]] * np.array([ratios[k] for k in keys])[:, None]
     mean = np.maximum(mean, 0.0)  # the solve leaves -1e-13 where a movement has no demand
-    counts = rng_noise.negative_binomial(NB_DISPERSION, NB_DISPERSION / (NB_DISPERSION + mean)).astype(np.int32)
+    counts = np.empty(mean.shape, dtype=np.int32)
+    for k in range(len(all_days)):  # day by day, so a longer run keeps the earlier days' counts
+        cols = day_of == k
+        counts[:, cols] = rng_noise.negative_binomial(NB_DISPERSION, NB_DISPERSION / (NB_DISPERSION + mean[:, cols]))
 
     n_hist = int(np.sum(day_of < days))
     keep = np.ones(counts.shape, dtype=bool)
