@@ -353,7 +353,7 @@ def policy_section(view: RunView) -> dict[str, Any]:
 def verdict_section(view: RunView) -> dict[str, Any]:
     v = view.verdict if isinstance(view.verdict, dict) else None
     if v is None:
-        return {"state": "unknown", "title": "No verdict", "reasons": [],
+        return {"state": "unknown", "title": "No verdict", "reasons": [], "stale": False, "plan_id": None,
                 "why": view.missing.get(rf.VERDICT, "verdict.json is not valid")}
     verdict = str(v.get("verdict") or "")
     reasons = v.get("reasons") or []

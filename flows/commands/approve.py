@@ -1,0 +1,79 @@
+"""`signalplan approve RUN` and `signalplan reject RUN`: an engineer's decision on a run's plan.
+
+Every refusal is checked first. If the nightly flow that made the run is paused waiting for this
+decision on a reachable Prefect server, the decision resumes it and the flow records it; otherwise
+(a standalone run) the command records it here. Prefect is imported only in the first case.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from pipeline.errors import UserError
+from reports import approval
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("approve", help="approve a run's plan and publish it as the district's active plan",
+                              description="Approve the plan of a run folder after reading its report.html. "
+                                          "The decision is logged in <runs>/<district>/approvals.jsonl and the "
+                                          "plan is exported to <runs>/<district>/active/.")
+    p.add_argument("run", metavar="RUN", help="run folder: runs/<district>/<date>/<run-id>/")
+    p.add_argument("--reviewer", help="your name: who takes responsibility for the decision")
+    p.add_argument("--note", help="optional remark kept with the decision")
+    p.set_defaults(func=_approve)
+
+    r = subparsers.add_parser("reject", help="reject a run's plan (the active plan stays as it is)",
+                              description="Reject the plan of a run folder, with a reason. Optionally say what "
+                                          "you would have done: --period and --intersection with --action PHASE "
+                                          "or --split PHASE=SECONDS; it is kept as an expert sample.")
+    r.add_argument("run", metavar="RUN", help="run folder: runs/<district>/<date>/<run-id>/")
+    r.add_argument("--reviewer", help="your name: who takes responsibility for the decision")
+    r.add_argument("--note", help="why the plan is rejected (required)")
+    r.add_argument("--period", metavar="HH:MM-HH:MM", help="the period the correction is for")
+    r.add_argument("--intersection", metavar="ID", help="the intersection the correction is for")
+    r.add_argument("--action", metavar="PHASE", help="the phase you would have given (NTST, NLSL, ETWT, ELWL)")
+    r.add_argument("--split", metavar="PHASE=SECONDS", nargs="+", default=[],
+                   help="the green seconds you would have given each phase in that period")
+    r.set_defaults(func=_reject)
+
+
+def _expert(args: argparse.Namespace) -> approval.ExpertCorrection | None:
+    given = [n for n in ("period", "intersection", "action") if getattr(args, n)] + (["split"] if args.split else [])
+    if not given:
+        return None
+    if not args.period or not args.intersection or not (args.action or args.split):
+        raise UserError("an expert correction needs --period HH:MM-HH:MM, --intersection ID and "
+                        "--action PHASE or --split PHASE=SECONDS ...")
+    return approval.ExpertCorrection(intersection_id=args.intersection, period=approval.parse_period(args.period),
+                                     action=args.action, splits=approval.parse_splits(args.split))
+
+
+def _decide(args: argparse.Namespace, decision: approval.Decision,
+            expert: approval.ExpertCorrection | None) -> int:
+    run = approval.load_run_for_review(Path(args.run))
+    approval.check_decision(run, decision, args.reviewer, args.note)
+    if approval.flow_run_id(run.run_dir):
+        from flows.approval import resume_if_paused   # Prefect loads only for runs made by a flow run
+        if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert):
+            print(f"{decision}: resumed flow run {approval.flow_run_id(run.run_dir)}, which records the decision "
+                  f"for plan {run.plan.plan_id}")
+            return 0
+    rec = approval.decide(run.run_dir, decision, args.reviewer, args.note, expert=expert)
+    where = run.district_dir
+    print(f"{decision}: plan {rec['plan_id']} of run {rec['run_id']} by {rec['reviewer']} at {rec['time']} "
+          f"(logged in {where / approval.APPROVALS})")
+    if decision == "approved":
+        print(f"active plan for district {run.district}: {where / approval.ACTIVE}")
+    if rec["expert_sample"]:
+        print(f"expert sample added to {where / approval.EXPERT_SAMPLES}")
+    return 0
+
+
+def _approve(args: argparse.Namespace) -> int:
+    return _decide(args, "approved", None)
+
+
+def _reject(args: argparse.Namespace) -> int:
+    return _decide(args, "rejected", _expert(args))

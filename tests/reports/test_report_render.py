@@ -1,0 +1,92 @@
+"""The report renders from a complete run folder, from a partial one, and escapes what it shows."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from pipeline import runfolder as rf
+from reports.render import REPORT_JSON, los_for_delay, render_report
+
+INJECTION = '<script>alert("x")</script><img src=x onerror=alert(1)>'
+
+
+def test_complete_run_has_every_section(run_folder: Path) -> None:
+    out = render_report(run_folder)
+    html = out.read_text()
+    assert out == run_folder / rf.REPORT
+    for text in ("Recommended", "2026-12-15", "sample", "traffic-r1", "transformers",
+                 "SmolLM2-135M-Instruct (smoke model)", "Plan against the incumbent", "Unfinished vehicles",
+                 "Teleported vehicles", "Webster", "Intersection A0", "Control delay and LOS per approach",
+                 "Forecast for the day", "2026-12-08", "dead_detector", "imputed", "Representative decisions",
+                 "max-pressure fallback", "signalplan approve", "signalplan reject"):
+        assert text in html, text
+    assert "Not available" not in html
+    # plotly.js is inlined exactly once; every chart after the first reuses it
+    assert html.count("window.PlotlyConfig") == 1
+    assert html.count("Plotly.newPlot") >= 21
+    # nothing is loaded from outside the file (the browser test also watches the requests)
+    assert "<script src" not in html and "<link" not in html
+
+
+def test_report_json_records_the_plan_hash(run_folder: Path) -> None:
+    render_report(run_folder)
+    meta = json.loads((run_folder / REPORT_JSON).read_text())
+    plan = json.loads((run_folder / rf.PLAN).read_text())
+    assert meta["plan_sha256"] == rf.sha256_file(run_folder / rf.PLAN)
+    assert meta["plan_id"] == plan["plan_id"]
+    assert meta["report_sha256"] == rf.sha256_file(run_folder / rf.REPORT)
+    assert meta["plan_sha256"] in (run_folder / rf.REPORT).read_text()
+
+
+@pytest.mark.parametrize("gone", [rf.VALIDATION, rf.FORECAST, rf.DECISIONS, rf.FINDINGS, rf.VERDICT,
+                                  rf.INCUMBENT, rf.PLAN, rf.INPUTS])
+def test_missing_file_says_not_available(run_folder: Path, gone: str) -> None:
+    (run_folder / gone).unlink()
+    html = render_report(run_folder).read_text()
+    assert ("No verdict" if gone == rf.VERDICT else "Not available") in html or gone == rf.INCUMBENT
+    assert f"{gone} is not in the run folder" in html
+
+
+def test_early_run_with_only_inputs(run_folder: Path) -> None:
+    for p in run_folder.iterdir():
+        if p.name != rf.INPUTS:
+            p.unlink()
+    html = render_report(run_folder).read_text()
+    assert "No verdict" in html and html.count("Not available") >= 5
+    assert "window.PlotlyConfig" not in html  # no chart, so no plotly.js either
+
+
+def test_history_absent_still_shows_forecast(run_folder: Path) -> None:
+    inputs = rf.read_json(run_folder / rf.INPUTS)
+    inputs["history"] = str(run_folder / "nowhere")
+    rf.write_json(run_folder / rf.INPUTS, inputs)
+    html = render_report(run_folder).read_text()
+    assert "Forecast for the day" in html and "is not on this machine" in html
+
+
+def test_malformed_files_cost_only_their_section(run_folder: Path) -> None:
+    (run_folder / rf.VALIDATION).write_text("{not json")
+    (run_folder / rf.FORECAST).write_bytes(b"PAR1 torn")
+    with open(run_folder / rf.DECISIONS, "a") as f:
+        f.write('{"period": "00:00-06:30", "torn')
+    html = render_report(run_folder).read_text()
+    assert "validation.json could not be read" in html
+    assert "forecast.parquet does not match the Forecast schema" in html
+    assert "1 unreadable line(s) in decisions.jsonl skipped" in html
+    assert "Intersection A0" in html
+
+
+def test_text_from_the_run_is_escaped(tmp_path: Path) -> None:
+    from conftest import build_run  # the fixture builder, with hostile reasoning and plan note
+
+    run = build_run(tmp_path, reasoning=INJECTION, plan_note=INJECTION)
+    html = render_report(run).read_text()
+    assert INJECTION not in html
+    assert "&lt;script&gt;alert(&#34;x&#34;)&lt;/script&gt;&lt;img src=x onerror=alert(1)&gt;" in html
+
+
+def test_level_of_service_thresholds() -> None:
+    assert [los_for_delay(d) for d in (10, 10.1, 20, 35, 55, 80, 80.1)] == list("ABBCDEF")
