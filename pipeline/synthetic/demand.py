@@ -165,7 +165,7 @@ def write_history(network: Network, out_dir: Path, start: dt.date, days: int, se
 
     n_hist = int(np.sum(day_of < days))
     keep = np.ones(counts.shape, dtype=bool)
-    faults = _inject_faults(network, keys, counts, keep, mean, starts, day_of, all_days[:days], rng_fault)
+    faults = _inject_faults(network, keys, counts, keep, starts, day_of, all_days[:days], rng_fault)
 
     history_dir, actual_dir = out_dir / "history", out_dir / "actual"
     for d in (history_dir, actual_dir):
@@ -296,7 +296,7 @@ def _day_factor(day: dt.date, kind: str) -> float:
 
 
 def _inject_faults(network: Network, keys: list[tuple[str, str, str]], counts: np.ndarray,
-                   keep: np.ndarray, mean: np.ndarray, starts: np.ndarray, day_of: np.ndarray,
+                   keep: np.ndarray, starts: np.ndarray, day_of: np.ndarray,
                    history_days: list[dt.date], rng: np.random.Generator) -> list[Fault]:
     """Drop rows (keep=False) or freeze counts in place; at most one fault per movement-day."""
     n_signals = len(network.intersections)
