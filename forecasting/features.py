@@ -1,0 +1,193 @@
+"""Spatio-temporal features, declared as transforms of the days *before* a target day.
+
+Each transform receives a `DayContext` whose `past` holds only the days strictly before the
+target day, so a feature for day D cannot read day D: the day-ahead forecast is built exactly
+like every training row. Calendar features read the target date itself, which is known ahead.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import dataclass
+from typing import Callable
+
+import holidays as holidays_lib
+import numpy as np
+import pandas as pd
+
+from pipeline.errors import UserError
+from pipeline.schema import KEYS
+
+from forecasting.cube import Cube
+
+
+@dataclass
+class DayContext:
+    """What a transform may read for one target day: the past, the calendar, the road graph."""
+
+    past: np.ndarray            # [S, d, T], days before the target only
+    past_days: list[dt.date]
+    target: dt.date
+    holidays: frozenset[dt.date]
+    group: np.ndarray           # [S] intersection index of each series
+    upstream: np.ndarray        # [S] intersection index feeding the series' approach, -1 if none
+    n_groups: int
+
+    def lag(self, k: int) -> np.ndarray:
+        """The same slot k days before the target (NaN when the history is shorter)."""
+        if self.past.shape[1] >= k:
+            return self.past[:, -k]
+        return np.full((self.past.shape[0], self.past.shape[2]), np.nan)
+
+    def mean_over(self, mask: np.ndarray) -> np.ndarray:
+        """Mean of each slot over the past days selected by a boolean mask."""
+        if not mask.any():
+            return np.full((self.past.shape[0], self.past.shape[2]), np.nan)
+        sel = self.past[:, mask]
+        n = np.sum(~np.isnan(sel), axis=1)
+        return np.where(n > 0, np.nansum(sel, axis=1) / np.maximum(n, 1), np.nan)
+
+    def workday(self, day: dt.date) -> bool:
+        return day.weekday() < 5 and day not in self.holidays
+
+    def weekday_mask(self, weekday: int) -> np.ndarray:
+        return np.array([d.weekday() == weekday and d not in self.holidays for d in self.past_days],
+                        dtype=bool)
+
+    def group_sum(self, plane: np.ndarray) -> np.ndarray:
+        """Sum of a [S, T] plane over the series of each intersection: [G, T]."""
+        out = np.zeros((self.n_groups, plane.shape[1]))
+        np.add.at(out, self.group, np.nan_to_num(plane))
+        return out
+
+    def upstream_of(self, plane: np.ndarray) -> np.ndarray:
+        """Each series gets its upstream intersection's total of a [S, T] plane (NaN if none)."""
+        g = self.group_sum(plane)
+        out = np.full(plane.shape, np.nan)
+        has = self.upstream >= 0
+        out[has] = g[self.upstream[has]]
+        return out
+
+
+@dataclass(frozen=True)
+class Transform:
+    """A named feature: a function of the day context giving one value per `per` unit."""
+
+    name: str
+    fn: Callable[[DayContext], np.ndarray]
+    doc: str
+    per: str = "series-slot"    # "series-slot" [S, T], "series" [S], "slot" [T], "day" scalar
+
+
+def _smooth(plane: np.ndarray) -> np.ndarray:
+    padded = np.pad(plane, ((0, 0), (1, 1)), mode="edge")
+    return np.nanmean(np.stack([padded[:, :-2], padded[:, 1:-1], padded[:, 2:]]), axis=0)
+
+
+def _daily_total(c: DayContext, days_back: range) -> np.ndarray:
+    """Mean daily total of each series over the given days back (1 = yesterday)."""
+    d = c.past.shape[1]
+    idx = [d - k for k in days_back if d - k >= 0]
+    if not idx:
+        return np.full(c.past.shape[0], np.nan)
+    with np.errstate(all="ignore"):
+        per_day = np.nanmean(c.past[:, idx], axis=2) * c.past.shape[2]
+        return np.nanmean(per_day, axis=1)
+
+
+def _yesterday_vs_usual(c: DayContext) -> np.ndarray:
+    """Yesterday's total over the usual total of its weekday: is this week running slow or busy?"""
+    if c.past.shape[1] < 2:
+        return np.full(c.past.shape[0], np.nan)
+    y = c.past_days[-1]
+    mask = c.weekday_mask(y.weekday())
+    mask[-1] = False
+    usual = np.nansum(c.mean_over(mask), axis=1) if mask.any() else np.full(c.past.shape[0], np.nan)
+    with np.errstate(all="ignore"):
+        return np.nansum(c.past[:, -1], axis=1) / usual
+
+
+TRANSFORMS: tuple[Transform, ...] = (
+    Transform("lag_1d", lambda c: c.lag(1), "same slot, the day before"),
+    Transform("lag_7d", lambda c: c.lag(7), "same slot, same weekday last week"),
+    Transform("lag_1d_smooth", lambda c: _smooth(c.lag(1)), "the day before, mean of slot and its neighbours"),
+    Transform("weekday_mean", lambda c: c.mean_over(c.weekday_mask(c.target.weekday())),
+              "mean of the same weekday and slot over the window (holidays left out)"),
+    Transform("daytype_mean", lambda c: c.mean_over(np.array([c.workday(d) == c.workday(c.target)
+                                                              for d in c.past_days], dtype=bool)),
+              "mean of the slot over past days of the same type (workday / weekend or holiday)"),
+    Transform("slot_mean_7d", lambda c: c.mean_over(np.arange(c.past.shape[1]) >= c.past.shape[1] - 7),
+              "mean of the slot over the last 7 days"),
+    Transform("total_1d", lambda c: _daily_total(c, range(1, 2)), "the day before's total", "series"),
+    Transform("total_7d", lambda c: _daily_total(c, range(1, 8)), "mean daily total, last 7 days", "series"),
+    Transform("trend_7d", lambda c: _daily_total(c, range(1, 8)) / _daily_total(c, range(8, 15)),
+              "last 7 days' mean daily total over the 7 days before: growth or decline", "series"),
+    Transform("yesterday_vs_usual", _yesterday_vs_usual, "the day before against its weekday's usual total", "series"),
+    Transform("upstream_lag_1d", lambda c: c.upstream_of(c.lag(1)),
+              "upstream intersection's total in the slot, the day before"),
+    Transform("upstream_weekday_mean", lambda c: c.upstream_of(c.mean_over(c.weekday_mask(c.target.weekday()))),
+              "upstream intersection's same-weekday mean in the slot"),
+    Transform("slot", lambda c: np.arange(c.past.shape[2], dtype=float), "time of day (slot index)", "slot"),
+    Transform("weekday", lambda c: np.array([c.target.weekday()], dtype=float), "day of week of the target", "day"),
+    Transform("holiday", lambda c: np.array([float(c.target in c.holidays)]), "target is a public holiday", "day"),
+    Transform("workday", lambda c: np.array([float(c.workday(c.target))]), "target is a working day", "day"),
+    Transform("holiday_1d", lambda c: np.array([float((c.target - dt.timedelta(days=1)) in c.holidays)]),
+              "the day before was a holiday (its lag is then atypical)", "day"),
+    Transform("holiday_7d", lambda c: np.array([float((c.target - dt.timedelta(days=7)) in c.holidays)]),
+              "last week's same day was a holiday", "day"),
+)
+FEATURES = [t.name for t in TRANSFORMS] + KEYS   # KEYS enter as categoricals: series identity
+
+
+def holiday_calendar(country: str, days: list[dt.date]) -> frozenset[dt.date]:
+    """Public holidays of the district's country over the years the days span."""
+    if not country:
+        return frozenset()
+    years = sorted({d.year for d in days} | {days[-1].year + 1})
+    try:
+        return frozenset(holidays_lib.country_holidays(country, years=years))
+    except NotImplementedError as exc:
+        raise UserError(f"country {country!r} has no public-holiday calendar in the holidays "
+                        "library; use an ISO 3166 code such as 'CN' or 'US'") from exc
+
+
+@dataclass
+class Graph:
+    """Series-to-intersection and upstream links; empty when the table has no road network."""
+
+    group: np.ndarray
+    upstream: np.ndarray
+    n_groups: int
+
+    @classmethod
+    def of(cls, keys: pd.DataFrame, network=None) -> "Graph":
+        ids = sorted(keys["intersection_id"].unique())
+        index = {i: n for n, i in enumerate(ids)}
+        group = keys["intersection_id"].map(index).to_numpy()
+        upstream = np.full(len(keys), -1)
+        if network is not None:
+            for n, (i, a) in enumerate(zip(keys["intersection_id"], keys["approach"])):
+                u = network.upstream(i, a) if i in network.intersections else None
+                upstream[n] = index.get(u, -1) if u else -1
+        return cls(group, upstream, len(ids))
+
+
+def day_features(cube: Cube, day_pos: int, target: dt.date, hol: frozenset[dt.date],
+                 graph: Graph, categories: dict[str, list[str]]) -> pd.DataFrame:
+    """Feature rows [S*T] for `target`, reading only the cube's days before position `day_pos`."""
+    ctx = DayContext(cube.values[:, :day_pos], cube.days[:day_pos], target, hol,
+                     graph.group, graph.upstream, graph.n_groups)
+    S, T = cube.values.shape[0], cube.slots
+    cols: dict[str, np.ndarray] = {}
+    with np.errstate(all="ignore"):
+        for t in TRANSFORMS:
+            a = np.asarray(t.fn(ctx), dtype=float)
+            plane = {"series-slot": lambda: a,
+                     "series": lambda: np.repeat(a[:, None], T, axis=1),
+                     "slot": lambda: np.repeat(a[None, :], S, axis=0),
+                     "day": lambda: np.full((S, T), a.reshape(-1)[0])}[t.per]()
+            cols[t.name] = np.where(np.isfinite(plane), plane, np.nan).reshape(-1)
+    frame = pd.DataFrame(cols)
+    for k in KEYS:
+        frame[k] = pd.Categorical(np.repeat(cube.keys[k].to_numpy(), T), categories=categories[k])
+    return frame

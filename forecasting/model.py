@@ -1,0 +1,134 @@
+"""The day-ahead forecast: one global LightGBM model per quantile over every series of a district.
+
+Training rows are the history's own days, each built from the days before it only, exactly as
+the target day is built from the whole history: what the model learns is what it will see.
+P10/P50/P90 come from quantile objectives; they are sorted per row so P10 <= P50 <= P90.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import time
+from dataclasses import dataclass, field
+
+import lightgbm as lgb
+import numpy as np
+import pandas as pd
+
+from pipeline.errors import UserError
+from pipeline.schema import KEYS
+
+from forecasting.cube import Cube, PlainLocale, from_cube, local_day_and_slot, to_cube
+from forecasting.features import FEATURES, Graph, day_features, holiday_calendar
+
+QUANTILES = {"p10": 0.1, "p50": 0.5, "p90": 0.9}
+MIN_PAST_DAYS = 7           # training days need a week behind them for the weekly lag
+NUM_THREADS = 2
+
+
+def lgb_params(alpha: float, n_rows: int) -> dict:
+    """Quantile-regression settings; leaves shrink on small tables so a single series still fits."""
+    return {"objective": "quantile", "alpha": alpha, "learning_rate": 0.08, "num_leaves": 31,
+            "min_data_in_leaf": int(np.clip(n_rows // 400, 5, 100)), "feature_fraction": 0.9,
+            "bagging_fraction": 0.8, "bagging_freq": 1, "max_bin": 127, "lambda_l2": 1.0,
+            "num_threads": NUM_THREADS, "verbose": -1, "seed": 7, "deterministic": True}
+
+
+ROUNDS = 200
+MAX_TRAIN_ROWS = 100_000
+
+
+@dataclass
+class History:
+    """The history laid out for forecasting one target day: the cube up to the day before."""
+
+    cube: Cube
+    graph: Graph
+    holidays: frozenset[dt.date]
+    categories: dict[str, list[str]]
+    target: dt.date
+
+    @classmethod
+    def build(cls, history: pd.DataFrame, target: dt.date, district=None, network=None) -> "History":
+        """Keep only local days before `target` (day-ahead honesty), up to the day before it."""
+        loc = district or PlainLocale()
+        if history.empty:
+            raise UserError(f"no history before {target} to forecast from")
+        interval_s = int(history["interval_s"].iloc[0])
+        day, _ = local_day_and_slot(history["interval_start"], loc.timezone, interval_s)
+        history = history[(day < target).to_numpy()]
+        if history.empty:
+            raise UserError(f"no history before {target} to forecast from")
+        first = min(local_day_and_slot(history["interval_start"], loc.timezone, interval_s)[0])
+        days = [first + dt.timedelta(days=i) for i in range((target - first).days)]
+        cube = to_cube(history, loc.timezone, days=days)
+        categories = {k: sorted(cube.keys[k].astype(str).unique()) for k in KEYS}
+        return cls(cube, Graph.of(cube.keys, network), holiday_calendar(loc.country, days + [target]),
+                   categories, target)
+
+    def features(self, day_pos: int) -> pd.DataFrame:
+        day = self.cube.days[day_pos] if day_pos < len(self.cube.days) else self.target
+        return day_features(self.cube, day_pos, day, self.holidays, self.graph, self.categories)
+
+    def training_rows(self) -> tuple[pd.DataFrame, np.ndarray]:
+        """Feature rows and measured targets for every history day with enough days before it."""
+        n = len(self.cube.days)
+        first = MIN_PAST_DAYS if n > MIN_PAST_DAYS + 2 else 1
+        xs, ys = [], []
+        for d in range(first, n):
+            y = self.cube.values[:, d].reshape(-1)
+            keep = ~np.isnan(y) & ~self.cube.imputed[:, d].reshape(-1)   # learn from measurements only
+            if keep.any():
+                xs.append(self.features(d)[keep])
+                ys.append(y[keep])
+        if not xs:
+            raise UserError("history too short to train on: need at least two days of counts")
+        return pd.concat(xs, ignore_index=True), np.concatenate(ys)
+
+
+@dataclass
+class QuantileModel:
+    """Three LightGBM boosters (P10, P50, P90) over the same global feature table."""
+
+    boosters: dict[str, lgb.Booster] = field(default_factory=dict)
+    train_s: float = 0.0
+    n_rows: int = 0
+
+    def fit(self, x: pd.DataFrame, y: np.ndarray) -> "QuantileModel":
+        t0 = time.perf_counter()
+        if len(y) > MAX_TRAIN_ROWS:   # a random third of 30 days x 120 series loses no accuracy
+            keep = np.random.default_rng(7).choice(len(y), MAX_TRAIN_ROWS, replace=False)
+            x, y = x.iloc[np.sort(keep)], y[np.sort(keep)]
+        data = lgb.Dataset(x[FEATURES], y, categorical_feature=KEYS, free_raw_data=False,
+                           params={"max_bin": 127, "verbose": -1})
+        for name, alpha in QUANTILES.items():   # one binned dataset, three objectives
+            self.boosters[name] = lgb.train(lgb_params(alpha, len(y)), data, num_boost_round=ROUNDS)
+        self.train_s, self.n_rows = time.perf_counter() - t0, len(y)
+        return self
+
+    def predict(self, x: pd.DataFrame) -> dict[str, np.ndarray]:
+        """Quantiles per row, non-negative and sorted so P10 <= P50 <= P90."""
+        q = np.stack([self.boosters[n].predict(x[FEATURES], num_threads=NUM_THREADS) for n in QUANTILES])
+        q = np.sort(np.maximum(q, 0.0), axis=0)
+        return dict(zip(QUANTILES, q))
+
+
+def forecast_frame(hist: History, planes: dict[str, np.ndarray]) -> pd.DataFrame:
+    """The Forecast contract for the target day from [S, T] quantile planes."""
+    day_cube = Cube(hist.cube.keys, [hist.target], hist.cube.interval_s, hist.cube.timezone,
+                    np.empty((len(hist.cube.keys), 1, hist.cube.slots)),
+                    np.zeros((len(hist.cube.keys), 1, hist.cube.slots), dtype=bool))
+    out = from_cube(day_cube, planes, day_index=0)
+    return out[[*KEYS, "interval_start", "interval_s", *QUANTILES]]
+
+
+def forecast_day(history: pd.DataFrame, target_date: dt.date, district=None, network=None) -> pd.DataFrame:
+    """Forecast P10/P50/P90 for every key and interval of the local target day from days before it."""
+    hist = History.build(history, target_date, district, network)
+    x, y = hist.training_rows()
+    model = QuantileModel().fit(x, y)
+    q = model.predict(hist.features(len(hist.cube.days)))
+    S, T = len(hist.cube.keys), hist.cube.slots
+    out = forecast_frame(hist, {k: v.reshape(S, T) for k, v in q.items()})
+    out.attrs.update(train_s=model.train_s, train_rows=model.n_rows)
+    return out

@@ -1,0 +1,286 @@
+"""Data checks and repair of the count history before it is forecast from.
+
+Each check records findings {check, intersection_id, approach, movement, day, rows, detail,
+action}; every repaired interval is re-estimated from the same weekday and slot of the window
+and flagged `imputed`, so bad data is never silently used. A detector with too much bad data
+stops the run with a message naming it and its days, instead of planning on guesses.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from zoneinfo import ZoneInfo
+
+import numpy as np
+import pandas as pd
+
+from pipeline.errors import UserError
+from pipeline.schema import KEYS
+
+from forecasting.cube import Cube, from_cube, to_cube
+
+MAX_BAD_SHARE = 0.25        # above this share of repaired intervals a detector is not trusted
+STUCK_HOURS = 2.0           # the same non-zero count this long is a frozen detector
+DEAD_HOURS = 4.0            # zeros this long where traffic is expected: a dead detector
+OUTLIER_FACTOR = 4.0        # a count this many times the slot's usual level (plus margin)
+LANE_CAPACITY_MARGIN = 1.5  # counts above saturation flow x lanes x this are impossible
+
+REQUIRED = [*KEYS, "interval_start", "count"]
+
+
+def check_and_repair(counts: pd.DataFrame, district=None, network=None,
+                     max_bad_share: float = MAX_BAD_SHARE) -> tuple[pd.DataFrame, list[dict]]:
+    """Check a Counts history, impute what is bad, and return (repaired counts, findings).
+
+    The repaired frame covers every key and interval of every local day in the history, with
+    quality `imputed` where a value was re-estimated. Raises UserError past `max_bad_share`.
+    """
+    missing = [c for c in REQUIRED if c not in counts.columns]
+    if missing:
+        raise UserError(f"counts lack column(s) {missing}; expected {REQUIRED}")
+    tz = getattr(district, "timezone", "UTC") or "UTC"
+    counts = counts.copy()
+    if "interval_s" not in counts:
+        raise UserError("counts lack column 'interval_s'")
+    if counts["interval_s"].nunique() != 1:
+        raise UserError(f"counts mix intervals {sorted(counts['interval_s'].unique())}; one interval expected")
+    if "quality" not in counts:
+        counts["quality"] = "ok"
+    findings: list[dict] = []
+    counts = _duplicates(counts, tz, findings)
+    counts, impossible = _impossible(counts, tz, district, network, findings)
+    cube = to_cube(counts, tz)
+    bad = np.zeros(cube.values.shape, dtype=bool)
+    _gaps(cube, impossible, findings, bad)
+    _clock_changes(cube, findings)
+    _stuck(cube, findings, bad)
+    _dead(cube, findings, bad)
+    _outliers(cube, findings, bad)
+    bad |= impossible_mask(cube, impossible)
+    _refuse_if_too_bad(cube, bad, max_bad_share)
+    repaired = _impute(cube, bad)
+    out = from_cube(repaired, {"count": repaired.values,
+                               "imputed": repaired.imputed.astype(float)})
+    out["count"] = np.rint(out["count"]).astype(np.int32)
+    out["quality"] = np.where(out.pop("imputed") > 0, "imputed", "ok")
+    return out, findings
+
+
+def _finding(check: str, key: tuple | None, day, rows: int, detail: str, action: str) -> dict:
+    k = key or (None, None, None)
+    return {"check": check, "intersection_id": k[0], "approach": k[1], "movement": k[2],
+            "day": None if day is None else str(day), "rows": int(rows), "detail": detail,
+            "action": action}
+
+
+def _local_day(ts: pd.Series, tz: str) -> pd.Series:
+    return pd.Series(pd.DatetimeIndex(ts).tz_convert(ZoneInfo(tz)).date, index=ts.index)
+
+
+def _duplicates(counts: pd.DataFrame, tz: str, findings: list[dict]) -> pd.DataFrame:
+    cols = [*KEYS, "interval_start"]
+    dup = counts.duplicated(cols, keep=False)
+    if not dup.any():
+        return counts
+    d = counts[dup].copy()
+    d["day"] = _local_day(d["interval_start"], tz)
+    for (i, a, m, day), g in d.groupby([*KEYS, "day"], sort=True):
+        per = g.groupby("interval_start")["count"]
+        differ = int((per.nunique() > 1).sum())
+        findings.append(_finding("duplicate_interval", (i, a, m), day, len(g) - per.ngroups,
+                                 f"{per.ngroups} interval(s) reported more than once, {differ} with "
+                                 "different counts", "kept one row per interval, the mean of the copies; "
+                                 "differing copies flagged imputed"))
+    agg = counts.groupby(cols, sort=False).agg(count=("count", "mean"), n=("count", "nunique"),
+                                               interval_s=("interval_s", "first"),
+                                               quality=("quality", "first")).reset_index()
+    agg.loc[agg["n"] > 1, "quality"] = "imputed"
+    return agg.drop(columns="n")
+
+
+def _impossible(counts, tz, district, network, findings) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Negative counts, and counts above what the movement's lanes can carry."""
+    interval_h = float(counts["interval_s"].iloc[0]) / 3600
+    sat = getattr(getattr(district, "signal", None), "saturation_flow_vphpl", 1800)
+    lanes = np.full(len(counts), 4.0)   # no network: allow a wide four-lane movement
+    if network is not None:
+        n_lanes = {(i, a, m): max(1, len(inter.movement_lanes(a, m)))
+                   for i, inter in network.intersections.items() for a, m in inter.exit_edges}
+        lanes = np.array([n_lanes.get(k, 4) for k in zip(*(counts[c] for c in KEYS))], dtype=float)
+    cap = lanes * sat * interval_h * LANE_CAPACITY_MARGIN
+    bad = (counts["count"] < 0) | (counts["count"] > cap)
+    if not bad.any():
+        return counts, counts.iloc[:0]
+    b = counts[bad].assign(day=_local_day(counts.loc[bad, "interval_start"], tz), cap=cap[bad.to_numpy()])
+    for (i, a, m, day), g in b.groupby([*KEYS, "day"], sort=True):
+        findings.append(_finding("impossible_value", (i, a, m), day, len(g),
+                                 f"counts {sorted(g['count'].astype(int).unique())[:5]} outside 0.."
+                                 f"{int(g['cap'].iloc[0])} (lane capacity)", "imputed"))
+    return counts[~bad], counts[bad]
+
+
+def impossible_mask(cube: Cube, removed: pd.DataFrame) -> np.ndarray:
+    """Cells of the cube whose rows were removed as impossible."""
+    mask = np.zeros(cube.values.shape, dtype=bool)
+    if removed.empty:
+        return mask
+    from forecasting.cube import local_day_and_slot
+    day, slot = local_day_and_slot(removed["interval_start"], cube.timezone, cube.interval_s)
+    s = pd.MultiIndex.from_frame(cube.keys[KEYS]).get_indexer(pd.MultiIndex.from_frame(removed[KEYS]))
+    pos = {d: n for n, d in enumerate(cube.days)}
+    d = day.map(pos).to_numpy()
+    mask[s, d.astype(int), slot] = True
+    return mask
+
+
+def _per_day(cube: Cube, mask: np.ndarray, check: str, detail, action: str, findings: list[dict]):
+    """One finding per series and day that has flagged cells."""
+    for s, d in zip(*np.nonzero(mask.any(axis=2))):
+        key = tuple(cube.keys.iloc[s][KEYS])
+        findings.append(_finding(check, key, cube.days[d], int(mask[s, d].sum()), detail(s, d), action))
+
+
+def _gaps(cube: Cube, impossible: pd.DataFrame, findings: list[dict], bad: np.ndarray) -> None:
+    gap = np.isnan(cube.values) & ~impossible_mask(cube, impossible)
+    _per_day(cube, gap, "gap", lambda s, d: f"{int(gap[s, d].sum())} of {cube.slots} intervals "
+             "missing or marked missing", "imputed from the same weekday and slot", findings)
+    bad |= gap
+
+
+def _runs(x: np.ndarray):
+    """(start, length, value) of runs of equal consecutive values in a 1-D array (NaN breaks runs)."""
+    if x.size == 0:
+        return
+    change = np.ones(x.size, dtype=bool)
+    change[1:] = ~(x[1:] == x[:-1])
+    starts = np.flatnonzero(change)
+    lengths = np.diff(np.append(starts, x.size))
+    for s, n in zip(starts, lengths):
+        yield s, n, x[s]
+
+
+def _flag_runs(cube: Cube, check: str, keep, detail: str, action: str, findings, bad) -> None:
+    flat = cube.values.reshape(len(cube.keys), -1)
+    mask = np.zeros(flat.shape, dtype=bool)
+    for s in range(flat.shape[0]):
+        for start, n, v in _runs(flat[s]):
+            if not np.isnan(v) and keep(s, start, n, v):
+                mask[s, start:start + n] = True
+    mask = mask.reshape(cube.values.shape)
+    _per_day(cube, mask, check, lambda s, d: detail.format(n=int(mask[s, d].sum()),
+             v=int(np.nanmax(cube.values[s, d][mask[s, d]]))), action, findings)
+    bad |= mask
+
+
+def _stuck(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
+    """The same non-zero count for hours: real counts fluctuate, a frozen detector does not."""
+    n_min = max(4, int(STUCK_HOURS * 3600 / cube.interval_s))
+    _flag_runs(cube, "stuck_detector",
+               lambda s, start, n, v: v > 0 and (n >= n_min and v >= 5 or n >= 2 * n_min),
+               "count frozen at {v} for {n} intervals", "imputed", findings, bad)
+
+
+def _dead(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
+    """Zeros for hours where the slot usually carries traffic."""
+    n_min = max(4, int(DEAD_HOURS * 3600 / cube.interval_s))
+    weekend = cube.weekdays() >= 5
+    with np.errstate(all="ignore"):   # usual level by day type: Sunday mornings are quiet
+        usual = np.stack([np.nan_to_num(np.nanmedian(cube.values[:, weekend == w], axis=1))
+                          if (weekend == w).any() else np.zeros(cube.values.shape[::2])
+                          for w in (False, True)])                      # [2, S, T]
+    T = cube.slots
+
+    def dead(s, start, n, v):
+        if v != 0 or n < n_min:
+            return False
+        cells = np.arange(start, start + n)
+        expected = usual[weekend[cells // T].astype(int), s, cells % T].sum()
+        return expected >= max(20.0, n * 0.5)   # all zeros with 20 expected: Poisson odds ~e^-20
+    _flag_runs(cube, "dead_detector", dead, "zero counts for {n} intervals where traffic is usual",
+               "imputed", findings, bad)
+
+
+def _outliers(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
+    """Spikes far above the slot's usual level and its own neighbours."""
+    with np.errstate(all="ignore"):
+        usual = np.nanmedian(cube.values, axis=1, keepdims=True)     # [S, 1, T]
+        mad = np.nanmedian(np.abs(cube.values - usual), axis=1, keepdims=True)
+        level = np.maximum(usual, 1.0)
+        spike = (cube.values > OUTLIER_FACTOR * level + 20) & (cube.values > usual + 10 * 1.4826 * mad + 10)
+    spike &= ~bad
+    _per_day(cube, spike, "outlier", lambda s, d: f"{int(spike[s, d].sum())} count(s) up to "
+             f"{int(np.nanmax(cube.values[s, d][spike[s, d]]))}, over {OUTLIER_FACTOR:g}x the slot's usual level",
+             "imputed", findings)
+    bad |= spike
+
+
+def _clock_changes(cube: Cube, findings: list[dict]) -> None:
+    """Days whose local clock changes (the district's DST rules): intervals are mapped by local time."""
+    tz = ZoneInfo(cube.timezone)
+    for day in cube.days:
+        a = dt.datetime.combine(day, dt.time(0), tzinfo=tz)
+        b = dt.datetime.combine(day + dt.timedelta(days=1), dt.time(0), tzinfo=tz)
+        hours = (b.astimezone(dt.timezone.utc) - a.astimezone(dt.timezone.utc)).total_seconds() / 3600
+        if hours != 24:
+            findings.append(_finding("clock_change", None, day, 0, f"local day has {hours:g} hours",
+                                     "intervals read by local time of day; a repeated hour is averaged"))
+    _shifted_clocks(cube, findings)
+
+
+def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
+    """An intersection whose daily profile moves by a whole hour from one day on: a controller
+    clock that changed (or missed a change). Reported, not shifted: which side is right is the
+    engineer's call, and the model's lags absorb a consistent shift within a week."""
+    per_hour = 3600 // cube.interval_s
+    if per_hour < 1 or len(cube.days) < 8:
+        return
+    groups = cube.keys.groupby("intersection_id").indices
+    for inter, idx in groups.items():
+        prof = np.nan_to_num(np.nansum(cube.values[idx], axis=0))    # [D, T]
+        ref = np.median(prof, axis=0)
+        if ref.sum() <= 0:
+            continue
+        best = []
+        for d in range(len(cube.days)):
+            err = {k: np.abs(np.roll(prof[d], -k * per_hour) - ref).sum() for k in (-1, 0, 1)}
+            best.append(min(err, key=err.get) if err[0] > 1.3 * min(err.values()) else 0)
+        best = np.array(best)
+        for start, n, k in _runs(best.astype(float)):
+            if k != 0 and n >= 3:     # a lasting shift, not one odd day
+                days = [str(cube.days[d]) for d in range(start, start + n)]
+                findings.append(_finding("clock_change", (inter, None, None), days[0], int(n),
+                                         f"daily profile shifted {int(k):+d} h on {n} day(s) "
+                                         f"({days[0]}..{days[-1]}): controller clock changed?",
+                                         "reported; counts kept as recorded"))
+
+
+def _refuse_if_too_bad(cube: Cube, bad: np.ndarray, max_bad_share: float) -> None:
+    share = bad.reshape(len(cube.keys), -1).mean(axis=1)
+    worst = np.flatnonzero(share > max_bad_share)
+    if worst.size == 0:
+        return
+    parts = []
+    for s in worst[:5]:
+        key = " ".join(str(v) for v in cube.keys.iloc[s][KEYS] if v not in (None, "", "-"))
+        days = [str(cube.days[d]) for d in np.flatnonzero(bad[s].mean(axis=1) > 0.25)]
+        parts.append(f"{key} ({share[s]:.0%} bad; days {', '.join(days[:10]) or 'scattered'})")
+    more = f" and {worst.size - 5} more" if worst.size > 5 else ""
+    raise UserError(f"too much bad data to forecast from (limit {max_bad_share:.0%} of intervals): "
+                    f"{'; '.join(parts)}{more}; repair or exclude these detectors")
+
+
+def _impute(cube: Cube, bad: np.ndarray) -> Cube:
+    """Fill bad cells with the median of the same weekday and slot, else of the slot, else 0."""
+    clean = np.where(bad, np.nan, cube.values)
+    filled = clean.copy()
+    wd = cube.weekdays()
+    with np.errstate(all="ignore"):
+        all_days = np.nanmedian(clean, axis=1)                        # [S, T]
+        for w in np.unique(wd):
+            cols = np.flatnonzero(wd == w)
+            same = np.nanmedian(clean[:, cols], axis=1)               # [S, T]
+            fill = np.where(np.isnan(same), all_days, same)
+            for d in cols:
+                filled[:, d] = np.where(bad[:, d], fill, clean[:, d])
+    filled = np.nan_to_num(filled)
+    return Cube(cube.keys, cube.days, cube.interval_s, cube.timezone, filled, cube.imputed | bad)
