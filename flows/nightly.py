@@ -51,6 +51,20 @@ class StageClock:
             print(f" {self.seconds[stage]:.1f} s {detail}", flush=True)
 
 
+def preflight(district_dir: str | None, target_date: str | None) -> dt.date:
+    """Every check of the user's inputs, before Prefect starts: a mistake is one line, not a traceback."""
+    district = load_district(district_dir)
+    network = load_network(district.network_file)
+    if not network.intersections:
+        raise UserError(f"{district.network_file}: no signal the planner can handle: " +
+                        "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
+    if not district.incumbent_file.is_file():
+        raise UserError(f"{district.incumbent_file}: incumbent plan not found ([district] incumbent)")
+    target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
+    history_window(district.history_dir, target, district.planning.history_days, network)
+    return target
+
+
 def default_target_date(district: District) -> dt.date:
     """The day after the last day of history: what a nightly run plans for."""
     dates = partition_dates(district.history_dir)
@@ -129,10 +143,11 @@ def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int
 @task(name="simulate-plan")
 def simulate_task(district_dir: str | None, variant: str, additional: str, routes: str, demand: str,
                   seed: int) -> tuple[dict, list[dict]]:
-    """One full-day fixed-time simulation of a plan variant."""
+    """One fixed-time simulation of a plan variant over the district's validation span."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    res = run_fixed_time(network, Path(routes), [Path(additional)], 0, 86400, seed)
+    begin, end = (minutes(t) * 60 for t in district.planning.validation_span)
+    res = run_fixed_time(network, Path(routes), [Path(additional)], begin, end, seed)
     return res.to_rows(variant=variant, demand=demand, seed=seed)
 
 
@@ -150,12 +165,13 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
                         "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
     target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
     seeds = list(district.planning.seeds)
-    levels = ["p50", "p90"]
+    levels = list(district.planning.demand_levels)
     inputs = {"network": rf.sha256_file(district.network_file),
               "incumbent": rf.sha256_file(district.incumbent_file),
               "history": rf.sha256_tree(district.history_dir),
               "config": rf.sha256_file(district.root / "district.toml")}
-    settings = {"target_date": target.isoformat(), "seeds": seeds, "levels": levels}
+    settings = {"target_date": target.isoformat(), "seeds": seeds, "levels": levels,
+                "validation_span": district.planning.validation_span}
     run_id = rf.run_id_for(inputs, settings)
     run = rf.run_dir(Path(out), district.name, target.isoformat(), run_id)
     _log_to(run / rf.LOG)

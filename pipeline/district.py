@@ -39,6 +39,8 @@ class PlanningSettings:
     delay_margin: float = 0.05            # the plan must beat the incumbent's delay by this share
     period_boundaries: tuple[str, ...] = ()  # engineer-set "HH:MM" boundaries; empty: from forecast
     history_days: int = 30
+    demand_levels: tuple[str, ...] = ("p50", "p90")   # forecast quantiles the plan is validated on
+    validation_span: tuple[str, str] = ("00:00", "24:00")  # local hours simulated in validation
 
 
 @dataclass(frozen=True)

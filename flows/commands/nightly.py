@@ -31,9 +31,11 @@ def run(args: argparse.Namespace) -> int:
         except ValueError:
             raise UserError(f"--date {args.date!r}: expected YYYY-MM-DD")
     quiet_prefect()
-    from flows.nightly import nightly
+    from flows.nightly import nightly, preflight
     t0 = time.perf_counter()
-    summary = nightly(district_dir=args.district, target_date=args.date, out=args.out, echo=not args.json)
+    target = preflight(args.district, args.date)
+    summary = nightly(district_dir=args.district, target_date=target.isoformat(), out=args.out,
+                      echo=not args.json)
     summary["wall_s"] = round(time.perf_counter() - t0, 1)
     if args.json:
         print(json.dumps({k: summary[k] for k in ("run_dir", "verdict", "stage_seconds", "wall_s",

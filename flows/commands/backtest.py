@@ -1,0 +1,84 @@
+"""`signalplan backtest`: rolling-origin accuracy of the forecaster against its baselines.
+
+Runs on a district's history (network and holidays included) or on any long count table
+(`--counts`: key columns, a timestamp, a value, at one regular interval), where the model does
+without road-graph features. Prints a table, or one JSON object with `--json`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from pipeline.errors import UserError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("backtest", help="score the day-ahead forecast on the last days of a history",
+                              description="Forecast each of the last N days from the days before it only, "
+                                          "with the LightGBM model and the baselines (seasonal naive, "
+                                          "same-weekday mean, yesterday); report WAPE, MAE, RMSE, peak-hour "
+                                          "WAPE and P10-P90 coverage.")
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--district", metavar="DIR", help="district folder (default: the bundled sample)")
+    src.add_argument("--counts", metavar="FILE", help="a long count table, CSV or parquet")
+    p.add_argument("--key", metavar="COL", nargs="+", help="key columns of --counts (default: "
+                   "intersection_id approach movement if present, else one series)")
+    p.add_argument("--time", metavar="COL", help="timestamp column of --counts (default interval_start)")
+    p.add_argument("--value", metavar="COL", help="count column of --counts (default count)")
+    p.add_argument("--timezone", default="UTC", help="for --counts: zone of the local day (naive "
+                   "timestamps are wall-clock time either way; default UTC)")
+    p.add_argument("--country", default="", help="for --counts: public-holiday calendar, ISO code e.g. US")
+    p.add_argument("--days", type=int, default=7, metavar="N", help="days to backtest (default 7)")
+    p.add_argument("--history-days", type=int, default=None, metavar="N",
+                   help="days of history behind each forecast (default: the district's, else 30)")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.set_defaults(func=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from forecasting.backtest import backtest
+    from forecasting.cube import PlainLocale
+    if args.counts:
+        from forecasting.tables import read_table
+        counts = read_table(Path(args.counts), args.key, args.time, args.value)
+        try:
+            from zoneinfo import ZoneInfo
+            ZoneInfo(args.timezone)
+        except Exception:
+            raise UserError(f"--timezone {args.timezone!r} is not an IANA zone name") from None
+        district, network, history_days = PlainLocale(args.timezone, args.country), None, args.history_days or 30
+    else:
+        if args.key or args.time or args.value:
+            raise UserError("--key, --time and --value describe a --counts table; a district's "
+                            "history has the Counts columns")
+        from pipeline.district import load_district
+        from pipeline.history import read_counts
+        from pipeline.network import load_network
+        district = load_district(args.district)
+        network = load_network(district.network_file)
+        counts = read_counts(district.history_dir, network)
+        history_days = args.history_days or district.planning.history_days
+    result = backtest(counts, district, network, days=args.days, history_days=history_days)
+    if args.json:
+        print(json.dumps(result, indent=None, allow_nan=True))
+    else:
+        print(format_table(result))
+    return 0
+
+
+def format_table(result: dict) -> str:
+    """Human-readable metrics per forecaster and the model's WAPE ratios to each baseline."""
+    lines = [f"backtest over {len(result['days'])} day(s) {result['days'][0]} .. {result['days'][-1]}, "
+             f"{result['series']} series, {result['interval_s']} s intervals, "
+             f"{result['history_days']} days of history each; {result['findings']} data finding(s)",
+             f"{'forecaster':<16}{'WAPE':>8}{'MAE':>9}{'RMSE':>9}{'AM WAPE':>9}{'PM WAPE':>9}{'P10-P90':>9}"]
+    for name, m in result["models"].items():
+        lines.append(f"{name:<16}{m['wape']:>8.3f}{m['mae']:>9.2f}{m['rmse']:>9.2f}"
+                     f"{m['wape_am_peak']:>9.3f}{m['wape_pm_peak']:>9.3f}{m['coverage_p10_p90']:>9.1%}")
+    for name, r in result["ratios"].items():
+        lines.append(f"{name} WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in r.items()))
+    if result.get("train_s_max") is not None:
+        lines.append(f"model training: at most {result['train_s_max']:.1f} s per day")
+    return "\n".join(lines)

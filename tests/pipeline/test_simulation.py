@@ -1,0 +1,73 @@
+"""A short real SUMO window on the bundled network: demand from counts, metrics that add up."""
+
+from __future__ import annotations
+
+import datetime as dt
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from pipeline.network import PHASES, load_network
+from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+from pipeline.sumo.simulation import level_of_service, run_fixed_time
+
+from conftest import SAMPLE
+
+DAY = dt.date(2026, 10, 19)
+TZ = "Asia/Shanghai"
+
+
+def _counts(network, per_interval: dict[str, int], hours=(7,)) -> pd.DataFrame:
+    mid = pd.Timestamp(DAY.isoformat(), tz=TZ)
+    rows = []
+    for r in network.movement_table:
+        for h in hours:
+            for q in range(4):
+                rows.append({"intersection_id": r["intersection_id"], "approach": r["approach"],
+                             "movement": r["movement"], "interval_s": 900, "count": per_interval[r["movement"]],
+                             "interval_start": mid + pd.Timedelta(hours=h, minutes=15 * q)})
+    return pd.DataFrame(rows)
+
+
+@pytest.fixture(scope="module")
+def network():
+    return load_network(SAMPLE / "network.net.xml")
+
+
+def test_network_model_of_the_sample_district(network):
+    assert len(network.intersections) == 10 and not network.skipped
+    b0 = network.intersections["B0"]
+    assert set(b0.approach_edges) == {"N", "E", "S", "W"}
+    assert len(b0.movement_lanes("W", "L")) == 1 and len(b0.movement_lanes("W", "T")) == 2
+    for phase in PHASES:
+        assert b0.green_state(phase).count("G") in (2, 4)
+    assert network.upstream("B0", "W") == "A0" and network.upstream("B0", "S") is None
+    gaps = sorted({round(network.distance_m(a, b)) for a in network.intersections
+                   for b in network.neighbours(a)})
+    assert min(gaps) >= 600 and max(gaps) <= 800 and len(gaps) > 2
+
+
+def test_routes_from_counts_meet_the_counts_and_simulate(network, tmp_path):
+    counts = _counts(network, {"T": 30, "L": 6, "R": 6})
+    turns = write_turn_counts(counts, network, DAY, TZ, tmp_path / "turns.xml")
+    cands = candidate_routes(network, tmp_path / "cache")
+    routes = sample_routes(turns, cands, tmp_path / "routes.rou.xml", seed=3)
+    res = run_fixed_time(network, routes, [SAMPLE / "incumbent.add.xml"], 7 * 3600, 8 * 3600 + 600, seed=3)
+    m = res.network
+    assert m.vehicles_loaded > 1000
+    assert m.vehicles_arrived + m.unfinished == m.vehicles_loaded
+    assert 0 < m.mean_delay_s < m.mean_travel_time_s
+    assert m.queue_max_veh >= m.queue_mean_veh > 0
+    assert len(res.approaches) == 40
+    assert all(a.los == level_of_service(a.control_delay_s) for a in res.approaches)
+    # more demand, more delay: the metric responds to what it measures
+    heavy = write_turn_counts(_counts(network, {"T": 60, "L": 14, "R": 10}), network, DAY, TZ,
+                              tmp_path / "turns2.xml")
+    routes2 = sample_routes(heavy, cands, tmp_path / "routes2.rou.xml", seed=3)
+    res2 = run_fixed_time(network, routes2, [SAMPLE / "incumbent.add.xml"], 7 * 3600, 8 * 3600 + 600, seed=3)
+    assert res2.network.mean_delay_s > m.mean_delay_s
+
+
+def test_level_of_service_bands():
+    assert [level_of_service(x) for x in (5, 15, 30, 50, 70, 120)] == list("ABCDEF")
