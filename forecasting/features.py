@@ -28,7 +28,7 @@ class DayContext:
     past: np.ndarray            # [S, d, T], days before the target only
     past_days: list[dt.date]
     target: dt.date
-    holidays: frozenset[dt.date]
+    calendar: "Calendar"
     group: np.ndarray           # [S] intersection index of each series
     upstream: np.ndarray        # [S] intersection index feeding the series' approach, -1 if none
     n_groups: int
@@ -48,11 +48,17 @@ class DayContext:
         return np.where(n > 0, np.nansum(sel, axis=1) / np.maximum(n, 1), np.nan)
 
     def workday(self, day: dt.date) -> bool:
-        return day.weekday() < 5 and day not in self.holidays
+        return self.calendar.day_type(day) == 0
 
     def weekday_mask(self, weekday: int) -> np.ndarray:
-        return np.array([d.weekday() == weekday and d not in self.holidays for d in self.past_days],
+        return np.array([d.weekday() == weekday and d not in self.calendar.holidays for d in self.past_days],
                         dtype=bool)
+
+    def daytype_mask(self, same_weekday: bool = False) -> np.ndarray:
+        """Past days of the target's day type (and weekday): a working Sunday is a working day."""
+        kind = self.calendar.day_type(self.target)
+        return np.array([self.calendar.day_type(d) == kind and (not same_weekday or d.weekday() ==
+                         self.target.weekday()) for d in self.past_days], dtype=bool)
 
     def group_sum(self, plane: np.ndarray) -> np.ndarray:
         """Sum of a [S, T] plane over the series of each intersection: [G, T]."""
@@ -113,9 +119,10 @@ TRANSFORMS: tuple[Transform, ...] = (
     Transform("lag_1d_smooth", lambda c: _smooth(c.lag(1)), "the day before, mean of slot and its neighbours"),
     Transform("weekday_mean", lambda c: c.mean_over(c.weekday_mask(c.target.weekday())),
               "mean of the same weekday and slot over the window (holidays left out)"),
-    Transform("daytype_mean", lambda c: c.mean_over(np.array([c.workday(d) == c.workday(c.target)
-                                                              for d in c.past_days], dtype=bool)),
-              "mean of the slot over past days of the same type (workday / weekend or holiday)"),
+    Transform("daytype_mean", lambda c: c.mean_over(c.daytype_mask()),
+              "mean of the slot over past days of the same type (working day, weekend, holiday)"),
+    Transform("daytype_weekday_mean", lambda c: c.mean_over(c.daytype_mask(same_weekday=True)),
+              "mean of the slot over past days of the same type and weekday"),
     Transform("slot_mean_7d", lambda c: c.mean_over(np.arange(c.past.shape[1]) >= c.past.shape[1] - 7),
               "mean of the slot over the last 7 days"),
     Transform("total_1d", lambda c: _daily_total(c, range(1, 2)), "the day before's total", "series"),
@@ -129,26 +136,48 @@ TRANSFORMS: tuple[Transform, ...] = (
               "upstream intersection's same-weekday mean in the slot"),
     Transform("slot", lambda c: np.arange(c.past.shape[2], dtype=float), "time of day (slot index)", "slot"),
     Transform("weekday", lambda c: np.array([c.target.weekday()], dtype=float), "day of week of the target", "day"),
-    Transform("holiday", lambda c: np.array([float(c.target in c.holidays)]), "target is a public holiday", "day"),
+    Transform("day_type", lambda c: np.array([float(c.calendar.day_type(c.target))]),
+              "working day 0, weekend 1, holiday 2 (working weekends and bridge days included)", "day"),
     Transform("workday", lambda c: np.array([float(c.workday(c.target))]), "target is a working day", "day"),
-    Transform("holiday_1d", lambda c: np.array([float((c.target - dt.timedelta(days=1)) in c.holidays)]),
-              "the day before was a holiday (its lag is then atypical)", "day"),
-    Transform("holiday_7d", lambda c: np.array([float((c.target - dt.timedelta(days=7)) in c.holidays)]),
-              "last week's same day was a holiday", "day"),
+    Transform("day_type_1d", lambda c: np.array([float(c.calendar.day_type(c.target - dt.timedelta(days=1)))]),
+              "day type of the day before (its lag is atypical when it differs)", "day"),
+    Transform("day_type_7d", lambda c: np.array([float(c.calendar.day_type(c.target - dt.timedelta(days=7)))]),
+              "day type of the same day last week", "day"),
 )
 FEATURES = [t.name for t in TRANSFORMS] + KEYS   # KEYS enter as categoricals: series identity
 
 
-def holiday_calendar(country: str, days: list[dt.date]) -> frozenset[dt.date]:
-    """Public holidays of the district's country over the years the days span."""
+@dataclass(frozen=True)
+class Calendar:
+    """Public holidays and the weekend days a country makes working days (China's swaps)."""
+
+    holidays: frozenset[dt.date]
+    weekend_workdays: frozenset[dt.date]
+
+    def off(self, day: dt.date) -> bool:
+        return day in self.holidays or (day.weekday() >= 5 and day not in self.weekend_workdays)
+
+    def day_type(self, day: dt.date) -> int:
+        """0 working day, 1 weekend, 2 holiday; a day off between two holidays is a holiday."""
+        if day in self.holidays:
+            return 2
+        if not self.off(day):
+            return 0
+        one = dt.timedelta(days=1)
+        return 2 if (day - one) in self.holidays and (day + one) in self.holidays else 1
+
+
+def holiday_calendar(country: str, days: list[dt.date]) -> Calendar:
+    """The district's country calendar over the years the days span (empty without a country)."""
     if not country:
-        return frozenset()
-    years = sorted({d.year for d in days} | {days[-1].year + 1})
+        return Calendar(frozenset(), frozenset())
+    years = sorted({d.year for d in days} | {days[0].year - 1, days[-1].year + 1})
     try:
-        return frozenset(holidays_lib.country_holidays(country, years=years))
+        cal = holidays_lib.country_holidays(country, years=years)
     except NotImplementedError as exc:
         raise UserError(f"country {country!r} has no public-holiday calendar in the holidays "
                         "library; use an ISO 3166 code such as 'CN' or 'US'") from exc
+    return Calendar(frozenset(cal), frozenset(getattr(cal, "weekend_workdays", ()) or ()))
 
 
 @dataclass
@@ -172,7 +201,7 @@ class Graph:
         return cls(group, upstream, len(ids))
 
 
-def day_features(cube: Cube, day_pos: int, target: dt.date, hol: frozenset[dt.date],
+def day_features(cube: Cube, day_pos: int, target: dt.date, hol: Calendar,
                  graph: Graph, categories: dict[str, list[str]]) -> pd.DataFrame:
     """Feature rows [S*T] for `target`, reading only the cube's days before position `day_pos`."""
     ctx = DayContext(cube.values[:, :day_pos], cube.days[:day_pos], target, hol,

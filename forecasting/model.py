@@ -19,7 +19,7 @@ from pipeline.errors import UserError
 from pipeline.schema import KEYS
 
 from forecasting.cube import Cube, PlainLocale, from_cube, local_day_and_slot, to_cube
-from forecasting.features import FEATURES, Graph, day_features, holiday_calendar
+from forecasting.features import FEATURES, Calendar, Graph, day_features, holiday_calendar
 
 QUANTILES = {"p10": 0.1, "p50": 0.5, "p90": 0.9}
 MIN_PAST_DAYS = 7           # training days need a week behind them for the weekly lag
@@ -44,7 +44,7 @@ class History:
 
     cube: Cube
     graph: Graph
-    holidays: frozenset[dt.date]
+    holidays: Calendar
     categories: dict[str, list[str]]
     target: dt.date
 

@@ -9,6 +9,7 @@ stops the run with a message naming it and its days, instead of planning on gues
 from __future__ import annotations
 
 import datetime as dt
+import warnings
 from zoneinfo import ZoneInfo
 
 import numpy as np
@@ -35,6 +36,13 @@ def check_and_repair(counts: pd.DataFrame, district=None, network=None,
     The repaired frame covers every key and interval of every local day in the history, with
     quality `imputed` where a value was re-estimated. Raises UserError past `max_bad_share`.
     """
+    with warnings.catch_warnings():   # medians of all-missing slots are NaN on purpose
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _check_and_repair(counts, district, network, max_bad_share)
+
+
+def _check_and_repair(counts: pd.DataFrame, district, network,
+                      max_bad_share: float) -> tuple[pd.DataFrame, list[dict]]:
     missing = [c for c in REQUIRED if c not in counts.columns]
     if missing:
         raise UserError(f"counts lack column(s) {missing}; expected {REQUIRED}")
@@ -57,10 +65,13 @@ def check_and_repair(counts: pd.DataFrame, district=None, network=None,
     _dead(cube, findings, bad)
     _outliers(cube, findings, bad)
     bad |= impossible_mask(cube, impossible)
-    _refuse_if_too_bad(cube, bad, max_bad_share)
+    absent = _absent_days(cube, impossible)
+    _refuse_if_too_bad(cube, bad, max_bad_share, ~absent)
     repaired = _impute(cube, bad)
+    repaired.values[:, absent] = np.nan
     out = from_cube(repaired, {"count": repaired.values,
                                "imputed": repaired.imputed.astype(float)})
+    out = out[out["count"].notna()].reset_index(drop=True)
     out["count"] = np.rint(out["count"]).astype(np.int32)
     out["quality"] = np.where(out.pop("imputed") > 0, "imputed", "ok")
     return out, findings
@@ -140,8 +151,18 @@ def _per_day(cube: Cube, mask: np.ndarray, check: str, detail, action: str, find
         findings.append(_finding(check, key, cube.days[d], int(mask[s, d].sum()), detail(s, d), action))
 
 
+def _absent_days(cube: Cube, impossible: pd.DataFrame) -> np.ndarray:
+    """Days with no row at all (a weekday-only export, a lost partition): [D] bool."""
+    seen = ~np.isnan(cube.values) | impossible_mask(cube, impossible)
+    return ~seen.any(axis=(0, 2))
+
+
 def _gaps(cube: Cube, impossible: pd.DataFrame, findings: list[dict], bad: np.ndarray) -> None:
-    gap = np.isnan(cube.values) & ~impossible_mask(cube, impossible)
+    absent = _absent_days(cube, impossible)
+    for d in np.flatnonzero(absent):
+        findings.append(_finding("missing_day", None, cube.days[d], 0, "no counts at all for the day",
+                                 "left out: not imputed, its lags read as unknown"))
+    gap = np.isnan(cube.values) & ~impossible_mask(cube, impossible) & ~absent[None, :, None]
     _per_day(cube, gap, "gap", lambda s, d: f"{int(gap[s, d].sum())} of {cube.slots} intervals "
              "missing or marked missing", "imputed from the same weekday and slot", findings)
     bad |= gap
@@ -237,13 +258,13 @@ def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
     groups = cube.keys.groupby("intersection_id").indices
     for inter, idx in groups.items():
         prof = np.nan_to_num(np.nansum(cube.values[idx], axis=0))    # [D, T]
-        ref = np.median(prof, axis=0)
-        if ref.sum() <= 0:
-            continue
+        weekend = cube.weekdays() >= 5
+        refs = {w: np.median(prof[weekend == w], axis=0) for w in (False, True) if (weekend == w).any()}
         best = []
         for d in range(len(cube.days)):
+            ref = refs[weekend[d]]
             err = {k: np.abs(np.roll(prof[d], -k * per_hour) - ref).sum() for k in (-1, 0, 1)}
-            best.append(min(err, key=err.get) if err[0] > 1.3 * min(err.values()) else 0)
+            best.append(min(err, key=err.get) if ref.sum() > 0 and err[0] > 1.15 * min(err.values()) else 0)
         best = np.array(best)
         for start, n, k in _runs(best.astype(float)):
             if k != 0 and n >= 3:     # a lasting shift, not one odd day
@@ -254,8 +275,10 @@ def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
                                          "reported; counts kept as recorded"))
 
 
-def _refuse_if_too_bad(cube: Cube, bad: np.ndarray, max_bad_share: float) -> None:
-    share = bad.reshape(len(cube.keys), -1).mean(axis=1)
+def _refuse_if_too_bad(cube: Cube, bad: np.ndarray, max_bad_share: float, present: np.ndarray) -> None:
+    if not present.any():
+        raise UserError("no counts in the history window")
+    share = bad[:, present].reshape(len(cube.keys), -1).mean(axis=1)
     worst = np.flatnonzero(share > max_bad_share)
     if worst.size == 0:
         return

@@ -33,7 +33,7 @@ def synthetic_counts(keys: pd.DataFrame, first_day: dt.date, n_days: int, timezo
         day_intervals(first_day + dt.timedelta(days=d), timezone, interval_s) for d in range(n_days)]))
     local = starts.tz_convert(timezone)
     hour = np.asarray(local.hour) + np.asarray(local.minute) / 60
-    workday = np.asarray(local.weekday < 5)
+    workday = np.asarray(local.day_of_week < 5)
     commute = 1.0 * np.exp(-0.5 * ((hour - 8) / 1.0) ** 2) + 0.9 * np.exp(-0.5 * ((hour - 17.5) / 1.3) ** 2)
     daytime = 0.35 * np.exp(-0.5 * ((hour - 13) / 3.5) ** 2) + 0.04
     weekend = 0.55 * np.exp(-0.5 * ((hour - 14) / 3.0) ** 2) + 0.04

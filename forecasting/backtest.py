@@ -1,0 +1,89 @@
+"""Rolling-origin backtest: each of the last N days forecast from the days before it only.
+
+The history of every origin is checked and repaired on its own (a repair never reads the day
+it helps forecast) and each forecaster gets the same repaired window. Scores are against the
+measured counts of the day (rows flagged imputed or missing are not scored).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import time
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from pipeline.errors import UserError
+from pipeline.schema import KEYS
+
+from forecasting.baselines import BASELINES
+from forecasting.cube import PlainLocale, local_day_and_slot
+from forecasting.model import forecast_day
+from forecasting.quality import check_and_repair
+
+Forecaster = Callable[..., pd.DataFrame]
+AM_PEAK = (7, 9)    # local hours [from, to): the commuter peaks a plan is judged on
+PM_PEAK = (17, 19)
+
+
+def metrics(scored: pd.DataFrame, timezone: str) -> dict[str, float]:
+    """WAPE (headline), MAE, RMSE, peak-hour WAPE and P10-P90 coverage of scored rows."""
+    y, p = scored["count"].to_numpy(float), scored["p50"].to_numpy(float)
+    err = np.abs(y - p)
+    hour = pd.DatetimeIndex(scored["interval_start"]).tz_convert(timezone).hour
+
+    def wape(mask) -> float:
+        return float(err[mask].sum() / max(y[mask].sum(), 1e-9)) if mask.any() else float("nan")
+    return {"wape": wape(np.ones(len(y), bool)), "mae": float(err.mean()),
+            "rmse": float(np.sqrt((err ** 2).mean())),
+            "wape_am_peak": wape((hour >= AM_PEAK[0]) & (hour < AM_PEAK[1])),
+            "wape_pm_peak": wape((hour >= PM_PEAK[0]) & (hour < PM_PEAK[1])),
+            "coverage_p10_p90": float(((y >= scored["p10"]) & (y <= scored["p90"])).mean()),
+            "rows": int(len(y))}
+
+
+def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, history_days: int = 30,
+             forecasters: dict[str, Forecaster] | None = None) -> dict:
+    """Score the model and the baselines on the last `days` local days; a JSON-ready dict."""
+    loc = district or PlainLocale()
+    forecasters = forecasters or {"model": forecast_day, **BASELINES}
+    interval_s = int(counts["interval_s"].iloc[0])
+    local_day, _ = local_day_and_slot(counts["interval_start"], loc.timezone, interval_s)
+    all_days = sorted(set(local_day))
+    if days < 1:
+        raise UserError(f"--days {days}: expected at least 1")
+    if len(all_days) < days + 2:
+        raise UserError(f"the table spans {len(all_days)} day(s); a {days}-day backtest needs at "
+                        f"least {days + 2} (two days of history before the first)")
+    targets = all_days[-days:]
+    scored: dict[str, list[pd.DataFrame]] = {n: [] for n in forecasters}
+    train_s, n_findings = [], 0
+    for target in targets:
+        start = target - dt.timedelta(days=history_days)
+        in_window = ((local_day >= start) & (local_day < target)).to_numpy()
+        history, findings = check_and_repair(counts[in_window], district, network)
+        n_findings += len(findings)
+        actual = _measured(counts[(local_day == target).to_numpy()])
+        for name, fn in forecasters.items():
+            t0 = time.perf_counter()
+            fc = fn(history, target, district, network)
+            if name == "model":
+                train_s.append(fc.attrs.get("train_s", time.perf_counter() - t0))
+            scored[name].append(fc.merge(actual, on=[*KEYS, "interval_start"], how="inner"))
+    result = {n: metrics(pd.concat(s, ignore_index=True), loc.timezone) for n, s in scored.items()}
+    ratios = {n: {f"vs_{b}": _ratio(result[n]["wape"], result[b]["wape"]) for b in forecasters if b != n}
+              for n in forecasters if n not in BASELINES}
+    return {"days": [str(d) for d in targets], "history_days": history_days, "interval_s": interval_s,
+            "series": int(counts[KEYS].drop_duplicates().shape[0]), "findings": n_findings,
+            "train_s_max": max(train_s) if train_s else None, "models": result, "ratios": ratios}
+
+
+def _ratio(a: float, b: float) -> float:
+    return float(a / b) if b > 0 else float("nan")
+
+
+def _measured(day: pd.DataFrame) -> pd.DataFrame:
+    """The day's measured counts, one row per key and interval (duplicates averaged)."""
+    ok = day[day["quality"] == "ok"] if "quality" in day else day
+    return ok.groupby([*KEYS, "interval_start"], as_index=False)["count"].mean()
