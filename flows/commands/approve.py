@@ -8,6 +8,7 @@ decision on a reachable Prefect server, the decision resumes it and the flow rec
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from pipeline.errors import UserError
@@ -54,6 +55,10 @@ def _decide(args: argparse.Namespace, decision: approval.Decision,
             expert: approval.ExpertCorrection | None) -> int:
     run = approval.load_run_for_review(Path(args.run))
     approval.check_decision(run, decision, args.reviewer, args.note)
+    if decision == "approved" and run.verdict != "recommended":
+        # The engineer may overrule validation; the log keeps the verdict beside the approval.
+        print(f"warning: validation marked plan {run.plan.plan_id} {run.verdict or 'without a verdict'!s}; "
+              "approving it anyway", file=sys.stderr)
     if approval.flow_run_id(run.run_dir):
         from flows.approval import resume_if_paused   # Prefect loads only for runs made by a flow run
         if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert):
