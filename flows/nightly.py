@@ -193,6 +193,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
 
     clock.start("demand")
     cache = Path(out) / ".cache"
+    candidate_routes(network, cache)  # once, before the parallel demand tasks read it
     routes = {(lvl, s): demand_task.submit(district_dir, fc, target, lvl, s, run, cache)
               for lvl in levels for s in seeds}
     routes = {k: f.result() for k, f in routes.items()}

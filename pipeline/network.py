@@ -157,7 +157,7 @@ def _approach_of(edge: sumolib.net.edge.Edge) -> str:
 
 def load_network(path: Path) -> Network:
     """Read a SUMO network; a network with no signalised junction is a user error."""
-    path = Path(path)
+    path = Path(path).resolve()
     if not path.is_file():
         raise UserError(f"{path}: network file not found")
     try:

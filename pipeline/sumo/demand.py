@@ -9,6 +9,7 @@ at the district's edge, routed by duarouter.
 from __future__ import annotations
 
 import datetime as dt
+import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -28,19 +29,17 @@ def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
     if out.is_file():
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp.xml")
-    run_tool("randomTrips.py", [
-        "-n", str(network.path), "-r", str(tmp), "-o", str(out.with_suffix(".trips.xml")),
-        "--fringe-factor", "max", "--validate", "--min-distance", "300", "-b", "0", "-e", "3600",
-        "-p", f"{3600 / CANDIDATE_TRIPS_PER_HOUR:.3f}", "--seed", str(seed), "--remove-loops",
-        # disturbed edge weights give detours and double turns, not only each pair's shortest path
-        "--random-routing-factor", str(RANDOM_ROUTING_FACTOR),
-    ])
-    _keep_unique_routes(tmp, out)
-    tmp.unlink()
-    out.with_suffix(".trips.xml").unlink(missing_ok=True)
-    for extra in out.parent.glob(out.stem.split(".")[0] + "*.alt.xml"):
-        extra.unlink(missing_ok=True)
+    with tempfile.TemporaryDirectory(dir=out.parent) as tmp_dir:  # concurrent builders never collide
+        tmp = Path(tmp_dir)
+        run_tool("randomTrips.py", [
+            "-n", str(network.path), "-r", str(tmp / "routes.rou.xml"), "-o", str(tmp / "trips.xml"),
+            "--fringe-factor", "max", "--validate", "--min-distance", "300", "-b", "0", "-e", "3600",
+            "-p", f"{3600 / CANDIDATE_TRIPS_PER_HOUR:.3f}", "--seed", str(seed), "--remove-loops",
+            # disturbed edge weights give detours and double turns, not only each pair's shortest path
+            "--random-routing-factor", str(RANDOM_ROUTING_FACTOR),
+        ], cwd=tmp)
+        _keep_unique_routes(tmp / "routes.rou.xml", tmp / "unique.rou.xml")
+        (tmp / "unique.rou.xml").replace(out)
     return out
 
 
