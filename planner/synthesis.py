@@ -114,3 +114,43 @@ def _apportion(total: int, share: dict[str, float], mins: dict[str, int]) -> dic
     for p in sorted(PHASES, key=lambda p: raw[p] - math.floor(raw[p]), reverse=True)[:left]:
         greens[p] += 1
     return greens
+
+
+def program_from_greens(inter: Intersection, start: str, end: str, greens: dict[str, float],
+                        signal: SignalSettings, cycle_s: int | None = None, offset_s: int = 0) -> PeriodProgram:
+    """A constraint-abiding program from desired greens per phase (any source: Webster, a search).
+
+    Greens are lifted to their minimums and the district's yellow, all-red and mandatory pedestrian
+    phase are added. With `cycle_s` the greens are rescaled to fill exactly that cycle; without it
+    the cycle is whatever the greens need, shrunk to the maximum cycle when they need more.
+    """
+    ped = needs_ped_phase(start, end, signal)
+    change = signal.yellow_s + signal.all_red_s
+    lost = len(PHASES) * change + (ped_phase_green_s(inter, signal) + signal.all_red_s if ped else 0)
+    mins = minimum_greens(inter, signal, exclusive_ped=ped)
+    wanted = {p: max(float(greens.get(p, 0.0)), float(mins[p])) for p in PHASES}
+    floor = sum(mins.values()) + lost
+    if floor > signal.max_cycle_s:
+        raise ValueError(f"{inter.id} {start}-{end}: minimum greens need a {floor} s cycle")
+    cycle = cycle_s if cycle_s is not None else round(sum(wanted.values())) + lost
+    cycle = int(min(signal.max_cycle_s, max(cycle, floor, signal.min_cycle_s if cycle_s is None else floor)))
+    extra = {p: wanted[p] - mins[p] for p in PHASES}
+    total_extra = sum(extra.values())
+    share = {p: (extra[p] / total_extra) if total_extra > 0 else 0.25 for p in PHASES}
+    split = _apportion(cycle - lost, share, mins)
+    phases = [PhaseTiming(p, split[p], signal.yellow_s, signal.all_red_s) for p in PHASE_ORDER]
+    if ped:
+        phases.append(PhaseTiming(PED_PHASE, ped_phase_green_s(inter, signal), 0, signal.all_red_s))
+    return PeriodProgram(start, end, cycle, offset_s % cycle, tuple(phases))
+
+
+def greens_of(program: PeriodProgram) -> dict[str, int]:
+    """Green seconds per vehicle phase of a program."""
+    return {p.name: p.green_s for p in program.phases if p.name in PHASES}
+
+
+def retime(program: PeriodProgram, inter: Intersection, signal: SignalSettings, cycle_s: int,
+           offset_s: int | None = None) -> PeriodProgram:
+    """The same split proportions (above each minimum) stretched or shrunk to another cycle."""
+    return program_from_greens(inter, program.start, program.end, greens_of(program), signal,
+                               cycle_s=cycle_s, offset_s=program.offset_s if offset_s is None else offset_s)

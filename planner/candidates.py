@@ -1,0 +1,176 @@
+"""Candidate plans for a day: Webster, Webster with green-wave offsets, and the policy-distilled plan.
+
+Webster is SUMO's `tlsCycleAdaptation.py` run on the P50 routes of each period's design hour. Its
+output follows the network's own program (unnamed phases, permissive lefts, its own yellows),
+so each of its greens is matched to the product's phase whose protected links it serves, and the
+result is rebuilt within the district's constraints (minimum and pedestrian greens, yellow,
+all-red, the mandatory pedestrian phase, the maximum cycle).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.district import District
+from pipeline.network import PHASES, Intersection, Network
+from pipeline.plan import IntersectionPlan, PeriodProgram, Plan, minutes
+from pipeline.sumo import run_tool
+from planner.constraints import violations
+from planner.distill import design_hour, distill_plan
+from planner.offsets import coordinate_period
+from planner.synthesis import design_flows, program_from_greens
+
+WEBSTER = "webster"
+WEBSTER_OFFSETS = "webster+offsets"
+DISTILLED = "policy-distilled"
+DISTILLED_OFFSETS = "policy-distilled+offsets"
+
+
+def design_vehicles(routes: Path, begin_s: int, end_s: int, out: Path) -> Path:
+    """The vehicles departing in [begin, end) with embedded routes: what tlsCycleAdaptation reads.
+
+    routeSampler writes `flow`s with a `number`; SUMO spaces their departures evenly, and so
+    does this expansion.
+    """
+    departures: list[tuple[float, str]] = []
+    for _, el in ET.iterparse(routes):
+        if el.tag not in ("vehicle", "flow"):
+            continue
+        route = el.find("route")
+        if route is None or not route.get("edges"):
+            el.clear()
+            continue
+        edges = route.get("edges")
+        if el.tag == "vehicle":
+            times = [float(el.get("depart", 0))]
+        else:
+            b, e, n = float(el.get("begin", 0)), float(el.get("end", 0)), int(el.get("number", 0))
+            times = [b + k * (e - b) / n for k in range(n)] if n else []
+        departures += [(t, edges) for t in times if begin_s <= t < end_s]
+        el.clear()
+    departures.sort()
+    root = ET.Element("routes")
+    for k, (t, edges) in enumerate(departures):
+        veh = ET.SubElement(root, "vehicle", id=f"v{k}", depart=f"{t:.2f}")
+        ET.SubElement(veh, "route", edges=edges)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out
+
+
+def run_cycle_adaptation(network: Network, district: District, vehicles: Path, begin_s: int,
+                         out: Path) -> dict[str, list[tuple[str, int]]]:
+    """tlsCycleAdaptation.py for one design hour: per signal its (state, duration) phases."""
+    sig = district.signal
+    run_tool("tlsCycleAdaptation.py", [
+        "-n", str(network.path), "-r", str(vehicles), "-o", str(out), "-b", str(begin_s),
+        "-y", str(sig.yellow_s), "-a", str(len(PHASES) * sig.all_red_s),
+        "-l", str(sig.yellow_s + sig.all_red_s), "-g", str(sig.min_green_s),
+        "--min-cycle", str(sig.min_cycle_s), "--max-cycle", str(sig.max_cycle_s), "-R",
+        "-H", f"{3600 / sig.saturation_flow_vphpl:.3f}", "-p", WEBSTER])
+    phases: dict[str, list[tuple[str, int]]] = {}
+    for tl in ET.parse(out).getroot().iter("tlLogic"):
+        phases[tl.get("id")] = [(ph.get("state"), int(float(ph.get("duration"))))
+                                for ph in tl.iter("phase")]
+    return phases
+
+
+def name_greens(inter: Intersection, phases: list[tuple[str, int]]) -> dict[str, int]:
+    """Green seconds per product phase from a foreign program's (state, duration) phases.
+
+    A foreign green phase counts for the product phase whose protected (non-right) links best
+    match its major-green links; yellow and all-red phases carry no green.
+    """
+    protected = {p: {k for k, c in enumerate(inter.green_state(p)) if c == "G"} for p in PHASES}
+    greens = {p: 0 for p in PHASES}
+    for state, dur in phases:
+        if "y" in state.lower() or "G" not in state:
+            continue
+        major = {k for k, c in enumerate(state) if c == "G" and inter.links[k].movement != "R"}
+        if not major:
+            continue
+        best = max(PHASES, key=lambda p: len(major & protected[p]) / len(major | protected[p]))
+        if major & protected[best]:
+            greens[best] += dur
+    return greens
+
+
+def webster_plan(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
+                 periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
+                 policy: dict[str, str], work_dir: Path | None = None) -> Plan:
+    """The Webster baseline: tlsCycleAdaptation on each period's design hour, made constraint-safe."""
+    midnight = _midnight(district, target_date)
+    programs: dict[str, list[PeriodProgram]] = {i: [] for i in network.intersections}
+    with tempfile.TemporaryDirectory(prefix="signalplan-webster-", dir=work_dir) as tmp:
+        for start, end in periods:
+            begin, finish = design_hour(forecast, start, end, midnight)
+            veh = design_vehicles(routes_p50, begin, finish, Path(tmp) / f"veh-{begin}.rou.xml")
+            tool = run_cycle_adaptation(network, district, veh, begin, Path(tmp) / f"webster-{begin}.add.xml")
+            for iid, inter in network.intersections.items():
+                greens = name_greens(inter, tool.get(inter.tls_id, []))
+                if not any(greens.values()):  # no traffic in the hour: the tool writes no program
+                    greens = {p: district.signal.min_green_s for p in PHASES}
+                programs[iid].append(program_from_greens(inter, start, end, greens, district.signal))
+    return _plan(district, target_date, WEBSTER, programs, inputs, policy,
+                 notes=("greens from SUMO tlsCycleAdaptation.py on each period's P50 design hour",))
+
+
+def with_offsets(plan: Plan, network: Network, district: District, forecast: pd.DataFrame,
+                 target_date: dt.date, name: str) -> Plan:
+    """The same plan with a common cycle per arterial and green-wave offsets in every period."""
+    midnight = _midnight(district, target_date)
+    by_iid = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
+    n_periods = len(next(iter(by_iid.values())))
+    for k in range(n_periods):
+        period = {i: ps[k] for i, ps in by_iid.items()}
+        start, end = next(iter(period.values())).start, next(iter(period.values())).end
+        flows = {}
+        for iid in period:
+            vph = design_flows(forecast, iid, minutes(start) * 60, minutes(end) * 60, midnight).vph
+            flows[iid] = (vph.get(("W", "T"), 0.0), vph.get(("E", "T"), 0.0))
+        for iid, prog in coordinate_period(network, period, district.signal, flows).items():
+            by_iid[iid][k] = prog
+    return _plan(district, target_date, name, by_iid, plan.inputs, plan.policy,
+                 notes=(*plan.notes, "common cycle per arterial, two-way green-wave offsets on ETWT"))
+
+
+def build_candidates(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
+                     periods: list[tuple[str, str]], routes_p50: Path,
+                     green_by_period: dict[str, dict[str, dict[str, float]]], inputs: dict[str, str],
+                     policy: dict[str, str], work_dir: Path | None = None) -> dict[str, Plan]:
+    """Every candidate plan of the day, each checked against every constraint."""
+    web = webster_plan(network, district, forecast, target_date, periods, routes_p50,
+                       inputs=inputs, policy=policy, work_dir=work_dir)
+    out = {WEBSTER: web, WEBSTER_OFFSETS: with_offsets(web, network, district, forecast, target_date,
+                                                       WEBSTER_OFFSETS)}
+    distilled = distill_plan(network, district, forecast, target_date, periods, green_by_period,
+                             inputs=inputs, policy=policy, name=DISTILLED)
+    out[DISTILLED] = distilled
+    out[DISTILLED_OFFSETS] = with_offsets(distilled, network, district, forecast, target_date,
+                                          DISTILLED_OFFSETS)
+    for plan in out.values():
+        assert_safe(plan, network, district)
+    return out
+
+
+def assert_safe(plan: Plan, network: Network, district: District) -> None:
+    """No plan that breaks a constraint leaves the planner."""
+    broken = [v for ip in plan.intersections for prog in ip.periods
+              for v in violations(prog, network.intersections[ip.intersection_id], district.signal)]
+    if broken:
+        raise AssertionError(f"plan {plan.name} breaks constraints: " + "; ".join(broken[:5]))
+
+
+def _midnight(district: District, day: dt.date) -> pd.Timestamp:
+    return pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
+
+
+def _plan(district: District, target_date: dt.date, name: str, programs: dict[str, list[PeriodProgram]],
+          inputs: dict[str, str], policy: dict[str, str], notes: tuple[str, ...] = ()) -> Plan:
+    return Plan(district=district.name, target_date=target_date.isoformat(), name=name, inputs=inputs,
+                policy=policy, notes=notes, intersections=tuple(
+                    IntersectionPlan(i, tuple(ps)) for i, ps in sorted(programs.items())))

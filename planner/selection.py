@@ -1,0 +1,124 @@
+"""Simulating plan variants in parallel processes, and choosing among them.
+
+One libsumo simulation per process: each job is a plain, picklable description that a worker
+turns into one `run_fixed_time`. The map callable is a parameter so the nightly flow can hand
+in its task runner; the default is a process pool.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from statistics import mean
+from typing import Callable, Iterable, Mapping, Sequence
+
+from pipeline.network import Network, load_network
+from pipeline.plan import Plan
+from pipeline.sumo.programs import plan_to_additional
+from pipeline.sumo.simulation import cpu_workers, run_fixed_time
+
+MapFn = Callable[[Callable, Iterable], Iterable]
+INCUMBENT = "incumbent"
+QUEUE_TOLERANCE = 0.10     # a plan may not raise the worst queue by more than this share
+
+
+@dataclass(frozen=True)
+class SimJob:
+    """One fixed-time simulation: network, demand, programs (none: the network's own), window, seed."""
+
+    net: str
+    routes: str
+    additional: tuple[str, ...]
+    begin_s: int
+    end_s: int
+    seed: int
+    labels: dict = field(default_factory=dict)
+
+
+def simulate_job(job: SimJob) -> tuple[dict, list[dict]]:
+    """Run one job in this process; validation rows tagged with the job's labels."""
+    network = load_network(Path(job.net))
+    res = run_fixed_time(network, Path(job.routes), [Path(a) for a in job.additional],
+                         job.begin_s, job.end_s, job.seed)
+    return res.to_rows(**job.labels)
+
+
+def parallel_map(fn: Callable, items: Sequence, map_fn: MapFn | None = None) -> list:
+    """`fn` over `items` in worker processes (or through the given map), results in order."""
+    items = list(items)
+    if map_fn is not None:
+        return list(map_fn(fn, items))
+    if len(items) <= 1:
+        return [fn(x) for x in items]
+    with ProcessPoolExecutor(max_workers=min(cpu_workers(), len(items))) as pool:
+        return list(pool.map(fn, items))
+
+
+def evaluate(variants: Mapping[str, Plan | Path | None], network: Network, routes: Mapping[str, Path],
+             seeds: Sequence[int], begin_s: int, end_s: int, work_dir: Path,
+             map_fn: MapFn | None = None) -> tuple[list[dict], list[dict]]:
+    """Every variant on every demand and seed: (network rows, approach rows).
+
+    A variant is a Plan (written as a SUMO additional), an additional file, or None for the
+    network's own programs.
+    """
+    work_dir.mkdir(parents=True, exist_ok=True)
+    jobs = []
+    for name, v in variants.items():
+        if isinstance(v, Plan):
+            adds: tuple[str, ...] = (str(plan_to_additional(v, network, work_dir / f"{_slug(name)}.add.xml")),)
+        else:
+            adds = (str(v),) if v is not None else ()
+        for demand, r in routes.items():
+            for seed in seeds:
+                jobs.append(SimJob(str(network.path), str(r), adds, begin_s, end_s, seed,
+                                   {"variant": name, "demand": demand, "seed": seed}))
+    net_rows, app_rows = [], []
+    for n, a in parallel_map(simulate_job, jobs, map_fn):
+        net_rows.append(n)
+        app_rows += a
+    return net_rows, app_rows
+
+
+def by_variant(rows: Iterable[dict], demand: str = "p50") -> dict[str, list[dict]]:
+    """Network rows of one demand grouped by variant: the input of `select_plan`."""
+    out: dict[str, list[dict]] = {}
+    for r in rows:
+        if r.get("demand", demand) == demand:
+            out.setdefault(r["variant"], []).append(r)
+    return out
+
+
+def select_plan(results_by_variant: Mapping[str, Sequence[Mapping]], exclude: Iterable[str] = (INCUMBENT,)
+                ) -> tuple[str, list[str]]:
+    """The variant with the least mean delay among those whose worst queue stays within
+    QUEUE_TOLERANCE of the incumbent's (of the best queue when there is no incumbent)."""
+    excluded = set(exclude)
+    stats = {v: (mean(r["mean_delay_s"] for r in rows), mean(r["queue_max_veh"] for r in rows))
+             for v, rows in results_by_variant.items() if rows}
+    plans = {v: s for v, s in stats.items() if v not in excluded}
+    if not plans:
+        raise ValueError("no candidate plan among the results")
+    ref_queue = stats[INCUMBENT][1] if INCUMBENT in stats else min(q for _, q in plans.values())
+    limit = ref_queue * (1 + QUEUE_TOLERANCE)
+    ok = {v: s for v, s in plans.items() if s[1] <= limit}
+    reasons = [f"{v}: mean delay {d:.1f} s, max queue {q:.0f} veh" + ("" if v in ok else
+               f" (above the queue guard {limit:.0f} veh)") for v, (d, q) in sorted(plans.items())]
+    if ok:
+        name = min(ok, key=lambda v: (ok[v][0], v))
+        reasons.insert(0, f"{name}: least mean delay among plans within the max-queue guard")
+    else:
+        name = min(plans, key=lambda v: (plans[v][1], v))
+        reasons.insert(0, f"{name}: no plan within the max-queue guard; least max queue chosen")
+    return name, reasons
+
+
+def _slug(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_" else "_" for c in name)
+
+
+def scratch_dir(prefix: str = "signalplan-eval-") -> Path:
+    """A fresh temporary folder for evaluation files."""
+    return Path(tempfile.mkdtemp(prefix=prefix))
