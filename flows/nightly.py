@@ -10,6 +10,7 @@ from __future__ import annotations
 import datetime as dt
 import json
 import logging
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,6 +19,7 @@ import pandas as pd
 from prefect import flow, get_run_logger, task
 from prefect.task_runners import ProcessPoolTaskRunner
 
+from flows.caching import STAGE_CACHE
 from pipeline import runfolder as rf
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
@@ -30,6 +32,12 @@ from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 
 STAGES = ("load", "forecast", "demand", "plan", "validate", "report")
+REPAIRED_HISTORY = "history-repaired.parquet"   # the checked history the forecast was trained on
+# libsumo holds one simulation per process: under a thread pool the simulation tasks take turns.
+_LIBSUMO = threading.Lock()
+# Worth a retry: a SUMO crash, a model server timeout. Data and config errors are not.
+TRANSIENT_RETRIES = 2
+RETRY_DELAY_S = 5
 
 
 @dataclass
@@ -89,36 +97,44 @@ def _policy(district: District):
 
 
 # -- tasks: each a thin wrapper of plain functions ------------------------------------------
-@task(name="load-and-check-history")
-def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tuple[pd.DataFrame, list[dict]]:
+@task(name="load-and-check-history", cache_policy=STAGE_CACHE)
+def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tuple[str, list[dict]]:
+    """Checked and repaired history, written to the run folder; the run id already hashes the input."""
     from forecasting.quality import check_and_repair
     district = load_district(district_dir)
     network = load_network(district.network_file)
     counts = history_window(district.history_dir, target, district.planning.history_days, network)
     repaired, findings = check_and_repair(counts, district, network)
     rf.write_json(run / rf.FINDINGS, findings)
-    return repaired, findings
+    out = run / REPAIRED_HISTORY
+    repaired.to_parquet(out.with_suffix(".tmp"), index=False)
+    out.with_suffix(".tmp").replace(out)
+    return str(out), findings
 
 
-@task(name="forecast")
-def forecast_task(district_dir: str | None, history: pd.DataFrame, target: dt.date, run: Path) -> pd.DataFrame:
+@task(name="forecast", cache_policy=STAGE_CACHE)
+def forecast_task(district_dir: str | None, history: str, target: dt.date, run: Path) -> str:
+    """Train and forecast the target day; cached on the repaired history's content."""
     from forecasting.model import forecast_day
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    fc = forecast_day(history, target, district, network)
+    fc = forecast_day(pd.read_parquet(history), target, district, network)
     import pyarrow as pa
     import pyarrow.parquet as pq
+    out = run / rf.FORECAST
     pq.write_table(pa.Table.from_pandas(fc[FORECAST.names], schema=FORECAST, preserve_index=False),
-                   run / rf.FORECAST)
-    return fc
+                   out.with_suffix(".tmp"))
+    out.with_suffix(".tmp").replace(out)
+    return str(out)
 
 
-@task(name="demand")
-def demand_task(district_dir: str | None, forecast: pd.DataFrame, target: dt.date, level: str,
+@task(name="demand", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES, retry_delay_seconds=RETRY_DELAY_S)
+def demand_task(district_dir: str | None, forecast: str, target: dt.date, level: str,
                 seed: int, run: Path, cache: Path) -> str:
     """Routes for the target day at one forecast level, via routeSampler."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
+    forecast = pd.read_parquet(forecast)
     cands = candidate_routes(network, cache)
     (run / "demand").mkdir(exist_ok=True)
     turns = write_turn_counts(forecast, network, target, district.timezone,
@@ -127,27 +143,31 @@ def demand_task(district_dir: str | None, forecast: pd.DataFrame, target: dt.dat
     return str(out)
 
 
-@task(name="policy-rollout")
+@task(name="policy-rollout", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES,
+      retry_delay_seconds=RETRY_DELAY_S)
 def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
                  period: str) -> dict:
     """Closed-loop policy run of one period's design hour: green seconds per phase and decisions."""
     from planner.rollout import run_rollout
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    res = run_rollout(network, Path(routes), begin_s, end_s, _policy(district), seed, period=period)
+    with _LIBSUMO:
+        res = run_rollout(network, Path(routes), begin_s, end_s, _policy(district), seed, period=period)
     return {"period": period, "begin_s": begin_s, "end_s": end_s, "green_s": res.green_s,
             "decisions": res.decisions, "fallbacks": res.fallbacks, "policy": res.policy_identity,
             "att_s": res.att_s, "awt_s": res.awt_s}
 
 
-@task(name="simulate-plan")
+@task(name="simulate-plan", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES,
+      retry_delay_seconds=RETRY_DELAY_S)
 def simulate_task(district_dir: str | None, variant: str, additional: str, routes: str, demand: str,
                   seed: int) -> tuple[dict, list[dict]]:
     """One fixed-time simulation of a plan variant over the district's validation span."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
     begin, end = (minutes(t) * 60 for t in district.planning.validation_span)
-    res = run_fixed_time(network, Path(routes), [Path(additional)], begin, end, seed)
+    with _LIBSUMO:
+        res = run_fixed_time(network, Path(routes), [Path(additional)], begin, end, seed)
     return res.to_rows(variant=variant, demand=demand, seed=seed)
 
 
@@ -185,16 +205,17 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
 
     clock.start("load")
     history, findings = load_and_check(district_dir, target, run)
-    clock.stop("load", f"({len(history):,} counts, {len(findings)} findings)")
+    clock.stop("load", f"({len(findings)} findings)")
 
     clock.start("forecast")
-    fc = forecast_task(district_dir, history, target, run)
+    fc_path = forecast_task(district_dir, history, target, run)
+    fc = pd.read_parquet(fc_path)
     clock.stop("forecast", f"({fc['p50'].sum():,.0f} movement-vehicles at P50)")
 
     clock.start("demand")
     cache = Path(out) / ".cache"
     candidate_routes(network, cache)  # once, before the parallel demand tasks read it
-    routes = {(lvl, s): demand_task.submit(district_dir, fc, target, lvl, s, run, cache)
+    routes = {(lvl, s): demand_task.submit(district_dir, fc_path, target, lvl, s, run, cache)
               for lvl in levels for s in seeds}
     routes = {k: f.result() for k, f in routes.items()}
     clock.stop("demand", f"({len(routes)} route sets)")
@@ -251,6 +272,8 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     summary["stage_seconds"] = clock.seconds
     summary["report"] = str(report) if report else None
     rf.write_json(run / rf.SUMMARY, summary)
+    from flows.artifacts import publish_run_artifacts
+    publish_run_artifacts(run, summary, district.name)
     return summary
 
 

@@ -1,0 +1,59 @@
+"""Where a flow's tasks run, chosen per run: threads or processes on this machine, or a Dask cluster.
+
+Every choice is one of Prefect's own task runners, applied with `flow.with_options(...)`; the
+same call fixes the result storage under the runs root, so task caches survive a killed run and
+are shared by every process (a pool worker, a Dask worker) that writes to that root.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Literal
+
+RunnerKind = Literal["threads", "processes", "dask"]
+RUNNER_KINDS: tuple[str, ...] = ("threads", "processes", "dask")
+RESULTS_DIR = ".prefect-results"
+
+
+def default_workers() -> int:
+    """One worker per core, at most 8: one libsumo simulation per worker process."""
+    return max(1, min(os.cpu_count() or 1, 8))
+
+
+def results_dir(out: str | Path) -> Path:
+    """Local result storage of the task caches, beside the run folders it describes."""
+    return Path(out).resolve() / RESULTS_DIR
+
+
+def make_task_runner(kind: RunnerKind = "processes", workers: int | None = None,
+                     dask_address: str | None = None) -> Any:
+    """A Prefect task runner: thread pool, process pool, or Dask (a LocalCluster, or ADDR's cluster).
+
+    A local Dask cluster gets one thread per worker process, so each worker runs one libsumo
+    simulation at a time; a remote cluster's workers should be started with `--nthreads 1`.
+    """
+    n = workers or default_workers()
+    if kind == "threads":
+        from prefect.task_runners import ThreadPoolTaskRunner
+        return ThreadPoolTaskRunner(max_workers=n)
+    if kind == "processes":
+        from prefect.task_runners import ProcessPoolTaskRunner
+        return ProcessPoolTaskRunner(max_workers=n)
+    if kind == "dask":
+        os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "warning")
+        from prefect_dask import DaskTaskRunner
+        if dask_address:
+            return DaskTaskRunner(address=dask_address)
+        return DaskTaskRunner(cluster_class="distributed.LocalCluster",
+                              cluster_kwargs={"n_workers": n, "threads_per_worker": 1, "processes": True,
+                                              "host": "127.0.0.1", "dashboard_address": None})
+    raise ValueError(f"unknown task runner {kind!r}; expected one of {', '.join(RUNNER_KINDS)}")
+
+
+def configured(flow: Any, out: str | Path, kind: RunnerKind = "processes", workers: int | None = None,
+               dask_address: str | None = None) -> Any:
+    """The flow with this run's task runner and its task results stored under the runs root."""
+    store = results_dir(out)
+    store.mkdir(parents=True, exist_ok=True)
+    return flow.with_options(task_runner=make_task_runner(kind, workers, dask_address), result_storage=store)
