@@ -19,6 +19,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--date", metavar="YYYY-MM-DD", help="day to plan (default: the day after the history)")
     p.add_argument("--out", metavar="DIR", default="runs", help="runs root (default: ./runs)")
     p.add_argument("--json", action="store_true", help="print a one-line JSON summary at the end")
+    p.add_argument("--runner", choices=("threads", "processes", "dask"), default="processes",
+                   help="where simulations run: a thread pool (they take turns: one libsumo per process), "
+                        "a process pool (default), or a Dask cluster")
+    p.add_argument("--dask-address", metavar="ADDR", help="scheduler of a running Dask cluster, e.g. "
+                   "tcp://127.0.0.1:8786 (default with --runner dask: a local cluster)")
+    p.add_argument("--workers", type=int, metavar="N", help="pool size or local Dask workers "
+                   "(default: one per core, at most 8)")
     p.set_defaults(func=run)
 
 
@@ -30,11 +37,19 @@ def run(args: argparse.Namespace) -> int:
             dt.date.fromisoformat(args.date)
         except ValueError:
             raise UserError(f"--date {args.date!r}: expected YYYY-MM-DD")
+    if args.dask_address and args.runner != "dask":
+        from pipeline.errors import UserError
+        raise UserError("--dask-address needs --runner dask")
+    if args.workers is not None and args.workers < 1:
+        from pipeline.errors import UserError
+        raise UserError(f"--workers {args.workers}: expected at least 1")
     quiet_prefect()
     from flows.nightly import nightly, preflight
+    from flows.runners import configured
     t0 = time.perf_counter()
     target = preflight(args.district, args.date)
-    summary = nightly(district_dir=args.district, target_date=target.isoformat(), out=args.out,
+    flow = configured(nightly, args.out, args.runner, args.workers, args.dask_address)
+    summary = flow(district_dir=args.district, target_date=target.isoformat(), out=args.out,
                       echo=not args.json)
     summary["wall_s"] = round(time.perf_counter() - t0, 1)
     if args.json:
