@@ -10,7 +10,6 @@ from __future__ import annotations
 import datetime as dt
 import json
 import logging
-import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +19,7 @@ from prefect import flow, get_run_logger, task
 from prefect.task_runners import ProcessPoolTaskRunner
 
 from flows.caching import STAGE_CACHE
+from flows.runners import simulation_slot
 from pipeline import runfolder as rf
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
@@ -33,8 +33,6 @@ from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 
 STAGES = ("load", "forecast", "demand", "plan", "validate", "report")
 REPAIRED_HISTORY = "history-repaired.parquet"   # the checked history the forecast was trained on
-# libsumo holds one simulation per process: under a thread pool the simulation tasks take turns.
-_LIBSUMO = threading.Lock()
 # Worth a retry: a SUMO crash, a model server timeout. Data and config errors are not.
 TRANSIENT_RETRIES = 2
 RETRY_DELAY_S = 5
@@ -151,7 +149,7 @@ def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int
     from planner.rollout import run_rollout
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    with _LIBSUMO:
+    with simulation_slot():
         res = run_rollout(network, Path(routes), begin_s, end_s, _policy(district), seed, period=period)
     return {"period": period, "begin_s": begin_s, "end_s": end_s, "green_s": res.green_s,
             "decisions": res.decisions, "fallbacks": res.fallbacks, "policy": res.policy_identity,
@@ -166,7 +164,7 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
     district = load_district(district_dir)
     network = load_network(district.network_file)
     begin, end = (minutes(t) * 60 for t in district.planning.validation_span)
-    with _LIBSUMO:
+    with simulation_slot():
         res = run_fixed_time(network, Path(routes), [Path(additional)], begin, end, seed)
     return res.to_rows(variant=variant, demand=demand, seed=seed)
 

@@ -8,12 +8,19 @@ are shared by every process (a pool worker, a Dask worker) that writes to that r
 from __future__ import annotations
 
 import os
+import threading
 from pathlib import Path
 from typing import Any, Literal
 
 RunnerKind = Literal["threads", "processes", "dask"]
 RUNNER_KINDS: tuple[str, ...] = ("threads", "processes", "dask")
 RESULTS_DIR = ".prefect-results"
+_LIBSUMO = threading.Lock()
+
+
+def simulation_slot() -> threading.Lock:
+    """libsumo holds one simulation per process: under a thread pool, simulation tasks take turns."""
+    return _LIBSUMO
 
 
 def default_workers() -> int:
