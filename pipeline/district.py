@@ -41,6 +41,7 @@ class PlanningSettings:
     history_days: int = 30
     demand_levels: tuple[str, ...] = ("p50", "p90")   # forecast quantiles the plan is validated on
     validation_span: tuple[str, str] = ("00:00", "24:00")  # local hours simulated in validation
+    refine_budget_runs: int = 40          # SUMO runs the plan refinement may spend (0: no refinement)
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ WEBSTER = "webster"
 WEBSTER_OFFSETS = "webster+offsets"
 DISTILLED = "policy-distilled"
 DISTILLED_OFFSETS = "policy-distilled+offsets"
+FLOW_RATIO = "flow-ratio"
 
 
 def design_vehicles(routes: Path, begin_s: int, end_s: int, out: Path) -> Path:
@@ -147,11 +148,13 @@ def build_candidates(network: Network, district: District, forecast: pd.DataFram
                        inputs=inputs, policy=policy, work_dir=work_dir)
     out = {WEBSTER: web, WEBSTER_OFFSETS: with_offsets(web, network, district, forecast, target_date,
                                                        WEBSTER_OFFSETS)}
+    # without policy greens the synthesis splits by critical flow ratios alone: say so in the name
+    name = DISTILLED if green_by_period else FLOW_RATIO
     distilled = distill_plan(network, district, forecast, target_date, periods, green_by_period,
-                             inputs=inputs, policy=policy, name=DISTILLED)
-    out[DISTILLED] = distilled
-    out[DISTILLED_OFFSETS] = with_offsets(distilled, network, district, forecast, target_date,
-                                          DISTILLED_OFFSETS)
+                             inputs=inputs, policy=policy, name=name)
+    out[name] = distilled
+    out[f"{name}+offsets"] = with_offsets(distilled, network, district, forecast, target_date,
+                                          f"{name}+offsets")
     for plan in out.values():
         assert_safe(plan, network, district)
     return out

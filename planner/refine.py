@@ -1,0 +1,184 @@
+"""SUMO-in-the-loop refinement of a plan: a small pattern search over cycle and splits per period.
+
+Each period is judged on its own design hour (with a warm-up), so a change to one period is
+measured where it matters and periods are searched side by side in parallel processes. A
+period's state is four numbers applied to the starting plan's programs: cycle change, green
+moved from the cross street to the arterial, green moved from throughs to lefts, and the
+progression speed of the green wave (when the plan is coordinated). Each round tries one step
+up and down in every direction for the periods with the most total delay, keeps the best move
+that lowers mean delay without raising the worst queue, and halves the steps of a period where
+nothing helps. The budget counts SUMO runs.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.district import District
+from pipeline.network import Network
+from pipeline.plan import IntersectionPlan, PeriodProgram, Plan, minutes
+from pipeline.sumo.programs import plan_to_additional
+from planner.distill import design_hour
+from planner.offsets import coordinate_period
+from planner.selection import MapFn, SimJob, parallel_map, scratch_dir, simulate_job
+from planner.synthesis import design_flows, greens_of, program_from_greens
+
+WARMUP_S = 600
+MIN_GAIN = 0.005            # a move must cut mean delay by this share to be kept
+QUEUE_SLACK = 0.10          # and may not raise the period's worst queue by more than this share
+MIN_SHARE_OF_DELAY = 0.05   # periods with less of the day's total delay are left as they are
+
+
+@dataclass(frozen=True)
+class Knobs:
+    """What the search changes in one period, relative to the starting plan."""
+
+    cycle_s: int = 0
+    arterial_s: int = 0     # green moved from NTST to ETWT
+    left_s: int = 0         # green moved from each through phase to its left phase
+    speed: float = 1.0      # progression speed factor of the green wave
+
+
+@dataclass(frozen=True)
+class Steps:
+    cycle_s: int = 10
+    arterial_s: int = 4
+    left_s: int = 2
+    speed: float = 0.1
+
+    def halved(self) -> "Steps":
+        return Steps(max(self.cycle_s // 2, 5), max(self.arterial_s // 2, 2), max(self.left_s // 2, 1),
+                     max(self.speed / 2, 0.05))
+
+    @property
+    def finest(self) -> bool:
+        return self == self.halved()
+
+
+def moves(k: Knobs, s: Steps, coordinated: bool) -> list[Knobs]:
+    """One step up and down along every direction of the search."""
+    out = [replace(k, cycle_s=k.cycle_s + s.cycle_s), replace(k, cycle_s=k.cycle_s - s.cycle_s),
+           replace(k, arterial_s=k.arterial_s + s.arterial_s), replace(k, arterial_s=k.arterial_s - s.arterial_s),
+           replace(k, left_s=k.left_s + s.left_s), replace(k, left_s=k.left_s - s.left_s)]
+    if coordinated:
+        out += [replace(k, speed=round(k.speed + s.speed, 3)), replace(k, speed=round(k.speed - s.speed, 3))]
+    return out
+
+
+def apply_knobs(programs: dict[str, PeriodProgram], k: Knobs, network: Network, district: District,
+                flows: dict[str, tuple[float, float]], coordinated: bool) -> dict[str, PeriodProgram]:
+    """One period's programs with the knobs turned, rebuilt within the constraints."""
+    out = {}
+    for iid, prog in programs.items():
+        g = {p: float(v) for p, v in greens_of(prog).items()}
+        g["ETWT"] += k.arterial_s
+        g["NTST"] -= k.arterial_s
+        for through, left in (("ETWT", "ELWL"), ("NTST", "NLSL")):
+            g[through] -= k.left_s
+            g[left] += k.left_s
+        cycle = min(max(prog.cycle_s + k.cycle_s, district.signal.min_cycle_s), district.signal.max_cycle_s)
+        out[iid] = program_from_greens(network.intersections[iid], prog.start, prog.end, g, district.signal,
+                                       cycle_s=cycle, offset_s=prog.offset_s)
+    if coordinated:
+        out = coordinate_period(network, out, district.signal, flows, speed_factor=k.speed)
+    return out
+
+
+def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
+           routes_p50: Path, *, budget_runs: int | None = None, seeds: tuple[int, ...] | None = None,
+           coordinated: bool = True, map_fn: MapFn | None = None, work_dir: Path | None = None,
+           name: str = "refined") -> tuple[Plan, list[dict]]:
+    """The plan after a budgeted search, and every evaluation made (period, knobs, metrics)."""
+    budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
+    seeds = tuple(seeds or district.planning.seeds[:1])
+    work = Path(work_dir) if work_dir else scratch_dir("signalplan-refine-")
+    work.mkdir(parents=True, exist_ok=True)
+    midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
+    base = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
+    n_periods = len(next(iter(base.values())))
+    period_programs = [{i: ps[k] for i, ps in base.items()} for k in range(n_periods)]
+    windows, flows = [], []
+    for progs in period_programs:
+        p0 = next(iter(progs.values()))
+        b, e = design_hour(forecast, p0.start, p0.end, midnight)
+        windows.append((max(0, b - WARMUP_S), e))
+        fl = {}
+        for iid in progs:
+            vph = design_flows(forecast, iid, minutes(p0.start) * 60, minutes(p0.end) * 60, midnight).vph
+            fl[iid] = (vph.get(("W", "T"), 0.0), vph.get(("E", "T"), 0.0))
+        flows.append(fl)
+    history: list[dict] = []
+    counter = iter(range(10 ** 9))
+
+    def run_batch(trials: list[tuple[int, Knobs]]) -> list[tuple[float, float, float]]:
+        jobs = []
+        for k, knobs in trials:
+            progs = apply_knobs(period_programs[k], knobs, network, district, flows[k], coordinated)
+            trial = _with_period(plan, k, progs, name)
+            add = plan_to_additional(trial, network, work / f"trial-{next(counter)}.add.xml")
+            for seed in seeds:
+                jobs.append(SimJob(str(network.path), str(routes_p50), (str(add),), *windows[k], seed, {}))
+        rows = [n for n, _ in parallel_map(simulate_job, jobs, map_fn)]
+        out = []
+        for t, (k, knobs) in enumerate(trials):
+            mine = rows[t * len(seeds):(t + 1) * len(seeds)]
+            delay = sum(r["mean_delay_s"] for r in mine) / len(mine)
+            queue = sum(r["queue_max_veh"] for r in mine) / len(mine)
+            vehicles = sum(r["vehicles_loaded"] for r in mine) / len(mine)
+            history.append({"period": f"{period_programs[k][next(iter(base))].start}", "knobs": knobs.__dict__,
+                            "mean_delay_s": delay, "queue_max_veh": queue, "vehicles": vehicles})
+            out.append((delay, queue, vehicles))
+        return out
+
+    per_trial = len(seeds)
+    if budget < n_periods * per_trial:
+        return plan, history
+    best = [Knobs() for _ in range(n_periods)]
+    scores = run_batch([(k, best[k]) for k in range(n_periods)])
+    budget -= n_periods * per_trial
+    total = sum(d * v for d, _, v in scores) or 1.0
+    steps = [Steps() for _ in range(n_periods)]
+    active = sorted((k for k in range(n_periods) if scores[k][0] * scores[k][2] / total >= MIN_SHARE_OF_DELAY),
+                    key=lambda k: -scores[k][0] * scores[k][2])
+    while active and budget >= per_trial:
+        trials = []
+        for k in active:
+            for m in moves(best[k], steps[k], coordinated):
+                if budget >= per_trial * (len(trials) + 1):
+                    trials.append((k, m))
+        if not trials:
+            break
+        budget -= per_trial * len(trials)
+        results = run_batch(trials)
+        for k in list(active):
+            mine = [(r, m) for (kk, m), r in zip(trials, results) if kk == k]
+            d0, q0, _ = scores[k]
+            good = [(r, m) for r, m in mine if r[0] < d0 * (1 - MIN_GAIN) and r[1] <= q0 * (1 + QUEUE_SLACK)]
+            if good:
+                r, m = min(good, key=lambda x: x[0][0])
+                best[k], scores[k] = m, r
+            elif steps[k].finest:
+                active.remove(k)
+            else:
+                steps[k] = steps[k].halved()
+    final = plan
+    for k in range(n_periods):
+        final = _with_period(final, k, apply_knobs(period_programs[k], best[k], network, district, flows[k],
+                                                   coordinated), name)
+    notes = (*plan.notes, f"refined in SUMO from {plan.name}: {len(history)} evaluations of period design hours")
+    return replace(final, name=name, notes=notes), history
+
+
+def _with_period(plan: Plan, k: int, programs: dict[str, PeriodProgram], name: str) -> Plan:
+    """The plan with period k of every intersection replaced."""
+    inters = []
+    for ip in plan.intersections:
+        periods = list(ip.periods)
+        if ip.intersection_id in programs:
+            periods[k] = programs[ip.intersection_id]
+        inters.append(IntersectionPlan(ip.intersection_id, tuple(periods)))
+    return replace(plan, name=name, intersections=tuple(inters))
