@@ -1,0 +1,86 @@
+"""A nightly run killed after the forecast and started again does not retrain: the forecast is a cache hit.
+
+The flow runs as `signalplan nightly` in a subprocess (ephemeral Prefect, its own PREFECT_HOME).
+It is killed once the forecast task's result is in the result storage under the runs root; the
+rerun lands in the same run folder, reports the load and forecast tasks Cached, leaves
+forecast.parquet untouched and completes the plan.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from pipeline import runfolder as rf
+from pipeline.district import SAMPLE_DISTRICT
+
+pytestmark = pytest.mark.slow
+
+BIN = Path(sys.executable).parent
+SHORT = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
+         'period_boundaries = ["12:00"]\n')
+
+
+def nightly_cmd(district: Path, out: Path) -> list[str]:
+    return [str(BIN / "signalplan"), "nightly", "--district", str(district), "--out", str(out),
+            "--runner", "processes", "--workers", "2"]
+
+
+def env_for(home: Path) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PREFECT_")}
+    env.update(PREFECT_HOME=str(home), PREFECT_SERVER_ANALYTICS_ENABLED="false", DO_NOT_TRACK="1",
+               PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS="180", PREFECT_LOGGING_LEVEL="INFO")
+    return env
+
+
+def test_killed_run_resumes_without_retraining(tmp_path):
+    district = tmp_path / "district"
+    shutil.copytree(SAMPLE_DISTRICT, district)
+    cfg = district / "district.toml"
+    cfg.write_text(cfg.read_text().replace("[planning]\n", SHORT))
+    out, home = tmp_path / "runs", tmp_path / "prefect-home"
+    results = out / ".prefect-results"
+
+    first_log = open(tmp_path / "first.log", "w")
+    first = subprocess.Popen(nightly_cmd(district, out), env=env_for(home), stdout=first_log,
+                             stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 900
+        while True:
+            forecasts = list(out.glob("sample/*/*/forecast.parquet"))
+            # two stored results: the load task's and the forecast task's (written after it returns)
+            stored = [p for p in results.glob("*") if p.is_file()] if results.is_dir() else []
+            if forecasts and len(stored) >= 2:
+                break
+            assert first.poll() is None, (tmp_path / "first.log").read_text()[-3000:]
+            assert time.monotonic() < deadline, "the first run did not reach the forecast in 900 s"
+            time.sleep(0.5)
+    finally:
+        if first.poll() is None:
+            os.killpg(first.pid, signal.SIGKILL)   # as a crash or a lost machine would
+        first.wait(30)
+        first_log.close()
+    assert not list(out.glob("sample/*/*/plan.json")), "the first run got past the forecast before the kill"
+    forecast = forecasts[0]
+    mtime = forecast.stat().st_mtime_ns
+
+    second = subprocess.run(nightly_cmd(district, out), env=env_for(home), capture_output=True, text=True,
+                            timeout=1500)
+    log = second.stdout + second.stderr
+    assert second.returncode == 0, log[-4000:]
+    assert re.search(r"forecast-\w+'? - Finished in state Cached", log), log[-4000:]
+    assert re.search(r"load-and-check-history-\w+'? - Finished in state Cached", log), log[-4000:]
+    assert forecast.stat().st_mtime_ns == mtime, "the forecast was recomputed"
+    run = forecast.parent
+    assert [p.name for p in out.glob("sample/*/*")] == [run.name]
+    summary = rf.read_json(run / rf.SUMMARY)
+    assert summary["plan_id"] == rf.read_json(run / rf.PLAN)["plan_id"]
+    assert (run / rf.REPORT).is_file()

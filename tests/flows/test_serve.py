@@ -1,0 +1,152 @@
+"""`signalplan serve` for real: a loopback Prefect server, the served deployments, a run triggered by the CLI.
+
+The test starts `prefect server start` on a free 127.0.0.1 port with its own PREFECT_HOME, serves
+a short copy of the sample district, triggers the nightly with `prefect deployment run`, waits
+for the run to complete and reads its artifacts back from the server's REST API.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from pipeline.district import SAMPLE_DISTRICT
+
+pytestmark = pytest.mark.slow
+
+BIN = Path(sys.executable).parent
+SHORT = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
+         'period_boundaries = ["12:00"]\n')
+
+
+def short_district(dst: Path) -> Path:
+    """A copy of the sample that validates half an hour at P50 with two periods: minutes, not hours."""
+    shutil.copytree(SAMPLE_DISTRICT, dst)
+    cfg = dst / "district.toml"
+    cfg.write_text(cfg.read_text().replace("[planning]\n", SHORT))
+    return dst
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def offline_env(home: Path, api_url: str | None = None) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PREFECT_")}
+    env.update(PREFECT_HOME=str(home), PREFECT_SERVER_ANALYTICS_ENABLED="false", DO_NOT_TRACK="1",
+               PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS="120")
+    if api_url:
+        env["PREFECT_API_URL"] = api_url
+    return env
+
+
+def stop(proc: subprocess.Popen, timeout_s: float = 30) -> None:
+    """SIGTERM to the process group the test started (server or serve and their children), then kill."""
+    if proc.poll() is not None:
+        return
+    os.killpg(proc.pid, signal.SIGTERM)
+    try:
+        proc.wait(timeout_s)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(10)
+
+
+@pytest.fixture
+def loopback_server(tmp_path):
+    """A Prefect server on 127.0.0.1 with a fresh database; yields its API URL and PREFECT_HOME."""
+    home = tmp_path / "prefect-home"
+    port = free_port()
+    api = f"http://127.0.0.1:{port}/api"
+    log = open(tmp_path / "server.log", "w")
+    proc = subprocess.Popen([str(BIN / "prefect"), "server", "start", "--host", "127.0.0.1", "--port", str(port),
+                             "--analytics-off"], env=offline_env(home), stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    try:
+        deadline = time.monotonic() + 180
+        while True:
+            try:
+                if httpx.get(f"{api}/health", timeout=5).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            assert proc.poll() is None, (tmp_path / "server.log").read_text()[-3000:]
+            assert time.monotonic() < deadline, "Prefect server did not start in 180 s"
+            time.sleep(1)
+        yield api, home
+    finally:
+        stop(proc)
+        log.close()
+
+
+def wait_for(predicate, timeout_s: float, what: str, every_s: float = 2.0):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(every_s)
+    raise AssertionError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+
+
+def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_path):
+    api, home = loopback_server
+    district = short_district(tmp_path / "district")
+    env = offline_env(home, api)
+    serve_log = open(tmp_path / "serve.log", "w")
+    served = subprocess.Popen([str(BIN / "signalplan"), "serve", "--district", str(district),
+                               "--out", str(tmp_path / "runs"), "--workers", "2"],
+                              env=env, stdout=serve_log, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        def deployment():
+            assert served.poll() is None, (tmp_path / "serve.log").read_text()[-3000:]
+            r = httpx.get(f"{api}/deployments/name/nightly-plan/sample", timeout=10)
+            return r.json() if r.status_code == 200 else None
+        dep = wait_for(deployment, 120, "the served nightly deployment")
+        schedules = dep["schedules"]
+        assert len(schedules) == 1
+        assert schedules[0]["schedule"]["cron"] == "30 1 * * *"
+        assert schedules[0]["schedule"]["timezone"] == "Asia/Shanghai"
+        try:
+            import flows.incident  # noqa: F401
+            assert httpx.get(f"{api}/deployments/name/incident/sample", timeout=10).status_code == 200
+        except ImportError:
+            assert "incident flow not served" in (tmp_path / "serve.log").read_text()
+
+        out = subprocess.run([str(BIN / "prefect"), "deployment", "run", "nightly-plan/sample",
+                              "-p", 'target_date="2026-10-19"'], env=env, capture_output=True, text=True,
+                             timeout=120)
+        assert out.returncode == 0, out.stdout + out.stderr
+        flow_run_id = re.search(r"UUID:\s*([0-9a-f-]{36})", out.stdout).group(1)
+
+        def finished():
+            state = httpx.get(f"{api}/flow_runs/{flow_run_id}", timeout=10).json()["state"]
+            return state if state["type"] in ("COMPLETED", "FAILED", "CRASHED", "CANCELLED") else None
+        state = wait_for(finished, 1500, "the triggered nightly run", every_s=5)
+        assert state["type"] == "COMPLETED", (tmp_path / "serve.log").read_text()[-4000:]
+
+        arts = httpx.post(f"{api}/artifacts/filter", timeout=10,
+                          json={"artifacts": {"flow_run_id": {"any_": [flow_run_id]}}}).json()
+        by_type = {a["type"]: a for a in arts}
+        assert set(by_type) == {"link", "table", "markdown"}
+        assert "report.html" in by_type["link"]["data"]
+        assert "mean delay" in str(by_type["table"]["data"]) and "incumbent" in str(by_type["table"]["data"])
+        assert "ecommended" in by_type["markdown"]["data"]
+        assert {a["key"] for a in arts} == {"sample-report", "sample-metrics", "sample-verdict"}
+        runs = list((tmp_path / "runs" / "sample" / "2026-10-19").iterdir())
+        assert len(runs) == 1 and (runs[0] / "report.html").is_file()
+    finally:
+        stop(served)
+        serve_log.close()
