@@ -72,7 +72,9 @@ def run_cycle_adaptation(network: Network, district: District, vehicles: Path, b
         "-y", str(sig.yellow_s), "-a", str(len(PHASES) * sig.all_red_s),
         "-l", str(sig.yellow_s + sig.all_red_s), "-g", str(sig.min_green_s),
         "--min-cycle", str(sig.min_cycle_s), "--max-cycle", str(sig.max_cycle_s), "-R",
-        "-H", f"{3600 / sig.saturation_flow_vphpl:.3f}", "-p", WEBSTER])
+        "-H", f"{3600 / sig.saturation_flow_vphpl:.3f}", "-p", WEBSTER,
+        # junctions the planner cannot handle keep their programs; the tool may even fail on them
+        "--skip", ",".join(sorted(network.skipped)) or "none"])
     phases: dict[str, list[tuple[str, int]]] = {}
     for tl in ET.parse(out).getroot().iter("tlLogic"):
         phases[tl.get("id")] = [(ph.get("state"), int(float(ph.get("duration"))))
