@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import threading
 from pathlib import Path
 from typing import Sequence
@@ -15,7 +16,7 @@ class TransformersGenerator:
     """Batched generation with transformers; a `.gguf` path is loaded with `gguf_file=` (dequantised)."""
 
     def __init__(self, model: Path, sampling: Sampling = Sampling(), batch_size: int = 8,
-                 dtype: str = "bfloat16", gguf_file: str | None = None):
+                 dtype: str | None = None, gguf_file: str | None = None, threads: int | None = None):
         model = Path(model)
         if not model.exists():
             raise UserError(f"{model}: model not found (a local HF folder or a .gguf file is expected; "
@@ -30,6 +31,9 @@ class TransformersGenerator:
             folder, gguf_file = model.parent, model.name
         else:
             folder = model
+        # GGUF weights stay packed and compute in float32; a plain folder runs fastest in bfloat16.
+        dtype = dtype or ("float32" if gguf_file else "bfloat16")
+        torch.set_num_threads(threads or cpu_threads())
         kw = {"gguf_file": gguf_file} if gguf_file else {}
         self.path, self.sampling, self.batch_size = model, sampling, batch_size
         self._torch = torch
@@ -40,7 +44,7 @@ class TransformersGenerator:
         self.model = AutoModelForCausalLM.from_pretrained(folder, dtype=getattr(torch, dtype), **kw)
         self.model.eval()
         self._lock = threading.Lock()
-        self._identity = model_identity(model, "transformers", sampling, dtype=dtype,
+        self._identity = model_identity(model, "transformers", sampling, dtype=dtype, gguf=bool(gguf_file),
                                         transformers=__import__("transformers").__version__)
 
     def identity(self) -> dict:
@@ -74,3 +78,13 @@ class TransformersGenerator:
             gens.append(Generation(tok.decode(row[:n], skip_special_tokens=True), n,
                                    "stop" if n < len(row) else "length"))
         return gens
+
+
+def cpu_threads() -> int:
+    """Threads for torch: the idle cores. OpenMP threads that must share a busy core spin and
+    collapse generation speed (measured: 0.3 tokens/s with 2 threads, 7 with 1, on 2 loaded cores)."""
+    env = os.environ.get("SIGNALPLAN_TORCH_THREADS")
+    if env:
+        return max(1, int(env))
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(cores, cores - int(os.getloadavg()[0])))

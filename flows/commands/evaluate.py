@@ -1,0 +1,91 @@
+"""`signalplan evaluate`: FixedTime / MaxPressure / LLM policies compared in SUMO on any network and demand."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from pipeline.errors import UserError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "evaluate", help="compare signal-control policies in closed-loop SUMO runs",
+        description="Drive every four-leg signal of a SUMO network with each policy (15 s green, 3 s "
+                    "yellow, 2 s all-red) and report ATT, AWT, delay and fallbacks.")
+    p.add_argument("--net", required=True, type=Path, help="SUMO .net.xml")
+    p.add_argument("--routes", required=True, type=Path, help="SUMO route file (demand)")
+    p.add_argument("--policy", default="fixed-time,max-pressure",
+                   help="comma-separated: fixed-time, max-pressure, llm (default: fixed-time,max-pressure)")
+    p.add_argument("--backend", choices=("transformers", "vllm", "openai"), help="backend of the llm policy")
+    p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
+    p.add_argument("--server", default="http://127.0.0.1:8000/v1", help="OpenAI-compatible server (openai backend)")
+    p.add_argument("--timeout", type=float, default=120.0, help="seconds to wait for the LLM server")
+    p.add_argument("--max-new-tokens", type=int, default=512)
+    p.add_argument("--temperature", type=float, default=0.0)
+    p.add_argument("--begin", type=int, default=0)
+    p.add_argument("--end", type=int, default=3600)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--decisions", type=Path, help="write every decision as JSON lines to this file")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from pipeline.network import load_network
+    from planner.policies.llm import Sampling
+    from planner.policies.registry import POLICIES, make_policy
+    from planner.rollout import run_rollout
+
+    names = [n.strip() for n in args.policy.split(",") if n.strip()]
+    for n in names:
+        if n not in POLICIES:
+            raise UserError(f"unknown policy {n!r}; expected one of {', '.join(POLICIES)}")
+    if not args.routes.is_file():
+        raise UserError(f"{args.routes}: route file not found")
+    if args.end <= args.begin:
+        raise UserError(f"--end ({args.end}) must be after --begin ({args.begin})")
+    network = load_network(args.net)
+    if not network.intersections:
+        raise UserError(f"{args.net}: no four-leg signalised intersection to control: "
+                        + "; ".join(f"{k}: {v}" for k, v in sorted(network.skipped.items())))
+    sampling = Sampling(max_new_tokens=args.max_new_tokens, temperature=args.temperature, seed=args.seed)
+    rows, log = [], None
+    if args.decisions:
+        args.decisions.parent.mkdir(parents=True, exist_ok=True)
+        log = open(args.decisions, "w")
+    try:
+        for name in names:
+            policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout)
+            r = run_rollout(network, args.routes, args.begin, args.end, policy, args.seed)
+            if log:
+                for d in r.decisions:
+                    log.write(json.dumps(d) + "\n")
+            m = r.metrics.network
+            ident = r.policy_identity
+            rows.append({"policy": name, "model": ident.get("model"), "backend": ident.get("backend"),
+                         "att_s": r.att_s, "awt_s": r.awt_s, "delay_s": m.mean_delay_s,
+                         "throughput": m.throughput_veh, "unfinished": m.unfinished, "teleports": m.teleports,
+                         "decisions": len(r.decisions), "fallbacks": r.fallbacks, "identity": ident})
+            close = getattr(getattr(policy, "generator", None), "close", None)
+            if close:
+                close()
+    finally:
+        if log:
+            log.close()
+    if args.json:
+        json.dump({"net": str(args.net), "routes": str(args.routes), "begin": args.begin, "end": args.end,
+                   "seed": args.seed, "skipped": network.skipped, "results": rows}, sys.stdout, indent=2)
+        print()
+        return 0
+    print(f"{args.net.name}: {len(network.intersections)} signals, {args.begin}-{args.end} s, seed {args.seed}"
+          + (f"; not controlled: {', '.join(sorted(network.skipped))}" if network.skipped else ""))
+    print(f"{'policy':<14}{'model':<24}{'ATT s':>8}{'AWT s':>8}{'delay s':>9}{'through':>9}{'unfin':>7}"
+          f"{'decisions':>10}{'fallbacks':>10}")
+    for r in rows:
+        model = str(r["model"] or "-")[:23]
+        print(f"{r['policy']:<14}{model:<24}{r['att_s']:>8.1f}{r['awt_s']:>8.1f}{r['delay_s']:>9.1f}"
+              f"{r['throughput']:>9}{r['unfinished']:>7}{r['decisions']:>10}{r['fallbacks']:>10}")
+    return 0
