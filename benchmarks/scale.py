@@ -8,8 +8,8 @@ the incumbent programs over a short span of the morning):
 
 - plain:     the same plain functions called one after another, no Prefect;
 - flow/1:    the Prefect flow on a one-thread task runner (plain vs flow/1 is Prefect's overhead);
-- dask/1, dask/2: the flow on a local Dask cluster of 1 and 2 single-threaded worker processes
-  (cluster start included: it is paid on every nightly run).
+- dask/1, dask/2: the flow on a running local Dask cluster of 1 and 2 single-threaded worker
+  processes, reached by address as a production cluster is (cluster start printed apart).
 
 It prints wall seconds, cost per signal (worker-seconds per signal), the 1 -> 2 worker scaling
 efficiency, and the cost at each size relative to the smallest (goal: at most 1.2x). Region
@@ -52,7 +52,8 @@ def _warm(district_dir: Path, max_signals: int, cache: Path) -> float:
     return time.perf_counter() - t0
 
 
-def bench_size(district_dir: Path, day: dt.date, begin: str, end: str, max_signals: int, out: Path) -> dict:
+def bench_size(district_dir: Path, day: dt.date, begin: str, end: str, max_signals: int, out: Path,
+               clusters: dict) -> dict:
     from prefect.task_runners import ThreadPoolTaskRunner
 
     from flows.regional import region_run, regional_simulation, regions_of
@@ -73,7 +74,8 @@ def bench_size(district_dir: Path, day: dt.date, begin: str, end: str, max_signa
     args = dict(district_dir=str(district_dir), day=day.isoformat(), begin=begin, end=end,
                 max_signals=max_signals, out=str(out))
     runs = {"flow1": ThreadPoolTaskRunner(max_workers=1),
-            "dask1": make_task_runner("dask", workers=1), "dask2": make_task_runner("dask", workers=2)}
+            "dask1": make_task_runner("dask", dask_address=clusters[1].scheduler_address),
+            "dask2": make_task_runner("dask", dask_address=clusters[2].scheduler_address)}
     for name, runner in runs.items():
         t0 = time.perf_counter()
         res = regional_simulation.with_options(task_runner=runner)(**args)
@@ -103,10 +105,23 @@ def main() -> None:
     begin = "07:00"
     end = f"{7 + args.span_min // 60:02d}:{args.span_min % 60:02d}"
     args.work.mkdir(parents=True, exist_ok=True)
+    # Long-lived clusters, as with --dask-address: their start-up is paid once, not per size.
+    from distributed import LocalCluster
+    clusters, start_s = {}, {}
+    for n in (1, 2):
+        t0 = time.perf_counter()
+        clusters[n] = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                   dashboard_address=None)
+        start_s[n] = time.perf_counter() - t0
+    # The first flow run of a process starts Prefect's ephemeral server: warm it before timing.
+    t0 = time.perf_counter()
+    _warm_prefect()
+    print(f"one-off: ephemeral Prefect server {time.perf_counter() - t0:.1f} s, Dask LocalCluster start "
+          f"{start_s[1]:.1f} s (1 worker), {start_s[2]:.1f} s (2 workers)", flush=True)
     rows = []
     for size in args.sizes:
         district = _build(size, args.work)
-        row = bench_size(district, START, begin, end, args.max_signals, args.work / f"out-{size}")
+        row = bench_size(district, START, begin, end, args.max_signals, args.work / f"out-{size}", clusters)
         rows.append(row)
         print(f"{row['signals']:>4} signals {row['regions']:>2} regions: plain {row['plain_s']:6.1f} s, "
               f"flow/1 {row['flow1_s']:6.1f} s, dask/1 {row['dask1_s']:6.1f} s, dask/2 {row['dask2_s']:6.1f} s "
@@ -123,6 +138,17 @@ def main() -> None:
               f"{r['prefect_overhead_s']:>+9.1f}")
     if args.json:
         args.json.write_text(json.dumps(rows, indent=1))
+    for c in clusters.values():
+        c.close()
+
+
+def _warm_prefect() -> None:
+    from prefect import flow
+
+    @flow(name="warm-up")
+    def warm_up() -> int:
+        return 1
+    warm_up()
 
 
 if __name__ == "__main__":
