@@ -50,22 +50,21 @@ class Generator(Protocol):
     def identity(self) -> dict: ...
 
 
-def answer_regex(recipients: Sequence[str], max_new_tokens: int) -> str:
+MAX_THINK_CHARS = 800   # a bounded repetition is compiled into states: longer costs seconds per engine
+
+
+def answer_regex(max_new_tokens: int, with_message: bool = True) -> str:
     """The answer format as a regex, for constrained decoding: think text, one legal phase, an optional message.
 
-    The think text is bounded in characters so that the answer closes within the token budget.
+    The think text is bounded in characters so that the answer closes within the token budget. The
+    pattern is the same for every intersection (a message's address is checked when it is parsed),
+    so the engine compiles it once.
     """
-    think = max(16, 2 * (max_new_tokens - 48))
+    think = min(MAX_THINK_CHARS, max(16, 2 * (max_new_tokens - 48)))
     rx = r"<think>[^<>\\]{1,%d}</think>\n?\\boxed\{(%s)\}" % (think, "|".join(PHASES))
-    if recipients:
-        to = "|".join([*(_re_escape(r) for r in recipients), "all"])
-        rx += r'(\n<message to="(%s)">[^<>\\\n]{1,%d}</message>)?' % (to, min(MAX_MESSAGE_CHARS, 200))
+    if with_message:
+        rx += r'(\n<message to="[A-Za-z0-9_.:#-]{1,64}">[^<>\\\n]{1,%d}</message>)?' % min(MAX_MESSAGE_CHARS, 200)
     return rx
-
-
-def _re_escape(s: str) -> str:
-    import re
-    return re.escape(s)
 
 
 def model_identity(path: Path, backend: str, sampling: Sampling, **extra) -> dict:

@@ -27,6 +27,8 @@ class VllmEngine:
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
         os.environ.setdefault("VLLM_NO_USAGE_STATS", "1")
         os.environ.setdefault("DO_NOT_TRACK", "1")
+        # The answer regex (bounded think text) takes seconds to compile on a busy CPU; once per engine.
+        os.environ.setdefault("VLLM_REGEX_COMPILATION_TIMEOUT_S", "300")
         import vllm
         self.version = vllm.__version__
         self.llm = vllm.LLM(model=model, dtype=dtype, max_model_len=max_model_len, seed=seed,

@@ -115,7 +115,7 @@ def test_vllm_serve_through_the_openai_backend():
     server = subprocess.Popen([*cmd, "serve", str(HF), "--host", "127.0.0.1", "--port", str(port),
                                "--max-model-len", "2048", "--enforce-eager", "--dtype", "bfloat16",
                                "--served-model-name", "SmolLM2-135M-Instruct"],
-                              env={**os.environ, "VLLM_CPU_KVCACHE_SPACE": "1", "HF_HUB_OFFLINE": "1",
+                              env={**os.environ, "VLLM_CPU_KVCACHE_SPACE": "1", "HF_HUB_OFFLINE": "1", "VLLM_REGEX_COMPILATION_TIMEOUT_S": "300",
                                    "VLLM_NO_USAGE_STATS": "1", "DO_NOT_TRACK": "1"},
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
