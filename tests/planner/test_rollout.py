@@ -64,3 +64,25 @@ def test_same_seed_same_decisions(network, routes):
     b = run_rollout(network, routes, 0, 300, MaxPressurePolicy(), seed=3)
     assert decisions_sha256(a) == decisions_sha256(b)
     assert a.att_s == b.att_s
+
+
+def test_evaluate_command_compares_policies(routes, capsys):
+    import json
+
+    from flows.cli import main
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "fixed-time,max-pressure",
+                 "--end", "300", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [r["policy"] for r in out["results"]] == ["fixed-time", "max-pressure"]
+    assert all(r["att_s"] > 0 and r["fallbacks"] == 0 for r in out["results"])
+
+
+def test_evaluate_command_clear_errors(routes, capsys, tmp_path):
+    from flows.cli import main
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "llm",
+                 "--backend", "transformers", "--model", str(tmp_path / "missing")]) == 2
+    assert "model not found" in capsys.readouterr().err
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "llm", "--backend", "openai",
+                 "--server", "http://127.0.0.1:9/v1", "--timeout", "2"]) == 2
+    assert "no OpenAI-compatible LLM server answers" in capsys.readouterr().err
+    assert main(["evaluate", "--net", str(tmp_path / "none.net.xml"), "--routes", str(routes)]) == 2
