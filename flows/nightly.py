@@ -31,6 +31,7 @@ from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_cou
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 
+LOG = logging.getLogger("signalplan.nightly")
 STAGES = ("load", "forecast", "demand", "plan", "validate", "report")
 REPAIRED_HISTORY = "history-repaired.parquet"   # the checked history the forecast was trained on
 # Worth a retry: a SUMO crash, a model server timeout. Data and config errors are not.
@@ -53,6 +54,7 @@ class StageClock:
 
     def stop(self, stage: str, detail: str = "") -> None:
         self.seconds[stage] = round(time.perf_counter() - self._t0, 2)
+        LOG.info("stage %s: %.1f s %s", stage, self.seconds[stage], detail)
         if self.echo:
             print(f" {self.seconds[stage]:.1f} s {detail}", flush=True)
 
@@ -303,4 +305,7 @@ def _log_to(path: Path) -> None:
     handler = logging.FileHandler(path)
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s %(message)s"))
     for name in ("prefect", "signalplan"):
-        logging.getLogger(name).addHandler(handler)
+        logger = logging.getLogger(name)
+        if not any(getattr(h, "baseFilename", None) == handler.baseFilename for h in logger.handlers):
+            logger.addHandler(handler)
+    logging.getLogger("signalplan").setLevel(logging.INFO)
