@@ -4,7 +4,9 @@ For each phase (ETWT, ELWL, NTST, NLSL) and each of its two directions, the lane
 are aggregated into one input (as in the deployment the paper describes) and counted as:
 *early queued* vehicles (speed < 0.1 m/s) and moving vehicles in segments 1-3 by distance d from
 the stop line on a lane of length L (d <= L/3, <= 2L/3, beyond). Right-turn-only lanes are left
-out: right turns are always allowed. Each phase also carries its max-pressure number: queued
+out: right turns are always allowed. The observed stretch is the whole approach back to the
+previous junction (the paper's lane is a road between intersections): where a turn-lane pocket
+splits the road, vehicles upstream of the pocket count for the movement their route takes next. Each phase also carries its max-pressure number: queued
 vehicles on its movements' incoming lanes minus those on their outgoing lanes.
 """
 
@@ -85,39 +87,78 @@ class Observer:
                 self._out[(app, mov)] = sorted({lk.to_lane for lk in intersection.links
                                                 if lk.approach == app and lk.movement == mov})
         self._length: dict[str, float] = {}
+        # Upstream edges of each approach (nearest first) and which movement each exit edge is.
+        self._upstream = {app: list(chain[1:]) for app, chain in intersection.approach_chains.items()}
+        self._movement_of = {app: {to: mov for (a, mov), to in intersection.exit_edges.items() if a == app}
+                             for app in intersection.approach_edges}
+        self._geometry: dict[str, tuple[float, list[tuple[str, float, float]]]] = {}
 
     def _lane_length(self, lane: str) -> float:
         if lane not in self._length:
             self._length[lane] = libsumo.lane.getLength(lane)
         return self._length[lane]
 
-    def _direction(self, lanes: list[str]) -> DirectionCounts:
+    def _approach_geometry(self, app: str) -> tuple[float, list[tuple[str, float, float]]]:
+        """Observed length of an approach, and its upstream edges as (edge, offset from stop line, length)."""
+        if app not in self._geometry:
+            offset = self._lane_length(f"{self.intersection.approach_edges[app]}_0")
+            edges = []
+            for e in self._upstream.get(app, []):
+                n = self._lane_length(f"{e}_0")
+                edges.append((e, offset, n))
+                offset += n
+            self._geometry[app] = (offset, edges)
+        return self._geometry[app]
+
+    def _upstream_vehicles(self, app: str) -> dict[str, list[tuple[float, bool]]]:
+        """Vehicles upstream of the stop-line edge by the movement they will make: (distance, halted)."""
+        out: dict[str, list[tuple[float, bool]]] = {"L": [], "T": []}
+        approach_edge = self.intersection.approach_edges[app]
+        for edge, offset, length in self._approach_geometry(app)[1]:
+            for veh in libsumo.edge.getLastStepVehicleIDs(edge):
+                route = libsumo.vehicle.getRoute(veh)
+                try:
+                    k = route.index(approach_edge, libsumo.vehicle.getRouteIndex(veh))
+                    mov = self._movement_of[app].get(route[k + 1])
+                except (ValueError, IndexError):
+                    continue   # ends before the junction, or leaves the chain
+                if mov in out:
+                    d = offset + length - libsumo.vehicle.getLanePosition(veh)
+                    out[mov].append((d, libsumo.vehicle.getSpeed(veh) < HALT_SPEED_MPS))
+        return out
+
+    def _direction(self, app: str, mov: str, upstream: list[tuple[float, bool]]) -> DirectionCounts:
+        total = self._approach_geometry(app)[0]
         q = s1 = s2 = s3 = 0
-        for lane in lanes:
+        vehicles = list(upstream)
+        for lane in self._in[(app, mov)]:
             length = self._lane_length(lane)
             for veh in libsumo.lane.getLastStepVehicleIDs(lane):
-                if libsumo.vehicle.getSpeed(veh) < HALT_SPEED_MPS:
-                    q += 1
-                    continue
-                d = length - libsumo.vehicle.getLanePosition(veh)
-                if d <= length / 3:
-                    s1 += 1
-                elif d <= 2 * length / 3:
-                    s2 += 1
-                else:
-                    s3 += 1
+                vehicles.append((length - libsumo.vehicle.getLanePosition(veh),
+                                 libsumo.vehicle.getSpeed(veh) < HALT_SPEED_MPS))
+        for d, halted in vehicles:
+            if halted:
+                q += 1
+            elif d <= total / 3:
+                s1 += 1
+            elif d <= 2 * total / 3:
+                s2 += 1
+            else:
+                s3 += 1
         return DirectionCounts(q, s1, s2, s3)
 
     def observe(self, time_s: float, current_phase: str | None = None, incident: str = "",
                 neighbours: tuple[str, ...] = ()) -> Observation:
         """The observation now; called between simulation steps."""
         halting = libsumo.lane.getLastStepHaltingNumber
+        upstream = {app: self._upstream_vehicles(app) for app in self.intersection.approach_edges}
         phases = {}
         for phase in PROMPT_PHASES:
             apps, mov = PHASE_MOVEMENTS[phase]
-            counts = tuple(self._direction(self._in[(a, mov)]) for a in apps)
-            pressure = sum(sum(halting(ln) for ln in self._in[(a, mov)])
-                           - sum(halting(ln) for ln in self._out[(a, mov)]) for a in apps)
+            counts = tuple(self._direction(a, mov, upstream[a][mov]) for a in apps)
+            # queued in (the whole approach, as observed) minus queued on the exit lanes
+            pressure = sum(c.early_queued for c in counts) - sum(
+                halting(ln) for a in apps for ln in self._out[(a, mov)])
             phases[phase] = PhaseObservation(phase, apps, counts, int(pressure))
         return Observation(self.intersection.id, float(time_s), phases, current_phase, incident,
                            neighbours)

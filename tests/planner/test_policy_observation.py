@@ -32,22 +32,37 @@ def routes(tmp_path_factory) -> Path:
     return out
 
 
-def test_observation_counts_every_vehicle_on_through_and_left_lanes(network, routes):
+def _heading(inter, app: str, mov: str) -> int:
+    """Vehicles on the approach's upstream edges whose route turns `mov` at this junction."""
+    exit_edge, n = inter.exit_edges[(app, mov)], 0
+    for e in inter.approach_chains[app][1:]:
+        for v in libsumo.edge.getLastStepVehicleIDs(e):
+            r = list(libsumo.vehicle.getRoute(v))
+            k = r.index(inter.approach_edges[app]) if inter.approach_edges[app] in r else -1
+            n += 0 <= k < len(r) - 1 and r[k + 1] == exit_edge
+    return n
+
+
+def test_observation_counts_every_vehicle_on_the_approach(network, routes):
     inter = network.intersections["B0"]
     obs_ = Observer(inter)
     with Simulation(network, routes, None, 0, 400, 1) as sim:
         libsumo.trafficlight.setRedYellowGreenState(inter.tls_id, inter.red_state())  # queues build
-        sim.step(150)
+        sim.step(200)
         obs = obs_.observe(sim.time_s, None)
+        upstream_seen = 0
         for phase, (apps, mov) in PHASE_MOVEMENTS.items():
             po = obs.phases[phase]
             assert po.directions == apps
             for app, counts in zip(apps, po.counts):
                 lanes = inter.movement_lanes(app, mov)
                 on_lanes = sum(libsumo.lane.getLastStepVehicleNumber(ln) for ln in lanes)
-                assert counts.early_queued + counts.segment_1 + counts.segment_2 + counts.segment_3 == on_lanes
-                assert counts.early_queued == sum(libsumo.lane.getLastStepHaltingNumber(ln) for ln in lanes)
-        assert sum(po.total("early_queued") for po in obs.phases.values()) > 0   # red for 150 s
+                up = _heading(inter, app, mov)
+                upstream_seen += up
+                assert counts.early_queued + counts.segment_1 + counts.segment_2 + counts.segment_3 == on_lanes + up
+                assert counts.early_queued >= sum(libsumo.lane.getLastStepHaltingNumber(ln) for ln in lanes)
+        assert upstream_seen > 0                       # the 62 m pockets alone would miss them
+        assert sum(po.total("early_queued") for po in obs.phases.values()) > 0   # red for 200 s
         assert max(po.pressure for po in obs.phases.values()) > 0
         assert obs.to_dict()["phases"]["ETWT"]["counts"][0].keys() >= {"early_queued", "segment_3"}
         sim.result()
