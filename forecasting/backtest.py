@@ -58,7 +58,7 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
                         f"least {days + 2} (two days of history before the first)")
     targets = all_days[-days:]
     scored: dict[str, list[pd.DataFrame]] = {n: [] for n in forecasters}
-    train_s, n_findings = [], 0
+    train_s, train_cpu_s, n_findings = [], [], 0
     for target in targets:
         start = target - dt.timedelta(days=history_days)
         in_window = ((local_day >= start) & (local_day < target)).to_numpy()
@@ -70,13 +70,15 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
             fc = fn(history, target, district, network)
             if name == "model":
                 train_s.append(fc.attrs.get("train_s", time.perf_counter() - t0))
+                train_cpu_s.append(fc.attrs.get("train_cpu_s", float("nan")))
             scored[name].append(fc.merge(actual, on=[*KEYS, "interval_start"], how="inner"))
     result = {n: metrics(pd.concat(s, ignore_index=True), loc.timezone) for n, s in scored.items()}
     ratios = {n: {f"vs_{b}": _ratio(result[n]["wape"], result[b]["wape"]) for b in forecasters if b != n}
               for n in forecasters if n not in BASELINES}
     return {"days": [str(d) for d in targets], "history_days": history_days, "interval_s": interval_s,
             "series": int(counts[KEYS].drop_duplicates().shape[0]), "findings": n_findings,
-            "train_s_max": max(train_s) if train_s else None, "models": result, "ratios": ratios}
+            "train_s_max": max(train_s) if train_s else None,
+            "train_cpu_s_max": max(train_cpu_s) if train_cpu_s else None, "models": result, "ratios": ratios}
 
 
 def _ratio(a: float, b: float) -> float:

@@ -8,6 +8,7 @@ like every training row. Calendar features read the target date itself, which is
 from __future__ import annotations
 
 import datetime as dt
+import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -85,9 +86,17 @@ class Transform:
     per: str = "series-slot"    # "series-slot" [S, T], "series" [S], "slot" [T], "day" scalar
 
 
-def _smooth(plane: np.ndarray) -> np.ndarray:
-    padded = np.pad(plane, ((0, 0), (1, 1)), mode="edge")
-    return np.nanmean(np.stack([padded[:, :-2], padded[:, 1:-1], padded[:, 2:]]), axis=0)
+def _smooth(plane: np.ndarray, k: int = 1) -> np.ndarray:
+    """Mean of each slot and its k neighbours either side: a profile with less count noise."""
+    padded = np.pad(plane, ((0, 0), (k, k)), mode="edge")
+    T = plane.shape[1]
+    return np.nanmean(np.stack([padded[:, i:i + T] for i in range(2 * k + 1)]), axis=0)
+
+
+def _quarter_hour(c: "DayContext") -> int:
+    """Slots within 15 minutes either side for sub-quarter-hour data (noisy); none at 15 min and above."""
+    interval_s = 86400 // c.past.shape[2]
+    return 900 // interval_s if interval_s < 900 else 0
 
 
 def _daily_total(c: DayContext, days_back: range) -> np.ndarray:
@@ -123,6 +132,11 @@ TRANSFORMS: tuple[Transform, ...] = (
               "mean of the slot over past days of the same type (working day, weekend, holiday)"),
     Transform("daytype_weekday_mean", lambda c: c.mean_over(c.daytype_mask(same_weekday=True)),
               "mean of the slot over past days of the same type and weekday"),
+    Transform("daytype_weekday_smooth", lambda c: _smooth(c.mean_over(c.daytype_mask(same_weekday=True)),
+                                                          _quarter_hour(c)),
+              "the same-type-and-weekday profile, averaged over 15 minutes either side (sub-15-min data)"),
+    Transform("weekday_smooth", lambda c: _smooth(c.mean_over(c.weekday_mask(c.target.weekday())), _quarter_hour(c)),
+              "the same-weekday profile, averaged over 15 minutes either side (sub-15-min data)"),
     Transform("slot_mean_7d", lambda c: c.mean_over(np.arange(c.past.shape[1]) >= c.past.shape[1] - 7),
               "mean of the slot over the last 7 days"),
     Transform("total_1d", lambda c: _daily_total(c, range(1, 2)), "the day before's total", "series"),
@@ -208,7 +222,8 @@ def day_features(cube: Cube, day_pos: int, target: dt.date, hol: Calendar,
                      graph.group, graph.upstream, graph.n_groups)
     S, T = cube.values.shape[0], cube.slots
     cols: dict[str, np.ndarray] = {}
-    with np.errstate(all="ignore"):
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)   # means of all-missing slots are NaN on purpose
         for t in TRANSFORMS:
             a = np.asarray(t.fn(ctx), dtype=float)
             plane = {"series-slot": lambda: a,

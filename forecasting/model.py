@@ -29,13 +29,15 @@ NUM_THREADS = 2
 def lgb_params(alpha: float, n_rows: int) -> dict:
     """Quantile-regression settings; leaves shrink on small tables so a single series still fits."""
     return {"objective": "quantile", "alpha": alpha, "learning_rate": 0.08, "num_leaves": 31,
-            "min_data_in_leaf": int(np.clip(n_rows // 400, 5, 100)), "feature_fraction": 0.9,
+            "min_data_in_leaf": int(np.clip(n_rows // 100, 20, 200)), "feature_fraction": 0.9,
             "bagging_fraction": 0.8, "bagging_freq": 1, "max_bin": 127, "lambda_l2": 1.0,
             "num_threads": NUM_THREADS, "verbose": -1, "seed": 7, "deterministic": True}
 
 
-ROUNDS = 200
-MAX_TRAIN_ROWS = 100_000
+ROUNDS = 150
+MAX_TRAIN_ROWS = 60_000
+CAL_DAYS = 7                # last training days held out to calibrate the P10-P90 band
+CAL_ROWS = 30_000
 
 
 @dataclass
@@ -70,47 +72,98 @@ class History:
         day = self.cube.days[day_pos] if day_pos < len(self.cube.days) else self.target
         return day_features(self.cube, day_pos, day, self.holidays, self.graph, self.categories)
 
-    def training_rows(self) -> tuple[pd.DataFrame, np.ndarray]:
-        """Feature rows and measured targets for every history day with enough days before it."""
+    def training_rows(self) -> tuple[pd.DataFrame, np.ndarray, np.ndarray]:
+        """Feature rows, measured targets and day positions for every day with days before it."""
         n = len(self.cube.days)
         first = MIN_PAST_DAYS if n > MIN_PAST_DAYS + 2 else 1
-        xs, ys = [], []
+        xs, ys, ds = [], [], []
         for d in range(first, n):
             y = self.cube.values[:, d].reshape(-1)
             keep = ~np.isnan(y) & ~self.cube.imputed[:, d].reshape(-1)   # learn from measurements only
             if keep.any():
                 xs.append(self.features(d)[keep])
                 ys.append(y[keep])
+                ds.append(np.full(int(keep.sum()), d))
         if not xs:
             raise UserError("history too short to train on: need at least two days of counts")
-        return pd.concat(xs, ignore_index=True), np.concatenate(ys)
+        return pd.concat(xs, ignore_index=True), np.concatenate(ys), np.concatenate(ds)
+
+
+def level(x: pd.DataFrame) -> np.ndarray:
+    """Each row's usual level: the first known of the day-type/weekday profiles, plus one vehicle.
+
+    The model predicts quantiles of count / level with weight level: by homogeneity of the
+    pinball loss that is the same loss on counts, but one tree then fits every movement's
+    volume at once, and a short history degrades towards the profile instead of noise.
+    """
+    base = np.full(len(x), np.nan)
+    for name in LEVEL_FEATURES:
+        base = np.where(np.isnan(base), x[name].to_numpy(dtype=float), base)
+    return np.nan_to_num(base) + 1.0
+
+
+LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d", "lag_1d")
+
+
+def _subsample(n: int, cap: int) -> np.ndarray:
+    """At most `cap` row positions, drawn once and reproducibly (a third of 30 days x 120 series
+    already pins down every leaf; more rows only cost time)."""
+    if n <= cap:
+        return np.arange(n)
+    return np.sort(np.random.default_rng(7).choice(n, cap, replace=False))
+
+
+def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float]) -> dict[str, lgb.Booster]:
+    scale = level(x)
+    data = lgb.Dataset(x[FEATURES], y / scale, weight=scale, init_score=np.ones(len(y)),
+                       categorical_feature=KEYS, free_raw_data=False, params={"max_bin": 127, "verbose": -1})
+    return {name: lgb.train(lgb_params(alpha, len(y)), data, num_boost_round=ROUNDS)   # one binned dataset
+            for name, alpha in quantiles.items()}
+
+
+def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame) -> dict[str, np.ndarray]:
+    scale = level(x)
+    return {n: (1.0 + b.predict(x[FEATURES], num_threads=NUM_THREADS)) * scale for n, b in boosters.items()}
 
 
 @dataclass
 class QuantileModel:
-    """Three LightGBM boosters (P10, P50, P90) over the same global feature table."""
+    """Three LightGBM boosters (P10, P50, P90) over the same global feature table, with the
+    P10/P90 band conformally calibrated on the last training days (conformalised quantile
+    regression): in-sample quantile trees are too sure of themselves on short histories."""
 
     boosters: dict[str, lgb.Booster] = field(default_factory=dict)
-    train_s: float = 0.0
+    widen: dict[str, float] = field(default_factory=lambda: {"p10": 0.0, "p90": 0.0})
+    train_s: float = 0.0         # wall seconds
+    train_cpu_s: float = 0.0     # CPU seconds of this process: comparable on a busy machine
     n_rows: int = 0
 
-    def fit(self, x: pd.DataFrame, y: np.ndarray) -> "QuantileModel":
-        t0 = time.perf_counter()
-        if len(y) > MAX_TRAIN_ROWS:   # a random third of 30 days x 120 series loses no accuracy
-            keep = np.random.default_rng(7).choice(len(y), MAX_TRAIN_ROWS, replace=False)
-            x, y = x.iloc[np.sort(keep)], y[np.sort(keep)]
-        data = lgb.Dataset(x[FEATURES], y, categorical_feature=KEYS, free_raw_data=False,
-                           params={"max_bin": 127, "verbose": -1})
-        for name, alpha in QUANTILES.items():   # one binned dataset, three objectives
-            self.boosters[name] = lgb.train(lgb_params(alpha, len(y)), data, num_boost_round=ROUNDS)
-        self.train_s, self.n_rows = time.perf_counter() - t0, len(y)
+    def fit(self, x: pd.DataFrame, y: np.ndarray, day: np.ndarray) -> "QuantileModel":
+        t0, c0 = time.perf_counter(), time.process_time()
+        keep = _subsample(len(y), MAX_TRAIN_ROWS)
+        x, y, day = x.iloc[keep], y[keep], day[keep]
+        self.boosters = _boost(x, y, QUANTILES)
+        days = np.unique(day)
+        if len(days) >= CAL_DAYS + 3:
+            cal = day >= days[-CAL_DAYS]
+            early = np.flatnonzero(~cal)[_subsample(int((~cal).sum()), CAL_ROWS)]
+            aux = _boost(x.iloc[early], y[early], {"p10": 0.1, "p90": 0.9})
+            q, scale = _raw_quantiles(aux, x[cal]), level(x[cal])
+            # one-sided split-conformal scores, relative to the level so busy and quiet rows share them
+            for name, score in (("p10", (q["p10"] - y[cal]) / scale), ("p90", (y[cal] - q["p90"]) / scale)):
+                n = len(score)
+                self.widen[name] = float(np.quantile(score, min(1.0, 0.9 * (1 + 1 / n))))
+        self.train_s, self.train_cpu_s = time.perf_counter() - t0, time.process_time() - c0
+        self.n_rows = len(y)
         return self
 
     def predict(self, x: pd.DataFrame) -> dict[str, np.ndarray]:
         """Quantiles per row, non-negative and sorted so P10 <= P50 <= P90."""
-        q = np.stack([self.boosters[n].predict(x[FEATURES], num_threads=NUM_THREADS) for n in QUANTILES])
-        q = np.sort(np.maximum(q, 0.0), axis=0)
-        return dict(zip(QUANTILES, q))
+        q, scale = _raw_quantiles(self.boosters, x), level(x)
+        q["p10"] = q["p10"] - self.widen["p10"] * scale
+        q["p90"] = q["p90"] + self.widen["p90"] * scale
+        out = np.sort(np.maximum(np.stack([q[n] for n in QUANTILES]), 0.0), axis=0)
+        return dict(zip(QUANTILES, out))
 
 
 def forecast_frame(hist: History, planes: dict[str, np.ndarray]) -> pd.DataFrame:
@@ -125,10 +178,10 @@ def forecast_frame(hist: History, planes: dict[str, np.ndarray]) -> pd.DataFrame
 def forecast_day(history: pd.DataFrame, target_date: dt.date, district=None, network=None) -> pd.DataFrame:
     """Forecast P10/P50/P90 for every key and interval of the local target day from days before it."""
     hist = History.build(history, target_date, district, network)
-    x, y = hist.training_rows()
-    model = QuantileModel().fit(x, y)
+    x, y, day = hist.training_rows()
+    model = QuantileModel().fit(x, y, day)
     q = model.predict(hist.features(len(hist.cube.days)))
     S, T = len(hist.cube.keys), hist.cube.slots
     out = forecast_frame(hist, {k: v.reshape(S, T) for k, v in q.items()})
-    out.attrs.update(train_s=model.train_s, train_rows=model.n_rows)
+    out.attrs.update(train_s=model.train_s, train_cpu_s=model.train_cpu_s, train_rows=model.n_rows)
     return out

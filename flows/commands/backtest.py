@@ -80,5 +80,6 @@ def format_table(result: dict) -> str:
     for name, r in result["ratios"].items():
         lines.append(f"{name} WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in r.items()))
     if result.get("train_s_max") is not None:
-        lines.append(f"model training: at most {result['train_s_max']:.1f} s per day")
+        lines.append(f"model training: at most {result['train_s_max']:.1f} s wall, "
+                     f"{result['train_cpu_s_max']:.1f} s CPU per day")
     return "\n".join(lines)
