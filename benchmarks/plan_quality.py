@@ -39,6 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--span", default="00:00-24:00", help="local HH:MM-HH:MM simulated (default: whole day)")
     ap.add_argument("--budget", type=int, help="refinement SUMO runs (default: the district's setting)")
     ap.add_argument("--work", default="/tmp/signalplan-bench", help="scratch folder")
+    ap.add_argument("--reuse", action="store_true", help="reuse the forecast and routes of an earlier run")
     args = ap.parse_args(argv)
     from flows.commands.plan import CLEARANCE_S, plan_network, span_periods
     from planner.distill import design_hour
@@ -54,13 +55,17 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     from forecasting.model import forecast_day
     history = history_window(district.history_dir, day, district.planning.history_days, network)
-    fc = forecast_day(history, day, district, network)
+    saved = work / "forecast.parquet"
+    fc = pd.read_parquet(saved) if args.reuse and saved.is_file() else forecast_day(history, day, district, network)
+    fc.to_parquet(saved)
     actual = read_counts(district.actual_dir, network)
     cands = candidate_routes(network, work / "cache")
     routes = {}
     for name, frame, col in (("forecast", fc, "p50"), ("actual", actual, "count")):
-        turns = write_turn_counts(frame, network, day, district.timezone, work / f"turns-{name}.xml", value=col)
-        routes[name] = sample_routes(turns, cands, work / f"routes-{name}.rou.xml", seed=1)
+        routes[name] = work / f"routes-{name}.rou.xml"
+        if not (args.reuse and routes[name].is_file()):
+            turns = write_turn_counts(frame, network, day, district.timezone, work / f"turns-{name}.xml", value=col)
+            sample_routes(turns, cands, routes[name], seed=1)
     print(f"forecast and demand: {time.perf_counter() - t0:.0f} s")
 
     t1 = time.perf_counter()

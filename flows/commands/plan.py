@@ -115,6 +115,7 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
     from planner.selection import by_variant, evaluate, select_plan
     from planner.verdict import judge
     t0 = time.perf_counter()
+    work.mkdir(parents=True, exist_ok=True)
     begin, end = span_s or demand_span(demand, day, district.timezone)
     periods = span_periods(demand, day, district.timezone, begin, end)
     plans = build_candidates(network, district, demand, day, periods, routes, green_by_period or {},
