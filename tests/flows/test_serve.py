@@ -139,12 +139,14 @@ def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_pa
 
         arts = httpx.post(f"{api}/artifacts/filter", timeout=10,
                           json={"artifacts": {"flow_run_id": {"any_": [flow_run_id]}}}).json()
-        by_type = {a["type"]: a for a in arts}
-        assert set(by_type) == {"link", "table", "markdown"}
-        assert "report.html" in by_type["link"]["data"]
-        assert "mean delay" in str(by_type["table"]["data"]) and "incumbent" in str(by_type["table"]["data"])
-        assert "ecommended" in by_type["markdown"]["data"]
-        assert {a["key"] for a in arts} == {"sample-report", "sample-metrics", "sample-verdict"}
+        by_key = {a["key"]: a for a in arts}
+        assert set(by_key) == {"sample-report", "sample-metrics", "sample-verdict"}
+        # Prefect stores a link artifact as markdown: [text](file:///.../report.html)
+        assert "report.html" in by_key["sample-report"]["data"]
+        assert by_key["sample-metrics"]["type"] == "table"
+        table = str(by_key["sample-metrics"]["data"])
+        assert "mean delay" in table and "incumbent" in table and "candidate" in table
+        assert "ecommended" in by_key["sample-verdict"]["data"]
         runs = list((tmp_path / "runs" / "sample" / "2026-10-19").iterdir())
         assert len(runs) == 1 and (runs[0] / "report.html").is_file()
     finally:
