@@ -2,7 +2,9 @@
 
 This is how many rollout workers share one GPU server. Requests of a batch go out concurrently; a
 server that does not answer within the timeout is a clear error, never a silent fallback. With a
-vLLM server the answer format is enforced by a `structured_outputs` regex.
+vLLM server the answer format is enforced by a `structured_outputs` regex. Start one with
+`vllm_backend.serve_command(model)` (vLLM's OpenAI server module, run from .venv-vllm, with
+`SERVE_ENV`: its regex compilation timeout must allow for the bounded think text).
 """
 
 from __future__ import annotations

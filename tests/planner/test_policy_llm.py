@@ -108,21 +108,15 @@ def _free_port() -> int:
 @needs_hf
 def test_vllm_serve_through_the_openai_backend():
     from planner.policies.openai_backend import OpenAIGenerator
-    python = Path(vllm_python())
+    from planner.policies.vllm_backend import SERVE_ENV, serve_command
     port = _free_port()
-    vllm_cli = python.parent / "vllm"
-    cmd = [str(vllm_cli)] if vllm_cli.exists() else [str(python), "-m", "vllm.entrypoints.cli.main"]
-    server = subprocess.Popen([*cmd, "serve", str(HF), "--host", "127.0.0.1", "--port", str(port),
-                               "--max-model-len", "2048", "--enforce-eager", "--dtype", "bfloat16",
-                               "--served-model-name", "SmolLM2-135M-Instruct"],
-                              env={**os.environ, "VLLM_CPU_KVCACHE_SPACE": "1", "HF_HUB_OFFLINE": "1", "VLLM_REGEX_COMPILATION_TIMEOUT_S": "300",
-                                   "VLLM_NO_USAGE_STATS": "1", "DO_NOT_TRACK": "1"},
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    server = subprocess.Popen(serve_command(HF, port=port, max_model_len=2048, served_name="SmolLM2-135M-Instruct"),
+                              env={**os.environ, **SERVE_ENV}, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         url = f"http://127.0.0.1:{port}/v1"
         deadline = time.time() + 600
         while time.time() < deadline:
-            assert server.poll() is None, "vllm serve exited"
+            assert server.poll() is None, "the vLLM server exited"
             try:
                 if httpx.get(url + "/models", timeout=2).status_code == 200:
                     break
