@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
-from prefect import flow, get_run_logger, task
+from prefect import flow, task
+from prefect.cache_policies import NO_CACHE
 from prefect.task_runners import ProcessPoolTaskRunner
 
 from flows.caching import STAGE_CACHE
@@ -171,6 +172,24 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
     return res.to_rows(variant=variant, demand=demand, seed=seed)
 
 
+# Not cached: screening files are rewritten in place, so a path is no key for their content.
+@task(name="simulate-candidate", cache_policy=NO_CACHE, retries=TRANSIENT_RETRIES,
+      retry_delay_seconds=RETRY_DELAY_S)
+def simulate_job_task(job) -> tuple[dict, list[dict]]:
+    """One screening or refinement run of a candidate plan (a planner.selection.SimJob)."""
+    from planner.selection import simulate_job
+    with simulation_slot():
+        return simulate_job(job)
+
+
+def _prefect_map(fn, items) -> list:
+    """The planner's parallel map, through this flow's task runner (threads, processes or Dask)."""
+    from planner.selection import simulate_job
+    assert fn is simulate_job, "the flow's map runs planner simulation jobs only"
+    futures = [simulate_job_task.submit(item) for item in items]
+    return [f.result() for f in futures]
+
+
 # -- the flow -------------------------------------------------------------------------------
 @flow(name="nightly-plan", log_prints=False,
       task_runner=ProcessPoolTaskRunner(max_workers=cpu_workers()))
@@ -221,7 +240,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     clock.stop("demand", f"({len(routes)} route sets)")
 
     clock.start("plan")
-    from planner.distill import design_hour, distill_plan
+    from planner.distill import design_hour
     from planner.periods import periods_from_forecast
     midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
     periods = periods_from_forecast(fc, district.planning.period_boundaries)
@@ -236,11 +255,18 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
             for d in ro.pop("decisions"):
                 f.write(json.dumps(d, default=str) + "\n")
     rf.write_json(run / rf.ROLLOUTS, rollouts)
-    plan = distill_plan(network, district, fc, target, periods,
-                        {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
-                        policy=policy.identity())
+    from planner.choose import choose_plan
+    choice = choose_plan(network, district, fc, target, periods, Path(routes[("p50", seeds[0])]),
+                         {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
+                         policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map)
+    plan = choice.plan
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO)
+    for name, cand in choice.candidates.items():
+        cand.write(run / "candidates" / f"{name}.json")
+    rf.write_json(run / "candidates" / "screening.json", {
+        "per_period": choice.per_period, "reasons": choice.reasons, "network": choice.screening,
+        "refinements": choice.refinements})
     incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
                                      target_date=target.isoformat(), name="incumbent")
     incumbent.write(run / rf.INCUMBENT)
@@ -248,9 +274,13 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
                        f"{sum(r['fallbacks'] for r in rollouts)} fallbacks)")
 
     clock.start("validate")
+    webster = choice.candidates.get("webster+offsets")
     variants = {"incumbent": str(district.incumbent_file), "candidate": str(run / rf.PLAN_SUMO)}
-    sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s)
-            for v, add in variants.items() for lvl in levels for s in seeds]
+    jobs = [(v, add, lvl, s) for v, add in variants.items() for lvl in levels for s in seeds]
+    if webster is not None:  # the textbook reference beside the plan, at P50
+        add = plan_to_additional(webster, network, run / "candidates" / "webster+offsets.add.xml")
+        jobs += [("webster+offsets", str(add), "p50", s) for s in seeds]
+    sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s) for v, add, lvl, s in jobs]
     net_rows, app_rows = [], []
     for fut in sims:
         n, a = fut.result()
@@ -308,4 +338,6 @@ def _log_to(path: Path) -> None:
         logger = logging.getLogger(name)
         if not any(getattr(h, "baseFilename", None) == handler.baseFilename for h in logger.handlers):
             logger.addHandler(handler)
-    logging.getLogger("signalplan").setLevel(logging.INFO)
+    product = logging.getLogger("signalplan")
+    product.setLevel(logging.INFO)
+    product.propagate = False  # the terminal already shows the stage lines; the file keeps them

@@ -28,8 +28,9 @@ from reports.runview import RunView, load_run
 log = logging.getLogger(__name__)
 
 REPORT_JSON = approval.REPORT_JSON
-VARIANT_ORDER = ("incumbent", "candidate", "webster")
-VARIANT_LABEL = {"incumbent": "Incumbent", "candidate": "This plan", "webster": "Webster"}
+VARIANT_ORDER = ("incumbent", "candidate", "webster+offsets", "webster")
+VARIANT_LABEL = {"incumbent": "Incumbent", "candidate": "This plan", "webster+offsets": "Webster + offsets",
+                 "webster": "Webster"}
 DEMAND_LABEL = {"p50": "Forecast demand (P50)", "p90": "High demand (P90)"}
 # (key, label, unit, which direction is better: -1 lower, +1 higher, 0 neither)
 NETWORK_METRICS: tuple[tuple[str, str, str, int], ...] = (

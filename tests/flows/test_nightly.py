@@ -22,7 +22,8 @@ pytestmark = pytest.mark.slow
 def short_district(district_copy):
     cfg = district_copy / "district.toml"
     text = cfg.read_text().replace("[planning]\n", '[planning]\nvalidation_span = ["07:00", "08:30"]\n'
-                                   'demand_levels = ["p50"]\n')
+                                   'demand_levels = ["p50"]\nperiod_boundaries = ["07:00", "09:00"]\n')
+    text = text.replace("refine_budget_runs = 18", "refine_budget_runs = 0")
     cfg.write_text(text)
     return district_copy
 
@@ -43,7 +44,10 @@ def test_nightly_flow_writes_a_complete_run_folder(prefect_harness, short_distri
     assert all(p.periods[0].start == "00:00" and p.periods[-1].end == "24:00" for p in plan.intersections)
     validation = rf.read_json(run / rf.VALIDATION)
     variants = {r["variant"] for r in validation["network"]}
-    assert variants == {"incumbent", "candidate"}
+    assert variants == {"incumbent", "candidate", "webster+offsets"}
+    screening = rf.read_json(run / "candidates" / "screening.json")
+    assert set(screening["per_period"]) == {"00:00-07:00", "07:00-09:00", "09:00-24:00"}
+    assert "periods:" in " ".join(plan.notes)
     for row in validation["network"]:
         assert row["vehicles_loaded"] > 0 and row["mean_delay_s"] > 0
     verdict = rf.read_json(run / rf.VERDICT)

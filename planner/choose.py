@@ -1,0 +1,89 @@
+"""The nightly plan choice: candidates screened period by period in SUMO, the best composed, refined.
+
+Each period's programs run independently under WAUT switching, so the choice is made per period:
+every candidate (Webster, Webster + offsets, policy-distilled, policy-distilled + offsets) is
+simulated on the period's design hour, the best within the max-queue guard wins that period,
+and the day's plan is the composition, refined within the configured budget of SUMO runs.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.district import District
+from pipeline.network import Network
+from pipeline.plan import IntersectionPlan, Plan
+from planner.candidates import assert_safe, build_candidates
+from planner.distill import design_hour
+from planner.refine import WARMUP_S, refine
+from planner.selection import MapFn, by_variant, evaluate, select_plan
+
+CHOSEN = "candidate"
+
+
+@dataclass
+class Choice:
+    """The chosen plan with the evidence: every candidate and how each period was decided."""
+
+    plan: Plan
+    candidates: dict[str, Plan]
+    screening: list[dict] = field(default_factory=list)   # network rows tagged with the period
+    per_period: dict[str, str] = field(default_factory=dict)  # period -> winning candidate
+    reasons: dict[str, list[str]] = field(default_factory=dict)
+    refinements: list[dict] = field(default_factory=list)
+
+
+def compose(candidates: dict[str, Plan], per_period: dict[str, str], periods: list[tuple[str, str]],
+            name: str = CHOSEN) -> Plan:
+    """One plan taking each period's programs from the candidate that won that period."""
+    first = next(iter(candidates.values()))
+    inters = []
+    for ip in first.intersections:
+        progs = []
+        for k, (start, end) in enumerate(periods):
+            winner = candidates[per_period[f"{start}-{end}"]]
+            progs.append(winner.intersection(ip.intersection_id).periods[k])
+        inters.append(IntersectionPlan(ip.intersection_id, tuple(progs)))
+    sources = ", ".join(f"{p} from {v}" for p, v in per_period.items())
+    return Plan(district=first.district, target_date=first.target_date, name=name, inputs=first.inputs,
+                policy=first.policy, intersections=tuple(inters),
+                notes=(f"periods: {sources}",))
+
+
+def choose_plan(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
+                periods: list[tuple[str, str]], routes_p50: Path,
+                green_by_period: dict[str, dict[str, dict[str, float]]], *, inputs: dict[str, str],
+                policy: dict, work_dir: Path, map_fn: MapFn | None = None) -> Choice:
+    """Candidates, per-period screening against the incumbent, composition, refinement."""
+    work_dir.mkdir(parents=True, exist_ok=True)
+    candidates = build_candidates(network, district, forecast, target_date, periods, routes_p50,
+                                  green_by_period, inputs=inputs, policy=policy, work_dir=work_dir)
+    midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
+    seed = district.planning.seeds[0]
+    choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
+    variants = {"incumbent": district.incumbent_file, **candidates}
+    for start, end in periods:
+        b, e = design_hour(forecast, start, end, midnight)
+        rows, _ = evaluate(variants, network, {"p50": routes_p50}, [seed], max(0, b - WARMUP_S), e,
+                           work_dir / "screen", map_fn)
+        label = f"{start}-{end}"
+        for r in rows:
+            r["period"] = label
+        choice.screening += rows
+        winner, why = select_plan(by_variant(rows))
+        choice.per_period[label], choice.reasons[label] = winner, why
+    composed = compose(candidates, choice.per_period, periods)
+    refined, evaluations = refine(composed, network, district, forecast, target_date, routes_p50,
+                                  coordinated=any(v.endswith("+offsets") for v in choice.per_period.values()),
+                                  map_fn=map_fn, work_dir=work_dir / "refine", name=CHOSEN)
+    choice.refinements = evaluations
+    choice.plan = Plan(district=refined.district, target_date=refined.target_date, name=CHOSEN,
+                       inputs=inputs, policy=policy, intersections=refined.intersections,
+                       notes=composed.notes + (f"refined within {district.planning.refine_budget_runs} "
+                                               f"SUMO runs ({len(evaluations)} evaluations)",))
+    assert_safe(choice.plan, network, district)
+    return choice
