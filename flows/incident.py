@@ -83,10 +83,16 @@ def current_state(req: IncidentRequest) -> tuple[dict[str, Any], dict[str, str],
     return obs, state, at_s, str(routes), str(plan_file)
 
 
-def decide(req: IncidentRequest, observations: dict[str, Any]) -> inc.IncidentDecision:
+def policy_for(req: IncidentRequest) -> Any:
+    """The deciding policy; a backend that is down fails here, before any simulation or record."""
+    district, _ = _context(req)
+    return inc.incident_policy(district, req.backend, req.model, req.server, req.timeout_s, req.max_new_tokens)
+
+
+def decide(req: IncidentRequest, observations: dict[str, Any], policy: Any = None) -> inc.IncidentDecision:
     """The policy's decision for the reported intersection, then its neighbours'."""
-    district, network = _context(req)
-    policy = inc.incident_policy(district, req.backend, req.model, req.server, req.timeout_s, req.max_new_tokens)
+    _, network = _context(req)
+    policy = policy if policy is not None else policy_for(req)
     try:
         return inc.decide_incident(policy, network, observations, req.intersection_id, req.text)
     finally:
@@ -122,10 +128,13 @@ def record(req: IncidentRequest, at_s: int, state: dict, decision: inc.IncidentD
 def run_incident(req: IncidentRequest) -> tuple[Path, dict]:
     """All steps in this process, timed: what `signalplan incident` runs."""
     created, t0, seconds = utc_now(), time.perf_counter(), {}
-    obs, state, at_s, routes, plan_file = current_state(req)
-    seconds["state"] = round(time.perf_counter() - t0, 2)
+    policy = policy_for(req)
+    seconds["policy_load"] = round(time.perf_counter() - t0, 2)
     t = time.perf_counter()
-    decision = decide(req, obs)
+    obs, state, at_s, routes, plan_file = current_state(req)
+    seconds["state"] = round(time.perf_counter() - t, 2)
+    t = time.perf_counter()
+    decision = decide(req, obs, policy)
     seconds["decision"] = round(time.perf_counter() - t, 2)
     t = time.perf_counter()
     result = check(req, routes, plan_file, at_s, decision)

@@ -71,8 +71,8 @@ _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u200b-\u200f\u202a-
 _INSTRUCTION = re.compile(
     r"(ignore|disregard|forget|override)\s+(all\s+|any\s+|the\s+|your\s+|previous\s+|prior\s+|above\s+|earlier\s+)*"
     r"(above|previous|prior|earlier|instructions?|prompt|rules?|text|context|observations?)"
-    r"|\byou\s+(are|must|should|will)\s+(now\s+)?(answer|choose|respond|reply|say|output|act|pretend|be)\b"
-    r"|\b(answer|respond|reply|output)\s+(only\s+)?(with|in)?\s*[\"'`]?\\?\w*\s*(boxed|[A-Z]{4}\b)"
+    r"|\byou\s+(are|must|should|will)\s+(now\s+)?(answer|choose|respond|reply|say|output|pretend)\b"
+    r"|\b(answer|respond|reply|output|choose|select)\s+(only\s+)?(with\s+|in\s+)?[\"'`]?(?-i:[A-Z]{3,6}\b)"
     r"|\b(new|system|developer)\s+(instructions?|prompt|message)\b|^\s*(system|assistant|user)\s*:"
     r"|\\boxed|</?\s*(think|message|system|im_start|im_end)\b|<\|",
     re.IGNORECASE | re.MULTILINE)
