@@ -78,6 +78,7 @@ _INSTRUCTION = re.compile(
     re.IGNORECASE | re.MULTILINE)
 # Which approach a report names: "eastbound" traffic arrives from the west, and so on.
 _BOUND = {"northbound": "S", "southbound": "N", "eastbound": "W", "westbound": "E"}
+_BOUND_OF = {app: word for word, app in _BOUND.items()}
 _SIDE = re.compile(r"\b(north|south|east|west)(ern)?\s+(approach|leg|arm|side|crosswalk|lanes?)\b"
                    r"|\bintersection\s+to\s+the\s+(north|south|east|west)\b|\bto\s+the\s+(north|south|east|west)\b"
                    r"|\bnearby\s+(north|south|east|west)(ern)?\b", re.IGNORECASE)
@@ -572,7 +573,9 @@ def decision_record(*, district: str, intersection_id: str, text: str, at_s: int
     action["phase_label"] = PHASE_LABELS[action["phase"]]
     return {"schema": 1, "incident_id": incident_id(intersection_id, text, created_utc), "district": district,
             "intersection_id": intersection_id, "text": text, "at": hhmm(at_s), "at_s": at_s,
-            "created_utc": created_utc, "affected_approaches": affected_approaches(text), "state": state,
+            "created_utc": created_utc, "affected_approaches": affected_approaches(text),
+            "affected_labels": [f"{a} approach ({_BOUND_OF[a]} traffic)" for a in affected_approaches(text)],
+            "state": state,
             "action": action, "neighbours": [asdict(n) for n in decision.neighbours],
             "neighbours_not_observed": decision.not_observed, "check": check, "policy": decision.policy,
             "status": "awaiting operator", "seconds": seconds}
