@@ -156,3 +156,9 @@ def test_small_model_decides_an_incident(capsys, tmp_path):
     assert a["output_tokens"] > 0 and (not a["fallback"] or a["fallback_reason"])
     assert rec["policy"]["model"] == "SmolLM2-135M-Instruct" and rec["policy"]["is_traffic_r1"] is False
     assert (Path(rec["record_dir"]) / "card.html").is_file()
+
+
+def test_a_record_that_cannot_be_written_whole_leaves_nothing(tmp_path):
+    with pytest.raises(Exception):
+        incident_card.write_record(tmp_path, "sample", {"incident_id": "20260101T000000Z-B0-abcdef"})
+    assert list((tmp_path / "sample" / incident_card.INCIDENTS).iterdir()) == []
