@@ -1,9 +1,12 @@
 """The nightly plan choice: candidates screened period by period in SUMO, the best composed, refined.
 
 Each period's programs run independently under WAUT switching, so the choice is made per period:
-every candidate (Webster, Webster + offsets, policy-distilled, policy-distilled + offsets) is
+the coordinated candidates (Webster + offsets, policy-distilled + offsets) and the incumbent are
 simulated on the period's design hour, the best within the max-queue guard wins that period,
-and the day's plan is the composition, refined within the configured budget of SUMO runs.
+and the day's plan is the composition, refined within the configured budget of SUMO runs. The
+uncoordinated twins are kept with the run but not screened: on the arterial districts this
+product plans, offsets took 17-20 % off their delay, and each screened variant costs one SUMO
+run per period.
 """
 
 from __future__ import annotations
@@ -65,7 +68,8 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
     seed = district.planning.seeds[0]
     choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
-    variants = {"incumbent": district.incumbent_file, **candidates}
+    screened = {k: v for k, v in candidates.items() if k.endswith("+offsets")} or candidates
+    variants = {"incumbent": district.incumbent_file, **screened}
     for start, end in periods:
         b, e = design_hour(forecast, start, end, midnight)
         rows, _ = evaluate(variants, network, {"p50": routes_p50}, [seed], max(0, b - WARMUP_S), e,
@@ -76,7 +80,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
         choice.screening += rows
         winner, why = select_plan(by_variant(rows))
         choice.per_period[label], choice.reasons[label] = winner, why
-    composed = compose(candidates, choice.per_period, periods)
+    composed = compose(screened, choice.per_period, periods)
     refined, evaluations = refine(composed, network, district, forecast, target_date, routes_p50,
                                   coordinated=any(v.endswith("+offsets") for v in choice.per_period.values()),
                                   map_fn=map_fn, work_dir=work_dir / "refine", name=CHOSEN)
