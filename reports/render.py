@@ -21,6 +21,7 @@ import pandas as pd
 import pyarrow as pa
 
 from pipeline import runfolder as rf
+from pipeline.los import level_of_service
 from pipeline.plan import IntersectionPlan, Plan
 from reports import approval, charts
 from reports.runview import RunView, load_run
@@ -51,12 +52,6 @@ REPRESENTATIVE_DECISIONS = 8
 OBSERVATION_CHARS = 2500
 
 
-def los_for_delay(delay_s: float) -> str:
-    """HCM level of service for a signalised approach's control delay."""
-    for letter, limit in zip("ABCDE", (10, 20, 35, 55, 80)):
-        if delay_s <= limit:
-            return letter
-    return "F"
 
 
 def _variants(rows: list[dict[str, Any]]) -> list[str]:
@@ -170,7 +165,7 @@ def _approach_table(view: RunView, iid: str) -> list[dict[str, Any]]:
                 delay = _mean([r.get("control_delay_s") for r in groups.get((demand, app, v), [])])
                 qmax = _mean([r.get("queue_max_veh") for r in groups.get((demand, app, v), [])])
                 line["variants"].append({
-                    "delay": _fmt(delay, "s"), "los": los_for_delay(delay) if delay is not None else "—",
+                    "delay": _fmt(delay, "s"), "los": level_of_service(delay) if delay is not None else "—",
                     "queue_max": _fmt(qmax, "veh"),
                     "change": _change(base, delay, -1) if v != "incumbent" else None})
             out.append(line)

@@ -17,18 +17,10 @@ from pathlib import Path
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 import libsumo
 
+from pipeline.los import level_of_service
 from pipeline.network import Network
 
 QUEUE_SAMPLE_S = 30
-# HCM signalised-intersection level of service by control delay (s/veh).
-LOS_LIMITS = (("A", 10.0), ("B", 20.0), ("C", 35.0), ("D", 55.0), ("E", 80.0))
-
-
-def level_of_service(delay_s: float) -> str:
-    for los, limit in LOS_LIMITS:
-        if delay_s <= limit:
-            return los
-    return "F"
 
 
 @dataclass

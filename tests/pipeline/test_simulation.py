@@ -10,7 +10,8 @@ import pytest
 
 from pipeline.network import PHASES, load_network
 from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
-from pipeline.sumo.simulation import level_of_service, run_fixed_time
+from pipeline.los import level_of_service
+from pipeline.sumo.simulation import run_fixed_time
 
 from conftest import SAMPLE
 

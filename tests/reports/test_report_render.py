@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from pipeline import runfolder as rf
-from reports.render import REPORT_JSON, los_for_delay, render_report
+from pipeline.los import level_of_service
+from reports.render import REPORT_JSON, render_report
 
 INJECTION = '<script>alert("x")</script><img src=x onerror=alert(1)>'
 
@@ -89,4 +90,4 @@ def test_text_from_the_run_is_escaped(tmp_path: Path) -> None:
 
 
 def test_level_of_service_thresholds() -> None:
-    assert [los_for_delay(d) for d in (10, 10.1, 20, 35, 55, 80, 80.1)] == list("ABBCDEF")
+    assert [level_of_service(d) for d in (10, 10.1, 20, 35, 55, 80, 80.1)] == list("ABBCDEF")
