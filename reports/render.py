@@ -358,6 +358,7 @@ def verdict_section(view: RunView) -> dict[str, Any]:
     return {"state": state, "title": {"recommended": "Recommended", "not-recommended": "Not recommended"}.get(
                 state, f"Verdict: {verdict or 'none'}"),
             "reasons": [str(r) for r in (reasons if isinstance(reasons, list) else [reasons])],
+            "notes": [str(n) for n in (v.get("notes") or []) if isinstance(v.get("notes"), list)],
             "why": "", "stale": stale, "plan_id": v.get("plan_id")}
 
 
