@@ -39,3 +39,21 @@ def district_copy(tmp_path) -> Path:
 
 def pytest_sessionfinish(session, exitstatus):
     shutil.rmtree(_PREFECT_HOME, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def sample_network():
+    """The bundled district's network model, read once."""
+    from pipeline.network import load_network
+    return load_network(SAMPLE / "network.net.xml")
+
+
+def random_routes(out_dir: Path, end_s: int, period_s: float, seed: int) -> Path:
+    """A small random demand over the sample district (randomTrips.py with a fixed seed)."""
+    from pipeline.sumo import run_tool
+    out = out_dir / "demand.rou.xml"
+    run_tool("randomTrips.py", ["-n", str(SAMPLE / "network.net.xml"), "-r", str(out),
+                                "-o", str(out_dir / "trips.xml"), "-b", "0", "-e", str(end_s),
+                                "-p", str(period_s), "--fringe-factor", "max", "--validate",
+                                "--seed", str(seed)])
+    return out

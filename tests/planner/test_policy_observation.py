@@ -11,25 +11,23 @@ import libsumo
 
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, load_network
-from pipeline.sumo import run_binary, run_tool
+from pipeline.sumo import run_binary
 from pipeline.sumo.simulation import Simulation
 from planner.observation import Observer, observer_for
 
-NET = Path(__file__).resolve().parents[2] / "districts" / "sample" / "network.net.xml"
+from conftest import SAMPLE, random_routes
+
+NET = SAMPLE / "network.net.xml"
 
 
 @pytest.fixture(scope="module")
-def network():
-    return load_network(NET)
+def network(sample_network):
+    return sample_network
 
 
 @pytest.fixture(scope="module")
 def routes(tmp_path_factory) -> Path:
-    d = tmp_path_factory.mktemp("demand")
-    out = d / "demand.rou.xml"
-    run_tool("randomTrips.py", ["-n", str(NET), "-r", str(out), "-o", str(d / "trips.xml"), "-b", "0",
-                                "-e", "300", "-p", "0.5", "--fringe-factor", "max", "--validate", "--seed", "3"])
-    return out
+    return random_routes(tmp_path_factory.mktemp("demand"), end_s=300, period_s=0.5, seed=3)
 
 
 def _heading(inter, app: str, mov: str) -> int:

@@ -6,29 +6,24 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.network import PHASES, load_network
-from pipeline.sumo import run_tool
+from pipeline.network import PHASES
 from planner.policies.fixed_time import FixedTimePolicy
 from planner.policies.max_pressure import MaxPressurePolicy
 from planner.rollout import GREEN_S, decisions_sha256, run_rollout
 
-NET = Path(__file__).resolve().parents[2] / "districts" / "sample" / "network.net.xml"
+from conftest import SAMPLE, random_routes
+
+NET = SAMPLE / "network.net.xml"
 
 
 @pytest.fixture(scope="module")
-def network():
-    return load_network(NET)
+def network(sample_network):
+    return sample_network
 
 
 @pytest.fixture(scope="module")
 def routes(tmp_path_factory) -> Path:
-    """A small random demand over the sample district (randomTrips.py, fixed seed)."""
-    d = tmp_path_factory.mktemp("demand")
-    out = d / "demand.rou.xml"
-    run_tool("randomTrips.py", ["-n", str(NET), "-r", str(out), "-o", str(d / "trips.xml"), "-b", "0",
-                                "-e", "900", "-p", "1.0", "--fringe-factor", "max", "--validate",
-                                "--seed", "7"])
-    return out
+    return random_routes(tmp_path_factory.mktemp("demand"), end_s=900, period_s=1.0, seed=7)
 
 
 def test_max_pressure_rollout_logs_every_decision(network, routes):
