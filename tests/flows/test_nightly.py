@@ -38,7 +38,10 @@ def test_nightly_flow_writes_a_complete_run_folder(prefect_harness, short_distri
     for name in (rf.INPUTS, rf.FINDINGS, rf.FORECAST, rf.PLAN, rf.PLAN_SUMO, rf.INCUMBENT,
                  rf.ROLLOUTS, rf.DECISIONS, rf.VALIDATION, rf.VERDICT, rf.SUMMARY, rf.REPORT):
         assert (run / name).is_file(), name
-    assert pq.read_schema(run / rf.FORECAST).remove_metadata() == FORECAST
+    forecast = pq.read_table(run / rf.FORECAST)
+    assert forecast.schema.names == FORECAST.names
+    forecast = forecast.cast(FORECAST)  # parquet keeps timestamps in ms; the contract's values cast back
+    assert forecast.num_rows == 10 * 12 * 96
     plan = Plan.read(run / rf.PLAN)
     assert plan.plan_id == summary["plan_id"] and len(plan.intersections) == 10
     assert all(p.periods[0].start == "00:00" and p.periods[-1].end == "24:00" for p in plan.intersections)
