@@ -349,7 +349,8 @@ def policy_section(view: RunView) -> dict[str, Any]:
 def verdict_section(view: RunView) -> dict[str, Any]:
     v = view.verdict if isinstance(view.verdict, dict) else None
     if v is None:
-        return {"state": "unknown", "title": "No verdict", "reasons": [], "stale": False, "plan_id": None,
+        return {"state": "unknown", "title": "No verdict", "reasons": [], "notes": [], "stale": False,
+                "plan_id": None,
                 "why": view.missing.get(rf.VERDICT, "verdict.json is not valid")}
     verdict = str(v.get("verdict") or "")
     reasons = v.get("reasons") or []
@@ -413,7 +414,7 @@ def render_report(run_dir: Path) -> Path:
         "generated": generated.isoformat().replace("+00:00", "Z"),
         "plan_name": view.plan.name if view.plan else None,
         "verdict": _safe("verdict", lambda: verdict_section(view), state="unknown", title="No verdict",
-                         reasons=[], stale=False),
+                         reasons=[], notes=[], stale=False),
         "policy": _safe("policy", lambda: policy_section(view)),
         "summary": _safe("summary", lambda: summary_section(view)),
         "intersections": _safe("intersections", lambda: intersections_section(view, chartset)),
