@@ -121,7 +121,9 @@ def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_pa
         assert schedules[0]["schedule"]["timezone"] == "Asia/Shanghai"
         try:
             import flows.incident  # noqa: F401
-            assert httpx.get(f"{api}/deployments/name/incident/sample", timeout=10).status_code == 200
+            # serve registers its deployments one after another: the incident one may lag the nightly one
+            wait_for(lambda: httpx.get(f"{api}/deployments/name/incident/sample", timeout=10).status_code == 200,
+                     60, "the served incident deployment")
         except ImportError:
             assert "incident flow not served" in (tmp_path / "serve.log").read_text()
 
