@@ -21,7 +21,13 @@ from prefect import flow, task
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.network import Network, load_network
-from planner import incident as inc
+from planner.incident.check import check_action
+from planner.incident.decision import IncidentDecision, decide_incident
+from planner.incident.policy import INCIDENT_BACKENDS, incident_policy
+from planner.incident.record import decision_record
+from planner.incident.snapshot import load_snapshot
+from planner.incident.state import WARMUP_S, active_plan_file, incident_demand, simulated_state
+from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, parse_at
 from reports import incident_card
 from reports.approval import utc_now
 
@@ -51,13 +57,13 @@ def prepare(district_dir: str | None, out: str, intersection: str, text: str | N
     """Validate the operator's input: district, intersection, text, time, snapshot file, backend name."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    inc.check_intersection(network, intersection)
-    clean = inc.clean_incident_text(text)
-    at_s = inc.parse_at(at, district.timezone)
+    check_intersection(network, intersection)
+    clean = clean_incident_text(text)
+    at_s = parse_at(at, district.timezone)
     if observation is not None and not Path(observation).is_file():
         raise UserError(f"{observation}: observation file not found")
-    if backend is not None and backend not in inc.INCIDENT_BACKENDS:
-        raise UserError(f"--backend {backend!r}; expected one of {', '.join(inc.INCIDENT_BACKENDS)}")
+    if backend is not None and backend not in INCIDENT_BACKENDS:
+        raise UserError(f"--backend {backend!r}; expected one of {', '.join(INCIDENT_BACKENDS)}")
     return IncidentRequest(district_dir, out, intersection, clean, at_s, observation, backend, model, server,
                            timeout_s, max_new_tokens)
 
@@ -70,14 +76,14 @@ def _context(req: IncidentRequest) -> tuple[District, Network]:
 def current_state(req: IncidentRequest) -> tuple[dict[str, Any], dict[str, str], int, str, str]:
     """Observations at the incident time, their source, the time, and the routes and programs for the check."""
     district, network = _context(req)
-    plan_file, plan_label = inc.active_plan_file(Path(req.out), district)
-    routes, demand_label = inc.incident_demand(Path(req.out), district, network, req.at_s, req.seed)
+    plan_file, plan_label = active_plan_file(Path(req.out), district)
+    routes, demand_label = incident_demand(Path(req.out), district, network, req.at_s, req.seed)
     if req.observation:
-        obs, at_s = inc.load_snapshot(Path(req.observation), network, req.intersection_id, req.at_s)
+        obs, at_s = load_snapshot(Path(req.observation), network, req.intersection_id, req.at_s)
         source = f"observation file {Path(req.observation).name}"
     else:
-        obs, at_s = inc.simulated_state(network, routes, plan_file, req.at_s, req.seed), req.at_s
-        source = f"SUMO under the {plan_label}, {inc.WARMUP_S // 60} min on {demand_label}"
+        obs, at_s = simulated_state(network, routes, plan_file, req.at_s, req.seed), req.at_s
+        source = f"SUMO under the {plan_label}, {WARMUP_S // 60} min on {demand_label}"
     state = {"source": source, "plan": plan_label, "plan_file": str(plan_file), "demand": demand_label,
              "routes": str(routes)}
     return obs, state, at_s, str(routes), str(plan_file)
@@ -86,27 +92,26 @@ def current_state(req: IncidentRequest) -> tuple[dict[str, Any], dict[str, str],
 def policy_for(req: IncidentRequest) -> Any:
     """The deciding policy; a backend that is down fails here, before any simulation or record."""
     district, _ = _context(req)
-    return inc.incident_policy(district, req.backend, req.model, req.server, req.timeout_s, req.max_new_tokens)
+    return incident_policy(district, req.backend, req.model, req.server, req.timeout_s, req.max_new_tokens)
 
 
-def decide(req: IncidentRequest, observations: dict[str, Any], policy: Any = None) -> inc.IncidentDecision:
+def decide(req: IncidentRequest, observations: dict[str, Any], policy: Any = None) -> IncidentDecision:
     """The policy's decision for the reported intersection, then its neighbours'."""
     _, network = _context(req)
     policy = policy if policy is not None else policy_for(req)
     try:
-        return inc.decide_incident(policy, network, observations, req.intersection_id, req.text)
+        return decide_incident(policy, network, observations, req.intersection_id, req.text)
     finally:
         close = getattr(getattr(policy, "generator", None), "close", None)
         if close:
             close()
 
 
-def check(req: IncidentRequest, routes: str, plan_file: str, at_s: int, decision: inc.IncidentDecision) -> dict:
+def check(req: IncidentRequest, routes: str, plan_file: str, at_s: int, decision: IncidentDecision) -> dict:
     """The SUMO check of the action against keeping the plan."""
     _, network = _context(req)
-    result = inc.check_action(network, Path(routes), Path(plan_file), at_s, req.intersection_id,
-                              decision.action.phase, decision.action.hold_s, inc.affected_approaches(req.text),
-                              req.seed)
+    result = check_action(network, Path(routes), Path(plan_file), at_s, req.intersection_id,
+                          decision.action.phase, decision.action.hold_s, affected_approaches(req.text), req.seed)
     if req.observation:
         result["note"] = ("The decision used the observation file; the check starts from the simulated state "
                           "at the same time.")
@@ -115,13 +120,13 @@ def check(req: IncidentRequest, routes: str, plan_file: str, at_s: int, decision
     return result
 
 
-def record(req: IncidentRequest, at_s: int, state: dict, decision: inc.IncidentDecision, result: dict,
+def record(req: IncidentRequest, at_s: int, state: dict, decision: IncidentDecision, result: dict,
            created_utc: str, seconds: dict[str, float]) -> tuple[Path, dict]:
     """Write the decision record and its card atomically; return the folder and the record."""
     district, _ = _context(req)
-    rec = inc.decision_record(district=district.name, intersection_id=req.intersection_id, text=req.text,
-                              at_s=at_s, state=state, decision=decision, check=result, created_utc=created_utc,
-                              seconds=seconds)
+    rec = decision_record(district=district.name, intersection_id=req.intersection_id, text=req.text,
+                          at_s=at_s, state=state, decision=decision, check=result, created_utc=created_utc,
+                          seconds=seconds)
     return incident_card.write_record(Path(req.out), district.name, rec), rec
 
 

@@ -28,7 +28,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--at", metavar="HH:MM", help="local time of the incident (default: now in the district's zone)")
     p.add_argument("--observation", metavar="FILE",
                    help="observation snapshot JSON (per intersection, approach and movement: queued and three "
-                        "segment counts; see planner/incident.py); default: simulate the district")
+                        "segment counts; see planner/incident/snapshot.py); default: simulate the district")
     p.add_argument("--backend", help="max-pressure, transformers, vllm or openai (default: the district's policy)")
     p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
     p.add_argument("--server", default="http://127.0.0.1:8000/v1", help="OpenAI-compatible server (openai backend)")

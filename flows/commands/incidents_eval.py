@@ -27,7 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from pipeline.district import load_district
-    from planner.incident import evaluate_set, incident_policy, load_examples
+    from planner.incident.examples import evaluate_set, load_examples
+    from planner.incident.policy import incident_policy
     examples = load_examples(args.set_file)
     district = load_district(args.district)
     policy = incident_policy(district, args.backend or "max-pressure", args.model, args.server, args.timeout,

@@ -9,7 +9,10 @@ import pytest
 
 from pipeline.errors import UserError
 from pipeline.network import PHASES, load_network
-from planner import incident as inc
+from planner.incident.decision import MAX_HOLD_S, decide_incident, hold_seconds
+from planner.incident.examples import evaluate_set, load_examples
+from planner.incident.snapshot import load_snapshot, observation_from_entry
+from planner.incident.text import affected_approaches, clean_incident_text
 from planner.policies.max_pressure import MaxPressurePolicy
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -36,7 +39,7 @@ def entry(e=(5, 2), w=(5, 2), n=(4, 1), s=(4, 1), phase=None) -> dict:
 ])
 def test_bad_text_is_refused_with_a_clear_message(text, fragment):
     with pytest.raises(UserError, match=fragment):
-        inc.clean_incident_text(text)
+        clean_incident_text(text)
 
 
 @pytest.mark.parametrize("text", [
@@ -45,12 +48,12 @@ def test_bad_text_is_refused_with_a_clear_message(text, fragment):
     "Drivers choose the left lane to avoid the crash eastbound",
 ])
 def test_plain_reports_are_not_taken_for_instructions(text):
-    assert inc.clean_incident_text(text) == text
+    assert clean_incident_text(text) == text
 
 
 def test_good_text_is_kept_with_whitespace_folded():
-    assert inc.clean_incident_text("A crash in the\n eastbound\tlane.") == "A crash in the eastbound lane."
-    assert inc.clean_incident_text("x" * 2000) == "x" * 2000
+    assert clean_incident_text("A crash in the\n eastbound\tlane.") == "A crash in the eastbound lane."
+    assert clean_incident_text("x" * 2000) == "x" * 2000
 
 
 @pytest.mark.parametrize("text, approaches", [
@@ -61,7 +64,7 @@ def test_good_text_is_kept_with_whitespace_folded():
     ("fog", []),
 ])
 def test_affected_approaches(text, approaches):
-    assert inc.affected_approaches(text) == approaches
+    assert affected_approaches(text) == approaches
 
 
 def test_snapshot_file_becomes_the_papers_observation(tmp_path):
@@ -69,7 +72,7 @@ def test_snapshot_file_becomes_the_papers_observation(tmp_path):
     path = tmp_path / "snap.json"
     path.write_text(json.dumps({"time": "08:15", "intersections": {"B0": entry(e=(9, 1), phase="NTST"),
                                                                    "A0": entry()}}))
-    obs, at_s = inc.load_snapshot(path, network, "B0", 0)
+    obs, at_s = load_snapshot(path, network, "B0", 0)
     assert at_s == 8 * 3600 + 15 * 60 and set(obs) == {"A0", "B0"}
     b0 = obs["B0"]
     assert b0.current_phase == "NTST" and b0.phases["ETWT"].counts[0].early_queued == 9
@@ -89,14 +92,14 @@ def test_bad_snapshot_is_a_user_error(tmp_path, mutate, fragment):
     path = tmp_path / "snap.json"
     path.write_text(json.dumps(data))
     with pytest.raises(UserError, match=fragment):
-        inc.load_snapshot(path, load_network(NET), "B0", 0)
+        load_snapshot(path, load_network(NET), "B0", 0)
 
 
 def test_decision_reaches_neighbours_in_the_next_half_step(tmp_path):
     network = load_network(NET)
-    obs = {i: inc.observation_from_entry(i, entry(), 60.0, i) for i in ("B0", "A0", "C0")}
-    obs["B0"] = inc.observation_from_entry("B0", entry(n=(12, 1)), 60.0, "B0")
-    d = inc.decide_incident(MaxPressurePolicy(), network, obs, "B0", "crash in the southbound lane")
+    obs = {i: observation_from_entry(i, entry(), 60.0, i) for i in ("B0", "A0", "C0")}
+    obs["B0"] = observation_from_entry("B0", entry(n=(12, 1)), 60.0, "B0")
+    d = decide_incident(MaxPressurePolicy(), network, obs, "B0", "crash in the southbound lane")
     assert d.action.phase == "NTST" and d.action.half_step == 1 and d.action.hold_s >= 15
     assert {m["to"] for m in d.action.messages_out} == {"A0", "B1", "C0"}
     assert [n.intersection_id for n in d.neighbours] == ["A0", "C0"] and d.not_observed == ["B1"]
@@ -106,16 +109,16 @@ def test_decision_reaches_neighbours_in_the_next_half_step(tmp_path):
 
 
 def test_hold_clears_the_queue_in_decision_units():
-    o = inc.observation_from_entry("B0", entry(e=(15, 1)), 0.0, "B0")
-    assert inc.hold_seconds(o, "ETWT") == 45            # 4 s + 16 vehicles x 2 s = 36 s -> three 15 s units
-    assert inc.hold_seconds(inc.observation_from_entry("B0", entry(e=(200, 1)), 0.0, "B0"), "ETWT") == inc.MAX_HOLD_S
+    o = observation_from_entry("B0", entry(e=(15, 1)), 0.0, "B0")
+    assert hold_seconds(o, "ETWT") == 45            # 4 s + 16 vehicles x 2 s = 36 s -> three 15 s units
+    assert hold_seconds(observation_from_entry("B0", entry(e=(200, 1)), 0.0, "B0"), "ETWT") == MAX_HOLD_S
 
 
 @pytest.mark.parametrize("name, n", [("paper_examples", 10), ("district_set", 30)])
 def test_shipped_sets_load_and_score_with_max_pressure(name, n):
-    examples = inc.load_examples(ROOT / "data" / "incidents" / f"{name}.jsonl")
+    examples = load_examples(ROOT / "data" / "incidents" / f"{name}.jsonl")
     assert len(examples) >= n
-    res = inc.evaluate_set(MaxPressurePolicy(), examples)
+    res = evaluate_set(MaxPressurePolicy(), examples)
     assert res["n"] == len(examples) and 0.0 <= res["eaa"] <= 1.0 and res["fallbacks"] == 0
     assert all(r["phase"] in PHASES for r in res["rows"])
 
@@ -124,4 +127,4 @@ def test_bad_set_lines_name_the_line(tmp_path):
     path = tmp_path / "set.jsonl"
     path.write_text('{"id": "a", "text": "crash", "accepted": ["NTST"]}\n{"id": "b", "text": "crash", "accepted": ["PED"]}\n')
     with pytest.raises(UserError, match=r"set.jsonl:2: 'accepted'"):
-        inc.load_examples(path)
+        load_examples(path)

@@ -1,0 +1,100 @@
+"""The decision at the reported intersection and its neighbours: hold seconds, legal phases, the relayed message."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Sequence
+
+from pipeline.network import PHASES, Network
+from planner.messaging import MAX_MESSAGE_CHARS, Message, MessageBoard
+from planner.observation import Observation
+from planner.policies.base import Decision, Policy
+from planner.policies.max_pressure import max_pressure_phase
+from planner.rollout import GREEN_S
+
+SATURATION_HEADWAY_S = 2.0       # 1,800 veh/h per lane: time for one queued vehicle to clear
+START_UP_LOST_S = 4.0
+MAX_HOLD_S = 90                  # never starve the cross street longer than this
+
+
+@dataclass
+class AgentDecision:
+    """One intersection's answer in the incident exchange."""
+
+    intersection_id: str
+    half_step: int                     # 1: the reported intersection, 2: its neighbours
+    phase: str
+    hold_s: int
+    reasoning: str
+    fallback: bool
+    fallback_reason: str
+    prompt_sha256: str
+    output_tokens: int
+    messages_in: list[dict] = field(default_factory=list)
+    messages_out: list[dict] = field(default_factory=list)
+    observation: dict = field(default_factory=dict)
+
+
+@dataclass
+class IncidentDecision:
+    """The reported intersection's action and what its neighbours did with its message."""
+
+    action: AgentDecision
+    neighbours: list[AgentDecision]
+    not_observed: list[str]            # neighbours that got the message but have no observation
+    policy: dict
+
+
+def hold_seconds(obs: Observation, phase: str) -> int:
+    """Green to hold: long enough to discharge the longer queue of the phase, in 15 s decision units."""
+    queue = max(c.early_queued + c.segment_1 for c in obs.phases[phase].counts)
+    need = START_UP_LOST_S + SATURATION_HEADWAY_S * queue
+    units = max(1, -(-int(need) // GREEN_S))
+    return int(min(MAX_HOLD_S, units * GREEN_S))
+
+
+def _legal(d: Decision, obs: Observation) -> Decision:
+    """A phase outside the four never reaches a signal, whatever the text or the model said."""
+    if d.phase in PHASES:
+        return d
+    return Decision(max_pressure_phase(obs), fallback=True, reasoning=d.reasoning, prompt_sha256=d.prompt_sha256,
+                    output_tokens=d.output_tokens, fallback_reason="illegal phase from policy")
+
+
+def _agent(obs: Observation, d: Decision, half: int, inbox: Sequence[Message], out: Sequence[Message]) -> AgentDecision:
+    return AgentDecision(obs.intersection_id, half, d.phase, hold_seconds(obs, d.phase), d.reasoning, d.fallback,
+                         d.fallback_reason, d.prompt_sha256, d.output_tokens,
+                         [{"from": m.sender, "text": m.text} for m in inbox],
+                         [{"to": m.recipient, "text": m.text} for m in out], obs.to_dict())
+
+
+def relay_messages(sender: str, recipients: Sequence[str], text: str, phase: str, hold_s: int,
+                   time_s: float) -> list[Message]:
+    """What the reported intersection tells its neighbours when the policy wrote no message itself."""
+    body = f"Incident here: {text}"
+    tail = f" I hold {phase} for {hold_s} s."
+    body = body[:MAX_MESSAGE_CHARS - len(tail) - 1].rstrip() + ("…" if len(body) > MAX_MESSAGE_CHARS - len(tail) - 1 else "")
+    return [Message(sender, r, body + tail, time_s) for r in recipients]
+
+
+def decide_incident(policy: Policy, network: Network, observations: dict[str, Observation],
+                    intersection_id: str, text: str) -> IncidentDecision:
+    """Half-step 1: the reported intersection decides with the incident; half-step 2: its neighbours."""
+    board = MessageBoard(network)
+    recipients = board.recipients[intersection_id]
+    obs = replace(observations[intersection_id], incident=text, neighbours=recipients)
+    d = _legal(policy.decide([obs], [[]])[0], obs)
+    hold = hold_seconds(obs, d.phase)
+    sent = list(d.messages_out) or relay_messages(intersection_id, recipients, text, d.phase, hold, obs.time_s)
+    board.post(sent)
+    action = _agent(obs, d, 1, [], sent)
+    ids = [n for n in recipients if n in observations]
+    neigh_obs = [replace(observations[n], incident="", neighbours=board.recipients[n]) for n in ids]
+    inboxes = [board.read(n) for n in ids]
+    neighbours = []
+    if neigh_obs:
+        for o, inbox, nd in zip(neigh_obs, inboxes, policy.decide(neigh_obs, inboxes)):
+            nd = _legal(nd, o)
+            neighbours.append(_agent(o, nd, 2, inbox, nd.messages_out))
+    return IncidentDecision(action, neighbours, [n for n in recipients if n not in observations],
+                            policy.identity())

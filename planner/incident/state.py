@@ -1,0 +1,106 @@
+"""The intersection state at the incident time from SUMO: the active plan, the demand to simulate, the signals then."""
+
+from __future__ import annotations
+
+import datetime as dt
+import hashlib
+import json
+from pathlib import Path
+
+import pandas as pd
+
+import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+import libsumo
+
+from pipeline import runfolder as rf
+from pipeline.district import District
+from pipeline.errors import UserError
+from pipeline.history import partition_dates, read_counts
+from pipeline.network import PHASES, Network
+from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+from pipeline.sumo.simulation import Simulation
+from planner.incident.decision import MAX_HOLD_S
+from planner.incident.text import hhmm
+from planner.observation import Observation, observer_for
+
+# The simulated window around the incident: the state and the check both start WARMUP_S before it,
+# and the demand must cover the check's horizon after it.
+WARMUP_S = 900                   # simulated time before the incident: queues form, lights settle
+CHECK_S = 600                    # horizon of the SUMO check of the action against the plan
+
+
+def active_plan_file(runs_root: Path, district: District) -> tuple[Path, str]:
+    """The programs on the street: the approved active plan if there is one, else the incumbent."""
+    active = Path(runs_root) / district.name / "active" / rf.PLAN_SUMO
+    if active.is_file():
+        plan_id = ""
+        meta = active.parent / "active.json"
+        if meta.is_file():
+            try:
+                plan_id = str(rf.read_json(meta).get("plan_id", ""))
+            except (OSError, json.JSONDecodeError, AttributeError):
+                plan_id = ""
+        return active.resolve(), f"active plan {plan_id}".strip()
+    if not district.incumbent_file.is_file():
+        raise UserError(f"{district.incumbent_file}: incumbent plan not found and no approved active plan")
+    return district.incumbent_file.resolve(), "incumbent plan"
+
+
+def latest_nightly_routes(runs_root: Path, district: District) -> Path | None:
+    """Routes of the newest nightly run folder of the district (P50, first seed), if it has any."""
+    root = Path(runs_root) / district.name
+    if not root.is_dir():
+        return None
+    found = sorted(root.glob("*/*/demand/routes-p50-s*.rou.xml"),
+                   key=lambda p: (p.parents[2].name, p.stat().st_mtime))
+    return found[-1].resolve() if found else None
+
+
+def incident_demand(runs_root: Path, district: District, network: Network, at_s: int,
+                    seed: int = 1) -> tuple[Path, str]:
+    """Routes for the minutes around the incident: the nightly forecast routes, else the last history day."""
+    nightly = latest_nightly_routes(runs_root, district)
+    if nightly is not None:
+        return nightly, f"forecast routes of run {nightly.parents[1].name} ({nightly.parents[2].name})"
+    day = partition_dates(district.history_dir)[-1]
+    counts = read_counts(district.history_dir, network, day, day)
+    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
+    begin = (counts["interval_start"] - midnight).dt.total_seconds()
+    lo, hi = at_s - WARMUP_S, at_s + CHECK_S + MAX_HOLD_S
+    # whole 15-minute intervals overlapping the simulated window, so routeSampler sees full counts
+    window = counts[(begin + counts["interval_s"] > lo) & (begin < hi)]
+    key = hashlib.sha256(f"{rf.sha256_tree(district.history_dir)}|{day}|{lo}|{hi}|{seed}".encode()).hexdigest()[:12]
+    cache = Path(runs_root) / ".cache"
+    out = cache / "incident-demand" / f"routes-{day}-{key}.rou.xml"
+    label = f"history of {day} (routeSampler, {hhmm(max(lo, 0))}-{hhmm(hi)})"
+    if out.is_file():
+        return out.resolve(), label
+    out.parent.mkdir(parents=True, exist_ok=True)
+    cands = candidate_routes(network, cache)
+    turns = write_turn_counts(window, network, day, district.timezone, out.with_suffix(".turns.xml"))
+    tmp = out.with_name(f".{out.name}.tmp.xml")
+    sample_routes(turns, cands, tmp, seed)
+    tmp.replace(out)
+    return out.resolve(), label
+
+
+def current_phase(network: Network, intersection_id: str) -> str | None:
+    """The phase whose protected movements are green now, read from the running signal (None in a change)."""
+    inter = network.intersections[intersection_id]
+    state = libsumo.trafficlight.getRedYellowGreenState(inter.tls_id)
+    for phase in PHASES:
+        want = inter.green_state(phase)
+        if len(state) == len(want) and all(s in "Gg" for s, w in zip(state, want) if w == "G"):
+            return phase
+    return None
+
+
+def simulated_state(network: Network, routes: Path, plan_file: Path, at_s: int, seed: int = 1) -> dict[str, Observation]:
+    """Every signal's observation at the incident time, from SUMO under the active plan."""
+    begin = max(0, at_s - WARMUP_S)
+    with Simulation(network, routes, [plan_file], begin, at_s + 1, seed) as sim:
+        sim.step(at_s)
+        out = {}
+        for iid in sorted(network.intersections):
+            out[iid] = observer_for(network, iid).observe(sim.time_s, current_phase(network, iid))
+    return out
