@@ -1,4 +1,5 @@
-"""Candidate plans for a day: Webster, Webster with green-wave offsets, and the policy-distilled plan.
+"""Candidate plans for a day: Webster, Webster with green-wave offsets, Webster on a progression
+cycle, and the policy-distilled plan.
 
 Webster is SUMO's `tlsCycleAdaptation.py` run on the P50 routes of each period's design hour. Its
 output follows the network's own program (unnamed phases, permissive lefts, its own yellows),
@@ -23,6 +24,7 @@ from pipeline.sumo import run_tool
 from planner.constraints import violations
 from planner.distill import design_hour, distill_plan
 from planner.offsets import coordinate_period
+from planner.progression import progress_period
 from planner.synthesis import design_flows, program_from_greens
 
 WEBSTER = "webster"
@@ -30,6 +32,12 @@ WEBSTER_OFFSETS = "webster+offsets"
 DISTILLED = "policy-distilled"
 DISTILLED_OFFSETS = "policy-distilled+offsets"
 FLOW_RATIO = "flow-ratio"
+WEBSTER_PROGRESSION = "webster+progression"
+
+
+def is_coordinated(name: str) -> bool:
+    """Whether a candidate runs its arterials on a common cycle with green-wave offsets."""
+    return name.endswith(("+offsets", "+progression"))
 
 
 def design_vehicles(routes: Path, begin_s: int, end_s: int, out: Path) -> Path:
@@ -141,6 +149,22 @@ def with_offsets(plan: Plan, network: Network, district: District, forecast: pd.
                  notes=(*plan.notes, "common cycle per arterial, two-way green-wave offsets on ETWT"))
 
 
+def with_progression(plan: Plan, network: Network, district: District, forecast: pd.DataFrame,
+                     target_date: dt.date, name: str) -> Plan:
+    """The same splits with each arterial on its least-delay common cycle, slack to the arterial, and offsets."""
+    midnight = _midnight(district, target_date)
+    by_iid = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
+    for k in range(len(next(iter(by_iid.values())))):
+        period = {i: ps[k] for i, ps in by_iid.items()}
+        start, end = next(iter(period.values())).start, next(iter(period.values())).end
+        design = {i: design_flows(forecast, i, minutes(start) * 60, minutes(end) * 60, midnight) for i in period}
+        for iid, prog in progress_period(network, period, district.signal, design).items():
+            by_iid[iid][k] = prog
+    return _plan(district, target_date, name, by_iid, plan.inputs, plan.policy,
+                 notes=(*plan.notes, "common cycle per arterial chosen by HCM delay with its green wave "
+                                     "(slack to the arterial), two-way green-wave offsets on ETWT"))
+
+
 def build_candidates(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
                      periods: list[tuple[str, str]], routes_p50: Path,
                      green_by_period: dict[str, dict[str, dict[str, float]]], inputs: dict[str, str],
@@ -149,7 +173,9 @@ def build_candidates(network: Network, district: District, forecast: pd.DataFram
     web = webster_plan(network, district, forecast, target_date, periods, routes_p50,
                        inputs=inputs, policy=policy, work_dir=work_dir)
     out = {WEBSTER: web, WEBSTER_OFFSETS: with_offsets(web, network, district, forecast, target_date,
-                                                       WEBSTER_OFFSETS)}
+                                                       WEBSTER_OFFSETS),
+           WEBSTER_PROGRESSION: with_progression(web, network, district, forecast, target_date,
+                                                 WEBSTER_PROGRESSION)}
     # without policy greens the synthesis splits by critical flow ratios alone: say so in the name
     name = DISTILLED if green_by_period else FLOW_RATIO
     distilled = distill_plan(network, district, forecast, target_date, periods, green_by_period,

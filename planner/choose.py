@@ -1,12 +1,12 @@
 """The nightly plan choice: candidates screened period by period in SUMO, the best composed, refined.
 
 Each period's programs run independently under WAUT switching, so the choice is made per period:
-the coordinated candidates (Webster + offsets, policy-distilled + offsets) and the incumbent are
-simulated on the period's design hour, the best within the max-queue guard wins that period,
-and the day's plan is the composition, refined within the configured budget of SUMO runs. The
-uncoordinated twins are kept with the run but not screened: on the arterial districts this
-product plans, offsets took 17-20 % off their delay, and each screened variant costs one SUMO
-run per period.
+the coordinated candidates (Webster + offsets, Webster on a progression cycle, policy-distilled +
+offsets) and the incumbent are simulated on the period's design hour, the best within the
+max-queue guard wins that period, and the day's plan is the composition, refined within the
+configured budget of SUMO runs. The uncoordinated twins are kept with the run but not screened:
+on the arterial districts this product plans, offsets took 17-20 % off their delay, and each
+screened variant costs one SUMO run per period.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, Plan
-from planner.candidates import assert_safe, build_candidates
+from planner.candidates import assert_safe, build_candidates, is_coordinated
 from planner.distill import design_hour
 from planner.refine import WARMUP_S, refine
 from planner.selection import MapFn, by_variant, evaluate, select_plan
@@ -68,7 +68,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
     seed = district.planning.seeds[0]
     choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
-    screened = {k: v for k, v in candidates.items() if k.endswith("+offsets")} or candidates
+    screened = {k: v for k, v in candidates.items() if is_coordinated(k)} or candidates
     variants = {"incumbent": district.incumbent_file, **screened}
     for start, end in periods:
         b, e = design_hour(forecast, start, end, midnight)
@@ -82,7 +82,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
         choice.per_period[label], choice.reasons[label] = winner, why
     composed = compose(screened, choice.per_period, periods)
     refined, evaluations = refine(composed, network, district, forecast, target_date, routes_p50,
-                                  coordinated=any(v.endswith("+offsets") for v in choice.per_period.values()),
+                                  coordinated=any(is_coordinated(v) for v in choice.per_period.values()),
                                   map_fn=map_fn, work_dir=work_dir / "refine", name=CHOSEN)
     choice.refinements = evaluations
     choice.plan = Plan(district=refined.district, target_date=refined.target_date, name=CHOSEN,

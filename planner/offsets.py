@@ -11,7 +11,7 @@ the summed objective.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -92,14 +92,19 @@ def pair_offset(cycle: int, green_w: int, green_e: int, link: Link, weight_eb: f
     return best_d
 
 
-def coordinated_green_start(program: PeriodProgram) -> int:
-    """Seconds from the program's start to the start of its coordinated green."""
+def green_start(program: PeriodProgram, phase: str = COORDINATED) -> int:
+    """Seconds from the program's start to the start of a phase's green."""
     t = 0
     for ph in program.phases:
-        if ph.name == COORDINATED:
+        if ph.name == phase:
             return t
         t += ph.duration_s
-    raise ValueError(f"program {program.start}-{program.end} has no {COORDINATED} phase")
+    raise ValueError(f"program {program.start}-{program.end} has no {phase} phase")
+
+
+def coordinated_green_start(program: PeriodProgram) -> int:
+    """Seconds from the program's start to the start of its coordinated green."""
+    return green_start(program, COORDINATED)
 
 
 def green_wave(network: Network, chain: list[str], programs: dict[str, PeriodProgram],
@@ -127,18 +132,82 @@ def _green_of(program: PeriodProgram) -> int:
     return next(p.green_s for p in program.phases if p.name == COORDINATED)
 
 
+def coordinate_chain(network: Network, chain: list[str], programs: dict[str, PeriodProgram],
+                     signal: SignalSettings, flows: dict[str, tuple[float, float]], cycle_s: int,
+                     speed_factor: float = 1.0) -> dict[str, PeriodProgram]:
+    """One arterial's programs retimed to a common cycle, with green-wave offsets."""
+    common = {i: retime(programs[i], network.intersections[i], signal, cycle_s) for i in chain}
+    offsets = green_wave(network, chain, common, flows, speed_factor)
+    return {i: retime(common[i], network.intersections[i], signal, cycle_s, offsets[i]) for i in chain}
+
+
 def coordinate_period(network: Network, programs: dict[str, PeriodProgram], signal: SignalSettings,
                       flows: dict[str, tuple[float, float]], speed_factor: float = 1.0
                       ) -> dict[str, PeriodProgram]:
-    """One period's programs with a common cycle per arterial and green-wave offsets."""
+    """One period's programs with a common cycle per arterial (the longest it needs) and offsets."""
     out = dict(programs)
     for chain in arterials(network):
         chain = [i for i in chain if i in programs]
         if len(chain) < 2:
             continue
         cycle = max(programs[i].cycle_s for i in chain)
-        common = {i: retime(programs[i], network.intersections[i], signal, cycle) for i in chain}
-        offsets = green_wave(network, chain, common, flows, speed_factor)
-        for i in chain:
-            out[i] = retime(common[i], network.intersections[i], signal, cycle, offsets[i])
+        out.update(coordinate_chain(network, chain, programs, signal, flows, cycle, speed_factor))
     return out
+
+
+CROSS = "NTST"
+
+
+def cross_links(network: Network, south: list[str], north: list[str]) -> list[tuple[str, str, float, float]]:
+    """(south, north, northbound s, southbound s) for each cross street joining two arterials directly."""
+    times = _edge_times(str(network.path))
+    out = []
+    for s in south:
+        for n in north:
+            if network.upstream(n, "S") == s and network.upstream(s, "N") == n:
+                out.append((s, n, sum(times[e] for e in network.intersections[n].approach_chains["S"]),
+                            sum(times[e] for e in network.intersections[s].approach_chains["N"])))
+    return out
+
+
+def align_arterials(network: Network, chains: list[list[str]], programs: dict[str, PeriodProgram],
+                    cross_flows: dict[str, tuple[float, float]]) -> dict[str, PeriodProgram]:
+    """Shift whole arterials against their southern neighbour so cross-street platoons meet green too.
+
+    Shifting every offset of an arterial by the same amount keeps its own green wave; the shift
+    is chosen, on a 1 s grid, to maximise the cross-street through traffic (NTST) that leaves one
+    arterial on green and arrives at the next on green, weighted by flow. Arterials on another
+    cycle than their neighbour cannot be aligned and keep their offsets. `cross_flows[iid]` is
+    (northbound, southbound) through flow entering that intersection: S and N approaches.
+    """
+    out = dict(programs)
+    chains = [c for c in ([i for i in chain if i in programs] for chain in chains) if c]
+    for south, north in zip(chains, chains[1:]):
+        links = cross_links(network, south, north)
+        if not links:
+            south, north = north, south
+            links = cross_links(network, south, north)
+        cycle = out[north[0]].cycle_s
+        if not links or any(out[i].cycle_s != cycle for i in south + north):
+            continue
+        t = np.arange(cycle)
+        best, best_shift = -1.0, 0
+        for shift in range(cycle):
+            score = 0.0
+            for s, n, nb_s, sb_s in links:
+                gs, gn = _cross_green(out[s]), _cross_green(out[n])
+                start_s = out[s].offset_s + green_start(out[s], CROSS)
+                start_n = out[n].offset_s + shift + green_start(out[n], CROSS)
+                nb = ((t - start_s - nb_s - START_UP_S) % cycle < gs) & ((t - start_n) % cycle < gn)
+                sb = ((t - start_n - sb_s - START_UP_S) % cycle < gn) & ((t - start_s) % cycle < gs)
+                score += cross_flows.get(n, (1.0, 1.0))[0] * nb.sum() / max(gs, 1)
+                score += cross_flows.get(s, (1.0, 1.0))[1] * sb.sum() / max(gn, 1)
+            if score > best + 1e-9:
+                best, best_shift = score, shift
+        for i in north:
+            out[i] = replace(out[i], offset_s=(out[i].offset_s + best_shift) % cycle)
+    return out
+
+
+def _cross_green(program: PeriodProgram) -> int:
+    return next(p.green_s for p in program.phases if p.name == CROSS)

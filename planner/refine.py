@@ -5,7 +5,8 @@ measured where it matters and periods are searched side by side in parallel proc
 period's state is four numbers applied to the starting plan's programs: cycle change, green
 moved from the cross street to the arterial, green moved from throughs to lefts, and the
 progression speed of the green wave (when the plan is coordinated). Each round tries one step
-up and down in every direction for the periods with the most total delay, keeps the best move
+up and down in every direction for the periods with the most total delay (design-hour delay
+times the period's forecast volume), keeps the best move
 that lowers mean delay without raising the worst queue, and halves the steps of a period where
 nothing helps. The budget counts SUMO runs.
 """
@@ -23,9 +24,10 @@ from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan, minutes
 from pipeline.sumo.programs import plan_to_additional
 from planner.distill import design_hour
-from planner.offsets import coordinate_period
+from planner.offsets import align_arterials, arterials, coordinate_period
+from planner.progression import cross_flows, through_flows
 from planner.selection import MapFn, SimJob, parallel_map, scratch_dir, simulate_job
-from planner.synthesis import design_flows, greens_of, program_from_greens
+from planner.synthesis import DesignFlows, design_flows, greens_of, program_from_greens
 
 WARMUP_S = 600
 MIN_GAIN = 0.005            # a move must cut mean delay by this share to be kept
@@ -70,7 +72,7 @@ def moves(k: Knobs, s: Steps, coordinated: bool) -> list[Knobs]:
 
 
 def apply_knobs(programs: dict[str, PeriodProgram], k: Knobs, network: Network, district: District,
-                flows: dict[str, tuple[float, float]], coordinated: bool) -> dict[str, PeriodProgram]:
+                design: dict[str, DesignFlows], coordinated: bool) -> dict[str, PeriodProgram]:
     """One period's programs with the knobs turned, rebuilt within the constraints."""
     out = {}
     for iid, prog in programs.items():
@@ -81,10 +83,13 @@ def apply_knobs(programs: dict[str, PeriodProgram], k: Knobs, network: Network, 
             g[through] -= k.left_s
             g[left] += k.left_s
         cycle = min(max(prog.cycle_s + k.cycle_s, district.signal.min_cycle_s), district.signal.max_cycle_s)
+        if coordinated:   # a longer coordinated cycle is bought for the green wave: its slack goes to the arterial
+            g["ETWT"] += max(0, cycle - prog.cycle_s)
         out[iid] = program_from_greens(network.intersections[iid], prog.start, prog.end, g, district.signal,
                                        cycle_s=cycle, offset_s=prog.offset_s)
     if coordinated:
-        out = coordinate_period(network, out, district.signal, flows, speed_factor=k.speed)
+        out = coordinate_period(network, out, district.signal, through_flows(design), speed_factor=k.speed)
+        out = align_arterials(network, arterials(network), out, cross_flows(design))
     return out
 
 
@@ -101,23 +106,22 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
     base = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
     n_periods = len(next(iter(base.values())))
     period_programs = [{i: ps[k] for i, ps in base.items()} for k in range(n_periods)]
-    windows, flows = [], []
+    windows, design, volumes = [], [], []
+    t = (forecast["interval_start"] - midnight).dt.total_seconds()
     for progs in period_programs:
         p0 = next(iter(progs.values()))
         b, e = design_hour(forecast, p0.start, p0.end, midnight)
+        volumes.append(float(forecast["p50"][(t >= minutes(p0.start) * 60) & (t < minutes(p0.end) * 60)].sum()))
         windows.append((max(0, b - WARMUP_S), e))
-        fl = {}
-        for iid in progs:
-            vph = design_flows(forecast, iid, minutes(p0.start) * 60, minutes(p0.end) * 60, midnight).vph
-            fl[iid] = (vph.get(("W", "T"), 0.0), vph.get(("E", "T"), 0.0))
-        flows.append(fl)
+        design.append({iid: design_flows(forecast, iid, minutes(p0.start) * 60, minutes(p0.end) * 60, midnight)
+                       for iid in progs})
     history: list[dict] = []
     counter = iter(range(10 ** 9))
 
     def run_batch(trials: list[tuple[int, Knobs]]) -> list[tuple[float, float, float]]:
         jobs = []
         for k, knobs in trials:
-            progs = apply_knobs(period_programs[k], knobs, network, district, flows[k], coordinated)
+            progs = apply_knobs(period_programs[k], knobs, network, district, design[k], coordinated)
             trial = _with_period(plan, k, progs, name)
             add = plan_to_additional(trial, network, work / f"trial-{next(counter)}.add.xml")
             for seed in seeds:
@@ -140,10 +144,11 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
     best = [Knobs() for _ in range(n_periods)]
     scores = run_batch([(k, best[k]) for k in range(n_periods)])
     budget -= n_periods * per_trial
-    total = sum(d * v for d, _, v in scores) or 1.0
+    # a period's weight is its design-hour delay times the whole period's forecast volume
+    weight = [scores[k][0] * volumes[k] for k in range(n_periods)]
+    total = sum(weight) or 1.0
     steps = [Steps() for _ in range(n_periods)]
-    active = sorted((k for k in range(n_periods) if scores[k][0] * scores[k][2] / total >= MIN_SHARE_OF_DELAY),
-                    key=lambda k: -scores[k][0] * scores[k][2])
+    active = sorted((k for k in range(n_periods) if weight[k] / total >= MIN_SHARE_OF_DELAY), key=lambda k: -weight[k])
     while active and budget >= per_trial:
         trials = []
         for k in active:
@@ -167,7 +172,7 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
                 steps[k] = steps[k].halved()
     final = plan
     for k in range(n_periods):
-        final = _with_period(final, k, apply_knobs(period_programs[k], best[k], network, district, flows[k],
+        final = _with_period(final, k, apply_knobs(period_programs[k], best[k], network, district, design[k],
                                                    coordinated), name)
     notes = (*plan.notes, f"refined in SUMO from {plan.name}: {len(history)} evaluations of period design hours")
     return replace(final, name=name, notes=notes), history

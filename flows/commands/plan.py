@@ -110,7 +110,7 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
                  green_by_period: dict | None = None, budget_runs: int | None = None, map_fn=None,
                  span_s: tuple[int, int] | None = None) -> Outcome:
     """Candidates, their validation against the incumbent, refinement of the best, and the choice."""
-    from planner.candidates import build_candidates
+    from planner.candidates import build_candidates, is_coordinated
     from planner.refine import refine
     from planner.selection import by_variant, evaluate, select_plan
     from planner.verdict import judge
@@ -129,7 +129,7 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
                                   *window, work / "eval", map_fn)
     best, _ = select_plan(by_variant(net_rows))
     refined, _ = refine(plans[best], network, district, demand, day, routes, budget_runs=budget_runs,
-                        coordinated=best.endswith("+offsets"), map_fn=map_fn, work_dir=work / "refine")
+                        coordinated=is_coordinated(best), map_fn=map_fn, work_dir=work / "refine")
     if refined.plan_id != plans[best].plan_id:
         plans["refined"] = refined
         n2, a2 = evaluate({"refined": refined}, network, {"p50": routes}, seeds, *window, work / "eval", map_fn)

@@ -10,8 +10,8 @@ import pytest
 from pipeline.district import District, SignalSettings
 from pipeline.network import PHASES, load_network
 from pipeline.sumo import binary, run_binary, run_tool
-from planner.candidates import (WEBSTER, WEBSTER_OFFSETS, assert_safe, build_candidates, design_vehicles,
-                                name_greens, run_cycle_adaptation)
+from planner.candidates import (WEBSTER, WEBSTER_OFFSETS, WEBSTER_PROGRESSION, assert_safe, build_candidates,
+                                design_vehicles, name_greens, run_cycle_adaptation)
 from planner.selection import select_plan
 
 DAY = dt.date(2000, 1, 1)
@@ -62,7 +62,7 @@ def test_cycle_adaptation_becomes_a_safe_named_plan(grid, tmp_path):
     demand = counts_from_routes(routes, network, DAY, "UTC")
     plans = build_candidates(network, district, demand, DAY, [("00:00", "00:15"), ("00:15", "24:00")], routes,
                              {}, inputs={}, policy={})
-    assert {WEBSTER, WEBSTER_OFFSETS, "flow-ratio", "flow-ratio+offsets"} == set(plans)
+    assert {WEBSTER, WEBSTER_OFFSETS, WEBSTER_PROGRESSION, "flow-ratio", "flow-ratio+offsets"} == set(plans)
     for plan in plans.values():
         assert_safe(plan, network, district)
         for ip in plan.intersections:   # the mandatory pedestrian window got its PED phase
@@ -70,6 +70,10 @@ def test_cycle_adaptation_becomes_a_safe_named_plan(grid, tmp_path):
             assert "PED" not in [p.name for p in ip.periods[1].phases]
     web = plans[WEBSTER].intersection("B1").periods[1]
     assert 60 <= web.cycle_s <= 150
+    # the progression cycle only ever lengthens Webster's, and the whole network shares it
+    progression = {ip.intersection_id: ip.periods[1] for ip in plans[WEBSTER_PROGRESSION].intersections}
+    assert len({p.cycle_s for p in progression.values()}) == 1
+    assert progression["B1"].cycle_s >= max(ip.periods[1].cycle_s for ip in plans[WEBSTER].intersections)
 
 
 def test_select_plan_least_delay_within_the_queue_guard():

@@ -86,3 +86,25 @@ def test_sumo_starts_the_program_at_its_offset(network, tmp_path):
     starts = [t for t in range(1, 130) if names[t] == "ETWT" and names[t - 1] != "ETWT"]
     # the switch falls in the step that ends one second after the offset
     assert starts and all(t % 90 in (37, 38) for t in starts)
+
+
+def test_arterials_are_aligned_along_their_cross_streets_without_losing_their_own_wave(network):
+    from planner.offsets import align_arterials, cross_links, green_start
+    chains = arterials(network)
+    progs = {}
+    for chain in chains:
+        base = {i: program_from_greens(network.intersections[i], "10:00", "12:00",
+                                       {"ETWT": 40, "ELWL": 10, "NTST": 25, "NLSL": 10}, SIG, cycle_s=90)
+                for i in chain}
+        progs.update(coordinate_period(network, base, SIG, {i: (800.0, 700.0) for i in chain}))
+    northbound_only = {i: (600.0, 0.0) for i in network.intersections}
+    out = align_arterials(network, chains, progs, northbound_only)
+    south, north = chains
+    links = cross_links(network, south, north)
+    assert len(links) == 5                      # every column of the grid joins the two arterials
+    for s, n, nb_s, _ in links:
+        leave = out[s].offset_s + green_start(out[s], "NTST")
+        arrive = out[n].offset_s + green_start(out[n], "NTST")
+        assert abs((arrive - leave) % 90 - (nb_s + START_UP_S) % 90) <= 1.0
+    for chain in chains:   # the shift is the same along an arterial: its green wave is kept
+        assert len({(out[i].offset_s - progs[i].offset_s) % 90 for i in chain}) == 1
