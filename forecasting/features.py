@@ -111,15 +111,51 @@ def _daily_total(c: DayContext, days_back: range) -> np.ndarray:
 
 
 def _yesterday_vs_usual(c: DayContext) -> np.ndarray:
-    """Yesterday's total over the usual total of its weekday: is this week running slow or busy?"""
-    if c.past.shape[1] < 2:
+    """Yesterday's total over the usual total of its weekday, on the slots both know: is this week
+    running slow or busy? NaN, not 0, when yesterday has no counts or was a holiday (not a trend)."""
+    if c.past.shape[1] < 2 or c.past_days[-1] in c.calendar.holidays:
         return np.full(c.past.shape[0], np.nan)
     y = c.past_days[-1]
     mask = c.weekday_mask(y.weekday())
     mask[-1] = False
-    usual = np.nansum(c.mean_over(mask), axis=1) if mask.any() else np.full(c.past.shape[0], np.nan)
+    if not mask.any():
+        return np.full(c.past.shape[0], np.nan)
+    usual, last = c.mean_over(mask), c.past[:, -1]
+    both = ~np.isnan(usual) & ~np.isnan(last)
+    return _ratio(np.where(both, last, 0).sum(axis=1), np.where(both, usual, 0).sum(axis=1))
+
+
+def _ratio(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a over b, NaN where b is not positive."""
     with np.errstate(all="ignore"):
-        return np.nansum(c.past[:, -1], axis=1) / usual
+        return np.where(b > 0, a / np.where(b > 0, b, 1.0), np.nan)
+
+
+def _profile(c: DayContext) -> np.ndarray:
+    """The target's same-type-and-weekday profile, smoothed: what the model's level is built from."""
+    return _smooth(c.mean_over(c.daytype_mask(same_weekday=True)), _quarter_hour(c))
+
+
+def _lag_1d_vs_usual(c: DayContext) -> np.ndarray:
+    """Yesterday's slot over yesterday's usual weekday slot (both smoothed): ran it busy or slow?"""
+    if c.past.shape[1] < 2:
+        return np.full((c.past.shape[0], c.past.shape[2]), np.nan)
+    mask = c.weekday_mask(c.past_days[-1].weekday())
+    mask[-1] = False
+    k = max(_quarter_hour(c), 1)
+    return _ratio(_smooth(c.lag(1), k), _smooth(c.mean_over(mask), k))
+
+
+def _median_over(c: DayContext, mask: np.ndarray) -> np.ndarray:
+    """Median of each slot over the selected past days: one odd day does not move it."""
+    if not mask.any():
+        return np.full((c.past.shape[0], c.past.shape[2]), np.nan)
+    return np.nanmedian(c.past[:, mask], axis=1)
+
+
+def _recent(c: DayContext, days: int) -> np.ndarray:
+    """Past days within the last `days` days."""
+    return np.arange(c.past.shape[1]) >= c.past.shape[1] - days
 
 
 TRANSFORMS: tuple[Transform, ...] = (
@@ -148,6 +184,21 @@ TRANSFORMS: tuple[Transform, ...] = (
               "upstream intersection's total in the slot, the day before"),
     Transform("upstream_weekday_mean", lambda c: c.upstream_of(c.mean_over(c.weekday_mask(c.target.weekday()))),
               "upstream intersection's same-weekday mean in the slot"),
+    Transform("lag_14d", lambda c: c.lag(14), "same slot, same weekday two weeks back"),
+    Transform("weekday_median", lambda c: _median_over(c, c.weekday_mask(c.target.weekday())),
+              "median of the same weekday and slot (robust to one odd day)"),
+    Transform("daytype_weekday_median", lambda c: _smooth(_median_over(c, c.daytype_mask(same_weekday=True)),
+                                                          _quarter_hour(c)),
+              "median of the slot over past days of the same type and weekday, smoothed like the profile"),
+    Transform("daytype_smooth", lambda c: _smooth(c.mean_over(c.daytype_mask()), _quarter_hour(c)),
+              "the whole day type's profile, averaged over 15 minutes either side (sub-15-min data)"),
+    Transform("weekday_recent", lambda c: c.mean_over(c.weekday_mask(c.target.weekday()) & _recent(c, 14)),
+              "mean of the same weekday and slot over the last two weeks only"),
+    Transform("lag_1d_vs_usual", _lag_1d_vs_usual, "the day before's slot against its weekday's usual slot"),
+    Transform("lag_7d_vs_profile", lambda c: _ratio(c.lag(7), _profile(c)),
+              "last week's slot against the profile the level is built from"),
+    Transform("daytype_vs_profile", lambda c: _ratio(c.mean_over(c.daytype_mask()), _profile(c)),
+              "the whole day type's slot mean against the same-weekday profile"),
     Transform("slot", lambda c: np.arange(c.past.shape[2], dtype=float), "time of day (slot index)", "slot"),
     Transform("weekday", lambda c: np.array([c.target.weekday()], dtype=float), "day of week of the target", "day"),
     Transform("day_type", lambda c: np.array([float(c.calendar.day_type(c.target))]),

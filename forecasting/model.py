@@ -28,16 +28,19 @@ NUM_THREADS = 2
 
 def lgb_params(alpha: float, n_rows: int) -> dict:
     """Quantile-regression settings; leaves shrink on small tables so a single series still fits."""
+    # at least 40 rows a leaf: a single hourly series has ~550 training rows, and smaller
+    # leaves fit its day-to-day noise rather than its profile
     return {"objective": "quantile", "alpha": alpha, "learning_rate": 0.08, "num_leaves": 31,
-            "min_data_in_leaf": int(np.clip(n_rows // 100, 20, 200)), "feature_fraction": 0.9,
+            "min_data_in_leaf": int(np.clip(n_rows // 100, 40, 200)), "feature_fraction": 0.9,
             "bagging_fraction": 0.8, "bagging_freq": 1, "max_bin": 127, "lambda_l2": 1.0,
             "num_threads": NUM_THREADS, "verbose": -1, "seed": 7, "deterministic": True}
 
 
 ROUNDS = 150
 MAX_TRAIN_ROWS = 60_000
-CAL_DAYS = 7                # last training days held out to calibrate the P10-P90 band
+CAL_DAYS = 7                # at most this many last training days held out to calibrate the band and blend
 CAL_ROWS = 30_000
+BLENDS = (0.0, 0.25, 0.5, 0.75, 1.0)   # candidate weights of the trees' P50 against the level
 
 
 @dataclass
@@ -89,20 +92,30 @@ class History:
         return pd.concat(xs, ignore_index=True), np.concatenate(ys), np.concatenate(ds)
 
 
-def level(x: pd.DataFrame) -> np.ndarray:
-    """Each row's usual level: the first known of the day-type/weekday profiles, plus one vehicle.
+LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d", "lag_1d")
+LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype_smooth")
+
+
+def level(x: pd.DataFrame, first: str = LEVEL_FEATURES[0]) -> np.ndarray:
+    """Each row's usual level: the `first` profile where known, else the first known of the
+    day-type/weekday profiles, plus one vehicle.
 
     The model predicts quantiles of count / level with weight level: by homogeneity of the
     pinball loss that is the same loss on counts, but one tree then fits every movement's
     volume at once, and a short history degrades towards the profile instead of noise.
     """
     base = np.full(len(x), np.nan)
-    for name in LEVEL_FEATURES:
+    for name in (first, *LEVEL_FEATURES):
         base = np.where(np.isnan(base), x[name].to_numpy(dtype=float), base)
     return np.nan_to_num(base) + 1.0
 
 
-LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d", "lag_1d")
+def pick_level(x: pd.DataFrame, y: np.ndarray) -> str:
+    """The candidate profile with the lowest absolute error on the training days themselves: which
+    is best (the weekday mean, its median against odd days, the whole day type pooling more days)
+    depends on the data, and every training row is built from the days before it only."""
+    errors = {name: np.abs(level(x, name) - 1.0 - y).sum() for name in LEVEL_CANDIDATES}
+    return min(errors, key=errors.get)
 
 
 def _subsample(n: int, cap: int) -> np.ndarray:
@@ -113,16 +126,16 @@ def _subsample(n: int, cap: int) -> np.ndarray:
     return np.sort(np.random.default_rng(7).choice(n, cap, replace=False))
 
 
-def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float]) -> dict[str, lgb.Booster]:
-    scale = level(x)
+def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: str) -> dict[str, lgb.Booster]:
+    scale = level(x, base)
     data = lgb.Dataset(x[FEATURES], y / scale, weight=scale, init_score=np.ones(len(y)),
                        categorical_feature=KEYS, free_raw_data=False, params={"max_bin": 127, "verbose": -1})
     return {name: lgb.train(lgb_params(alpha, len(y)), data, num_boost_round=ROUNDS)   # one binned dataset
             for name, alpha in quantiles.items()}
 
 
-def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame) -> dict[str, np.ndarray]:
-    scale = level(x)
+def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame, base: str) -> dict[str, np.ndarray]:
+    scale = level(x, base)
     return {n: (1.0 + b.predict(x[FEATURES], num_threads=NUM_THREADS)) * scale for n, b in boosters.items()}
 
 
@@ -137,29 +150,38 @@ class QuantileModel:
     train_s: float = 0.0         # wall seconds
     train_cpu_s: float = 0.0     # CPU seconds of this process: comparable on a busy machine
     n_rows: int = 0
+    blend: float = 0.5           # P50 = blend x trees + (1 - blend) x level, picked on the calibration days
+    base: str = LEVEL_FEATURES[0]   # the profile the level is read from, picked on the training days
 
     def fit(self, x: pd.DataFrame, y: np.ndarray, day: np.ndarray) -> "QuantileModel":
         t0, c0 = time.perf_counter(), time.process_time()
         keep = _subsample(len(y), MAX_TRAIN_ROWS)
         x, y, day = x.iloc[keep], y[keep], day[keep]
-        self.boosters = _boost(x, y, QUANTILES)
+        self.base = pick_level(x, y)
+        self.boosters = _boost(x, y, QUANTILES, self.base)
         days = np.unique(day)
-        if len(days) >= CAL_DAYS + 3:
-            cal = day >= days[-CAL_DAYS]
+        n_cal = min(CAL_DAYS, len(days) // 3)   # a third of short histories, so they are calibrated too
+        if n_cal >= 2:
+            cal = day >= days[-n_cal]
             early = np.flatnonzero(~cal)[_subsample(int((~cal).sum()), CAL_ROWS)]
-            aux = _boost(x.iloc[early], y[early], {"p10": 0.1, "p90": 0.9})
-            q, scale = _raw_quantiles(aux, x[cal]), level(x[cal])
-            # one-sided split-conformal scores, relative to the level so busy and quiet rows share them
-            for name, score in (("p10", (q["p10"] - y[cal]) / scale), ("p90", (y[cal] - q["p90"]) / scale)):
-                n = len(score)
-                self.widen[name] = float(np.quantile(score, min(1.0, 0.9 * (1 + 1 / n))))
+            aux = _boost(x.iloc[early], y[early], QUANTILES, self.base)
+            q, scale = _raw_quantiles(aux, x[cal], self.base), level(x[cal], self.base)
+            # how far to trust the trees' P50 over the level: on a single series they mostly add noise
+            err = {w: np.abs(w * q["p50"] + (1 - w) * (scale - 1.0) - y[cal]).sum() for w in BLENDS}
+            self.blend = min(err, key=err.get)
+            # symmetric split-conformal score for the two-sided 80 % band, relative to the level so
+            # busy and quiet rows share it (one-sided 90 % scores each undercover their union)
+            score = np.maximum(q["p10"] - y[cal], y[cal] - q["p90"]) / scale
+            width = float(np.quantile(score, min(1.0, 0.8 * (1 + 1 / len(score)))))
+            self.widen = {"p10": width, "p90": width}
         self.train_s, self.train_cpu_s = time.perf_counter() - t0, time.process_time() - c0
         self.n_rows = len(y)
         return self
 
     def predict(self, x: pd.DataFrame) -> dict[str, np.ndarray]:
         """Quantiles per row, non-negative and sorted so P10 <= P50 <= P90."""
-        q, scale = _raw_quantiles(self.boosters, x), level(x)
+        q, scale = _raw_quantiles(self.boosters, x, self.base), level(x, self.base)
+        q["p50"] = self.blend * q["p50"] + (1 - self.blend) * (scale - 1.0)
         q["p10"] = q["p10"] - self.widen["p10"] * scale
         q["p90"] = q["p90"] + self.widen["p90"] * scale
         out = np.sort(np.maximum(np.stack([q[n] for n in QUANTILES]), 0.0), axis=0)
