@@ -264,7 +264,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     plan_to_additional(plan, network, run / rf.PLAN_SUMO)
     for name, cand in choice.candidates.items():
         cand.write(run / "candidates" / f"{name}.json")
-    rf.write_json(run / "candidates" / "screening.json", {
+    rf.write_json(run / rf.SCREENING, {
         "per_period": choice.per_period, "reasons": choice.reasons, "network": choice.screening,
         "refinements": choice.refinements})
     incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,

@@ -37,6 +37,7 @@ DECISIONS = "decisions.jsonl"
 VALIDATION = "validation.json"
 VERDICT = "verdict.json"
 SUMMARY = "summary.json"
+SCREENING = "candidates/screening.json"
 REPORT = "report.html"
 LOG = "run.log"
 
@@ -76,6 +77,7 @@ def run_dir(out_root: Path, district: str, target_date: str, run_id: str) -> Pat
 def write_json(path: Path, obj: Any) -> Path:
     """Write JSON atomically: a run killed mid-write never leaves half a file."""
     tmp = path.with_suffix(path.suffix + ".tmp")
+    path.parent.mkdir(parents=True, exist_ok=True)
     tmp.write_text(json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n")
     tmp.replace(path)
     return path

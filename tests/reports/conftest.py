@@ -218,6 +218,12 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
         for d in _decisions(plan, reasoning, rng):
             f.write(json.dumps(d) + "\n")
     rf.write_json(run / rf.VALIDATION, _validation(ids, rng))
+    screened = ("incumbent", "webster+offsets", "webster+progression")
+    rf.write_json(run / rf.SCREENING, {
+        "per_period": {f"{s}-{e}": "webster+progression" for s, e, _ in PERIODS},
+        "network": [{"period": f"{s}-{e}", "variant": v, "mean_delay_s": round(rng.uniform(40, 200), 2),
+                     "queue_max_veh": rng.randint(5, 40)} for s, e, _ in PERIODS for v in screened],
+        "refinements": [{"period": "06:30", "knobs": {"cycle_s": 0}, "mean_delay_s": 80.0, "queue_max_veh": 20}]})
     rf.write_json(run / rf.VERDICT, {"plan_id": plan.plan_id, "verdict": "recommended",
                                      "reasons": ["mean delay 16% below the incumbent on P50 demand",
                                                  "no more unfinished or teleported vehicles than the incumbent"]})

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -111,9 +112,7 @@ def test_rejection_leaves_the_previous_active_plan(reviewed: Path, capsys) -> No
     snapshot = {p.name: p.read_bytes() for p in active.iterdir()}
     # Another run of the same district, with a different plan, is rejected.
     other = reviewed.parent / "otherrun0001"
-    other.mkdir()
-    for p in reviewed.iterdir():
-        (other / p.name).write_bytes(p.read_bytes())
+    shutil.copytree(reviewed, other)
     plan = json.loads((other / rf.PLAN).read_text())
     plan["notes"] = ["second run"]
     plan.pop("plan_id")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -20,7 +21,8 @@ def test_complete_run_has_every_section(run_folder: Path) -> None:
     assert out == run_folder / rf.REPORT
     for text in ("Recommended", "2026-12-15", "sample", "traffic-r1", "transformers",
                  "SmolLM2-135M-Instruct (smoke model)", "Plan against the incumbent", "Unfinished vehicles",
-                 "Teleported vehicles", "Webster", "Intersection A0", "Control delay and LOS per approach",
+                 "Teleported vehicles", "Webster", "How the plan was chosen", "Webster, progression cycle",
+                 "refined in SUMO (1 evaluations)", "Intersection A0", "Control delay and LOS per approach",
                  "Forecast for the day", "2026-12-08", "dead_detector", "imputed", "Representative decisions",
                  "max-pressure fallback", "signalplan approve", "signalplan reject"):
         assert text in html, text
@@ -53,7 +55,9 @@ def test_missing_file_says_not_available(run_folder: Path, gone: str) -> None:
 
 def test_early_run_with_only_inputs(run_folder: Path) -> None:
     for p in run_folder.iterdir():
-        if p.name != rf.INPUTS:
+        if p.is_dir():
+            shutil.rmtree(p)
+        elif p.name != rf.INPUTS:
             p.unlink()
     html = render_report(run_folder).read_text()
     assert "No verdict" in html and html.count("Not available") >= 5
