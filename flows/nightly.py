@@ -304,6 +304,13 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     rf.write_json(run / rf.SUMMARY, summary)
     from flows.artifacts import publish_run_artifacts
     publish_run_artifacts(run, summary, district.name)
+    # From a deployment the run now pauses until `signalplan approve|reject` resumes it; standalone
+    # it ends here and the command line records the decision itself.
+    from flows.approval import wait_and_record
+    decision = wait_and_record(run)
+    if decision is not None:
+        summary["approval"] = {k: decision.get(k) for k in ("decision", "reviewer", "time")}
+        rf.write_json(run / rf.SUMMARY, summary)
     return summary
 
 

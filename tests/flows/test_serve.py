@@ -2,11 +2,13 @@
 
 The test starts `prefect server start` on a free 127.0.0.1 port with its own PREFECT_HOME, serves
 a short copy of the sample district, triggers the nightly with `prefect deployment run`, waits
-for the run to complete and reads its artifacts back from the server's REST API.
+for the run to pause for approval, reads its artifacts back from the server's REST API, and
+approves it from the command line, which resumes the run so that the flow records the decision.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -133,11 +135,14 @@ def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_pa
         assert out.returncode == 0, out.stdout + out.stderr
         flow_run_id = re.search(r"UUID:\s*([0-9a-f-]{36})", out.stdout).group(1)
 
-        def finished():
-            state = httpx.get(f"{api}/flow_runs/{flow_run_id}", timeout=10).json()["state"]
-            return state if state["type"] in ("COMPLETED", "FAILED", "CRASHED", "CANCELLED") else None
-        state = wait_for(finished, 1500, "the triggered nightly run", every_s=5)
-        assert state["type"] == "COMPLETED", (tmp_path / "serve.log").read_text()[-4000:]
+        def settled(types):
+            def check():
+                state = httpx.get(f"{api}/flow_runs/{flow_run_id}", timeout=10).json()["state"]
+                return state if state["type"] in (*types, "FAILED", "CRASHED", "CANCELLED") else None
+            return check
+        # a deployment's nightly pauses for the engineer's decision once its report is out
+        state = wait_for(settled(("PAUSED", "COMPLETED")), 1500, "the triggered nightly run", every_s=5)
+        assert state["type"] == "PAUSED", (tmp_path / "serve.log").read_text()[-4000:]
 
         arts = httpx.post(f"{api}/artifacts/filter", timeout=10,
                           json={"artifacts": {"flow_run_id": {"any_": [flow_run_id]}}}).json()
@@ -151,6 +156,16 @@ def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_pa
         assert "ecommended" in by_key["sample-verdict"]["data"]
         runs = list((tmp_path / "runs" / "sample" / "2026-10-19").iterdir())
         assert len(runs) == 1 and (runs[0] / "report.html").is_file()
+
+        # the command line resumes the paused run with the decision, and the flow records it
+        out = subprocess.run([str(BIN / "signalplan"), "approve", str(runs[0]), "--reviewer", "R. Engineer"],
+                             env=env, capture_output=True, text=True, timeout=120)
+        assert out.returncode == 0 and f"resumed flow run {flow_run_id}" in out.stdout, out.stdout + out.stderr
+        state = wait_for(settled(("COMPLETED",)), 300, "the resumed nightly run", every_s=3)
+        assert state["type"] == "COMPLETED", (tmp_path / "serve.log").read_text()[-4000:]
+        log = [json.loads(line) for line in (tmp_path / "runs" / "sample" / "approvals.jsonl").read_text().splitlines()]
+        assert [(r["decision"], r["reviewer"], r.get("via")) for r in log] == [("approved", "R. Engineer", "prefect")]
+        assert (tmp_path / "runs" / "sample" / "active").is_dir()
     finally:
         stop(served)
         serve_log.close()
