@@ -149,13 +149,30 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
     total = sum(weight) or 1.0
     steps = [Steps() for _ in range(n_periods)]
     active = sorted((k for k in range(n_periods) if weight[k] / total >= MIN_SHARE_OF_DELAY), key=lambda k: -weight[k])
+    def programs(k: int, knobs: Knobs) -> dict[str, PeriodProgram]:
+        return apply_knobs(period_programs[k], knobs, network, district, design[k], coordinated)
+
+    def shrink(k: int) -> None:
+        if steps[k].finest:
+            active.remove(k)
+        else:
+            steps[k] = steps[k].halved()
+
     while active and budget >= per_trial:
-        trials = []
-        for k in active:
-            for m in moves(best[k], steps[k], coordinated):
+        trials, shrunk = [], False
+        for k in list(active):
+            current = programs(k, best[k])
+            # a move the constraints absorb (green already at its minimum) would spend a run on nothing
+            fresh = [m for m in moves(best[k], steps[k], coordinated) if programs(k, m) != current]
+            if not fresh:
+                shrink(k)
+                shrunk = True
+            for m in fresh:
                 if budget >= per_trial * (len(trials) + 1):
                     trials.append((k, m))
         if not trials:
+            if shrunk:
+                continue
             break
         budget -= per_trial * len(trials)
         results = run_batch(trials)
@@ -166,10 +183,8 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
             if good:
                 r, m = min(good, key=lambda x: x[0][0])
                 best[k], scores[k] = m, r
-            elif steps[k].finest:
-                active.remove(k)
-            else:
-                steps[k] = steps[k].halved()
+            elif mine:
+                shrink(k)
     final = plan
     for k in range(n_periods):
         final = _with_period(final, k, apply_knobs(period_programs[k], best[k], network, district, design[k],
