@@ -1,4 +1,4 @@
-"""Offsets that coordinate each arterial: a two-way green wave on the coordinated phase ETWT.
+"""Offsets that coordinate each arterial (a two-way green wave on ETWT) and the arterials with each other.
 
 An *arterial* is a chain of intersections linked east-west, each feeding the next one's W
 approach. Per period the arterial runs one common cycle (the longest its intersections need).
@@ -6,7 +6,8 @@ For every adjacent pair the relative offset is chosen, on a 1 s grid, to maximis
 each direction's platoon that arrives on green: the platoon leaves the upstream ETWT green and
 travels the link at the progression speed; the two directions are weighted by their through
 flow. An arterial is a path, so choosing each pair's offset on its own is the exact optimum of
-the summed objective.
+the summed objective. Arterials that share a cycle are then shifted as wholes against each
+other so the cross streets' through platoons (NTST) meet green too.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The common cycle of a coordinated arterial: the one whose green wave gives the least estimated delay.
+"""The common cycle of the coordinated arterials: the one whose green waves give the least estimated delay.
 
 Webster's cycle is the shortest that serves each intersection on its own. On an arterial the
 cycle also decides whether the platoon released by one signal meets the next one's green: with
@@ -21,12 +21,11 @@ import numpy as np
 from pipeline.district import SignalSettings
 from pipeline.network import PHASE_MOVEMENTS, Intersection, Network
 from pipeline.plan import PeriodProgram
-from planner.offsets import (START_UP_S, align_arterials, arterial_links, arterials, coordinate_chain,
-                             coordinated_green_start)
+from planner.offsets import (COORDINATED, START_UP_S, align_arterials, arterial_links, arterials,
+                             coordinate_chain, coordinated_green_start)
 from planner.synthesis import DesignFlows, greens_of, program_from_greens
 
 ANALYSIS_H = 0.25          # HCM analysis period T, hours
-COORDINATED = "ETWT"
 CYCLE_STEP_S = 2
 
 
