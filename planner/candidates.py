@@ -24,7 +24,7 @@ from pipeline.sumo import run_tool
 from planner.constraints import violations
 from planner.distill import design_hour, distill_plan
 from planner.offsets import coordinate_period
-from planner.progression import progress_period
+from planner.progression import progress_period, through_flows
 from planner.synthesis import design_flows, program_from_greens
 
 WEBSTER = "webster"
@@ -130,39 +130,38 @@ def webster_plan(network: Network, district: District, forecast: pd.DataFrame, t
                  notes=("greens from SUMO tlsCycleAdaptation.py on each period's P50 design hour",))
 
 
-def with_offsets(plan: Plan, network: Network, district: District, forecast: pd.DataFrame,
-                 target_date: dt.date, name: str) -> Plan:
-    """The same plan with a common cycle per arterial and green-wave offsets in every period."""
-    midnight = _midnight(district, target_date)
-    by_iid = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
-    n_periods = len(next(iter(by_iid.values())))
-    for k in range(n_periods):
-        period = {i: ps[k] for i, ps in by_iid.items()}
-        start, end = next(iter(period.values())).start, next(iter(period.values())).end
-        flows = {}
-        for iid in period:
-            vph = design_flows(forecast, iid, minutes(start) * 60, minutes(end) * 60, midnight).vph
-            flows[iid] = (vph.get(("W", "T"), 0.0), vph.get(("E", "T"), 0.0))
-        for iid, prog in coordinate_period(network, period, district.signal, flows).items():
-            by_iid[iid][k] = prog
-    return _plan(district, target_date, name, by_iid, plan.inputs, plan.policy,
-                 notes=(*plan.notes, "common cycle per arterial, two-way green-wave offsets on ETWT"))
-
-
-def with_progression(plan: Plan, network: Network, district: District, forecast: pd.DataFrame,
-                     target_date: dt.date, name: str) -> Plan:
-    """The same splits with each arterial on its least-delay common cycle, slack to the arterial, and offsets."""
+def _per_period(plan: Plan, district: District, forecast: pd.DataFrame, target_date: dt.date,
+                coordinate) -> dict[str, list[PeriodProgram]]:
+    """Every period's programs passed through `coordinate(programs, design flows per intersection)`."""
     midnight = _midnight(district, target_date)
     by_iid = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
     for k in range(len(next(iter(by_iid.values())))):
         period = {i: ps[k] for i, ps in by_iid.items()}
         start, end = next(iter(period.values())).start, next(iter(period.values())).end
         design = {i: design_flows(forecast, i, minutes(start) * 60, minutes(end) * 60, midnight) for i in period}
-        for iid, prog in progress_period(network, period, district.signal, design).items():
+        for iid, prog in coordinate(period, design).items():
             by_iid[iid][k] = prog
+    return by_iid
+
+
+def with_offsets(plan: Plan, network: Network, district: District, forecast: pd.DataFrame,
+                 target_date: dt.date, name: str) -> Plan:
+    """The same plan with a common cycle per arterial and green-wave offsets in every period."""
+    by_iid = _per_period(plan, district, forecast, target_date, lambda period, design: coordinate_period(
+        network, period, district.signal, through_flows(design)))
     return _plan(district, target_date, name, by_iid, plan.inputs, plan.policy,
-                 notes=(*plan.notes, "common cycle per arterial chosen by HCM delay with its green wave "
-                                     "(slack to the arterial), two-way green-wave offsets on ETWT"))
+                 notes=(*plan.notes, "common cycle per arterial, two-way green-wave offsets on ETWT"))
+
+
+def with_progression(plan: Plan, network: Network, district: District, forecast: pd.DataFrame,
+                     target_date: dt.date, name: str) -> Plan:
+    """The same splits on the arterials' least-delay common cycle (slack to the arterial), with offsets."""
+    by_iid = _per_period(plan, district, forecast, target_date, lambda period, design: progress_period(
+        network, period, district.signal, design))
+    return _plan(district, target_date, name, by_iid, plan.inputs, plan.policy,
+                 notes=(*plan.notes, "one common cycle for the arterials chosen by HCM delay with their green "
+                                     "waves (slack to the arterial), two-way green-wave offsets on ETWT, "
+                                     "arterials aligned along their cross streets"))
 
 
 def build_candidates(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
