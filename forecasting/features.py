@@ -153,6 +153,18 @@ def _median_over(c: DayContext, mask: np.ndarray) -> np.ndarray:
     return np.nanmedian(c.past[:, mask], axis=1)
 
 
+MIDWEEK = (1, 2, 3)         # Tuesday to Thursday: one commuter pattern, so their days pool
+
+
+def _midweek_median(c: DayContext) -> np.ndarray:
+    """Median over past days of the target's type whose weekday is in its group (Tuesday to
+    Thursday pooled, other weekdays alone): three times the days behind a midweek profile."""
+    kind, wd = c.calendar.day_type(c.target), c.target.weekday()
+    group = MIDWEEK if wd in MIDWEEK else (wd,)
+    mask = np.array([c.calendar.day_type(d) == kind and d.weekday() in group for d in c.past_days], dtype=bool)
+    return _smooth(_median_over(c, mask), _quarter_hour(c))
+
+
 def _recent(c: DayContext, days: int) -> np.ndarray:
     """Past days within the last `days` days."""
     return np.arange(c.past.shape[1]) >= c.past.shape[1] - days
@@ -190,6 +202,11 @@ TRANSFORMS: tuple[Transform, ...] = (
     Transform("daytype_weekday_median", lambda c: _smooth(_median_over(c, c.daytype_mask(same_weekday=True)),
                                                           _quarter_hour(c)),
               "median of the slot over past days of the same type and weekday, smoothed like the profile"),
+    Transform("daytype_midweek_median", _midweek_median,
+              "median of the slot over past days of the same type, Tuesday to Thursday pooled"),
+    Transform("median_mix", lambda c: (_smooth(_median_over(c, c.daytype_mask(same_weekday=True)), _quarter_hour(c))
+                                       + _midweek_median(c)) / 2,
+              "mean of the same-weekday and the midweek-pooled medians: two estimates of one profile"),
     Transform("daytype_smooth", lambda c: _smooth(c.mean_over(c.daytype_mask()), _quarter_hour(c)),
               "the whole day type's profile, averaged over 15 minutes either side (sub-15-min data)"),
     Transform("weekday_recent", lambda c: c.mean_over(c.weekday_mask(c.target.weekday()) & _recent(c, 14)),

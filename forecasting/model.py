@@ -37,9 +37,9 @@ def lgb_params(alpha: float, n_rows: int) -> dict:
 
 
 ROUNDS = 150
-MAX_TRAIN_ROWS = 60_000
+MAX_TRAIN_ROWS = 45_000
 CAL_DAYS = 7                # at most this many last training days held out to calibrate the band and blend
-CAL_ROWS = 30_000
+CAL_ROWS = 22_500
 BLENDS = (0.0, 0.25, 0.5, 0.75, 1.0)   # candidate weights of the trees' P50 against the level
 
 
@@ -93,40 +93,59 @@ class History:
 
 
 LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d", "lag_1d")
-LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype_smooth")
+LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype_smooth",
+                    "daytype_midweek_median", "median_mix")
+PERSISTENCE = (0.0, 0.2, 0.4, 0.6)   # candidate exponents of yesterday's busy-or-slow factor
+ANOMALY_CLIP = (0.75, 1.35)          # a day far off its usual (an outage, a storm) moves the level no further
 
 
-def level(x: pd.DataFrame, first: str = LEVEL_FEATURES[0]) -> np.ndarray:
-    """Each row's usual level: the `first` profile where known, else the first known of the
-    day-type/weekday profiles, plus one vehicle.
+@dataclass(frozen=True)
+class Level:
+    """Which profile a row's level is read from, and how much of yesterday's deviation from its
+    usual total carries into today (weather spells, school terms and roadworks last days)."""
+
+    base: str = LEVEL_FEATURES[0]
+    persistence: float = 0.0
+
+
+def level(x: pd.DataFrame, how: Level = Level()) -> np.ndarray:
+    """Each row's usual level: the `how.base` profile where known, else the first known of the
+    day-type/weekday profiles, scaled by yesterday's factor to the power `how.persistence`,
+    plus one vehicle.
 
     The model predicts quantiles of count / level with weight level: by homogeneity of the
     pinball loss that is the same loss on counts, but one tree then fits every movement's
     volume at once, and a short history degrades towards the profile instead of noise.
     """
     base = np.full(len(x), np.nan)
-    for name in (first, *LEVEL_FEATURES):
+    for name in (how.base, *LEVEL_FEATURES):
         base = np.where(np.isnan(base), x[name].to_numpy(dtype=float), base)
+    if how.persistence:
+        factor = np.clip(np.nan_to_num(x["yesterday_vs_usual"].to_numpy(dtype=float), nan=1.0), *ANOMALY_CLIP)
+        base = base * factor ** how.persistence
     return np.nan_to_num(base) + 1.0
 
 
-def pick_level(x: pd.DataFrame, y: np.ndarray) -> str:
-    """The candidate profile with the lowest absolute error on the training days themselves: which
-    is best (the weekday mean, its median against odd days, the whole day type pooling more days)
-    depends on the data, and every training row is built from the days before it only."""
-    errors = {name: np.abs(level(x, name) - 1.0 - y).sum() for name in LEVEL_CANDIDATES}
+def pick_level(x: pd.DataFrame, y: np.ndarray) -> Level:
+    """The candidate profile and persistence with the lowest absolute error on the training days
+    themselves: which is best (the weekday mean, its median against odd days, the whole day type
+    pooling more days; whether yesterday's deviation lasts) depends on the data, and every
+    training row is built from the days before it only."""
+    errors = {how: np.abs(level(x, how) - 1.0 - y).sum()
+              for how in (Level(b, p) for b in LEVEL_CANDIDATES for p in PERSISTENCE)}
     return min(errors, key=errors.get)
 
 
 def _subsample(n: int, cap: int) -> np.ndarray:
-    """At most `cap` row positions, drawn once and reproducibly (a third of 30 days x 120 series
-    already pins down every leaf; more rows only cost time)."""
+    """At most `cap` row positions, drawn once and reproducibly (a sixth of 30 days x 120 series
+    already pins down every leaf: on the sample district 45k rows forecast as well as 60k, and
+    the quantile trees' cost grows with rows)."""
     if n <= cap:
         return np.arange(n)
     return np.sort(np.random.default_rng(7).choice(n, cap, replace=False))
 
 
-def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: str) -> dict[str, lgb.Booster]:
+def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: Level) -> dict[str, lgb.Booster]:
     scale = level(x, base)
     data = lgb.Dataset(x[FEATURES], y / scale, weight=scale, init_score=np.ones(len(y)),
                        categorical_feature=KEYS, free_raw_data=False, params={"max_bin": 127, "verbose": -1})
@@ -134,7 +153,7 @@ def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: st
             for name, alpha in quantiles.items()}
 
 
-def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame, base: str) -> dict[str, np.ndarray]:
+def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame, base: Level) -> dict[str, np.ndarray]:
     scale = level(x, base)
     return {n: (1.0 + b.predict(x[FEATURES], num_threads=NUM_THREADS)) * scale for n, b in boosters.items()}
 
@@ -151,7 +170,7 @@ class QuantileModel:
     train_cpu_s: float = 0.0     # CPU seconds of this process: comparable on a busy machine
     n_rows: int = 0
     blend: float = 0.5           # P50 = blend x trees + (1 - blend) x level, picked on the calibration days
-    base: str = LEVEL_FEATURES[0]   # the profile the level is read from, picked on the training days
+    base: Level = field(default_factory=Level)   # the level's profile and persistence, picked on the training days
 
     def fit(self, x: pd.DataFrame, y: np.ndarray, day: np.ndarray) -> "QuantileModel":
         t0, c0 = time.perf_counter(), time.process_time()

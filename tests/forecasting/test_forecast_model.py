@@ -12,7 +12,7 @@ from pipeline.schema import FORECAST, KEYS
 
 from forecasting.baselines import BASELINES
 from forecasting.cube import PlainLocale
-from forecasting.model import History, forecast_day
+from forecasting.model import History, forecast_day, pick_level
 from forecasting.synthetic_counts import local_days, movement_keys, synthetic_counts
 
 LOC = PlainLocale("Asia/Shanghai", "CN")
@@ -74,3 +74,40 @@ def test_clock_change_day_has_its_true_intervals():
     c = synthetic_counts(movement_keys(1).head(3), dt.date(2024, 3, 18), 12, loc.timezone)
     fc = forecast_day(c, dt.date(2024, 3, 31), loc)     # spring forward: 23 hours
     assert len(fc) == 3 * 92
+
+
+def _with_day_factors(counts: pd.DataFrame, factors: np.ndarray) -> pd.DataFrame:
+    """The counts with each local day scaled by its factor: a district running busy or slow."""
+    out = counts.copy()
+    day = (local_days(out, LOC.timezone) - FIRST).map(lambda d: d.days).to_numpy()
+    out["count"] = np.round(out["count"] * factors[day]).astype(np.int32)
+    return out
+
+
+def test_level_carries_yesterday_where_deviations_last():
+    """Busy and slow spells of five days: yesterday's deviation says something about today, and
+    the level picked on the training days follows it."""
+    rng = np.random.default_rng(5)
+    factors = np.repeat(rng.choice([0.75, 1.3], 8), 5)
+    base = synthetic_counts(movement_keys(1), FIRST, 40, LOC.timezone, seed=4)
+    base["count"] = rng.poisson(60, len(base))     # flat days: no drift of their own to persist
+    hist = History.build(_with_day_factors(base, factors), FIRST + dt.timedelta(days=40), LOC)
+    x, y, _ = hist.training_rows()
+    how = pick_level(x, y)
+    assert how.persistence > 0
+
+
+def test_midweek_median_pools_tuesday_to_thursday():
+    """A Wednesday's midweek profile reads the past Tuesdays, Wednesdays and Thursdays, never a Monday."""
+    base = synthetic_counts(movement_keys(1).head(1), FIRST, 21, LOC.timezone, seed=2)   # FIRST is a Monday
+    days = local_days(base, LOC.timezone)
+    mondays = (days.map(lambda d: d.weekday()) == 0).to_numpy()
+    wednesday = FIRST + dt.timedelta(days=23)
+    ctx_before = History.build(base, wednesday, LOC).features(23)["daytype_midweek_median"]
+    louder = base.copy()
+    louder.loc[mondays, "count"] += 500
+    assert np.allclose(History.build(louder, wednesday, LOC).features(23)["daytype_midweek_median"], ctx_before)
+    thursdays = (days.map(lambda d: d.weekday()) == 3).to_numpy()
+    louder.loc[thursdays, "count"] += 500
+    after = History.build(louder, wednesday, LOC).features(23)["daytype_midweek_median"]
+    assert (after > ctx_before).mean() > 0.5
