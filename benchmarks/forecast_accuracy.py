@@ -6,6 +6,8 @@ the product goals: WAPE <= 0.80 x seasonal naive and <= 0.90 x same-weekday mean
 75-85 %, training <= 20 s. Real data is read from ../shared/data/real when it is there.
 
     .venv/bin/python benchmarks/forecast_accuracy.py [--days N] [--only NAME ...]
+
+`i94_hourly_year` backtests the last 365 days of I-94 (about 5 minutes); `--days` sets the others.
 """
 
 from __future__ import annotations
@@ -56,7 +58,10 @@ def pems():
     return (read_table(path, [], "5 Minutes", "Lane 1 Flow (Veh/5 Minutes)"), PlainLocale("UTC", "US"), None), None
 
 
-DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems}
+DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i94_hourly_year": i94}
+# One week is 168 hours of I-94: a single weekend event moves its ratio by a few points. The
+# last year, each day forecast from its own 30 days, says what the model is worth there.
+BACKTEST_DAYS = {"i94_hourly_year": 365}
 
 
 def peak_mib() -> float:
@@ -103,7 +108,8 @@ def main(argv: list[str] | None = None) -> int:
             continue
         counts, locale, network = loaded
         t0 = time.perf_counter()
-        r = backtest(counts, locale, network, days=args.days, history_days=args.history_days)
+        days = BACKTEST_DAYS.get(name, args.days)
+        r = backtest(counts, locale, network, days=days, history_days=args.history_days)
         missed += report(name, r, time.perf_counter() - t0)
     print("\ngoals: " + ("all met" if not missed else "MISSED: " + "; ".join(missed)))
     return 0 if not missed else 1

@@ -28,7 +28,7 @@ from pipeline.history import history_window, partition_dates
 from pipeline.network import load_network
 from pipeline.plan import Plan, minutes
 from pipeline.schema import FORECAST
-from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 
@@ -132,7 +132,7 @@ def forecast_task(district_dir: str | None, history: str, target: dt.date, run: 
 @task(name="demand", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES, retry_delay_seconds=RETRY_DELAY_S)
 def demand_task(district_dir: str | None, forecast: str, target: dt.date, level: str,
                 seed: int, run: Path, cache: Path) -> str:
-    """Routes for the target day at one forecast level, via routeSampler."""
+    """Routes for the target day at one forecast level, via routeSampler, and how well they fit."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
     forecast = pd.read_parquet(forecast)
@@ -140,7 +140,10 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
     (run / "demand").mkdir(exist_ok=True)
     turns = write_turn_counts(forecast, network, target, district.timezone,
                               run / "demand" / f"turns-{level}.xml", value=level)
-    out = sample_routes(turns, cands, run / "demand" / f"routes-{level}-s{seed}.rou.xml", seed)
+    mismatch = run / "demand" / f"mismatch-{level}-s{seed}.xml"
+    out = sample_routes(turns, cands, run / "demand" / f"routes-{level}-s{seed}.rou.xml", seed, mismatch=mismatch)
+    rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed),
+                  {"level": level, "seed": seed, **demand_fit(mismatch).to_dict()})
     return str(out)
 
 

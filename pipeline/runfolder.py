@@ -14,6 +14,8 @@ Files (each written by one stage, read by the later ones and by the report):
                      fallback, reasoning, prompt_sha256, observation}
 - `validation.json`  {"network": [per (variant, demand, seed) metrics], "approaches": [per
                      (variant, demand, seed, intersection, approach) delay, queue, LOS]}
+- `demand/fit-<level>-s<seed>.json`  how closely routeSampler's routes meet the forecast turn
+                     counts: vehicles short and extra, share of turn counts within GEH 5
 - `verdict.json`     {plan_id, verdict: "recommended" | "not recommended", reasons: [...]}
 - `summary.json`     stage wall seconds and headline figures
 - `report.html`, `run.log`
@@ -38,6 +40,7 @@ VALIDATION = "validation.json"
 VERDICT = "verdict.json"
 SUMMARY = "summary.json"
 SCREENING = "candidates/screening.json"
+DEMAND_FIT = "demand/fit-{level}-s{seed}.json"
 REPORT = "report.html"
 LOG = "run.log"
 

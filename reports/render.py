@@ -25,6 +25,7 @@ from pipeline.los import level_of_service
 from pipeline.plan import IntersectionPlan, Plan
 from reports import approval, charts
 from reports.choice import choice_section
+from reports.demand_fit import demand_fit_section
 from reports.runview import RunView, load_run
 
 log = logging.getLogger(__name__)
@@ -419,6 +420,7 @@ def render_report(run_dir: Path) -> Path:
         "policy": _safe("policy", lambda: policy_section(view)),
         "summary": _safe("summary", lambda: summary_section(view)),
         "choice": _safe("choice", lambda: choice_section(view)),
+        "demand_fit": _safe("demand_fit", lambda: demand_fit_section(view)),
         "intersections": _safe("intersections", lambda: intersections_section(view, chartset)),
         "forecast": _safe("forecast", lambda: forecast_section(view, chartset)),
         "quality": _safe("quality", lambda: quality_section(view)),

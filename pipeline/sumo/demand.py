@@ -11,6 +11,7 @@ from __future__ import annotations
 import datetime as dt
 import tempfile
 import xml.etree.ElementTree as ET
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -21,6 +22,7 @@ from pipeline.sumo import run_tool
 
 CANDIDATE_TRIPS_PER_HOUR = 20000
 RANDOM_ROUTING_FACTOR = 4.0
+GEH_OK = 5.0                # the usual acceptance threshold for modelled against counted flows
 
 
 def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
@@ -81,11 +83,53 @@ def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, time
     return out
 
 
-def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = False) -> Path:
-    """Routes with departure times whose turn counts match `turn_counts` (routeSampler.py)."""
+def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = False,
+                  mismatch: Path | None = None) -> Path:
+    """Routes with departure times whose turn counts match `turn_counts` (routeSampler.py); with
+    `mismatch`, routeSampler also writes what it could not match, per interval and turn."""
     args = ["-r", str(candidates), "-t", str(turn_counts), "-o", str(out), "--seed", str(seed),
             "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
     if optimize:
         args += ["--optimize", "full"]
+    if mismatch is not None:
+        args += ["--mismatch-output", str(mismatch), "--geh-ok", str(GEH_OK)]
     run_tool("routeSampler.py", args)
     return out
+
+
+@dataclass(frozen=True)
+class DemandFit:
+    """How closely sampled routes reproduce the turn counts they were sampled for."""
+
+    counted: int               # turning movements in the counts (a vehicle is counted at each signal)
+    short: int                 # counted movements no sampled vehicle makes (routeSampler's positive deficit)
+    extra: int                 # sampled movements beyond the counts (its negative deficit)
+    counts: int                # turn counts (one turn, one interval) with a positive count
+    geh_ok: int                # of them, within GEH_OK on hourly flows
+    geh_max: float
+
+    @property
+    def geh_ok_share(self) -> float:
+        return self.geh_ok / self.counts if self.counts else 1.0
+
+    def to_dict(self) -> dict:
+        return {**asdict(self), "geh_ok_share": self.geh_ok_share, "geh_threshold": GEH_OK}
+
+
+def demand_fit(mismatch: Path) -> DemandFit:
+    """Summarise routeSampler's mismatch output: every `edgeRelation` with its measured count,
+    remaining deficit and GEH."""
+    counted = short = extra = n = ok = 0
+    worst = 0.0
+    for _, el in ET.iterparse(mismatch):
+        if el.tag == "edgeRelation" and el.get("measuredCount") is not None:
+            measured, deficit = int(float(el.get("measuredCount"))), int(float(el.get("deficit", 0)))
+            geh = float(el.get("GEH", 0.0))
+            counted += measured
+            short, extra = short + max(deficit, 0), extra + max(-deficit, 0)
+            if measured > 0:
+                n += 1
+                ok += geh < GEH_OK
+                worst = max(worst, geh)
+        el.clear()
+    return DemandFit(counted, short, extra, n, ok, worst)

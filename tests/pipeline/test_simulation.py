@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import datetime as dt
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
 from pipeline.network import PHASES, load_network
-from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
 from pipeline.los import level_of_service
 from pipeline.sumo.simulation import run_fixed_time
 
@@ -53,7 +54,11 @@ def test_routes_from_counts_meet_the_counts_and_simulate(network, tmp_path):
     counts = _counts(network, {"T": 30, "L": 6, "R": 6})
     turns = write_turn_counts(counts, network, DAY, TZ, tmp_path / "turns.xml")
     cands = candidate_routes(network, tmp_path / "cache")
-    routes = sample_routes(turns, cands, tmp_path / "routes.rou.xml", seed=3)
+    routes = sample_routes(turns, cands, tmp_path / "routes.rou.xml", seed=3, mismatch=tmp_path / "mismatch.xml")
+    fit = demand_fit(tmp_path / "mismatch.xml")
+    counted = sum(int(e.get("count")) for e in ET.parse(turns).iter("edgeRelation"))
+    assert fit.counted == counted and fit.counts == sum(1 for _ in ET.parse(turns).iter("edgeRelation"))
+    assert fit.geh_ok_share > 0.95 and fit.short < 0.01 * counted
     res = run_fixed_time(network, routes, [SAMPLE / "incumbent.add.xml"], 7 * 3600, 8 * 3600 + 600, seed=3)
     m = res.network
     assert m.vehicles_loaded > 1000

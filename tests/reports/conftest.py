@@ -25,6 +25,7 @@ from pipeline.district import SAMPLE_DISTRICT
 from pipeline.network import APPROACHES, Network, load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.schema import COUNTS, FORECAST
+from pipeline.sumo.demand import DemandFit
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 
 DISTRICT = "sample"
@@ -224,6 +225,10 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
         "network": [{"period": f"{s}-{e}", "variant": v, "mean_delay_s": round(rng.uniform(40, 200), 2),
                      "queue_max_veh": rng.randint(5, 40)} for s, e, _ in PERIODS for v in screened],
         "refinements": [{"period": "06:30", "knobs": {"cycle_s": 0}, "mean_delay_s": 80.0, "queue_max_veh": 20}]})
+    for level, seed, short in (("p50", 1, 0), ("p90", 1, 2400)):   # P90 left short: the report must say so
+        fit = DemandFit(counted=60_000, short=short, extra=12, counts=4800,
+                        geh_ok=4800 - short // 3, geh_max=3.1 + short / 100)
+        rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed), {"level": level, "seed": seed, **fit.to_dict()})
     rf.write_json(run / rf.VERDICT, {"plan_id": plan.plan_id, "verdict": "recommended",
                                      "reasons": ["mean delay 16% below the incumbent on P50 demand",
                                                  "no more unfinished or teleported vehicles than the incumbent"]})

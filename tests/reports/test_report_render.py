@@ -34,6 +34,16 @@ def test_complete_run_has_every_section(run_folder: Path) -> None:
     assert "<script src" not in html and "<link" not in html
 
 
+def test_demand_fit_is_shown_and_a_short_level_flagged(run_folder: Path) -> None:
+    html = render_report(run_folder).read_text()
+    assert "P50, seed 1: 100.0% of 4,800 turn counts within GEH 5 (worst 3.1); 0 of 60,000" in html
+    assert '<li class="warn">P90, seed 1: 83.3% of 4,800 turn counts' in html
+    assert "2,400 of 60,000 counted turning movements short (4.00%)" in html
+    for fit in (run_folder / "demand").glob("fit-*.json"):
+        fit.unlink()
+    assert "no demand fit in the run folder" in render_report(run_folder).read_text()
+
+
 def test_report_json_records_the_plan_hash(run_folder: Path) -> None:
     render_report(run_folder)
     meta = json.loads((run_folder / REPORT_JSON).read_text())
