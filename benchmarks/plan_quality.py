@@ -2,8 +2,9 @@
 
 Forecasts the held-out day from the history (LightGBM), builds routes from the forecast's P50 and
 from the actual day's counts, plans (candidates, refinement, choice), and simulates incumbent,
-Webster, Webster + offsets, Webster on a progression cycle, the policy-distilled plan, the refined
-plan and adaptive max-pressure (a reference, not a plan) on both demands. `--span` keeps a run short.
+Webster, Webster + offsets, Webster on a progression cycle, the policy-distilled plan, the composed
+plan (screened per period, refined) and adaptive max-pressure (a reference, not a plan) on both
+demands. `--span` keeps a run short.
 
     .venv/bin/python benchmarks/plan_quality.py --span 06:30-09:30 --budget 16
 """
@@ -88,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     for r in mp:
         table["p50" if r["label"] == "forecast" else "actual"][REFERENCE] = r
     order = ["incumbent", "webster", "webster+offsets", "webster+progression", "policy-distilled",
-             "policy-distilled+offsets", "refined", REFERENCE]
+             "policy-distilled+offsets", "candidate", REFERENCE]
     print(f"\nspan {args.span}; chosen plan: {outcome.chosen} ({outcome.verdict['verdict']} on forecast P50)")
     print(f"{'variant':26s} {'fc delay':>9s} {'fc maxQ':>8s} {'act delay':>10s} {'act maxQ':>9s} "
           f"{'vs incumbent':>13s} {'vs web+off':>11s}")

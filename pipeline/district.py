@@ -60,6 +60,13 @@ class District:
     planning: PlanningSettings = field(default_factory=PlanningSettings)
     schedule_cron: str = "30 1 * * *"
 
+    @property
+    def incumbent_additional(self) -> Path | None:
+        """The incumbent as a SUMO additional to load, or None where it is the network's own
+        programs (a network planned without a district folder)."""
+        f = self.incumbent_file
+        return None if f.name.endswith(".net.xml") or f == self.network_file else f
+
     def local_midnight(self, day: dt.date) -> dt.datetime:
         from zoneinfo import ZoneInfo
         return dt.datetime.combine(day, dt.time(0), tzinfo=ZoneInfo(self.timezone))

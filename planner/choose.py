@@ -69,7 +69,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     seed = district.planning.seeds[0]
     choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
     screened = {k: v for k, v in candidates.items() if is_coordinated(k)} or candidates
-    variants = {"incumbent": district.incumbent_file, **screened}
+    variants = {"incumbent": district.incumbent_additional, **screened}
     for start, end in periods:
         b, e = design_hour(forecast, start, end, midnight)
         rows, _ = evaluate(variants, network, {"p50": routes_p50}, [seed], max(0, b - WARMUP_S), e,

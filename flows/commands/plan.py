@@ -1,8 +1,9 @@
 """`signalplan plan`: plan any SUMO network's four-leg signals for the span of the given demand.
 
 Demand is a route file or a Counts parquet file; the incumbent is the network's own programs.
-Candidates (Webster, Webster + offsets, flow-ratio synthesis with and without offsets) are
-simulated, the best is refined in SUMO, and the chosen plan is written as JSON and as a SUMO
+Plans are chosen as the nightly chooses them (`planner.choose`: candidates screened per period
+on its design hour, the best composed and refined in SUMO), every candidate and the composed
+plan are validated over the whole span, and the best measured is written as JSON and as a SUMO
 additional file. Junctions the planner cannot handle keep their programs and are reported.
 """
 
@@ -54,6 +55,7 @@ class Outcome:
     reasons: list[str]
     verdict: dict
     seconds: float
+    choice: object = None       # planner.choose.Choice: the per-period screening behind the plan
 
 
 def run(args: argparse.Namespace) -> int:
@@ -94,6 +96,10 @@ def run(args: argparse.Namespace) -> int:
     (out / "validation.json").write_text(json.dumps({"network": outcome.network_rows,
                                                      "approaches": outcome.approach_rows}, indent=1))
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    c = outcome.choice
+    (out / "screening.json").write_text(json.dumps({"per_period": c.per_period, "reasons": c.reasons,
+                                                    "network": c.screening, "refinements": c.refinements},
+                                                   indent=1, default=str))
     if args.json:
         print(json.dumps(summary))
     else:
@@ -109,34 +115,29 @@ def run(args: argparse.Namespace) -> int:
 def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
                  green_by_period: dict | None = None, budget_runs: int | None = None, map_fn=None,
                  span_s: tuple[int, int] | None = None) -> Outcome:
-    """Candidates, their validation against the incumbent, refinement of the best, and the choice."""
-    from planner.candidates import build_candidates, is_coordinated
-    from planner.refine import refine
+    """The nightly's choice (per-period screening, composition, refinement), then every candidate
+    and the composed plan validated over the whole span against the incumbent."""
+    from dataclasses import replace
+
+    from planner.choose import CHOSEN, choose_plan
     from planner.selection import by_variant, evaluate, select_plan
     from planner.verdict import judge
     t0 = time.perf_counter()
     work.mkdir(parents=True, exist_ok=True)
     begin, end = span_s or demand_span(demand, day, district.timezone)
     periods = span_periods(demand, day, district.timezone, begin, end)
-    plans = build_candidates(network, district, demand, day, periods, routes, green_by_period or {},
-                             inputs={}, policy={"policy": district.planning.policy if green_by_period else "none"},
-                             work_dir=work)
-    incumbent = district.incumbent_file if district.incumbent_file.suffix == ".xml" and \
-        not district.incumbent_file.name.endswith(".net.xml") else None
-    seeds = list(district.planning.seeds)
+    if budget_runs is not None:
+        district = replace(district, planning=replace(district.planning, refine_budget_runs=budget_runs))
+    policy = {"policy": district.planning.policy if green_by_period else "none"}
+    choice = choose_plan(network, district, demand, day, periods, routes, green_by_period or {},
+                         inputs={}, policy=policy, work_dir=work, map_fn=map_fn)
+    plans = {**choice.candidates, CHOSEN: choice.plan}
     window = (begin, min(end + CLEARANCE_S, 86400 + CLEARANCE_S))
-    net_rows, app_rows = evaluate({"incumbent": incumbent, **plans}, network, {"p50": routes}, seeds,
-                                  *window, work / "eval", map_fn)
-    best, _ = select_plan(by_variant(net_rows))
-    refined, _ = refine(plans[best], network, district, demand, day, routes, budget_runs=budget_runs,
-                        coordinated=is_coordinated(best), map_fn=map_fn, work_dir=work / "refine")
-    if refined.plan_id != plans[best].plan_id:
-        plans["refined"] = refined
-        n2, a2 = evaluate({"refined": refined}, network, {"p50": routes}, seeds, *window, work / "eval", map_fn)
-        net_rows, app_rows = net_rows + n2, app_rows + a2
+    net_rows, app_rows = evaluate({"incumbent": district.incumbent_additional, **plans}, network,
+                                  {"p50": routes}, list(district.planning.seeds), *window, work / "eval", map_fn)
     chosen, reasons = select_plan(by_variant(net_rows))
     verdict = judge(plans[chosen], network, district, net_rows, app_rows, candidate=chosen)
-    return Outcome(plans, net_rows, app_rows, chosen, reasons, verdict, time.perf_counter() - t0)
+    return Outcome(plans, net_rows, app_rows, chosen, reasons, verdict, time.perf_counter() - t0, choice)
 
 
 def demand_span(demand: pd.DataFrame, day: dt.date, timezone: str) -> tuple[int, int]:
