@@ -27,14 +27,15 @@ GEH_OK = 5.0                # the usual acceptance threshold for modelled agains
 
 def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
     """Routes that routeSampler may choose from; built once per network and cached by its hash."""
-    out = Path(cache_dir) / f"candidates-{sha256_file(network.path)[:12]}.rou.xml"
+    # absolute: randomTrips runs inside the temporary folder, so a relative path would point nowhere
+    out = Path(cache_dir).resolve() / f"candidates-{sha256_file(network.path)[:12]}.rou.xml"
     if out.is_file():
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=out.parent) as tmp_dir:  # concurrent builders never collide
         tmp = Path(tmp_dir)
         run_tool("randomTrips.py", [
-            "-n", str(network.path), "-r", str(tmp / "routes.rou.xml"), "-o", str(tmp / "trips.xml"),
+            "-n", str(Path(network.path).resolve()), "-r", str(tmp / "routes.rou.xml"), "-o", str(tmp / "trips.xml"),
             "--fringe-factor", "max", "--validate", "--min-distance", "300", "-b", "0", "-e", "3600",
             "-p", f"{3600 / CANDIDATE_TRIPS_PER_HOUR:.3f}", "--seed", str(seed), "--remove-loops",
             # disturbed edge weights give detours and double turns, not only each pair's shortest path

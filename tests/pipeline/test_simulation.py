@@ -77,3 +77,11 @@ def test_routes_from_counts_meet_the_counts_and_simulate(network, tmp_path):
 
 def test_level_of_service_bands():
     assert [level_of_service(x) for x in (5, 15, 30, 50, 70, 120)] == list("ABCDEF")
+
+
+def test_candidate_routes_build_from_a_relative_cache_folder(network, tmp_path, monkeypatch):
+    """`make nightly` on a fresh machine builds the candidates under the relative `runs/.cache`."""
+    monkeypatch.chdir(tmp_path)
+    out = candidate_routes(network, Path("runs") / ".cache")
+    assert out.is_absolute() and out.is_file()
+    assert out.read_text().count("<route ") > 100
