@@ -1,0 +1,73 @@
+"""What the policy decided in the planning rollouts, and the reasoning it gave.
+
+The policy-distilled candidate is built from these phase decisions, so an engineer should see how
+often the policy's answer could not be used (a max-pressure fallback), where and when, and read a
+few representative decisions with the observation the policy saw, to judge whether its reasoning
+is sound.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter, defaultdict
+from typing import Any
+
+from pipeline import runfolder as rf
+from reports.runview import RunView
+
+REPRESENTATIVE_DECISIONS = 8
+OBSERVATION_CHARS = 2500
+
+
+def reasoning_section(view: RunView) -> dict[str, Any]:
+    """Fallback count and a few representative decisions, with what the policy saw and said."""
+    decisions = view.decisions
+    if decisions is None:
+        return {"available": False, "why": view.missing.get(rf.DECISIONS, "")}
+    if not decisions:
+        return {"available": False, "why": "decisions.jsonl is empty (a rule policy, or no rollout ran)"}
+    by_period: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for d in decisions:
+        by_period[str(d.get("period"))].append(d)
+    fallbacks = [d for d in decisions if d.get("fallback")]
+    chosen: list[dict[str, Any]] = []
+    # One decision per period, rotating over intersections, so the sample spans the day and the
+    # district; then a few fallbacks, because those are the decisions the model got wrong.
+    for i, (period, rows) in enumerate(sorted(by_period.items())):
+        ints = sorted({str(r.get("intersection_id")) for r in rows})
+        want = ints[i % len(ints)] if ints else None
+        pick = [r for r in rows if not r.get("fallback") and str(r.get("intersection_id")) == want] or \
+               [r for r in rows if not r.get("fallback")]
+        if pick:
+            chosen.append(min(pick, key=lambda r: (r.get("time_s") or 0)))
+    for d in fallbacks[:3]:
+        if d not in chosen:
+            chosen.append(d)
+    chosen = chosen[:REPRESENTATIVE_DECISIONS]
+    periods = []
+    for period, rows in sorted(by_period.items()):
+        phases = Counter(str(r.get("phase")) for r in rows)
+        periods.append({"period": period, "decisions": len(rows), "fallbacks": sum(1 for r in rows if r.get("fallback")),
+                        "phases": ", ".join(f"{p} {n}" for p, n in phases.most_common())})
+    fb_by_int = Counter(str(d.get("intersection_id")) for d in fallbacks)
+    return {"available": True, "total": len(decisions), "fallbacks": len(fallbacks),
+            "fallback_share": f"{100 * len(fallbacks) / len(decisions):.1f} %",
+            "fallback_by_intersection": sorted(fb_by_int.items()), "periods": periods,
+            "torn": view.missing.get(rf.DECISIONS + ":torn"),
+            "examples": [{"period": d.get("period"), "time": _clock(d.get("time_s")),
+                          "intersection": d.get("intersection_id"), "phase": d.get("phase"),
+                          "fallback": bool(d.get("fallback")), "reasoning": str(d.get("reasoning") or ""),
+                          "prompt_sha256": d.get("prompt_sha256"), "observation": _pretty(d.get("observation"))}
+                         for d in chosen]}
+
+
+def _pretty(obj: Any) -> str:
+    text = json.dumps(obj, indent=1, sort_keys=True, default=str, ensure_ascii=False)
+    return text if len(text) <= OBSERVATION_CHARS else text[:OBSERVATION_CHARS] + "\n… (cut)"
+
+
+def _clock(seconds: Any) -> str:
+    if not isinstance(seconds, (int, float)):
+        return "—"
+    s = int(seconds)
+    return f"{s // 3600:02d}:{s % 3600 // 60:02d}:{s % 60:02d}"

@@ -1,0 +1,45 @@
+"""What ran to make the plan, and how to reproduce it and record the engineer's decision.
+
+The policy, backend and model that produced the decisions, the seeds and demand levels
+simulated, the hashes of every input and the versions of the tools: what an engineer needs to
+trust that the report describes this run, and to rerun it. The approve and reject commands are
+written out for this run folder, so the decision is recorded against exactly the plan shown.
+"""
+
+from __future__ import annotations
+
+import shlex
+from typing import Any
+
+from pipeline import runfolder as rf
+from reports.format import DEMAND_LABEL
+from reports.runview import RunView
+
+
+def policy_section(view: RunView) -> dict[str, Any]:
+    """What ran: policy, backend and the model that actually produced the decisions."""
+    inputs = view.inputs or {}
+    policy = inputs.get("policy") or (view.plan.policy if view.plan else {}) or {}
+    if not isinstance(policy, dict):
+        policy = {"policy": str(policy)}
+    return {"available": bool(inputs or policy), "why": view.missing.get(rf.INPUTS, ""),
+            "policy": policy.get("policy") or "—", "backend": policy.get("backend") or "—",
+            "model": policy.get("model") or "no model (rule policy)", "model_sha256": policy.get("model_sha256"),
+            "note": policy.get("note"),
+            "seeds": ", ".join(str(s) for s in inputs.get("seeds") or []) or "—",
+            "demand_levels": ", ".join(DEMAND_LABEL.get(str(d), str(d)) for d in inputs.get("demand_levels") or [])
+            or "—"}
+
+
+def reproducibility_section(view: RunView) -> dict[str, Any]:
+    inputs = view.inputs or {}
+    run = shlex.quote(str(view.run_dir))
+    return {"run_id": view.run_id, "run_dir": str(view.run_dir), "flow_run_id": inputs.get("flow_run_id"),
+            "plan_id": view.plan.plan_id if view.plan else None, "plan_sha256": view.plan_sha256,
+            "inputs": sorted((inputs.get("inputs") or {}).items()),
+            "versions": sorted((inputs.get("versions") or {}).items()),
+            "history": inputs.get("history"),
+            "approve": f"signalplan approve {run} --reviewer NAME --note 'why'",
+            "reject": f"signalplan reject {run} --reviewer NAME --note 'why'",
+            "reject_expert": f"signalplan reject {run} --reviewer NAME --note 'why' "
+                             "--period HH:MM-HH:MM --intersection ID --action PHASE"}
