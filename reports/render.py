@@ -16,25 +16,16 @@ from typing import Any, Callable
 import jinja2
 
 from pipeline import runfolder as rf
-from pipeline.los import level_of_service
 from reports import approval, charts
 from reports.choice import choice_section
 from reports.demand_fit import demand_fit_section
 from reports.forecast import forecast_section, quality_section
-from reports.format import DEMAND_LABEL, VARIANT_LABEL, VARIANT_ORDER
 from reports.intersections import intersections_section
-from reports.reasoning import OBSERVATION_CHARS, REPRESENTATIVE_DECISIONS, reasoning_section
+from reports.reasoning import reasoning_section
 from reports.runview import load_run
-from reports.summary import ALWAYS_SHOWN, COUNT_METRICS, HEADLINE, NETWORK_METRICS, summary_section
+from reports.summary import summary_section
 from reports.verdict import decisions_log_section, verdict_section
 from reports.whatran import policy_section, reproducibility_section
-
-# Names other code has imported from here since the sections lived in this module.
-__all__ = ["ALWAYS_SHOWN", "COUNT_METRICS", "DEMAND_LABEL", "HEADLINE", "NETWORK_METRICS", "OBSERVATION_CHARS",
-           "REPORT_JSON", "REPRESENTATIVE_DECISIONS", "VARIANT_LABEL", "VARIANT_ORDER", "choice_section",
-           "decisions_log_section", "demand_fit_section", "environment", "forecast_section",
-           "intersections_section", "level_of_service", "policy_section", "quality_section", "reasoning_section",
-           "render_report", "reproducibility_section", "summary_section", "verdict_section"]
 
 log = logging.getLogger(__name__)
 
