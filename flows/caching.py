@@ -2,11 +2,14 @@
 
 Stage tasks take paths, hashes and small values, never DataFrames. A path argument that names a
 file is keyed by the file's content, so an upstream output rewritten at the same path (a new
-plan.add.xml, new routes) invalidates every stage that read it.
+plan.add.xml, new routes) invalidates every stage that read it. "Its code" is the product's
+whole source, not only the task's body: a task is a thin call into `forecasting/`, `planner/`
+or `pipeline/`, and an upgraded forecaster must not hand back last version's forecast.
 """
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -15,6 +18,21 @@ from prefect.cache_policies import TASK_SOURCE, CachePolicy
 from prefect.utilities.hashing import hash_objects
 
 from pipeline.runfolder import sha256_file
+
+PACKAGES = ("pipeline", "forecasting", "planner", "flows", "reports")
+
+
+def source_version(root: Path = Path(__file__).resolve().parents[1]) -> str:
+    """sha256 over every Python source of the product's packages, in path order."""
+    h = hashlib.sha256()
+    for pkg in PACKAGES:
+        for f in sorted((root / pkg).rglob("*.py")):
+            h.update(str(f.relative_to(root)).encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()
+
+
+CODE_VERSION = source_version()
 
 
 def _keyed(value: Any) -> Any:
@@ -39,7 +57,8 @@ class FileContentInputs(CachePolicy):
                     **kwargs: Any) -> str | None:
         if not inputs:
             return None
-        return hash_objects({k: _keyed(v) for k, v in sorted(inputs.items())}, raise_on_failure=True)
+        return hash_objects({"__code__": CODE_VERSION, **{k: _keyed(v) for k, v in sorted(inputs.items())}},
+                            raise_on_failure=True)
 
 
 STAGE_CACHE = TASK_SOURCE + FileContentInputs()
