@@ -84,10 +84,16 @@ def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, time
     return out
 
 
-def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = False,
+def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = True,
                   mismatch: Path | None = None) -> Path:
     """Routes with departure times whose turn counts match `turn_counts` (routeSampler.py); with
-    `mismatch`, routeSampler also writes what it could not match, per interval and turn."""
+    `mismatch`, routeSampler also writes what it could not match, per interval and turn.
+
+    `optimize` runs routeSampler's linear program after sampling: forecast movements are
+    forecast one by one, so their counts are not flow-consistent between neighbouring signals,
+    and sampling alone (which never overshoots a count) left 5.3 % of the sample district's
+    forecast movements unserved; the program halves that for about 8 % more time.
+    """
     args = ["-r", str(candidates), "-t", str(turn_counts), "-o", str(out), "--seed", str(seed),
             "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
     if optimize:
