@@ -153,6 +153,11 @@ def _median_over(c: DayContext, mask: np.ndarray) -> np.ndarray:
     return np.nanmedian(c.past[:, mask], axis=1)
 
 
+def _weekday_median(c: DayContext) -> np.ndarray:
+    """Median over past days of the target's type and weekday, smoothed like the profile."""
+    return _smooth(_median_over(c, c.daytype_mask(same_weekday=True)), _quarter_hour(c))
+
+
 MIDWEEK = (1, 2, 3)         # Tuesday to Thursday: one commuter pattern, so their days pool
 
 
@@ -199,13 +204,11 @@ TRANSFORMS: tuple[Transform, ...] = (
     Transform("lag_14d", lambda c: c.lag(14), "same slot, same weekday two weeks back"),
     Transform("weekday_median", lambda c: _median_over(c, c.weekday_mask(c.target.weekday())),
               "median of the same weekday and slot (robust to one odd day)"),
-    Transform("daytype_weekday_median", lambda c: _smooth(_median_over(c, c.daytype_mask(same_weekday=True)),
-                                                          _quarter_hour(c)),
+    Transform("daytype_weekday_median", _weekday_median,
               "median of the slot over past days of the same type and weekday, smoothed like the profile"),
     Transform("daytype_midweek_median", _midweek_median,
               "median of the slot over past days of the same type, Tuesday to Thursday pooled"),
-    Transform("median_mix", lambda c: (_smooth(_median_over(c, c.daytype_mask(same_weekday=True)), _quarter_hour(c))
-                                       + _midweek_median(c)) / 2,
+    Transform("median_mix", lambda c: (_weekday_median(c) + _midweek_median(c)) / 2,
               "mean of the same-weekday and the midweek-pooled medians: two estimates of one profile"),
     Transform("daytype_smooth", lambda c: _smooth(c.mean_over(c.daytype_mask()), _quarter_hour(c)),
               "the whole day type's profile, averaged over 15 minutes either side (sub-15-min data)"),

@@ -18,10 +18,14 @@ import xml.etree.ElementTree as ET
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pandas as pd
 
 from pipeline.errors import UserError
+
+if TYPE_CHECKING:
+    from planner.choose import Choice
 
 INTERVAL_S = 900
 CLEARANCE_S = 900         # simulate past the demand so late trips are measured, not cut off
@@ -55,7 +59,7 @@ class Outcome:
     reasons: list[str]
     verdict: dict
     seconds: float
-    choice: object = None       # planner.choose.Choice: the per-period screening behind the plan
+    choice: Choice | None = None   # the per-period screening behind the plan
 
 
 def run(args: argparse.Namespace) -> int:
