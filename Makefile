@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 PIP    := $(BIN)/pip install -q --disable-pip-version-check
 
-.PHONY: nightly test install install-test browser llm
+.PHONY: nightly test lint install install-test browser llm
 
 $(BIN)/signalplan: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,6 +39,11 @@ $(VENV)/.llm: $(BIN)/signalplan
 
 install-test: install browser llm
 
+# One worker per core, a test file per worker at a time (module fixtures stay shared within a file).
 test: install-test
-	$(BIN)/python -m pytest -q; rc=$$?; \
+	$(BIN)/python -m pytest -q -n auto --dist loadfile; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; exit 1; fi; exit $$rc
+
+lint: install
+	$(BIN)/ruff check .
+	$(BIN)/mypy
