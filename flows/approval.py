@@ -35,6 +35,7 @@ class ApprovalInput(RunInput):
     intersection: str | None = None
     action: str | None = None
     splits: dict[str, int] | None = None
+    override: bool = False              # approve against a "not recommended" verdict (with a note)
 
     def expert(self) -> approval.ExpertCorrection | None:
         if not (self.period and self.intersection and (self.action or self.splits)):
@@ -82,7 +83,7 @@ def wait_and_record(run_dir: Path, timeout_s: int = APPROVAL_TIMEOUT_S) -> dict 
     if answer is None:
         return None
     return approval.decide(run_dir, answer.decision, answer.reviewer, answer.note, expert=answer.expert(),
-                           via="prefect")
+                           via="prefect", override=answer.override)
 
 
 async def _resume(flow_run_id: str, run_input: dict) -> bool:
@@ -104,7 +105,7 @@ async def _resume(flow_run_id: str, run_input: dict) -> bool:
 
 
 def resume_if_paused(run_dir: Path, decision: str, reviewer: str, note: str | None,
-                     expert: approval.ExpertCorrection | None = None) -> bool:
+                     expert: approval.ExpertCorrection | None = None, override: bool = False) -> bool:
     """Resume the run's paused flow run with the decision; False when there is none to resume."""
     from prefect.settings import PREFECT_API_URL
 
@@ -112,7 +113,7 @@ def resume_if_paused(run_dir: Path, decision: str, reviewer: str, note: str | No
     # Without a configured API URL Prefect would start a throwaway local API that knows no runs.
     if not flow_run_id or not PREFECT_API_URL.value():
         return False
-    run_input = {"decision": decision, "reviewer": reviewer, "note": note}
+    run_input = {"decision": decision, "reviewer": reviewer, "note": note, "override": override}
     if expert is not None:
         run_input.update(period=expert.period, intersection=expert.intersection_id, action=expert.action,
                          splits=dict(expert.splits) or None)

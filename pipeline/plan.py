@@ -104,9 +104,20 @@ class Plan:
     @classmethod
     def read(cls, path: Path) -> "Plan":
         try:
-            return cls.from_dict(json.loads(Path(path).read_text()))
-        except (OSError, json.JSONDecodeError, KeyError, TypeError) as exc:
+            data = Path(path).read_bytes()
+        except OSError as exc:
             raise UserError(f"{path}: not a readable plan ({exc})") from exc
+        return cls.parse(data, path)
+
+    @classmethod
+    def parse(cls, data: bytes, source: Path | str) -> "Plan":
+        """A plan from the bytes of its JSON; any defect is one UserError naming `source`."""
+        try:
+            return cls.from_dict(json.loads(data))
+        except UserError as exc:
+            raise UserError(f"{source}: {exc}") from None
+        except (UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise UserError(f"{source}: not a readable plan ({type(exc).__name__}: {exc})") from None
 
 
 def minutes(hhmm: str) -> int:

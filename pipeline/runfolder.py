@@ -16,7 +16,12 @@ Files (each written by one stage, read by the later ones and by the report):
                      (variant, demand, seed, intersection, approach) delay, queue, LOS]}
 - `demand/fit-<level>-s<seed>.json`  how closely routeSampler's routes meet the forecast turn
                      counts: vehicles short and extra, share of turn counts within GEH 5
-- `verdict.json`     {plan_id, verdict: "recommended" | "not recommended", reasons: [...]}
+- `monitor.json`     the conflict monitor on plan.add.xml when the plan was made: {plan_id,
+                     sumo_sha256, faults: [...]}
+- `verdict.json`     {plan_id, plan_sha256, sumo_sha256, verdict: "recommended" | "not recommended",
+                     reasons: [...], notes: [...], monitor: [faults]}; validation.json carries the same
+                     plan_id and hashes: what was simulated and judged, checked again by `approve`
+- `state.json`       running | interrupted | complete (pipeline/runstate.py)
 - `summary.json`     stage wall seconds and headline figures
 - `report.html`, `run.log`
 """
@@ -39,6 +44,7 @@ DECISIONS = "decisions.jsonl"
 VALIDATION = "validation.json"
 VERDICT = "verdict.json"
 SUMMARY = "summary.json"
+MONITOR = "monitor.json"
 SCREENING = "candidates/screening.json"
 DEMAND_FIT = "demand/fit-{level}-s{seed}.json"
 REPORT = "report.html"
@@ -63,6 +69,12 @@ def sha256_tree(path: Path) -> str:
         h.update(str(f.relative_to(path)).encode())
         h.update(sha256_file(f).encode())
     return h.hexdigest()
+
+
+def plan_seal(run: Path, plan_id: str) -> dict[str, str]:
+    """The plan id and the sha256 of both plan files: sealed into what validation wrote."""
+    return {"plan_id": plan_id, "plan_sha256": sha256_file(Path(run) / PLAN),
+            "sumo_sha256": sha256_file(Path(run) / PLAN_SUMO)}
 
 
 def run_id_for(inputs: dict[str, str], settings: dict[str, Any]) -> str:

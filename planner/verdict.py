@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from statistics import mean
 
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import Plan
 from planner.constraints import violations
+from planner.monitor import check_file
 
 
 def _mean_metric(rows: list[dict], variant: str, demand: str, metric: str) -> float | None:
@@ -16,10 +18,14 @@ def _mean_metric(rows: list[dict], variant: str, demand: str, metric: str) -> fl
 
 
 def judge(plan: Plan, network: Network, district: District, network_rows: list[dict],
-          approach_rows: list[dict], candidate: str = "candidate", baseline: str = "incumbent") -> dict:
+          approach_rows: list[dict], candidate: str = "candidate", baseline: str = "incumbent",
+          programs: Path | None = None) -> dict:
     """Recommended when the plan beats the incumbent's delay by the margin at P50, does not lose
-    at P90, adds no approach at LOS F, and breaks no constraint; otherwise the reasons why not."""
+    at P90, adds no approach at LOS F, breaks no constraint and its SUMO programs (`programs`)
+    pass the conflict monitor; otherwise the reasons why not."""
     reasons, notes = [], []
+    faults = check_file(programs, network.path, district.signal) if programs is not None else []
+    reasons += [f"conflict monitor: {f}" for f in faults]
     margin = district.planning.delay_margin
     for ip in plan.intersections:
         for prog in ip.periods:
@@ -52,4 +58,4 @@ def judge(plan: Plan, network: Network, district: District, network_rows: list[d
         if unfinished or teleports:
             notes.append(f"{variant}: {unfinished} unfinished and {teleports} teleported vehicles over all runs")
     return {"plan_id": plan.plan_id, "verdict": "not recommended" if reasons else "recommended",
-            "reasons": reasons, "notes": notes}
+            "reasons": reasons, "notes": notes, "monitor": faults if programs is not None else None}

@@ -12,6 +12,14 @@ Layout, per district under the runs root (three levels above a run folder):
 A decision is refused when the plan on disk is not the one the report showed (sha256 recorded in
 report.json at render time), and a decision is final: an approved plan is never approved again or
 rejected, and a rejected plan is never approved (a new run makes a new plan).
+
+An approval publishes only what was checked: the run is `complete`; the conflict monitor passes
+the exact bytes of plan.add.xml that are then written to `active/`; those bytes are what
+plan.json exports to, byte for byte; validation.json and verdict.json are for this plan id and
+carry the sha256 of both files as they are now; and the verdict is "recommended", or the
+reviewer overrides it with `--override` and a note, which the log records. Approving a second
+plan for the same district and date appends a `superseded` record for the earlier one, and
+active.json names what it superseded.
 """
 
 from __future__ import annotations
@@ -21,16 +29,18 @@ import fcntl
 import json
 import os
 import re
-import shutil
-import xml.etree.ElementTree as ET
+import hashlib
+import tempfile
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator, Literal
 
 from pipeline import runfolder as rf
+from pipeline import runstate
+from pipeline.district import District, load_district
 from pipeline.errors import UserError
-from pipeline.network import PHASES
+from pipeline.network import PHASES, load_network
 from pipeline.plan import Plan, minutes
 
 APPROVALS = "approvals.jsonl"
@@ -40,6 +50,7 @@ ACTIVE_JSON = "active.json"
 REPORT_JSON = "report.json"
 LOCK = ".approvals.lock"
 Decision = Literal["approved", "rejected"]
+SUPERSEDED = "superseded"
 _PERIOD = re.compile(r"^\s*(\d{1,2}:\d{2})\s*[-–]\s*(\d{1,2}:\d{2})\s*$")
 
 
@@ -55,6 +66,7 @@ class RunUnderReview:
     plan_sha256: str
     verdict: str | None
     inputs: dict[str, Any]
+    plan_bytes: bytes = b""     # plan.json as read, hashed and published: one read, no second look
 
     @property
     def district_dir(self) -> Path:
@@ -126,7 +138,11 @@ def load_run_for_review(run: Path | str) -> RunUnderReview:
         raise UserError(f"{run_dir / rf.INPUTS}: names no district")
     if len(run_dir.parents) < 3 or run_dir.parents[1].name != district:
         raise UserError(f"{run_dir}: a run of district {district!r} must sit at runs/{district}/<date>/<run-id>/")
-    plan = Plan.read(run_dir / rf.PLAN)
+    try:
+        plan_bytes = (run_dir / rf.PLAN).read_bytes()
+    except OSError as exc:
+        raise UserError(f"{run_dir / rf.PLAN}: not readable ({exc})") from exc
+    plan = Plan.parse(plan_bytes, run_dir / rf.PLAN)
     verdict = None
     if (run_dir / rf.VERDICT).is_file():
         try:
@@ -135,7 +151,8 @@ def load_run_for_review(run: Path | str) -> RunUnderReview:
             verdict = None
     return RunUnderReview(run_dir=run_dir, district=district, target_date=str(inputs.get("target_date", "")),
                           run_id=str(inputs.get("run_id") or run_dir.name), plan=plan,
-                          plan_sha256=rf.sha256_file(run_dir / rf.PLAN), verdict=verdict, inputs=inputs)
+                          plan_sha256=hashlib.sha256(plan_bytes).hexdigest(), verdict=verdict, inputs=inputs,
+                          plan_bytes=plan_bytes)
 
 
 def _check_reviewed(run: RunUnderReview) -> None:
@@ -170,33 +187,126 @@ def _check_history(run: RunUnderReview, decision: Decision, log: list[dict[str, 
                             "a rejected plan is not approved later: start a new run")
 
 
-def _check_export(run: RunUnderReview) -> Path:
-    """The SUMO file to export must exist and be the same plan, before anything is logged."""
+def _check_complete(run: RunUnderReview) -> None:
+    """Only a run that finished can be approved: an interrupted one has no trustworthy verdict."""
+    state = runstate.read_state(run.run_dir)
+    if state is None:
+        raise UserError(f"{run.run_dir}: no {runstate.STATE}, so nothing says the run finished; rerun it")
+    if state.get("state") != "complete":
+        at = f" in stage {state['stage']}" if state.get("stage") else ""
+        why = f" ({state['detail']})" if state.get("detail") else ""
+        raise UserError(f"{run.run_dir}: the run is {state.get('state')}{at}{why}; only a complete run can "
+                        "be approved: rerun it")
+
+
+def run_district(run: RunUnderReview) -> District:
+    """The district the run planned, with its network as it was when the plan was made."""
+    where = run.inputs.get("district_dir")
+    if not where:
+        raise UserError(f"{run.run_dir / rf.INPUTS}: names no district_dir, so the plan cannot be checked "
+                        "against its network; rerun the nightly")
+    district = load_district(where)
+    expected = (run.inputs.get("inputs") or {}).get("network")
+    actual = rf.sha256_file(district.network_file) if district.network_file.is_file() else None
+    if expected != actual:
+        raise UserError(f"{district.network_file}: not the network the plan was made on (sha256 "
+                        f"{str(actual)[:12]}…, the run used {str(expected)[:12]}…)")
+    return district
+
+
+def programs_to_publish(run: RunUnderReview) -> bytes:
+    """The bytes of plan.add.xml, once the conflict monitor passes them and they are exactly what
+    plan.json exports to; the same bytes are then published."""
+    from pipeline.sumo.programs import plan_to_additional
+    from planner import monitor
     path = run.run_dir / rf.PLAN_SUMO
     if not path.is_file():
         raise UserError(f"{run.run_dir}: no {rf.PLAN_SUMO}, so there is nothing to export to the controllers")
+    data = path.read_bytes()
+    district = run_district(run)
+    network = load_network(district.network_file)
+    faults = monitor.check_bytes(data, district.network_file, district.signal, network=network)
+    if faults:
+        more = f" (and {len(faults) - 1} more)" if len(faults) > 1 else ""
+        raise UserError(f"{path}: conflict monitor: {faults[0]}{more}")
+    with tempfile.TemporaryDirectory(prefix="approve-") as tmp:
+        regenerated = plan_to_additional(run.plan, network, Path(tmp) / rf.PLAN_SUMO).read_bytes()
+    if regenerated != data:
+        ours, theirs = regenerated.decode().splitlines(), data.decode(errors="replace").splitlines()
+        line = next((k for k, (a, b) in enumerate(zip(ours, theirs)) if a != b), min(len(ours), len(theirs)))
+        raise UserError(f"{path} is not the SUMO export of {rf.PLAN} (plan {run.plan.plan_id}): they differ "
+                        f"from line {line + 1}")
+    return data
+
+
+def _read_record(run: RunUnderReview, name: str) -> dict[str, Any]:
+    path = run.run_dir / name
+    if not path.is_file():
+        raise UserError(f"{run.run_dir}: no {name}, so plan {run.plan.plan_id} was never validated; rerun the nightly")
     try:
-        pid = ET.parse(path).getroot().get("plan_id")
-    except (OSError, ET.ParseError) as exc:
-        raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
-    if pid is not None and pid != run.plan.plan_id:
-        raise UserError(f"{path} holds plan {pid}, but plan.json is plan {run.plan.plan_id}")
-    return path
+        rec = rf.read_json(path)
+    except (OSError, ValueError) as exc:
+        raise UserError(f"{path}: not readable JSON ({exc})") from exc
+    if not isinstance(rec, dict):
+        raise UserError(f"{path}: expected a JSON object")
+    return rec
+
+
+def _check_validated(run: RunUnderReview, data: bytes, override: bool, note: str | None) -> None:
+    """Validation and verdict are for this plan, as it is on disk, and complete; the verdict
+    recommends it, or the reviewer overrides it with a note."""
+    sumo_sha = hashlib.sha256(data).hexdigest()
+    for name in (rf.VALIDATION, rf.VERDICT):
+        rec = _read_record(run, name)
+        if rec.get("plan_id") != run.plan.plan_id:
+            raise UserError(f"{run.run_dir / name} is for plan {rec.get('plan_id')}, not plan {run.plan.plan_id} "
+                            f"of {rf.PLAN}: this plan was never validated")
+        for key, file, sha in (("plan_sha256", rf.PLAN, run.plan_sha256), ("sumo_sha256", rf.PLAN_SUMO, sumo_sha)):
+            if rec.get(key) != sha:
+                raise UserError(f"{run.run_dir / file} changed since it was validated ({name} records sha256 "
+                                f"{str(rec.get(key))[:12]}…, the file is {sha[:12]}…)")
+    rows = _read_record(run, rf.VALIDATION).get("network") or []
+    have = {(r.get("variant"), r.get("demand"), r.get("seed")) for r in rows if isinstance(r, dict)}
+    need = [(v, lvl, seed) for v in ("candidate", "incumbent") for lvl in run.inputs.get("demand_levels") or []
+            for seed in run.inputs.get("seeds") or []]
+    lacking = [f"{v} {lvl} seed {seed}" for v, lvl, seed in need if (v, lvl, seed) not in have]
+    if not need or lacking:
+        raise UserError(f"{run.run_dir / rf.VALIDATION}: validation is incomplete (no "
+                        f"{', '.join(lacking) or 'demand levels or seeds in inputs.json'})")
+    verdict = _read_record(run, rf.VERDICT)
+    if verdict.get("verdict") == "recommended":
+        return
+    if verdict.get("verdict") != "not recommended":
+        raise UserError(f"{run.run_dir / rf.VERDICT}: verdict {verdict.get('verdict')!r}; expected "
+                        "'recommended' or 'not recommended'")
+    first = (verdict.get("reasons") or ["no reason given"])[0]
+    if not override:
+        raise UserError(f"validation did not recommend plan {run.plan.plan_id} ({first}); approve it anyway "
+                        "only with --override and a --note saying why")
+    if not (note or "").strip():
+        raise UserError("--override needs --note TEXT: why the plan is approved against its verdict")
 
 
 def check_decision(run: RunUnderReview, decision: Decision, reviewer: str | None, note: str | None,
-                   log: list[dict[str, Any]] | None = None) -> None:
-    """Every refusal, checked before anything is written or a paused flow is resumed."""
+                   log: list[dict[str, Any]] | None = None, override: bool = False) -> bytes | None:
+    """Every refusal, checked before anything is written or a paused flow is resumed; for an
+    approval, the checked bytes of plan.add.xml to publish."""
     if decision not in ("approved", "rejected"):
         raise UserError(f"decision {decision!r}; expected 'approved' or 'rejected'")
     if not (reviewer or "").strip():
         raise UserError("a reviewer is required: --reviewer NAME (who takes responsibility for this decision)")
     if decision == "rejected" and not (note or "").strip():
         raise UserError("a rejection needs a reason: --note TEXT (it goes to the planners and the log)")
+    if override and decision != "approved":
+        raise UserError("--override applies to an approval only")
     _check_reviewed(run)
     _check_history(run, decision, read_log(run.district_dir) if log is None else log)
-    if decision == "approved":
-        _check_export(run)
+    if decision != "approved":
+        return None
+    _check_complete(run)
+    data = programs_to_publish(run)
+    _check_validated(run, data, override, note)
+    return data
 
 
 @contextmanager
@@ -226,25 +336,41 @@ def _append(path: Path, record: dict[str, Any]) -> None:
             os.close(fd)
 
 
-def _atomic_copy(src: Path, dst: Path) -> None:
+def _atomic_write(data: bytes, dst: Path) -> None:
     tmp = dst.with_name(f".{dst.name}.tmp")
-    shutil.copyfile(src, tmp)
-    with open(tmp, "rb+") as f:
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
         os.fsync(f.fileno())
     tmp.replace(dst)
 
 
-def export_active(run: RunUnderReview, record: dict[str, Any]) -> Path:
-    """Write the approved plan as the district's active plan; active.json goes last and names it."""
+def export_active(run: RunUnderReview, record: dict[str, Any], programs: bytes,
+                  superseded: list[dict[str, Any]] = ()) -> Path:
+    """Write the approved plan (the bytes that were checked) as the district's active plan;
+    active.json goes last, names it and the earlier approvals for its date that it supersedes."""
     folder = run.district_dir / ACTIVE
     folder.mkdir(parents=True, exist_ok=True)
-    _atomic_copy(run.run_dir / rf.PLAN, folder / rf.PLAN)
-    _atomic_copy(run.run_dir / rf.PLAN_SUMO, folder / rf.PLAN_SUMO)
+    _atomic_write(run.plan_bytes, folder / rf.PLAN)
+    _atomic_write(programs, folder / rf.PLAN_SUMO)
     rf.write_json(folder / ACTIVE_JSON, {
         "plan_id": run.plan.plan_id, "sha256": run.plan_sha256,
-        "sumo_sha256": rf.sha256_file(folder / rf.PLAN_SUMO), "approved_by": record["reviewer"],
-        "time": record["time"], "run": str(run.run_dir), "target_date": run.target_date})
+        "sumo_sha256": hashlib.sha256(programs).hexdigest(), "approved_by": record["reviewer"],
+        "time": record["time"], "run": str(run.run_dir), "target_date": run.target_date,
+        "override": record.get("override", False),
+        "superseded": [{k: r.get(k) for k in ("plan_id", "run", "approved_by", "approved_at")} for r in superseded]})
     return folder
+
+
+def _superseded_by(run: RunUnderReview, log: list[dict[str, Any]], time: str, reviewer: str) -> list[dict[str, Any]]:
+    """A `superseded` record for each earlier approved plan of this district and date still in force."""
+    gone = {r.get("plan_id") for r in log if r.get("decision") == SUPERSEDED}
+    return [{"decision": SUPERSEDED, "plan_id": r.get("plan_id"), "run": r.get("run"), "run_id": r.get("run_id"),
+             "district": run.district, "target_date": run.target_date, "superseded_by": run.plan.plan_id,
+             "approved_by": r.get("reviewer"), "approved_at": r.get("time"), "reviewer": reviewer, "time": time}
+            for r in log if r.get("decision") == "approved" and r.get("district") == run.district
+            and r.get("target_date") == run.target_date and r.get("plan_id") != run.plan.plan_id
+            and r.get("plan_id") not in gone]
 
 
 def parse_period(text: str) -> str:
@@ -334,7 +460,7 @@ def expert_sample(run: RunUnderReview, correction: ExpertCorrection, reviewer: s
 
 
 def decide(run_dir: Path | str, decision: Decision, reviewer: str | None, note: str | None = None,
-           expert: ExpertCorrection | None = None, via: str = "cli") -> dict[str, Any]:
+           expert: ExpertCorrection | None = None, via: str = "cli", override: bool = False) -> dict[str, Any]:
     """Record one decision on a run's plan (and export it when approved); return the log record."""
     run = load_run_for_review(run_dir)
     if expert is not None and decision != "rejected":
@@ -343,25 +469,34 @@ def decide(run_dir: Path | str, decision: Decision, reviewer: str | None, note: 
         raise UserError("an expert correction needs --action PHASE or --split PHASE=SECONDS")
     folder = run.district_dir
     with _district_lock(folder):
-        check_decision(run, decision, reviewer, note)     # again under the lock: a racing reviewer
+        log = read_log(folder)
+        # Again under the lock: a racing reviewer, or a file changed since the command's first check.
+        programs = check_decision(run, decision, reviewer, note, log=log, override=override)
         reviewer, note = str(reviewer).strip(), (note or "").strip() or None
         time = utc_now()
         sample = expert_sample(run, expert, reviewer, note or "", time) if expert else None
         record = {"run": str(run.run_dir), "run_id": run.run_id, "district": run.district,
                   "target_date": run.target_date, "plan_id": run.plan.plan_id, "plan_sha256": run.plan_sha256,
                   "decision": decision, "reviewer": reviewer, "time": time, "note": note,
-                  "verdict": run.verdict, "via": via, "expert_sample": sample is not None}
+                  "verdict": run.verdict, "via": via, "expert_sample": sample is not None,
+                  "override": override}
+        if programs is not None:
+            record["sumo_sha256"] = hashlib.sha256(programs).hexdigest()
         _append(folder / APPROVALS, record)
         if sample is not None:
             _append(folder / EXPERT_SAMPLES, sample)
         if decision == "approved":
-            export_active(run, record)
+            superseded = _superseded_by(run, log, time, reviewer)
+            for rec in superseded:
+                _append(folder / APPROVALS, rec)
+            export_active(run, record, programs, superseded)
     return record
 
 
-def approve(run_dir: Path | str, reviewer: str | None, note: str | None = None, via: str = "cli") -> dict[str, Any]:
+def approve(run_dir: Path | str, reviewer: str | None, note: str | None = None, via: str = "cli",
+            override: bool = False) -> dict[str, Any]:
     """Approve a run's plan: log it, then publish it as the district's active plan."""
-    return decide(run_dir, "approved", reviewer, note, via=via)
+    return decide(run_dir, "approved", reviewer, note, via=via, override=override)
 
 
 def reject(run_dir: Path | str, reviewer: str | None, note: str | None,

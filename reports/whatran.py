@@ -33,7 +33,7 @@ def policy_section(view: RunView) -> dict[str, Any]:
 
 def reproducibility_section(view: RunView) -> dict[str, Any]:
     inputs = view.inputs or {}
-    run = shlex.quote(str(view.run_dir))
+    run = shlex.quote(str(view.run_dir.resolve()))   # the commands work from any folder
     return {"run_id": view.run_id, "run_dir": str(view.run_dir), "flow_run_id": inputs.get("flow_run_id"),
             "plan_id": view.plan.plan_id if view.plan else None, "plan_sha256": view.plan_sha256,
             "inputs": sorted((inputs.get("inputs") or {}).items()),

@@ -22,7 +22,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                                           "plan is exported to <runs>/<district>/active/.")
     p.add_argument("run", metavar="RUN", help="run folder: runs/<district>/<date>/<run-id>/")
     p.add_argument("--reviewer", help="your name: who takes responsibility for the decision")
-    p.add_argument("--note", help="optional remark kept with the decision")
+    p.add_argument("--note", help="optional remark kept with the decision (required with --override)")
+    p.add_argument("--override", action="store_true",
+                   help="approve a plan that validation did not recommend; needs --note, logged as an override "
+                        "(never overrides the conflict monitor or an incomplete run)")
     p.set_defaults(func=_approve)
 
     r = subparsers.add_parser("reject", help="reject a run's plan (the active plan stays as it is)",
@@ -54,18 +57,19 @@ def _expert(args: argparse.Namespace) -> approval.ExpertCorrection | None:
 def _decide(args: argparse.Namespace, decision: approval.Decision,
             expert: approval.ExpertCorrection | None) -> int:
     run = approval.load_run_for_review(Path(args.run))
-    approval.check_decision(run, decision, args.reviewer, args.note)
-    if decision == "approved" and run.verdict != "recommended":
-        # The engineer may overrule validation; the log keeps the verdict beside the approval.
-        print(f"warning: validation marked plan {run.plan.plan_id} {run.verdict or 'without a verdict'!s}; "
-              "approving it anyway", file=sys.stderr)
+    override = bool(getattr(args, "override", False))
+    approval.check_decision(run, decision, args.reviewer, args.note, override=override)
+    if override and run.verdict != "recommended":
+        # The engineer may overrule validation; the log keeps the verdict and the override.
+        print(f"warning: validation marked plan {run.plan.plan_id} {run.verdict!s}; approving it as an override",
+              file=sys.stderr)
     if approval.flow_run_id(run.run_dir):
         from flows.approval import resume_if_paused   # Prefect loads only for runs made by a flow run
-        if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert):
+        if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert, override=override):
             print(f"{decision}: resumed flow run {approval.flow_run_id(run.run_dir)}, which records the decision "
                   f"for plan {run.plan.plan_id}")
             return 0
-    rec = approval.decide(run.run_dir, decision, args.reviewer, args.note, expert=expert)
+    rec = approval.decide(run.run_dir, decision, args.reviewer, args.note, expert=expert, override=override)
     where = run.district_dir
     print(f"{decision}: plan {rec['plan_id']} of run {rec['run_id']} by {rec['reviewer']} at {rec['time']} "
           f"(logged in {where / approval.APPROVALS})")

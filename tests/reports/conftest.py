@@ -21,12 +21,14 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline import runfolder as rf
-from pipeline.district import SAMPLE_DISTRICT
-from pipeline.network import APPROACHES, Network, load_network
+from pipeline.district import SAMPLE_DISTRICT, load_district
+from pipeline.runstate import write_state
+from pipeline.network import APPROACHES, Intersection, Network, load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.schema import COUNTS, FORECAST
 from pipeline.sumo.demand import DemandFit
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
+from planner.constraints import PED_PHASE, minimum_greens, needs_ped_phase, ped_phase_green_s
 
 DISTRICT = "sample"
 TARGET_DATE = dt.date(2026, 12, 15)
@@ -34,8 +36,8 @@ UTC_OFFSET_H = 8            # the sample district is in Asia/Shanghai
 SEEDS = (1, 2, 3)
 DEMANDS = ("p50", "p90")
 PHASE_SHARE = {"ETWT": 0.42, "ELWL": 0.14, "NTST": 0.30, "NLSL": 0.14}
-PERIODS = (("00:00", "06:30", 60), ("06:30", "09:30", 120), ("09:30", "16:30", 90),
-           ("16:30", "19:30", 130), ("19:30", "24:00", 70))
+PERIODS = (("00:00", "06:30", 80), ("06:30", "09:30", 120), ("09:30", "16:30", 90),
+           ("16:30", "19:30", 130), ("19:30", "24:00", 80))
 
 
 def _profile(minute_of_day: float) -> float:
@@ -45,13 +47,22 @@ def _profile(minute_of_day: float) -> float:
         + 16 * math.exp(-((h - 12.5) / 3.0) ** 2)
 
 
-def _period(start: str, end: str, cycle: int, offset: int) -> PeriodProgram:
-    """A four-phase program whose greens share the cycle after 5 s of yellow plus all-red each."""
-    usable = cycle - 5 * len(PHASE_SHARE)
-    greens = {name: max(7, int(usable * share)) for name, share in PHASE_SHARE.items()}
-    greens["ETWT"] += usable - sum(greens.values())
-    return PeriodProgram(start, end, cycle, offset,
-                         tuple(PhaseTiming(n, g, 3, 2) for n, g in greens.items()))
+def _period(inter: Intersection, start: str, end: str, cycle: int, offset: int) -> PeriodProgram:
+    """A four-phase program (plus the pedestrian phase in its mandatory hours) whose greens meet
+    the sample district's minimums and share the rest of the cycle after yellow and all-red."""
+    signal = load_district(SAMPLE_DISTRICT).signal
+    ped = needs_ped_phase(start, end, signal)
+    mins = minimum_greens(inter, signal, ped)
+    lost = 4 * (signal.yellow_s + signal.all_red_s)
+    ped_s = ped_phase_green_s(inter, signal) + signal.all_red_s if ped else 0
+    spare = cycle - lost - ped_s - sum(mins.values())
+    assert spare >= 0, f"fixture cycle {cycle} s too short for {inter.id} {start}-{end}"
+    greens = {name: mins[name] + int(spare * share) for name, share in PHASE_SHARE.items()}
+    greens["ETWT"] += cycle - lost - ped_s - sum(greens.values())
+    phases = [PhaseTiming(n, g, signal.yellow_s, signal.all_red_s) for n, g in greens.items()]
+    if ped:
+        phases.append(PhaseTiming(PED_PHASE, ped_phase_green_s(inter, signal), 0, signal.all_red_s))
+    return PeriodProgram(start, end, cycle, offset, tuple(phases))
 
 
 def _local_midnight_utc(day: dt.date) -> dt.datetime:
@@ -192,7 +203,7 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
     plan = Plan(district=DISTRICT, target_date=TARGET_DATE.isoformat(), name="policy-distilled",
                 inputs=inputs_hashes, policy=policy,
                 intersections=tuple(IntersectionPlan(iid, tuple(
-                    _period(s, e, c, (17 * i) % c) for s, e, c in PERIODS)) for i, iid in enumerate(ids)),
+                    _period(network.intersections[iid], s, e, c, (17 * i) % c) for s, e, c in PERIODS)) for i, iid in enumerate(ids)),
                 notes=tuple(n for n in (plan_note,) if n))
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO)
@@ -202,6 +213,7 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
         "inputs": inputs_hashes, "versions": {"signalplan": "0.1.0", "sumo": "1.28.0", "lightgbm": "4.6.0",
                                               "pyarrow": pa.__version__},
         "policy": policy, "seeds": list(SEEDS), "demand_levels": list(DEMANDS), "history": str(history),
+        "district_dir": str(SAMPLE_DISTRICT),
     })
     rf.write_json(run / rf.FINDINGS, [
         {"check": "dead_detector", "intersection_id": "B2", "approach": "N", "movement": "T",
@@ -218,7 +230,8 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
     with open(run / rf.DECISIONS, "w") as f:
         for d in _decisions(plan, reasoning, rng):
             f.write(json.dumps(d) + "\n")
-    rf.write_json(run / rf.VALIDATION, _validation(ids, rng))
+    seal = rf.plan_seal(run, plan.plan_id)
+    rf.write_json(run / rf.VALIDATION, {**_validation(ids, rng), **seal})
     screened = ("incumbent", "webster+offsets", "webster+progression")
     rf.write_json(run / rf.SCREENING, {
         "per_period": {f"{s}-{e}": "webster+progression" for s, e, _ in PERIODS},
@@ -229,11 +242,12 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
         fit = DemandFit(counted=60_000, short=short, extra=12, counts=4800,
                         geh_ok=4800 - short // 3, geh_max=3.1 + short / 100)
         rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed), {"level": level, "seed": seed, **fit.to_dict()})
-    rf.write_json(run / rf.VERDICT, {"plan_id": plan.plan_id, "verdict": "recommended",
+    rf.write_json(run / rf.VERDICT, {**seal, "verdict": "recommended", "monitor": [],
                                      "reasons": ["mean delay 16% below the incumbent on P50 demand",
                                                  "no more unfinished or teleported vehicles than the incumbent"]})
     rf.write_json(run / rf.SUMMARY, {"stage_s": {"load": 2.1, "forecast": 14.0, "plan": 310.2, "validate": 122.4}})
     (run / rf.LOG).write_text("nightly run finished\n")
+    write_state(run, "complete", stage="report")
     return run
 
 

@@ -147,7 +147,7 @@ def test_rejection_with_splits(reviewed: Path, capsys) -> None:
     (["--period", "6.30", "--intersection", "B1", "--action", "ETWT"], "expected HH:MM-HH:MM"),
     (["--period", "06:30-09:30", "--intersection", "Z9", "--action", "ETWT"], "'Z9' is not in plan"),
     (["--period", "06:30-09:30", "--intersection", "B1", "--action", "GO"], "expected one of NTST"),
-    (["--period", "06:30-09:30", "--intersection", "B1", "--split", "PED=20"], "does not have"),
+    (["--period", "09:30-16:30", "--intersection", "B1", "--split", "PED=20"], "does not have"),
     (["--period", "06:30-09:30", "--intersection", "B1", "--split", "NTST=x"], "PHASE=SECONDS"),
 ])
 def test_bad_expert_correction(reviewed: Path, capsys, extra: list[str], message: str) -> None:
