@@ -2,49 +2,87 @@
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as dt
+import difflib
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import ConfigDict, Field, ValidationError
+from pydantic.dataclasses import dataclass
 
 from pipeline.errors import UserError
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SAMPLE_DISTRICT = REPO_ROOT / "districts" / "sample"
+# Strict: "7" is not 7 and true is not 1; a key the model does not name is refused.
+_STRICT = ConfigDict(strict=True, extra="forbid")
+Seconds = Annotated[int, Field(ge=0, le=3600)]
+HHMM = Annotated[str, Field(pattern=r"^([01]\d|2[0-3]):[0-5]\d$|^24:00$")]
+Window = Annotated[str, Field(pattern=r"^([01]\d|2[0-3]):[0-5]\d-(([01]\d|2[0-3]):[0-5]\d|24:00)$")]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=_STRICT)
 class SignalSettings:
     """Safety and design limits every plan must respect."""
 
-    min_cycle_s: int = 60
-    max_cycle_s: int = 150
-    min_green_s: int = 7
-    yellow_s: int = 3
-    all_red_s: int = 2
-    saturation_flow_vphpl: int = 1800
-    pedestrian_walk_s: int = 7
-    pedestrian_speed_mps: float = 1.07
-    pedestrian_phase_hours: tuple[str, ...] = ()   # "HH:MM-HH:MM" windows with a mandatory ped phase
+    min_cycle_s: Annotated[int, Field(ge=10, le=600)] = 60
+    max_cycle_s: Annotated[int, Field(ge=10, le=600)] = 150
+    min_green_s: Annotated[int, Field(ge=1, le=120)] = 7
+    yellow_s: Annotated[int, Field(ge=2, le=10)] = 3
+    all_red_s: Seconds = 2
+    saturation_flow_vphpl: Annotated[int, Field(ge=100, le=3000)] = 1800
+    pedestrian_walk_s: Seconds = 7
+    pedestrian_speed_mps: Annotated[float, Field(gt=0.3, le=3.0)] = 1.07
+    pedestrian_phase_hours: tuple[Window, ...] = ()   # "HH:MM-HH:MM" windows with a mandatory ped phase
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=_STRICT)
 class PlanningSettings:
     """How the nightly run plans and validates."""
 
-    policy: str = "max-pressure"
-    backend: str | None = None
+    policy: Literal["max-pressure", "fixed-time", "llm"] = "max-pressure"
+    backend: Literal["transformers", "vllm", "openai"] | None = None
     model: str | None = None
-    seeds: tuple[int, ...] = (1,)
-    delay_margin: float = 0.05            # the plan must beat the incumbent's delay by this share
-    period_boundaries: tuple[str, ...] = ()  # engineer-set "HH:MM" boundaries; empty: from forecast
-    history_days: int = 30
-    demand_levels: tuple[str, ...] = ("p50", "p90")   # forecast quantiles the plan is validated on
-    validation_span: tuple[str, str] = ("00:00", "24:00")  # local hours simulated in validation
-    refine_budget_runs: int = 40          # SUMO runs the plan refinement may spend (0: no refinement)
+    server: str | None = None               # OpenAI-compatible base URL for backend "openai"
+    seeds: Annotated[tuple[int, ...], Field(min_length=1)] = (1,)
+    delay_margin: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.05  # the plan must beat the incumbent's delay by this share
+    period_boundaries: tuple[HHMM, ...] = ()  # engineer-set "HH:MM" boundaries; empty: from forecast
+    history_days: Annotated[int, Field(ge=7, le=400)] = 30
+    demand_levels: Annotated[tuple[Literal["p10", "p50", "p90"], ...], Field(min_length=1)] = ("p50", "p90")
+    validation_span: tuple[HHMM, HHMM] = ("00:00", "24:00")  # local hours simulated in validation
+    refine_budget_runs: Annotated[int, Field(ge=0, le=10_000)] = 40  # SUMO runs the refinement may spend
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=_STRICT)
+class DataSettings:
+    """How the count history is accepted."""
+
+    max_unusable_volume_share: Annotated[float, Field(ge=0.0, le=1.0)] = 0.2  # stop above this share
+    off_grid: Literal["refuse", "snap"] = "refuse"   # counts off the 15-minute grid
+
+
+@dataclass(frozen=True, config=_STRICT)
+class DistrictSection:
+    """The `[district]` table: what the district is and where its files are (relative to its folder)."""
+
+    name: Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")]
+    timezone: str
+    network: str
+    incumbent: str
+    history: str
+    country: str = ""
+    actual: str | None = None
+
+
+@dataclass(frozen=True, config=_STRICT)
+class ScheduleSettings:
+    cron: str = "30 1 * * *"
+
+
+@dataclasses.dataclass(frozen=True)
 class District:
     """Everything the nightly flow needs to know about one district."""
 
@@ -59,6 +97,7 @@ class District:
     signal: SignalSettings = field(default_factory=SignalSettings)
     planning: PlanningSettings = field(default_factory=PlanningSettings)
     schedule_cron: str = "30 1 * * *"
+    data: DataSettings = field(default_factory=DataSettings)
 
     @property
     def incumbent_additional(self) -> Path | None:
@@ -72,43 +111,114 @@ class District:
         return dt.datetime.combine(day, dt.time(0), tzinfo=ZoneInfo(self.timezone))
 
 
+SECTIONS = {"district": DistrictSection, "signal": SignalSettings, "planning": PlanningSettings,
+            "data": DataSettings, "schedule": ScheduleSettings}
+_EXPECTED = {"int_type": "expected a whole number", "float_type": "expected a number",
+             "string_type": "expected a quoted string", "tuple_type": "expected a list",
+             "bool_type": "expected true or false", "missing": "is required"}
+
+
 def _section(raw: dict, name: str, cls, path: Path):
-    data = dict(raw.get(name, {}))
-    known = set(cls.__dataclass_fields__)
-    unknown = set(data) - known
-    if unknown:
-        raise UserError(f"{path}: unknown setting(s) {sorted(unknown)} in [{name}]; "
-                        f"expected some of {sorted(known)}")
-    for k, v in data.items():
-        if isinstance(v, list):
-            data[k] = tuple(v)
-    return cls(**data)
+    """One table of the config as its typed settings, or a UserError naming the file and key."""
+    data = raw.get(name, {})
+    if not isinstance(data, dict):
+        raise UserError(f"{path}: {name} must be a table [{name}], not a value")
+    known = [f.name for f in dataclasses.fields(cls)]
+    for key in data:
+        if key not in known:
+            near = difflib.get_close_matches(key, known, n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            raise UserError(f"{path}: unknown key {key!r} in [{name}]{hint}; expected some of {', '.join(known)}")
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+    try:
+        return cls(**values)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        key = ".".join(str(p) for p in err["loc"]) or "?"
+        field_name = str(err["loc"][0]) if err["loc"] else key
+        got = data.get(field_name)
+        expected = _EXPECTED.get(err["type"], err["msg"][0].lower() + err["msg"][1:])
+        if err["type"] == "tuple_type" or (field_name == "seeds" and not isinstance(got, list)):
+            expected = "expected a list, e.g. seeds = [1, 2]" if field_name == "seeds" else "expected a list [...]"
+        shown = "" if err["type"] == "missing" else f" = {_toml(got)}"
+        raise UserError(f"{path}: [{name}] {key}{shown}: {expected}") from None
+
+
+def _toml(value: Any) -> str:
+    if isinstance(value, str):
+        return repr(value).replace("'", '"')
+    if isinstance(value, bool):
+        return str(value).lower()
+    return repr(list(value)) if isinstance(value, tuple) else repr(value)
+
+
+def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan: PlanningSettings,
+                        cron: str) -> None:
+    """Rules that span keys: the constraints module's limits, the zone, the cron, the policy."""
+    from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
+    from planner.constraints import check_settings
+    try:
+        ZoneInfo(d.timezone)
+    except (ZoneInfoNotFoundError, ValueError):
+        raise UserError(f"{cfg}: [district] timezone {d.timezone!r} is not an IANA zone name "
+                        "(e.g. 'Asia/Shanghai')") from None
+    try:
+        check_settings(sig)
+    except UserError as exc:
+        raise UserError(f"{cfg}: {exc}") from None
+    from cronsim import CronSim, CronSimError
+    try:
+        CronSim(cron, dt.datetime(2026, 1, 1))
+    except CronSimError as exc:
+        raise UserError(f"{cfg}: [schedule] cron {cron!r}: not a cron expression ({exc}); expected five "
+                        "fields, e.g. \"30 1 * * *\"") from None
+    if plan.validation_span[0] >= plan.validation_span[1]:
+        raise UserError(f"{cfg}: [planning] validation_span {list(plan.validation_span)}: the start must come "
+                        "before the end")
+    if "p50" not in plan.demand_levels:
+        raise UserError(f"{cfg}: [planning] demand_levels {list(plan.demand_levels)}: p50 is required (the plan "
+                        "is made and judged on it)")
+    if list(plan.period_boundaries) != sorted(set(plan.period_boundaries)):
+        raise UserError(f"{cfg}: [planning] period_boundaries must be distinct times in order")
+    if plan.policy == "llm":
+        if plan.backend is None:
+            raise UserError(f"{cfg}: [planning] policy = \"llm\" needs backend, one of transformers, vllm, openai")
+        if plan.backend != "openai" and not plan.model:
+            raise UserError(f"{cfg}: [planning] backend = {plan.backend!r} needs model (a local model folder or file)")
+    elif plan.backend or plan.model:
+        raise UserError(f"{cfg}: [planning] backend and model apply to policy = \"llm\"; policy is {plan.policy!r}")
+    if plan.server is not None and not plan.server.startswith(("http://", "https://")):
+        raise UserError(f"{cfg}: [planning] server {plan.server!r}: expected an http(s):// base URL, e.g. "
+                        "http://127.0.0.1:8000/v1")
 
 
 def load_district(root: Path | str | None = None) -> District:
-    """Read `district.toml` from a district folder (the bundled sample when none is given)."""
+    """Read and check `district.toml` from a district folder (the bundled sample when none is given):
+    every key typed and in range, every cross-key rule, before any work starts."""
     root = Path(root) if root else SAMPLE_DISTRICT
     cfg = root / "district.toml"
     if not cfg.is_file():
         raise UserError(f"{cfg}: district config not found; a district folder holds district.toml")
     try:
-        raw = tomllib.loads(cfg.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise UserError(f"{cfg}: not valid TOML ({exc})") from exc
-    d = raw.get("district", {})
-    for key in ("name", "timezone", "network", "incumbent", "history"):
-        if key not in d:
-            raise UserError(f"{cfg}: [district] needs '{key}'")
-    try:
-        from zoneinfo import ZoneInfo
-        ZoneInfo(d["timezone"])
-    except Exception:
-        raise UserError(f"{cfg}: timezone {d['timezone']!r} is not an IANA zone name (e.g. 'Asia/Shanghai')")
+        raw = tomllib.loads(cfg.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise UserError(f"{cfg}: not valid TOML ({exc})") from None
+    for name in raw:
+        if name not in SECTIONS:
+            near = difflib.get_close_matches(name, SECTIONS, n=1)
+            hint = f" (did you mean [{near[0]}]?)" if near else ""
+            raise UserError(f"{cfg}: unknown section [{name}]{hint}; expected some of "
+                            + ", ".join(f"[{s}]" for s in SECTIONS))
+    if "district" not in raw:
+        raise UserError(f"{cfg}: no [district] section")
+    d = _section(raw, "district", DistrictSection, cfg)
+    signal = _section(raw, "signal", SignalSettings, cfg)
+    planning = _section(raw, "planning", PlanningSettings, cfg)
+    schedule = _section(raw, "schedule", ScheduleSettings, cfg)
+    data = _section(raw, "data", DataSettings, cfg)
+    _check_cross_fields(cfg, d, signal, planning, schedule.cron)
     return District(
-        name=d["name"], root=root, timezone=d["timezone"], country=d.get("country", ""),
-        network_file=root / d["network"], incumbent_file=root / d["incumbent"],
-        history_dir=root / d["history"], actual_dir=(root / d["actual"]) if d.get("actual") else None,
-        signal=_section(raw, "signal", SignalSettings, cfg),
-        planning=_section(raw, "planning", PlanningSettings, cfg),
-        schedule_cron=raw.get("schedule", {}).get("cron", "30 1 * * *"),
-    )
+        name=d.name, root=root, timezone=d.timezone, country=d.country,
+        network_file=root / d.network, incumbent_file=root / d.incumbent,
+        history_dir=root / d.history, actual_dir=(root / d.actual) if d.actual else None,
+        signal=signal, planning=planning, schedule_cron=schedule.cron, data=data)
