@@ -21,12 +21,14 @@ from prefect.task_runners import ProcessPoolTaskRunner
 
 from flows.caching import STAGE_CACHE
 from flows.runners import simulation_slot
+from flows.runtime import one_line_user_errors, retry_unless_user_error
 from pipeline import runfolder as rf
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates
 from pipeline.network import load_network
 from pipeline.plan import Plan, minutes
+from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST
 from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
@@ -38,6 +40,9 @@ REPAIRED_HISTORY = "history-repaired.parquet"   # the checked history the foreca
 # Worth a retry: a SUMO crash, a model server timeout. Data and config errors are not.
 TRANSIENT_RETRIES = 2
 RETRY_DELAY_S = 5
+RETRY = {"retries": TRANSIENT_RETRIES, "retry_delay_seconds": RETRY_DELAY_S,
+         "retry_condition_fn": retry_unless_user_error}
+one_line_user_errors()   # here too: task runs log from the pool's worker processes
 
 
 @dataclass
@@ -48,8 +53,12 @@ class StageClock:
     seconds: dict[str, float] = field(default_factory=dict)
     _t0: float = 0.0
 
+    run: Path | None = None      # where the run state is kept, once the folder is known
+
     def start(self, stage: str) -> None:
         self._t0 = time.perf_counter()
+        if self.run is not None:
+            write_state(self.run, "running", stage=stage)
         if self.echo:
             print(f"[{STAGES.index(stage) + 1}/{len(STAGES)}] {stage} ...", flush=True, end="")
 
@@ -129,7 +138,7 @@ def forecast_task(district_dir: str | None, history: str, target: dt.date, run: 
     return str(out)
 
 
-@task(name="demand", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES, retry_delay_seconds=RETRY_DELAY_S)
+@task(name="demand", cache_policy=STAGE_CACHE, **RETRY)
 def demand_task(district_dir: str | None, forecast: str, target: dt.date, level: str,
                 seed: int, run: Path, cache: Path) -> str:
     """Routes for the target day at one forecast level, via routeSampler, and how well they fit."""
@@ -147,8 +156,7 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
     return str(out)
 
 
-@task(name="policy-rollout", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES,
-      retry_delay_seconds=RETRY_DELAY_S)
+@task(name="policy-rollout", cache_policy=STAGE_CACHE, **RETRY)
 def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
                  period: str) -> dict:
     """Closed-loop policy run of one period's design hour: green seconds per phase and decisions."""
@@ -162,8 +170,7 @@ def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int
             "att_s": res.att_s, "awt_s": res.awt_s}
 
 
-@task(name="simulate-plan", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES,
-      retry_delay_seconds=RETRY_DELAY_S)
+@task(name="simulate-plan", cache_policy=STAGE_CACHE, **RETRY)
 def simulate_task(district_dir: str | None, variant: str, additional: str, routes: str, demand: str,
                   seed: int) -> tuple[dict, list[dict]]:
     """One fixed-time simulation of a plan variant over the district's validation span."""
@@ -176,8 +183,7 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
 
 
 # Not cached: screening files are rewritten in place, so a path is no key for their content.
-@task(name="simulate-candidate", cache_policy=NO_CACHE, retries=TRANSIENT_RETRIES,
-      retry_delay_seconds=RETRY_DELAY_S)
+@task(name="simulate-candidate", cache_policy=NO_CACHE, **RETRY)
 def simulate_job_task(job) -> tuple[dict, list[dict]]:
     """One screening or refinement run of a candidate plan (a planner.selection.SimJob)."""
     from planner.selection import simulate_job
@@ -216,12 +222,46 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
                 "validation_span": district.planning.validation_span}
     run_id = rf.run_id_for(inputs, settings)
     run = rf.run_dir(Path(out), district.name, target.isoformat(), run_id)
+    write_state(run, "running", stage="start")
+    clock.run = run
+    try:
+        summary = _run_stages(district_dir, district, network, target, inputs, run, run_id, seeds, levels, out,
+                              clock)
+    except BaseException as exc:
+        write_state(run, "interrupted", stage=_stage_of(run), detail=_one_line(exc))
+        raise
+    # From a deployment the run now pauses until `signalplan approve|reject` resumes it; standalone
+    # it ends here and the command line records the decision itself.
+    from flows.approval import wait_and_record
+    decision = wait_and_record(run)
+    if decision is not None:
+        summary["approval"] = {k: decision.get(k) for k in ("decision", "reviewer", "time")}
+        rf.write_json(run / rf.SUMMARY, summary)
+    return summary
+
+
+def _stage_of(run: Path) -> str | None:
+    from pipeline.runstate import read_state
+    return (read_state(run) or {}).get("stage")
+
+
+def _one_line(exc: BaseException) -> str:
+    return f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"[:300]
+
+
+def _run_stages(district_dir: str | None, district: District, network, target: dt.date, inputs: dict,
+                run: Path, run_id: str, seeds: list[int], levels: list[str], out: str, clock: StageClock) -> dict:
+    """The stages, in order, into the run folder; an earlier run's later outputs are set aside first."""
+    moved = set_aside_previous(run)
     _log_to(run / rf.LOG)
+    if moved:
+        LOG.info("an earlier run's %s moved to %s/", ", ".join(moved), "previous")
     policy = _policy(district)
     rf.write_json(run / rf.INPUTS, {
         "run_id": run_id, "district": district.name, "target_date": target.isoformat(),
         "inputs": inputs, "versions": _versions(), "policy": policy.identity(), "seeds": seeds,
         "demand_levels": levels, "history": str(district.history_dir.resolve()),
+        "district_dir": str(district.root.resolve()), "network_file": str(district.network_file.resolve()),
         "created_utc": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
         "flow_run_id": _flow_run_id()})
 
@@ -265,6 +305,12 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     plan = choice.plan
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO)
+    from planner.monitor import check_file
+    faults = check_file(run / rf.PLAN_SUMO, district.network_file, district.signal, network=network)
+    rf.write_json(run / rf.MONITOR, {"plan_id": plan.plan_id, "sumo_sha256": rf.sha256_file(run / rf.PLAN_SUMO),
+                                     "faults": faults})
+    for fault in faults:   # the verdict refuses the plan with these; the log says so at once
+        LOG.warning("conflict monitor: %s", fault)
     for name, cand in choice.candidates.items():
         cand.write(run / "candidates" / f"{name}.json")
     rf.write_json(run / rf.SCREENING, {
@@ -289,10 +335,11 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
         n, a = fut.result()
         net_rows.append(n)
         app_rows += a
-    rf.write_json(run / rf.VALIDATION, {"network": net_rows, "approaches": app_rows})
+    seal = rf.plan_seal(run, plan.plan_id)   # what was simulated: approve checks it again
+    rf.write_json(run / rf.VALIDATION, {"network": net_rows, "approaches": app_rows, **seal})
     from planner.verdict import judge
-    verdict = judge(plan, network, district, net_rows, app_rows)
-    rf.write_json(run / rf.VERDICT, verdict)
+    verdict = judge(plan, network, district, net_rows, app_rows, programs=run / rf.PLAN_SUMO)
+    rf.write_json(run / rf.VERDICT, {**verdict, **seal})
     clock.stop("validate", f"({verdict['verdict']})")
 
     clock.start("report")
@@ -307,13 +354,8 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     rf.write_json(run / rf.SUMMARY, summary)
     from flows.artifacts import publish_run_artifacts
     publish_run_artifacts(run, summary, district.name)
-    # From a deployment the run now pauses until `signalplan approve|reject` resumes it; standalone
-    # it ends here and the command line records the decision itself.
-    from flows.approval import wait_and_record
-    decision = wait_and_record(run)
-    if decision is not None:
-        summary["approval"] = {k: decision.get(k) for k in ("decision", "reviewer", "time")}
-        rf.write_json(run / rf.SUMMARY, summary)
+    clock.run = None
+    write_state(run, "complete", stage="report")   # before a served run pauses for the decision
     return summary
 
 

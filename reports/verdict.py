@@ -11,11 +11,20 @@ from __future__ import annotations
 from typing import Any
 
 from pipeline import runfolder as rf
+from pipeline.runstate import read_state
 from reports import approval
 from reports.runview import RunView
 
 
 def verdict_section(view: RunView) -> dict[str, Any]:
+    run_state = read_state(view.run_dir)
+    if run_state is not None and run_state.get("state") != "complete":
+        at = f" in stage {run_state['stage']}" if run_state.get("stage") else ""
+        title = "Run interrupted" if run_state.get("state") == "interrupted" else "Run still running"
+        return {"state": "unknown", "title": f"{title}{at}: no verdict", "reasons": [], "notes": [],
+                "stale": False, "plan_id": None,
+                "why": (run_state.get("detail") or "") + ("; rerun it to plan this day" if title == "Run interrupted"
+                                                          else "; render the report again when it is complete")}
     v = view.verdict if isinstance(view.verdict, dict) else None
     if v is None:
         return {"state": "unknown", "title": "No verdict", "reasons": [], "notes": [], "stale": False,

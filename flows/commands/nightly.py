@@ -43,14 +43,26 @@ def run(args: argparse.Namespace) -> int:
     if args.workers is not None and args.workers < 1:
         from pipeline.errors import UserError
         raise UserError(f"--workers {args.workers}: expected at least 1")
+    from pipeline.district import load_district
+    load_district(args.district)   # a config mistake is one line in the first second, before Prefect loads
     quiet_prefect()
     from flows.nightly import nightly, preflight
+    from flows.runtime import one_line_user_errors
+    one_line_user_errors(terminal=False)
     from flows.runners import configured
     t0 = time.perf_counter()
     target = preflight(args.district, args.date)
     flow = configured(nightly, args.out, args.runner, args.workers, args.dask_address)
-    summary = flow(district_dir=args.district, target_date=target.isoformat(), out=args.out,
-                      echo=not args.json)
+    from flows.reaper import Guard
+    from pipeline.errors import UserError
+    guard = Guard()   # killed, this process takes its workers and Prefect servers with it
+    try:
+        summary = flow(district_dir=args.district, target_date=target.isoformat(), out=args.out,
+                       echo=not args.json)
+    except UserError:
+        guard.done()
+        raise
+    guard.done()
     summary["wall_s"] = round(time.perf_counter() - t0, 1)
     if args.json:
         print(json.dumps({k: summary[k] for k in ("run_dir", "verdict", "stage_seconds", "wall_s",

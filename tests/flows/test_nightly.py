@@ -59,3 +59,13 @@ def test_nightly_flow_writes_a_complete_run_folder(prefect_harness, short_distri
     decisions = [json.loads(line) for line in (run / rf.DECISIONS).read_text().splitlines()]
     assert decisions and all(d["phase"] in ("NTST", "NLSL", "ETWT", "ELWL") for d in decisions)
     assert set(summary["stage_seconds"]) == {"load", "forecast", "demand", "plan", "validate", "report"}
+    # The planner's real plan passes the conflict monitor, is sealed into what validation wrote,
+    # and the gate approves it (or refuses it only for its verdict, never for its programs).
+    from pipeline.runstate import read_state
+    from reports import approval
+    assert rf.read_json(run / rf.MONITOR)["faults"] == [] and verdict["monitor"] == []
+    seal = rf.plan_seal(run, plan.plan_id)
+    assert {k: validation[k] for k in seal} == seal == {k: verdict[k] for k in seal}
+    assert read_state(run)["state"] == "complete"
+    rec = approval.approve(run, "tester", "nightly test", override=verdict["verdict"] != "recommended")
+    assert rec["sumo_sha256"] == seal["sumo_sha256"]

@@ -1,0 +1,86 @@
+"""Killing a nightly run: SIGKILL of its main process or of its whole process group leaves no
+process of the run alive within 10 s, the folder says `interrupted`, and a rerun completes."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from pipeline import runfolder as rf
+from pipeline.district import SAMPLE_DISTRICT
+from pipeline.runstate import read_state
+
+pytestmark = pytest.mark.slow
+BIN = Path(sys.executable).parent
+SHORT = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
+         'period_boundaries = ["12:00"]\n')
+
+
+def _district(dst: Path) -> Path:
+    shutil.copytree(SAMPLE_DISTRICT, dst, ignore=shutil.ignore_patterns("actual"))
+    cfg = dst / "district.toml"
+    cfg.write_text(cfg.read_text().replace("[planning]\n", SHORT).replace("refine_budget_runs = 18",
+                                                                          "refine_budget_runs = 0"))
+    return dst
+
+
+def _start(district: Path, out: Path, env: dict) -> subprocess.Popen:
+    return subprocess.Popen([str(BIN / "signalplan"), "nightly", "--district", str(district), "--out", str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
+
+
+def _wait_for_stage(out: Path, stage: str, proc: subprocess.Popen, timeout_s: float = 400) -> Path:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        assert proc.poll() is None, proc.stderr.read().decode()
+        for state in out.glob("sample/*/*/state.json"):
+            rec = read_state(state.parent)
+            if rec and rec.get("stage") == stage:
+                return state.parent
+        time.sleep(0.5)
+    raise AssertionError(f"stage {stage} not reached in {timeout_s} s")
+
+
+def _group_gone_within(pgid: int, seconds: float) -> bool:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            os.killpg(pgid, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.2)
+    return False
+
+
+@pytest.mark.parametrize("stage, whole_group", [("demand", False), ("plan", True)])
+def test_kill_leaves_no_process_and_an_interrupted_run(tmp_path: Path, stage: str, whole_group: bool) -> None:
+    district = _district(tmp_path / "district")
+    out = tmp_path / "runs"
+    env = {**os.environ, "PREFECT_HOME": str(tmp_path / "prefect"), "PYTHONPATH": str(Path.cwd())}
+    proc = _start(district, out, env)
+    run = _wait_for_stage(out, stage, proc)
+    time.sleep(3)                       # workers and their Prefect servers are up
+    if whole_group:
+        os.killpg(proc.pid, signal.SIGKILL)
+    else:
+        os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert _group_gone_within(proc.pid, 10), "processes of the killed run still alive after 10 s"
+    state = read_state(run)
+    assert state["state"] == "interrupted" and state["stage"] == stage
+    from reports.render import render_report
+    html = render_report(run).read_text()
+    assert f"Run interrupted in stage {stage}" in html
+    if whole_group:
+        return
+    rerun = subprocess.run([str(BIN / "signalplan"), "nightly", "--district", str(district), "--out", str(out)],
+                           capture_output=True, text=True, env=env, timeout=900)
+    assert rerun.returncode == 0, rerun.stderr
+    assert read_state(run)["state"] == "complete" and (run / rf.VERDICT).is_file()
