@@ -82,6 +82,8 @@ def test_refused_settings_name_the_setting(inter):
         check_settings(replace(SIG, min_cycle_s=160))
     with pytest.raises(UserError, match="pedestrian_phase_hours"):
         check_settings(replace(SIG, max_cycle_s=70, min_cycle_s=60), inter)
-    with pytest.raises(UserError, match="pedestrian_phase_hours entry '9-7'"):
-        check_settings(replace(SIG, pedestrian_phase_hours=("9-7",)))
+    with pytest.raises(UserError, match="pedestrian_phase_hours entry '09:00-07:00': start must be before"):
+        check_settings(replace(SIG, pedestrian_phase_hours=("09:00-07:00",)))
+    with pytest.raises(ValueError, match="pedestrian_phase_hours"):   # not HH:MM-HH:MM: refused by the type
+        replace(SIG, pedestrian_phase_hours=("9-7",))
     check_settings(SIG, inter)
