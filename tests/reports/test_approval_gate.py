@@ -254,3 +254,20 @@ def test_plan_json_with_an_edited_cycle_is_one_line(reviewed: Path, capsys) -> N
     (reviewed / rf.PLAN).write_text(json.dumps(plan))
     code, _, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A")
     assert code == 2 and err.count("\n") == 1 and "plan.json: not a readable plan" in err and "cycle is" in err
+
+
+def test_the_verdict_refuses_programs_the_monitor_fails(run_folder: Path) -> None:
+    from planner.verdict import judge
+    district = load_district(SAMPLE_DISTRICT)
+    network = load_network(district.network_file)
+    plan = Plan.read(run_folder / rf.PLAN)
+    rows = rf.read_json(run_folder / rf.VALIDATION)
+    ok = judge(plan, network, district, rows["network"], rows["approaches"], programs=run_folder / rf.PLAN_SUMO)
+    assert ok["monitor"] == [] and not any(r.startswith("conflict monitor") for r in ok["reasons"])
+    root = ET.fromstring((run_folder / rf.PLAN_SUMO).read_bytes())
+    _all_green_etwt(_program(root))
+    bad = run_folder / "mutated.add.xml"
+    bad.write_text(ET.tostring(root, encoding="unicode"))
+    verdict = judge(plan, network, district, rows["network"], rows["approaches"], programs=bad)
+    assert verdict["verdict"] == "not recommended" and verdict["monitor"]
+    assert any(r.startswith("conflict monitor: B1 program policy-distilled@09:30") for r in verdict["reasons"])
