@@ -1,0 +1,48 @@
+"""The conflict monitor's program checks on a two-link junction whose links conflict."""
+
+from __future__ import annotations
+
+import pytest
+
+from pipeline.district import SignalSettings
+from planner.monitor import SignalConflicts, Step, check_program
+
+SIG = SignalSettings(min_cycle_s=40, max_cycle_s=120, min_green_s=7, yellow_s=3, all_red_s=2)
+FOES = SignalConflicts("J", 2, frozenset({(0, 1)}), frozenset({(1, 0)}), ("N T", "E L"))
+
+
+def _program(*phases: tuple[float, str]) -> list[Step]:
+    return [Step(d, s, f"p{k}") for k, (d, s) in enumerate(phases)]
+
+
+GOOD = [(20, "Gr"), (3, "yr"), (2, "rr"), (20, "rG"), (3, "ry"), (2, "rr")]
+
+
+def test_a_safe_program_passes() -> None:
+    assert check_program("J", "x", 0, _program(*GOOD), FOES, SIG) == []
+
+
+@pytest.mark.parametrize("phases, offset, message", [
+    ([(20, "GG")] + GOOD[1:], 0, "link 0 (N T) and link 1 (E L) conflict and are green together (G/G)"),
+    ([(20, "Gr"), (1, "yr")] + GOOD[2:], 0, "green ends with 1 s of yellow, the district sets 3 s"),
+    ([(20, "Gr"), (3, "rr")] + GOOD[2:], 0, "green ends with 0 s of yellow"),
+    ([(20, "Gr"), (3, "yr")] + GOOD[3:], 0, "turns green 0 s after its foe link 0 (N T) turned red"),
+    ([(5, "Gr")] + GOOD[1:], 0, "link 0 (N T) green 5 s, below the minimum 7 s"),
+    ([(20, "Gr"), (3, "yr"), (2, "Gr")] + GOOD[3:], 0, "goes from yellow back to green without red"),
+    (GOOD, 50, "offset 50 s outside the cycle"),
+    ([(100, "Gr")] + GOOD[1:], 0, "cycle 130 s outside the district's 40-120 s"),
+    ([(20, "G")] + GOOD[1:], 0, "state has 1 signals, the junction has 2 links"),
+])
+def test_each_fault_is_named(phases, offset: float, message: str) -> None:
+    faults = check_program("J", "x", offset, _program(*phases), FOES, SIG)
+    assert any(message in f for f in faults), faults
+
+
+def test_a_permissive_green_that_yields_is_not_a_conflict() -> None:
+    # Link 1 gives way to link 0 (FOES.yields), so g beside G is what SUMO's response allows;
+    # the reverse, link 0 permissive beside a protected link 1, is not covered by a yield.
+    assert check_program("J", "x", 0, _program((20, "Gg"), (3, "yy"), (2, "rr"), (20, "rG"), (3, "ry"),
+                                               (2, "rr")), FOES, SIG) == []
+    faults = check_program("J", "x", 0, _program((20, "gG"), (3, "yy"), (2, "rr"), (20, "Gr"), (3, "yr"),
+                                                 (2, "rr")), FOES, SIG)
+    assert any("conflict and are green together (g/G)" in f for f in faults), faults
