@@ -104,7 +104,8 @@ def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tupl
     from forecasting.quality import check_and_repair
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    counts = history_window(district.history_dir, target, district.planning.history_days, network)
+    counts = history_window(district.history_dir, target, district.planning.history_days, network,
+                            district.data.off_grid)
     repaired, findings = check_and_repair(counts, district, network)
     rf.write_json(run / rf.FINDINGS, findings)
     out = run / REPAIRED_HISTORY
@@ -116,10 +117,11 @@ def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tupl
 @task(name="forecast", cache_policy=STAGE_CACHE)
 def forecast_task(district_dir: str | None, history: str, target: dt.date, run: Path) -> str:
     """Train and forecast the target day; cached on the repaired history's content."""
-    from forecasting.model import forecast_day
+    from forecasting.fallback import forecast_with_fallbacks
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    fc = forecast_day(pd.read_parquet(history), target, district, network)
+    findings = json.loads((run / rf.FINDINGS).read_text())   # which series the checks excluded
+    fc = forecast_with_fallbacks(pd.read_parquet(history), findings, target, district, network)
     import pyarrow as pa
     import pyarrow.parquet as pq
     out = run / rf.FORECAST

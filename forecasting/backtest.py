@@ -2,7 +2,8 @@
 
 The history of every origin is checked and repaired on its own (a repair never reads the day
 it helps forecast) and each forecaster gets the same repaired window. Scores are against the
-measured counts of the day (rows flagged imputed or missing are not scored).
+measured counts of the day (rows flagged imputed or missing are not scored); a day without any
+counts is never a target.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from pipeline.schema import KEYS
 
 from forecasting.baselines import BASELINES
 from forecasting.cube import PlainLocale, local_day_and_slot
+from forecasting.fallback import UNUSABLE, excluded_keys, forecast_with_fallbacks
 from forecasting.model import forecast_day
 from forecasting.quality import check_and_repair
 
@@ -44,39 +46,77 @@ def metrics(scored: pd.DataFrame, timezone: str) -> dict[str, float]:
 
 
 def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, history_days: int = 30,
-             forecasters: dict[str, Forecaster] | None = None) -> dict:
-    """Score the model and the baselines on the last `days` local days; a JSON-ready dict."""
+             forecasters: dict[str, Forecaster] | None = None,
+             max_unusable_share: float | None = None) -> dict:
+    """Score the model and the baselines on the last `days` local days that hold counts.
+
+    A series the checks exclude at an origin is served by its fallback there for every
+    forecaster; the headline metrics cover the usable series, the fallbacks are scored apart.
+    """
     loc = district or PlainLocale()
     forecasters = forecasters or {"model": forecast_day, **BASELINES}
     interval_s = int(counts["interval_s"].iloc[0])
     local_day, _ = local_day_and_slot(counts["interval_start"], loc.timezone, interval_s)
+    measured_days = set(local_day[(counts["quality"] == "ok").to_numpy()] if "quality" in counts else local_day)
     all_days = sorted(set(local_day))
     if days < 1:
         raise UserError(f"--days {days}: expected at least 1")
     if len(all_days) < days + 2:
         raise UserError(f"the table spans {len(all_days)} day(s); a {days}-day backtest needs at "
                         f"least {days + 2} (two days of history before the first)")
-    targets = all_days[-days:]
+    span = [all_days[0] + dt.timedelta(days=n) for n in range((all_days[-1] - all_days[0]).days + 1)]
+    # a day with no counts cannot be scored: it is named and the next earlier day scored instead
+    candidates = [d for d in span[2:] if d in measured_days]
+    targets = candidates[-days:]
+    if len(targets) < days:
+        raise UserError(f"only {len(targets)} day(s) with counts after the first two; a {days}-day "
+                        "backtest needs more (use --days)")
+    skipped = [str(d) for d in span if d not in measured_days and d >= targets[0]]
     scored: dict[str, list[pd.DataFrame]] = {n: [] for n in forecasters}
+    fallback_scored: list[pd.DataFrame] = []
+    excluded: dict[str, dict] = {}
     train_s, train_cpu_s, n_findings = [], [], 0
     for target in targets:
         start = target - dt.timedelta(days=history_days)
         in_window = ((local_day >= start) & (local_day < target)).to_numpy()
-        history, findings = check_and_repair(counts[in_window], district, network)
+        history, findings = check_and_repair(counts[in_window], district, network,
+                                             max_unusable_share=max_unusable_share)
         n_findings += len(findings)
+        drop = excluded_keys(findings)
+        for f in findings:
+            if f["check"] == UNUSABLE:
+                e = excluded.setdefault(" ".join(str(v) for v in (f["intersection_id"], f["approach"], f["movement"])
+                                                 if v not in (None, "-")),
+                                        {"fallback": f["fallback"], "origins": [], "bad_share_max": 0.0,
+                                         "volume_share_max": 0.0})
+                e["origins"].append(str(target))
+                e["bad_share_max"] = max(e["bad_share_max"], f["bad_share"])
+                e["volume_share_max"] = max(e["volume_share_max"], f["volume_share"])
         actual = _measured(counts[(local_day == target).to_numpy()])
         for name, fn in forecasters.items():
             t0 = time.perf_counter()
-            fc = fn(history, target, district, network)
+            fc = forecast_with_fallbacks(history, findings, target, district, network, fn)
             if name == "model":
                 train_s.append(fc.attrs.get("train_s", time.perf_counter() - t0))
                 train_cpu_s.append(fc.attrs.get("train_cpu_s", float("nan")))
-            scored[name].append(fc.merge(actual, on=[*KEYS, "interval_start"], how="inner"))
+            both = fc.merge(actual, on=[*KEYS, "interval_start"], how="inner")
+            out = pd.MultiIndex.from_frame(both[KEYS].astype(str)).isin(list(drop))
+            scored[name].append(both[~out])
+            if name == "model" and out.any():
+                fallback_scored.append(both[out])
     result = {n: metrics(pd.concat(s, ignore_index=True), loc.timezone) for n, s in scored.items()}
     ratios = {n: {f"vs_{b}": _ratio(result[n]["wape"], result[b]["wape"]) for b in forecasters if b != n}
               for n in forecasters if n not in BASELINES}
-    return {"days": [str(d) for d in targets], "history_days": history_days, "interval_s": interval_s,
-            "series": int(counts[KEYS].drop_duplicates().shape[0]), "findings": n_findings,
+    n_series = int(counts[KEYS].drop_duplicates().shape[0])
+    covered = n_series - len({k for k, e in excluded.items() if len(e["origins"]) == len(targets)})
+    return {"days": [str(d) for d in targets], "first_day": str(targets[0]), "last_day": str(targets[-1]),
+            "skipped_days": skipped, "history_days": history_days, "interval_s": interval_s,
+            "series": n_series, "findings": n_findings,
+            "metrics_cover": {"series": covered, "what": "usable series at each origin; excluded series "
+                              "are scored under 'fallback'"},
+            "excluded": excluded,
+            "fallback": metrics(pd.concat(fallback_scored, ignore_index=True), loc.timezone)
+            if fallback_scored else None,
             "train_s_max": max(train_s) if train_s else None,
             "train_cpu_s_max": max(train_cpu_s) if train_cpu_s else None, "models": result, "ratios": ratios}
 

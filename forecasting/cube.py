@@ -59,6 +59,17 @@ class Cube:
                     self.values[:, first:stop], self.imputed[:, first:stop])
 
 
+def check_timezone(name: str, where: str) -> str:
+    """An IANA zone name, or a UserError naming where it came from."""
+    from zoneinfo import ZoneInfoNotFoundError
+    try:
+        ZoneInfo(name)
+    except (ZoneInfoNotFoundError, ValueError, TypeError):
+        raise UserError(f"{where} {name!r} is not an IANA time zone name; expected e.g. "
+                        "'Australia/Melbourne' or 'America/New_York'") from None
+    return name
+
+
 def slots_per_day(interval_s: int) -> int:
     if interval_s <= 0 or 86400 % interval_s:
         raise UserError(f"interval of {interval_s} s does not divide a day; expected e.g. 300, 900 or 3600")

@@ -2,8 +2,9 @@
 
 Each check records findings {check, intersection_id, approach, movement, day, rows, detail,
 action}; every repaired interval is re-estimated from the same weekday and slot of the window
-and flagged `imputed`, so bad data is never silently used. A detector with too much bad data
-stops the run with a message naming it and its days, instead of planning on guesses.
+and flagged `imputed`, so bad data is never silently used. A series with too much bad data is
+excluded from the model and served by a fallback (`forecasting.fallback`); the run stops, naming
+them, only when the excluded series carry more than a set share of the district's volume.
 """
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ from pipeline.schema import KEYS
 
 from forecasting.cube import Cube, from_cube, to_cube
 
-MAX_BAD_SHARE = 0.25        # above this share of repaired intervals a detector is not trusted
+MAX_BAD_SHARE = 0.25        # above this share of repaired intervals a series is excluded
+MAX_UNUSABLE_VOLUME_SHARE = 0.2   # excluded series may carry at most this share of the volume
 STUCK_HOURS = 2.0           # the same non-zero count this long is a frozen detector
 DEAD_HOURS = 4.0            # zeros this long where traffic is expected: a dead detector
 OUTLIER_FACTOR = 4.0        # a count this many times the slot's usual level (plus margin)
@@ -30,19 +32,27 @@ REQUIRED = [*KEYS, "interval_start", "count"]
 
 
 def check_and_repair(counts: pd.DataFrame, district=None, network=None,
-                     max_bad_share: float = MAX_BAD_SHARE) -> tuple[pd.DataFrame, list[dict]]:
+                     max_bad_share: float = MAX_BAD_SHARE,
+                     max_unusable_share: float | None = None) -> tuple[pd.DataFrame, list[dict]]:
     """Check a Counts history, impute what is bad, and return (repaired counts, findings).
 
-    The repaired frame covers every key and interval of every local day in the history, with
-    quality `imputed` where a value was re-estimated. Raises UserError past `max_bad_share`.
+    The repaired frame covers every usable key and interval of every local day in the history,
+    with quality `imputed` where a value was re-estimated. A series past `max_bad_share` keeps
+    only its good rows and gets an `unusable_series` finding naming its fallback; UserError when
+    such series carry more than `max_unusable_share` of the volume (default: the district's
+    `[data] max_unusable_volume_share`).
     """
+    data = getattr(district, "data", None)
+    if max_unusable_share is None:
+        max_unusable_share = getattr(data, "max_unusable_volume_share", MAX_UNUSABLE_VOLUME_SHARE)
     with warnings.catch_warnings():   # medians of all-missing slots are NaN on purpose
         warnings.simplefilter("ignore", RuntimeWarning)
-        return _check_and_repair(counts, district, network, max_bad_share)
+        return _check_and_repair(counts, district, network, max_bad_share, max_unusable_share,
+                                 getattr(data, "off_grid", "refuse"))
 
 
-def _check_and_repair(counts: pd.DataFrame, district, network,
-                      max_bad_share: float) -> tuple[pd.DataFrame, list[dict]]:
+def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: float,
+                      max_unusable_share: float, off_grid: str) -> tuple[pd.DataFrame, list[dict]]:
     missing = [c for c in REQUIRED if c not in counts.columns]
     if missing:
         raise UserError(f"counts lack column(s) {missing}; expected {REQUIRED}")
@@ -55,6 +65,7 @@ def _check_and_repair(counts: pd.DataFrame, district, network,
     if "quality" not in counts:
         counts["quality"] = "ok"
     findings: list[dict] = []
+    counts = snap_off_grid(counts, off_grid, tz, findings)
     counts = _duplicates(counts, tz, findings)
     counts, impossible = _impossible(counts, tz, district, network, findings)
     cube = to_cube(counts, tz)
@@ -66,9 +77,13 @@ def _check_and_repair(counts: pd.DataFrame, district, network,
     _outliers(cube, findings, bad)
     bad |= impossible_mask(cube, impossible)
     absent = _absent_days(cube, impossible)
-    _refuse_if_too_bad(cube, bad, max_bad_share, ~absent)
+    unusable = _exclude_unusable(cube, bad, max_bad_share, max_unusable_share, ~absent,
+                                 district, network, findings)
     repaired = _impute(cube, bad)
     repaired.values[:, absent] = np.nan
+    # an excluded series keeps its good rows only: its own-profile fallback reads them
+    repaired.values[unusable] = np.where(bad[unusable], np.nan, cube.values[unusable])
+    repaired.imputed[unusable] = False
     out = from_cube(repaired, {"count": repaired.values,
                                "imputed": repaired.imputed.astype(float)})
     out = out[out["count"].notna()].reset_index(drop=True)
@@ -86,6 +101,49 @@ def _finding(check: str, key: tuple | None, day, rows: int, detail: str, action:
 
 def _local_day(ts: pd.Series, tz: str) -> pd.Series:
     return pd.Series(pd.DatetimeIndex(ts).tz_convert(ZoneInfo(tz)).date, index=ts.index)
+
+
+def grid_offset(ts: pd.Series, tz: str, interval_s: int) -> np.ndarray:
+    """Seconds each timestamp lies past the start of its local interval (0 on the grid)."""
+    local = pd.DatetimeIndex(ts).tz_convert(ZoneInfo(tz))
+    secs = np.asarray(local.hour * 3600 + local.minute * 60 + local.second, dtype=np.int64)
+    return secs % interval_s
+
+
+def snap_off_grid(counts: pd.DataFrame, policy: str, tz: str, findings: list[dict]) -> pd.DataFrame:
+    """Counts off the interval grid: refused ("refuse"), or moved to the nearest interval with a
+    finding ("snap"); a snapped count whose interval already has an on-grid count is dropped
+    and named, never averaged into it."""
+    interval_s = int(counts["interval_s"].iloc[0])
+    off = grid_offset(counts["interval_start"], tz, interval_s)
+    if not off.any():
+        return counts
+    where = np.flatnonzero(off)
+    first = counts.iloc[where[0]]
+    local = pd.Timestamp(first["interval_start"]).tz_convert(tz)
+    if policy != "snap":
+        raise UserError(f"counts: {where.size} interval start(s) off the {interval_s // 60}-minute grid, "
+                        f"the first {_key_text(tuple(first[KEYS]))} at {local:%Y-%m-%d %H:%M:%S} local; "
+                        "expected starts on the grid, or set [data] off_grid = \"snap\" to move each "
+                        "to its nearest interval")
+    shift = np.where(off >= interval_s / 2, interval_s - off, -off)
+    moved = counts.copy()
+    moved["interval_start"] = moved["interval_start"] + pd.to_timedelta(shift, unit="s")
+    on_grid = counts.iloc[np.flatnonzero(off == 0)][[*KEYS, "interval_start"]]
+    taken = moved.iloc[where][[*KEYS, "interval_start"]].merge(on_grid.assign(_taken=True), how="left",
+                                                               on=[*KEYS, "interval_start"])["_taken"]
+    clash = np.zeros(len(counts), dtype=bool)
+    clash[where] = taken.fillna(False).to_numpy(dtype=bool)
+    flagged = moved.iloc[where].assign(day=_local_day(moved["interval_start"].iloc[where], tz),
+                                       clash=clash[where])
+    for (i, a, m, day), g in flagged.groupby([*KEYS, "day"], sort=True):
+        n_clash = int(g["clash"].sum())
+        findings.append(_finding("off_grid", (i, a, m), day, len(g),
+                                 f"{len(g)} count(s) off the {interval_s // 60}-minute grid",
+                                 f"snapped to the nearest interval; {n_clash} dropped where that "
+                                 "interval already had an on-grid count" if n_clash else
+                                 "snapped to the nearest interval"))
+    return moved[~clash].reset_index(drop=True)
 
 
 def _duplicates(counts: pd.DataFrame, tz: str, findings: list[dict]) -> pd.DataFrame:
@@ -115,9 +173,11 @@ def _impossible(counts, tz, district, network, findings) -> tuple[pd.DataFrame, 
     sat = getattr(getattr(district, "signal", None), "saturation_flow_vphpl", 1800)
     lanes = np.full(len(counts), 4.0)   # no network: allow a wide four-lane movement
     if network is not None:
-        n_lanes = {(i, a, m): max(1, len(inter.movement_lanes(a, m)))
-                   for i, inter in network.intersections.items() for a, m in inter.exit_edges}
-        lanes = np.array([n_lanes.get(k, 4) for k in zip(*(counts[c] for c in KEYS))], dtype=float)
+        n_lanes = pd.DataFrame([(i, a, m, max(1, len(inter.movement_lanes(a, m))))
+                                for i, inter in network.intersections.items() for a, m in inter.exit_edges],
+                               columns=[*KEYS, "lanes"])
+        lanes = (counts[KEYS].astype(str).merge(n_lanes, how="left", on=KEYS)["lanes"]
+                 .fillna(4).to_numpy(dtype=float))
     cap = lanes * sat * interval_h * LANE_CAPACITY_MARGIN
     bad = (counts["count"] < 0) | (counts["count"] > cap)
     if not bad.any():
@@ -219,6 +279,17 @@ def _dead(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
         return expected >= max(20.0, n * 0.5)   # all zeros with 20 expected: Poisson odds ~e^-20
     _flag_runs(cube, "dead_detector", dead, "zero counts for {n} intervals where traffic is usual",
                "imputed", findings, bad)
+    # zeros over days on end have no usual level to compare with: no movement of a signalised
+    # junction carries nothing for a whole day and more
+    flat = cube.values.reshape(len(cube.keys), -1)
+    measured = ~np.isnan(flat)
+    silent = (np.nansum(flat, axis=1) == 0) & (measured.sum(axis=1) >= cube.slots * 2)
+    mask = np.zeros(flat.shape, dtype=bool)
+    mask[silent] = measured[silent]
+    mask = mask.reshape(cube.values.shape) & ~bad
+    _per_day(cube, mask, "dead_detector", lambda s, d: f"zero counts all day, and on every day of the window",
+             "imputed", findings)
+    bad |= mask
 
 
 def _outliers(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
@@ -275,21 +346,60 @@ def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
                                          "reported; counts kept as recorded"))
 
 
-def _refuse_if_too_bad(cube: Cube, bad: np.ndarray, max_bad_share: float, present: np.ndarray) -> None:
+def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_share: float,
+                      present: np.ndarray, district, network, findings: list[dict]) -> np.ndarray:
+    """Series past `max_bad_share` of bad intervals: [S] bool. Each gets a finding with its
+    fallback and its share of the district's volume (estimated for the day after the history);
+    UserError when together they carry more than `max_share` of it."""
+    from forecasting.fallback import UNUSABLE, fill
     if not present.any():
         raise UserError("no counts in the history window")
     share = bad[:, present].reshape(len(cube.keys), -1).mean(axis=1)
-    worst = np.flatnonzero(share > max_bad_share)
-    if worst.size == 0:
-        return
-    parts = []
-    for s in worst[:5]:
-        key = " ".join(str(v) for v in cube.keys.iloc[s][KEYS] if v not in (None, "", "-"))
+    unusable = share > max_bad_share
+    if not unusable.any():
+        return unusable
+    clean = np.where(bad, np.nan, cube.values)
+    measured = Cube(cube.keys, cube.days, cube.interval_s, cube.timezone, clean, cube.imputed)
+    target = cube.days[-1] + dt.timedelta(days=1)
+    same = np.array([(d.weekday() >= 5) == (target.weekday() >= 5) for d in cube.days]) & present
+    rows = clean[:, same] if same.any() else clean[:, present]
+    with np.errstate(all="ignore"):
+        typical = np.nan_to_num(np.nanmedian(rows, axis=1))                 # [S, T]
+    planes = {q: typical.copy() for q in ("p10", "p50", "p90")}
+    served = fill(cube.keys, unusable, planes, measured, target, network,
+                  getattr(district, "incumbent_additional", None),
+                  getattr(getattr(district, "signal", None), "saturation_flow_vphpl", 1800))
+    volume = planes["p50"].sum(axis=1)
+    for s in np.flatnonzero(unusable):
+        if served[s] == "none":       # no estimate: the little it counted is all we know of it
+            with np.errstate(all="ignore"):
+                volume[s] = float(np.nan_to_num(np.nanmean(clean[s]))) * cube.slots
+    total = max(float(volume.sum()), 1e-9)
+    names = []
+    for s in np.flatnonzero(unusable):
+        key = tuple(cube.keys.iloc[s][KEYS])
         days = [str(cube.days[d]) for d in np.flatnonzero(bad[s].mean(axis=1) > 0.25)]
-        parts.append(f"{key} ({share[s]:.0%} bad; days {', '.join(days[:10]) or 'scattered'})")
-    more = f" and {worst.size - 5} more" if worst.size > 5 else ""
-    raise UserError(f"too much bad data to forecast from (limit {max_bad_share:.0%} of intervals): "
-                    f"{'; '.join(parts)}{more}; repair or exclude these detectors")
+        span = f"{days[0]}..{days[-1]}" if len(days) > 2 else ", ".join(days) or "scattered"
+        f = _finding(UNUSABLE, key, None, int(bad[s].sum()),
+                     f"{share[s]:.0%} of intervals bad (days {span}); about "
+                     f"{volume[s] / total:.1%} of the district's volume",
+                     f"excluded from the model; forecast from {served[s].replace('_', ' ')}"
+                     if served[s] != "none" else "excluded from the model; no fallback: not forecast")
+        f.update(fallback=served[s], bad_share=round(float(share[s]), 4),
+                 volume_share=round(float(volume[s] / total), 4), volume_limit=max_share)
+        findings.append(f)
+        names.append(f"{_key_text(key)} ({share[s]:.0%} bad; days {span})")
+    lost = float(volume[unusable].sum() / total)
+    if lost > max_share:
+        more = f" and {len(names) - 8} more" if len(names) > 8 else ""
+        raise UserError(f"unusable series carry {lost:.0%} of the district's counted volume, over the "
+                        f"limit of {max_share:.0%} ([data] max_unusable_volume_share): "
+                        f"{'; '.join(names[:8])}{more}; repair these detectors or raise the limit")
+    return unusable
+
+
+def _key_text(key: tuple) -> str:
+    return " ".join(str(v) for v in key if v not in (None, "", "-"))
 
 
 def _impute(cube: Cube, bad: np.ndarray) -> Cube:

@@ -1,13 +1,17 @@
 """Any long count table (CSV or parquet: key columns, a timestamp, a value) as a Counts frame.
 
-This is how the forecaster is benchmarked on data that comes without a district: the key
-columns join into one series id (intersection_id; approach and movement are '-'), naive
-timestamps are read as wall-clock time, and the interval is inferred and must be regular.
+This is how the forecaster reads data that comes without a district: the key columns join into
+one series id (intersection_id; approach and movement are '-'), naive timestamps are local
+wall-clock time in the table's zone (the repeated hour of a fall-back day is read in file
+order, first the earlier), aware ones are converted; the interval is inferred and must be
+regular, and a count off its grid is refused or snapped, never merged silently.
 """
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
+from zoneinfo import ZoneInfo
 
 import numpy as np
 import pandas as pd
@@ -16,11 +20,16 @@ from pipeline.errors import UserError
 from pipeline.schema import KEYS
 
 NO_KEY = "-"
+_OFFSET = re.compile(r"(?:Z|[+-]\d{2}(?::?\d{2})?)$", re.IGNORECASE)
+MAX_NOTES = 5           # gap lines printed per table before "and N more"
 
 
 def read_table(path: Path | str, keys: list[str] | None = None, time_col: str | None = None,
-               value_col: str | None = None) -> pd.DataFrame:
-    """Read a CSV/parquet long table and return it in the Counts columns (quality 'ok')."""
+               value_col: str | None = None, timezone: str = "UTC", off_grid: str = "refuse") -> pd.DataFrame:
+    """Read a CSV/parquet long table and return it in the Counts columns (quality 'ok').
+
+    What the reader noticed and how the run goes on (gaps, snapped counts) is in `attrs["notes"]`.
+    """
     path = Path(path)
     if not path.is_file():
         raise UserError(f"{path}: file not found")
@@ -30,11 +39,12 @@ def read_table(path: Path | str, keys: list[str] | None = None, time_col: str | 
     except Exception as exc:
         raise UserError(f"{path}: not a readable CSV or parquet table ({exc})") from None
     raw.columns = [str(c).strip() for c in raw.columns]
-    return counts_from_table(raw, keys, time_col, value_col, str(path))
+    return counts_from_table(raw, keys, time_col, value_col, str(path), timezone, off_grid)
 
 
 def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col: str | None = None,
-                      value_col: str | None = None, name: str = "table") -> pd.DataFrame:
+                      value_col: str | None = None, name: str = "table", timezone: str = "UTC",
+                      off_grid: str = "refuse") -> pd.DataFrame:
     """Map a long table's columns onto the Counts contract; errors name the column and fix."""
     cols = list(raw.columns)
     if keys is None:
@@ -50,48 +60,79 @@ def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col
     absent = [k for k in keys if k not in cols]
     if absent:
         raise UserError(f"{name}: no key column(s) {absent} (columns: {', '.join(cols)})")
-    ts = parse_timestamps(raw[time_col], f"{name}: column {time_col!r}")
+    raw = raw.reset_index(drop=True)
+    series = (raw[keys].astype(str).agg("/".join, axis=1) if keys else pd.Series("all", index=raw.index))
+    ts = parse_timestamps(raw[time_col], f"{name}: column {time_col!r}", timezone, series)
     value = pd.to_numeric(raw[value_col], errors="coerce")
     if value.isna().mean() > 0.5:
         raise UserError(f"{name}: column {value_col!r} is mostly not numbers; expected counts")
-    series = (raw[keys].astype(str).agg("/".join, axis=1) if keys else pd.Series("all", index=raw.index))
     out = pd.DataFrame({"intersection_id": series.to_numpy(), "approach": NO_KEY, "movement": NO_KEY,
                         "interval_start": ts.to_numpy(), "count": value.to_numpy()})
     if keys == KEYS:
         out["approach"], out["movement"] = raw["approach"].astype(str), raw["movement"].astype(str)
     out = out.dropna(subset=["interval_start"])
     interval_s = infer_interval(out, name)
+    notes: list[str] = []
+    out = _off_grid(out, interval_s, timezone, off_grid, f"{name}: column {time_col!r}", notes)
     out["interval_s"] = np.int32(interval_s)
     out["quality"] = np.where(out["count"].isna(), "missing", "ok")
     out["count"] = out["count"].fillna(0)
     out["interval_start"] = pd.DatetimeIndex(out["interval_start"]).as_unit("s")
-    return _full_days(out.sort_values([*KEYS, "interval_start"], ignore_index=True), interval_s)
+    out = _full_days(out.sort_values([*KEYS, "interval_start"], ignore_index=True), interval_s, timezone)
+    notes += _gaps(out, interval_s, timezone, name)
+    out.attrs["notes"] = notes
+    return out
 
 
-def parse_timestamps(col: pd.Series, where: str) -> pd.Series:
-    """Timestamps as UTC; naive ones are wall-clock. Day-first dates are tried when month-first fails."""
+def parse_timestamps(col: pd.Series, where: str, timezone: str = "UTC",
+                     series: pd.Series | None = None) -> pd.Series:
+    """Timestamps as UTC. Naive ones are wall-clock time in `timezone`: a time the spring-forward
+    skips is refused, the repeated fall-back hour is read in order per series (earlier first).
+    A column mixing naive and aware values is refused, naming a row of each."""
     if pd.api.types.is_datetime64_any_dtype(col):
-        ts = col
+        ts = pd.Series(col, index=col.index)
     else:
+        text = col.astype(str).str.strip()
+        aware = text.str.contains(_OFFSET) & text.str.contains(r"\d[T ]\d|\d:\d", regex=True)
+        if aware.any() and not aware.all():
+            a, n = int(np.flatnonzero(aware)[0]), int(np.flatnonzero(~aware)[0])
+            raise UserError(f"{where}: row {n} is {text.iat[n]!r}, naive, but row {a} is {text.iat[a]!r}, "
+                            "with a UTC offset; expected one kind in the whole column")
         ts = None
         for dayfirst in (False, True):
             try:
-                ts = pd.to_datetime(col, dayfirst=dayfirst)
+                ts = pd.to_datetime(text, dayfirst=dayfirst, utc=bool(aware.any()))
                 break
             except (ValueError, TypeError):
                 continue
         if ts is None:
-            ts = pd.to_datetime(col, errors="coerce", format="mixed")
+            ts = pd.to_datetime(text, errors="coerce", format="mixed", utc=bool(aware.any()))
             if ts.isna().mean() > 0.05:
                 raise UserError(f"{where} is not timestamps (e.g. {col.iloc[0]!r}); expected date and time")
-    ts = pd.Series(ts, index=col.index)
-    if ts.dt.tz is None:
-        return ts.dt.tz_localize("UTC")   # wall-clock time: local time of day is what matters
-    return ts.dt.tz_convert("UTC")
+        ts = pd.Series(ts, index=col.index)
+    if ts.dt.tz is not None:
+        return ts.dt.tz_convert("UTC")
+    return _localize(ts, timezone, where, series)
+
+
+def _localize(ts: pd.Series, timezone: str, where: str, series: pd.Series | None) -> pd.Series:
+    """Naive wall-clock times in `timezone` as UTC, across both clock changes of the year."""
+    tz = ZoneInfo(timezone)
+    group = series if series is not None else pd.Series(0, index=ts.index)
+    # a repeated local time is the earlier (summer-time) one the first time a series has it
+    first = group.groupby([group, ts]).cumcount().to_numpy() == 0
+    local = pd.DatetimeIndex(ts).tz_localize(tz, ambiguous=first, nonexistent="NaT")
+    skipped = local.isna() & ts.notna().to_numpy()
+    if skipped.any():
+        r = int(np.flatnonzero(skipped)[0])
+        raise UserError(f"{where}: row {r} is {ts.iat[r]}, a local time that does not exist in {timezone} "
+                        "(the clocks skip it in spring); expected local wall-clock times, or timestamps "
+                        "with a UTC offset")
+    return pd.Series(local.tz_convert("UTC"), index=ts.index)
 
 
 def infer_interval(counts: pd.DataFrame, name: str) -> int:
-    """The table's regular interval in seconds; steps must be whole multiples of it (gaps allowed)."""
+    """The table's regular interval in seconds: the usual step between one series' timestamps."""
     steps = []
     for _, g in counts.groupby("intersection_id", sort=False):
         t = np.unique(pd.DatetimeIndex(g["interval_start"]).as_unit("s").asi8)
@@ -105,22 +146,52 @@ def infer_interval(counts: pd.DataFrame, name: str) -> int:
         raise UserError(f"{name}: irregular interval: the usual step between timestamps is {interval} s, "
                         "which does not divide a day; expected a regular interval such as 5 min, 15 min "
                         "or 1 hour")
-    off_grid = (steps % interval != 0).mean()
-    secs = pd.DatetimeIndex(counts["interval_start"]).as_unit("s").asi8
-    misaligned = (secs % interval != 0).mean()
-    if off_grid > 0.01 or misaligned > 0.01:
-        odd = values[values % interval != 0][:3].tolist()
-        raise UserError(f"{name}: irregular interval: timestamps step by {interval} s but also by "
-                        f"{odd or 'off-grid offsets'} s ({max(off_grid, misaligned):.0%} of steps); "
-                        "expected one regular interval")
     return interval
 
 
-def _full_days(counts: pd.DataFrame, interval_s: int) -> pd.DataFrame:
-    """Drop a partial first or last day (an export cut mid-day is not a day of traffic)."""
-    day = counts["interval_start"].dt.floor("D")
-    per_day = day.value_counts().sort_index()
+def _off_grid(out: pd.DataFrame, interval_s: int, timezone: str, policy: str, where: str,
+              notes: list[str]) -> pd.DataFrame:
+    """Counts whose start is off the local interval grid: refused, or snapped with a note."""
+    from forecasting.quality import grid_offset, snap_off_grid
+    off = grid_offset(out["interval_start"], timezone, interval_s)
+    if not off.any():
+        return out
+    r = int(np.flatnonzero(off)[0])
+    row = out.index[r]
+    local = pd.Timestamp(out["interval_start"].iat[r]).tz_convert(timezone)
+    if policy != "snap":
+        raise UserError(f"{where}: row {row} is {local:%Y-%m-%d %H:%M:%S} local, {int(off[r]) // 60} min "
+                        f"{int(off[r]) % 60} s off the {interval_s // 60}-minute grid; expected interval "
+                        "starts on the grid, or --off-grid snap to move each count to its nearest interval")
+    findings: list[dict] = []
+    snapped = snap_off_grid(out.assign(interval_s=np.int32(interval_s), quality="ok"), "snap", timezone, findings)
+    for f in findings:
+        notes.append(f"{where}: {f['intersection_id']} {f['day']}: {f['detail']}; {f['action']}")
+    return snapped.drop(columns=["interval_s", "quality"])
+
+
+def _gaps(counts: pd.DataFrame, interval_s: int, timezone: str, name: str) -> list[str]:
+    """One line per stretch of missing intervals inside a series (the checks impute them)."""
+    lines = []
+    for sid, g in counts.groupby("intersection_id", sort=True):
+        t = pd.DatetimeIndex(g["interval_start"])
+        step = np.diff(t.asi8 // 10**9)
+        for k in np.flatnonzero(step > interval_s):
+            a = (t[k] + pd.Timedelta(seconds=interval_s)).tz_convert(timezone)
+            b = t[k + 1].tz_convert(timezone)
+            lines.append(f"{name}: series {sid}: no counts from {a:%Y-%m-%d %H:%M} to {b:%H:%M} local "
+                         f"({int(step[k] // interval_s) - 1} intervals of {interval_s // 60} min); "
+                         "imputed from the same weekday and slot")
+    if len(lines) > MAX_NOTES:
+        lines = lines[:MAX_NOTES] + [f"{name}: and {len(lines) - MAX_NOTES} more gap(s), imputed the same way"]
+    return lines
+
+
+def _full_days(counts: pd.DataFrame, interval_s: int, timezone: str) -> pd.DataFrame:
+    """Drop a partial first or last local day (an export cut mid-day is not a day of traffic)."""
+    day = pd.DatetimeIndex(counts["interval_start"]).tz_convert(timezone).date
+    per_day = pd.Series(day).value_counts().sort_index()
     n_series = counts["intersection_id"].nunique()
     full = per_day >= 0.5 * n_series * 86400 // interval_s
     keep = per_day.index[full.cummax() & full[::-1].cummax()[::-1]]
-    return counts[day.isin(keep)].reset_index(drop=True)
+    return counts[pd.Series(day).isin(keep).to_numpy()].reset_index(drop=True)

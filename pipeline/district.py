@@ -45,6 +45,14 @@ class PlanningSettings:
 
 
 @dataclass(frozen=True)
+class DataSettings:
+    """How much broken data a run tolerates, and what an off-grid timestamp means."""
+
+    max_unusable_volume_share: float = 0.2   # unusable series may carry at most this share of the volume
+    off_grid: str = "refuse"                 # a count off the interval grid: "refuse" or "snap"
+
+
+@dataclass(frozen=True)
 class District:
     """Everything the nightly flow needs to know about one district."""
 
@@ -58,6 +66,7 @@ class District:
     actual_dir: Path | None
     signal: SignalSettings = field(default_factory=SignalSettings)
     planning: PlanningSettings = field(default_factory=PlanningSettings)
+    data: DataSettings = field(default_factory=DataSettings)
     schedule_cron: str = "30 1 * * *"
 
     @property
@@ -85,6 +94,16 @@ def _section(raw: dict, name: str, cls, path: Path):
     return cls(**data)
 
 
+def _data_section(raw: dict, cfg: Path) -> DataSettings:
+    data = _section(raw, "data", DataSettings, cfg)
+    if not 0.0 <= float(data.max_unusable_volume_share) <= 1.0:
+        raise UserError(f"{cfg}: [data] max_unusable_volume_share = {data.max_unusable_volume_share!r}; "
+                        "expected a share from 0 to 1")
+    if data.off_grid not in ("refuse", "snap"):
+        raise UserError(f"{cfg}: [data] off_grid = {data.off_grid!r}; expected \"refuse\" or \"snap\"")
+    return data
+
+
 def load_district(root: Path | str | None = None) -> District:
     """Read `district.toml` from a district folder (the bundled sample when none is given)."""
     root = Path(root) if root else SAMPLE_DISTRICT
@@ -110,5 +129,6 @@ def load_district(root: Path | str | None = None) -> District:
         history_dir=root / d["history"], actual_dir=(root / d["actual"]) if d.get("actual") else None,
         signal=_section(raw, "signal", SignalSettings, cfg),
         planning=_section(raw, "planning", PlanningSettings, cfg),
+        data=_data_section(raw, cfg),
         schedule_cron=raw.get("schedule", {}).get("cron", "30 1 * * *"),
     )

@@ -81,11 +81,14 @@ def partition_dates(dataset_dir: Path | str) -> list[dt.date]:
 
 
 def read_counts(dataset_dir: Path | str, network: Network | None = None,
-                start: dt.date | str | None = None, end: dt.date | str | None = None) -> pd.DataFrame:
+                start: dt.date | str | None = None, end: dt.date | str | None = None,
+                off_grid: str = "refuse") -> pd.DataFrame:
     """Read and validate the partitions of local dates `start`..`end` (both inclusive).
 
     With a network, every (intersection, approach, movement) must be one of its movements.
-    Returns the Counts columns, `interval_start` as tz-aware UTC, in local-date order.
+    A count off the 15-minute grid is refused unless `off_grid` is "snap" (the data checks then
+    move it, with a finding). Returns the Counts columns, `interval_start` as tz-aware UTC, in
+    local-date order.
     """
     dataset_dir = Path(dataset_dir)
     parts = _partitions(dataset_dir)
@@ -96,14 +99,14 @@ def read_counts(dataset_dir: Path | str, network: Network | None = None,
         raise UserError(f"{dataset_dir}: no partitions between {lo or 'the start'} and "
                         f"{hi or 'the end'}; the history holds {span}")
     keys = _network_keys(network) if network is not None else None
-    tables = [_read_partition(parts[d], d, keys) for d in chosen]
+    tables = [_read_partition(parts[d], d, keys, off_grid) for d in chosen]
     # partitions come in date order, each sorted by key and time when write_counts wrote it;
     # a global re-sort would cost more than the whole validation on a large district
     return pa.concat_tables(tables).to_pandas()
 
 
 def history_window(dataset_dir: Path | str, target_date: dt.date | str, days: int,
-                   network: Network) -> pd.DataFrame:
+                   network: Network, off_grid: str = "refuse") -> pd.DataFrame:
     """The `days` local days just before `target_date`, validated against the network."""
     dataset_dir = Path(dataset_dir)
     target = _as_date(target_date, "target_date")
@@ -123,7 +126,7 @@ def history_window(dataset_dir: Path | str, target_date: dt.date | str, days: in
                         f"{first} .. {last}; with a {days}-day window the dates that can be planned "
                         f"are {plannable_from} .. {plannable_to} (the day after the last day at most)")
     start = target - dt.timedelta(days=days)
-    return read_counts(dataset_dir, network, start, target - dt.timedelta(days=1))
+    return read_counts(dataset_dir, network, start, target - dt.timedelta(days=1), off_grid)
 
 
 def _partitions(dataset_dir: Path) -> dict[dt.date, Path]:
@@ -150,7 +153,8 @@ def _partitions(dataset_dir: Path) -> dict[dt.date, Path]:
     return parts
 
 
-def _read_partition(path: Path, day: dt.date, keys: set[tuple[str, str, str]] | None) -> pa.Table:
+def _read_partition(path: Path, day: dt.date, keys: set[tuple[str, str, str]] | None,
+                    off_grid: str = "refuse") -> pa.Table:
     """Read one partition file and check its schema and every row."""
     try:
         table = pq.ParquetFile(path).read()  # the file alone: no hive 'date' column
@@ -193,6 +197,13 @@ def _read_partition(path: Path, day: dt.date, keys: set[tuple[str, str, str]] | 
         raise UserError(f"{path}: row {row}: field 'interval_start' is "
                         f"{table.column('interval_start')[row].as_py().isoformat()}; expected a "
                         f"time on local date {day}, the partition's date")
+    off = ts % INTERVAL_S != 0      # every zone in use is a whole quarter hour from UTC
+    if off_grid != "snap" and off.any():
+        row = int(np.flatnonzero(off)[0])
+        raise UserError(f"{path}: row {row}: field 'interval_start' is "
+                        f"{table.column('interval_start')[row].as_py().isoformat()}, off the "
+                        f"{INTERVAL_S // 60}-minute grid; expected interval starts on the grid, or set "
+                        "[data] off_grid = \"snap\" to move each count to its nearest interval")
     if keys is not None:
         _check_keys(path, table, keys)
     return table

@@ -69,6 +69,12 @@ def _local_frame(table: pa.Table, view: RunView) -> pd.DataFrame:
     return frame
 
 
+FALLBACK_TEXT = {"own_profile": "its own weekday profile from its good days",
+                 "neighbours": "flow conservation with its upstream neighbour",
+                 "design": "the incumbent's capacity at the district's saturation",
+                 "none": "nothing: not forecast"}
+
+
 def quality_section(view: RunView) -> dict[str, Any]:
     """Data-quality findings and how many history rows were imputed or missing, per intersection."""
     findings = view.findings
@@ -81,9 +87,17 @@ def quality_section(view: RunView) -> dict[str, Any]:
         imputed.append({"id": iid, "rows": total, "imputed": by.get("imputed", 0), "missing": by.get("missing", 0),
                         "share": f"{100 * (by.get('imputed', 0) + by.get('missing', 0)) / total:.2f} %" if total else "—"})
     actions = Counter(str(f.get("action") or "none") for f in findings or [] if isinstance(f, dict))
+    excluded = [f for f in findings or [] if isinstance(f, dict) and f.get("check") == "unusable_series"]
     return {"available": findings is not None,
             "why": view.missing.get(rf.FINDINGS, ""),
             "findings": [f for f in findings or [] if isinstance(f, dict)],
             "actions": sorted(actions.items()),
+            "excluded": [{"series": " ".join(str(f.get(k)) for k in ("intersection_id", "approach", "movement")
+                                            if f.get(k) not in (None, "-")),
+                          "bad": f"{float(f.get('bad_share', 0)):.0%}",
+                          "fallback": FALLBACK_TEXT.get(str(f.get("fallback")), str(f.get("fallback"))),
+                          "volume": f"{float(f.get('volume_share', 0)):.1%}"} for f in excluded],
+            "excluded_share": f"{sum(float(f.get('volume_share', 0)) for f in excluded):.1%}",
+            "excluded_limit": f"{float(excluded[0].get('volume_limit', 0.2)):.0%}" if excluded else "",
             "imputed": imputed,
             "imputed_why": None if view.imputed_by_intersection is not None else view.missing.get("history", "")}

@@ -8,7 +8,9 @@ without road-graph features. Prints a table, or one JSON object with `--json`.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
+import sys
 from pathlib import Path
 
 from pipeline.errors import UserError
@@ -27,8 +29,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    "intersection_id approach movement if present, else one series)")
     p.add_argument("--time", metavar="COL", help="timestamp column of --counts (default interval_start)")
     p.add_argument("--value", metavar="COL", help="count column of --counts (default count)")
-    p.add_argument("--timezone", default="UTC", help="for --counts: zone of the local day (naive "
-                   "timestamps are wall-clock time either way; default UTC)")
+    p.add_argument("--timezone", default="UTC", help="for --counts: the zone the counts were taken in; "
+                   "naive timestamps are local wall-clock time there, aware ones are converted "
+                   "(default UTC)")
+    p.add_argument("--off-grid", choices=("refuse", "snap"), default=None,
+                   help="a count off the interval grid: refuse it (default) or move it to the nearest "
+                        "interval with a finding (a district's [data] off_grid)")
+    p.add_argument("--max-unusable-share", type=float, default=None, metavar="SHARE",
+                   help="stop when unusable series carry more than this share of the volume "
+                        "(default: the district's [data] max_unusable_volume_share, else 0.2)")
     p.add_argument("--country", default="", help="for --counts: public-holiday calendar, ISO code e.g. US")
     p.add_argument("--days", type=int, default=7, metavar="N", help="days to backtest (default 7)")
     p.add_argument("--history-days", type=int, default=None, metavar="N",
@@ -39,15 +48,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     from forecasting.backtest import backtest
-    from forecasting.cube import PlainLocale
+    from forecasting.cube import PlainLocale, check_timezone
     if args.counts:
         from forecasting.tables import read_table
-        counts = read_table(Path(args.counts), args.key, args.time, args.value)
-        try:
-            from zoneinfo import ZoneInfo
-            ZoneInfo(args.timezone)
-        except Exception:
-            raise UserError(f"--timezone {args.timezone!r} is not an IANA zone name") from None
+        check_timezone(args.timezone, "--timezone")
+        counts = read_table(Path(args.counts), args.key, args.time, args.value, timezone=args.timezone,
+                            off_grid=args.off_grid or "refuse")
+        for note in counts.attrs.get("notes", []):
+            print(note, file=sys.stderr)
         district, network, history_days = PlainLocale(args.timezone, args.country), None, args.history_days or 30
     else:
         if args.key or args.time or args.value:
@@ -57,10 +65,13 @@ def _run(args: argparse.Namespace) -> int:
         from pipeline.history import read_counts
         from pipeline.network import load_network
         district = load_district(args.district)
+        if args.off_grid:
+            district = dataclasses.replace(district, data=dataclasses.replace(district.data, off_grid=args.off_grid))
         network = load_network(district.network_file)
-        counts = read_counts(district.history_dir, network)
+        counts = read_counts(district.history_dir, network, off_grid=args.off_grid or district.data.off_grid)
         history_days = args.history_days or district.planning.history_days
-    result = backtest(counts, district, network, days=args.days, history_days=history_days)
+    result = backtest(counts, district, network, days=args.days, history_days=history_days,
+                      max_unusable_share=args.max_unusable_share)
     if args.json:
         print(json.dumps(result, indent=None, allow_nan=True))
     else:
@@ -70,7 +81,8 @@ def _run(args: argparse.Namespace) -> int:
 
 def format_table(result: dict) -> str:
     """Human-readable metrics per forecaster and the model's WAPE ratios to each baseline."""
-    lines = [f"backtest over {len(result['days'])} day(s) {result['days'][0]} .. {result['days'][-1]}, "
+    lines = [f"backtest over {len(result['days'])} day(s), first scored {result['first_day']}, last scored "
+             f"{result['last_day']}, "
              f"{result['series']} series, {result['interval_s']} s intervals, "
              f"{result['history_days']} days of history each; {result['findings']} data finding(s)",
              f"{'forecaster':<16}{'WAPE':>8}{'MAE':>9}{'RMSE':>9}{'AM WAPE':>9}{'PM WAPE':>9}{'P10-P90':>9}"]
@@ -79,6 +91,18 @@ def format_table(result: dict) -> str:
                      f"{m['wape_am_peak']:>9.3f}{m['wape_pm_peak']:>9.3f}{m['coverage_p10_p90']:>9.1%}")
     for name, r in result["ratios"].items():
         lines.append(f"{name} WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in r.items()))
+    if result.get("skipped_days"):
+        lines.append(f"not scored, no counts: {', '.join(result['skipped_days'])}")
+    if result.get("excluded"):
+        lines.append(f"metrics cover {result['metrics_cover']['series']} of {result['series']} series; "
+                     f"excluded (too much bad data), served by a fallback:")
+        for key, e in result["excluded"].items():
+            lines.append(f"  {key}: {e['fallback'].replace('_', ' ')}, up to {e['bad_share_max']:.0%} bad, "
+                         f"{e['volume_share_max']:.1%} of the volume, on {len(e['origins'])} of "
+                         f"{len(result['days'])} day(s)")
+        fb = result.get("fallback")
+        if fb:
+            lines.append(f"  the fallbacks' own WAPE on the days they served: {fb['wape']:.3f} ({fb['rows']} rows)")
     if result.get("train_s_max") is not None:
         lines.append(f"model training: at most {result['train_s_max']:.1f} s wall, "
                      f"{result['train_cpu_s_max']:.1f} s CPU per day")

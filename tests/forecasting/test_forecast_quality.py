@@ -114,9 +114,21 @@ def test_shifted_controller_clock_is_reported(clean):
     assert shifted and "+1 h" in shifted[0]["detail"] and shifted[0]["day"] == str(FIRST + dt.timedelta(days=7))
 
 
-def test_too_much_bad_data_names_detector_and_days(clean):
+def test_too_much_bad_data_excludes_the_series_and_names_its_days(clean):
     c = clean.copy()
     for k in range(4):
         c.loc[_rows(c, FIRST + dt.timedelta(days=k), (0, 24)), "count"] = 0
-    with pytest.raises(UserError, match=r"I0 E T .*2024-04-08"):
-        check_and_repair(c, LOC)
+    out, findings = check_and_repair(c, LOC)
+    [f] = _checks(findings, "unusable_series")
+    assert (f["intersection_id"], f["approach"], f["movement"]) == KEY
+    assert "2024-04-08" in f["detail"] and f["fallback"] == "own_profile" and 0 < f["volume_share"] < 0.2
+    kept = out[_rows(out, FIRST, (0, 24)) | _rows(out, FIRST + dt.timedelta(days=5), (0, 24))]
+    assert len(kept) == 96 and (kept["quality"] == "ok").all()   # only its good day is kept
+
+
+def test_too_much_bad_data_over_the_volume_limit_stops(clean):
+    c = clean.copy()
+    for k in range(4):
+        c.loc[_rows(c, FIRST + dt.timedelta(days=k), (0, 24)), "count"] = 0
+    with pytest.raises(UserError, match=r"carry 1\d% .*max_unusable_volume_share.*I0 E T .*2024-04-08"):
+        check_and_repair(c, LOC, max_unusable_share=0.01)
