@@ -174,8 +174,8 @@ def _gaps(counts: pd.DataFrame, interval_s: int, timezone: str, name: str) -> li
     """One line per stretch of missing intervals inside a series (the checks impute them)."""
     lines = []
     for sid, g in counts.groupby("intersection_id", sort=True):
-        t = pd.DatetimeIndex(g["interval_start"])
-        step = np.diff(t.asi8 // 10**9)
+        t = pd.DatetimeIndex(g["interval_start"]).as_unit("s")
+        step = np.diff(t.asi8)
         for k in np.flatnonzero(step > interval_s):
             a = (t[k] + pd.Timedelta(seconds=interval_s)).tz_convert(timezone)
             b = t[k + 1].tz_convert(timezone)
