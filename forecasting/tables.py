@@ -61,15 +61,20 @@ def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col
     if absent:
         raise UserError(f"{name}: no key column(s) {absent} (columns: {', '.join(cols)})")
     raw = raw.reset_index(drop=True)
-    series = (raw[keys].astype(str).agg("/".join, axis=1) if keys else pd.Series("all", index=raw.index))
+    series = pd.Series("all", index=raw.index)
+    if keys:   # column by column: a row-wise join costs minutes on a month of detector counts
+        series = raw[keys[0]].astype(str)
+        for k in keys[1:]:
+            series = series + "/" + raw[k].astype(str)
     ts = parse_timestamps(raw[time_col], f"{name}: column {time_col!r}", timezone, series)
     value = pd.to_numeric(raw[value_col], errors="coerce")
     if value.isna().mean() > 0.5:
         raise UserError(f"{name}: column {value_col!r} is mostly not numbers; expected counts")
     out = pd.DataFrame({"intersection_id": series.to_numpy(), "approach": NO_KEY, "movement": NO_KEY,
                         "interval_start": ts.to_numpy(), "count": value.to_numpy()})
-    if keys == KEYS:
-        out["approach"], out["movement"] = raw["approach"].astype(str), raw["movement"].astype(str)
+    if keys == KEYS:   # movement counts keep their own keys
+        for k in KEYS:
+            out[k] = raw[k].astype(str).to_numpy()
     out = out.dropna(subset=["interval_start"])
     interval_s = infer_interval(out, name)
     notes: list[str] = []
@@ -134,7 +139,7 @@ def _localize(ts: pd.Series, timezone: str, where: str, series: pd.Series | None
 def infer_interval(counts: pd.DataFrame, name: str) -> int:
     """The table's regular interval in seconds: the usual step between one series' timestamps."""
     steps = []
-    for _, g in counts.groupby("intersection_id", sort=False):
+    for _, g in counts.groupby(KEYS, sort=False):
         t = np.unique(pd.DatetimeIndex(g["interval_start"]).as_unit("s").asi8)
         steps.append(np.diff(t))
     steps = np.concatenate(steps) if steps else np.array([], dtype=np.int64)
@@ -173,7 +178,8 @@ def _off_grid(out: pd.DataFrame, interval_s: int, timezone: str, policy: str, wh
 def _gaps(counts: pd.DataFrame, interval_s: int, timezone: str, name: str) -> list[str]:
     """One line per stretch of missing intervals inside a series (the checks impute them)."""
     lines = []
-    for sid, g in counts.groupby("intersection_id", sort=True):
+    for key, g in counts.groupby(KEYS, sort=True):
+        sid = " ".join(k for k in key if k != NO_KEY)
         t = pd.DatetimeIndex(g["interval_start"]).as_unit("s")
         step = np.diff(t.asi8)
         for k in np.flatnonzero(step > interval_s):
@@ -191,7 +197,7 @@ def _full_days(counts: pd.DataFrame, interval_s: int, timezone: str) -> pd.DataF
     """Drop a partial first or last local day (an export cut mid-day is not a day of traffic)."""
     day = pd.DatetimeIndex(counts["interval_start"]).tz_convert(timezone).date
     per_day = pd.Series(day).value_counts().sort_index()
-    n_series = counts["intersection_id"].nunique()
+    n_series = counts[KEYS].drop_duplicates().shape[0]
     full = per_day >= 0.5 * n_series * 86400 // interval_s
     keep = per_day.index[full.cummax() & full[::-1].cummax()[::-1]]
     return counts[pd.Series(day).isin(keep).to_numpy()].reset_index(drop=True)

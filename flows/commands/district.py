@@ -1,0 +1,73 @@
+"""`signalplan district init`: a district folder from a SUMO network and a counts export.
+
+Writes the folder (`pipeline.scaffold`), then checks it and prints what a nightly still needs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from pipeline.errors import UserError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("district", help="set up a district folder",
+                              description="Set up a district folder for the nightly run.")
+    sub = p.add_subparsers(dest="district_command", metavar="SUBCOMMAND")
+    i = sub.add_parser("init", help="a district folder from a SUMO network and a counts export",
+                       description="Write DIR/district.toml (every setting, commented), the network, the "
+                                   "incumbent programs exported from the network's own tlLogic, the counts "
+                                   "as the Counts parquet dataset and a detectors.csv template; then check "
+                                   "the folder and print what a nightly still needs.")
+    i.add_argument("--net", required=True, metavar="NET.net.xml", help="the SUMO network, with its programs")
+    i.add_argument("--out", required=True, metavar="DIR", help="the new district folder")
+    i.add_argument("--name", help="district name (default: the folder's name)")
+    i.add_argument("--counts", metavar="FILE", help="a long count table, CSV or parquet: per movement "
+                   "(intersection_id approach movement) or per detector (with --detectors)")
+    i.add_argument("--key", metavar="COL", nargs="+", help="key columns of --counts (a detector id, or "
+                   "intersection_id approach movement)")
+    i.add_argument("--time", metavar="COL", help="timestamp column of --counts (default interval_start)")
+    i.add_argument("--value", metavar="COL", help="count column of --counts (default count)")
+    i.add_argument("--detectors", metavar="FILE", help="detectors.csv: detector_id, lane (or "
+                   "intersection_id, approach, movement); the template init writes shows the columns")
+    i.add_argument("--timezone", default="UTC", help="IANA zone the counts were taken in (default UTC)")
+    i.add_argument("--country", default="", help="public-holiday calendar, ISO code e.g. AU")
+    i.add_argument("--off-grid", choices=("refuse", "snap"), default="refuse",
+                   help="a count off the interval grid: refuse (default) or snap to the nearest interval")
+    i.set_defaults(func=_init)
+    p.set_defaults(func=lambda args: (p.print_help(), 0)[1])
+
+
+def _init(args: argparse.Namespace) -> int:
+    from forecasting.cube import check_timezone
+    from pipeline.scaffold import check_district, init_district
+    check_timezone(args.timezone, "--timezone")
+    counts = None
+    if args.counts:
+        from forecasting.tables import read_table
+        counts = read_table(Path(args.counts), args.key, args.time, args.value, timezone=args.timezone,
+                            off_grid=args.off_grid)
+        if int(counts["interval_s"].iloc[0]) != 900:
+            raise UserError(f"{args.counts}: counts every {int(counts['interval_s'].iloc[0]) // 60} min; the "
+                            "Counts dataset holds 15-minute counts (aggregate the export first)")
+    elif args.key or args.time or args.value:
+        raise UserError("--key, --time and --value describe a --counts table; give --counts FILE")
+    detectors = Path(args.detectors) if args.detectors else None
+    if detectors is not None and not detectors.is_file():
+        raise UserError(f"{detectors}: file not found")
+    notes = [*(counts.attrs.get("notes", []) if counts is not None else [])]
+    notes += init_district(Path(args.net), Path(args.out), args.name, args.timezone, args.country, counts,
+                           detectors, args.counts or "counts")
+    for n in notes:
+        print(f"note: {n}", file=sys.stderr)
+    missing = check_district(Path(args.out))
+    print(f"wrote district {args.out}")
+    if missing:
+        print("before a nightly can run:")
+        for m in missing:
+            print(f"  - {m}")
+    else:
+        print(f"ready: signalplan nightly --district {args.out}")
+    return 0

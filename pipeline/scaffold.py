@@ -1,0 +1,258 @@
+"""A new district folder from a SUMO network and a counts export, and what it still lacks.
+
+`init_district` writes `district.toml` (every setting, commented), the network, the incumbent
+programs exported from the network's own tlLogic, the counts as the Counts parquet dataset and,
+when no detector map is given, a `detectors.csv` template with every lane of every signalised
+approach. `check_district` lists what a nightly run still needs.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import shutil
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pipeline.district import DataSettings, PlanningSettings, SignalSettings, load_district
+from pipeline.errors import UserError
+from pipeline.network import PHASES, Network, load_network
+from pipeline.schema import KEYS
+
+NETWORK = "network.net.xml"
+INCUMBENT = "incumbent.add.xml"
+HISTORY = "history"
+DETECTORS = "detectors.csv"
+DETECTOR_COLUMNS = ["detector_id", "lane", "intersection_id", "approach", "movement"]
+
+COMMENTS = {   # one line per setting: what it means to the engineer
+    "min_cycle_s": "shortest cycle a plan may use, s", "max_cycle_s": "longest cycle a plan may use, s",
+    "min_green_s": "shortest green of any phase, s", "yellow_s": "amber after each green, s",
+    "all_red_s": "all-red clearance after each amber, s",
+    "saturation_flow_vphpl": "vehicles per hour of green per lane at saturation",
+    "pedestrian_walk_s": "walk interval of a pedestrian phase, s",
+    "pedestrian_speed_mps": "design walking speed for the clearance, m/s",
+    "pedestrian_phase_hours": "\"HH:MM-HH:MM\" windows with a mandatory pedestrian phase",
+    "policy": "\"max-pressure\", or \"llm\" with backend and model",
+    "backend": "for policy = \"llm\": \"transformers\", \"vllm\" or \"openai\"",
+    "model": "for policy = \"llm\": a local folder, GGUF file or served model name",
+    "seeds": "SUMO seeds every simulation is run with", "delay_margin":
+    "the plan must beat the incumbent's delay by this share",
+    "period_boundaries": "engineer-set \"HH:MM\" period boundaries; empty: from the forecast",
+    "history_days": "days of counts behind each forecast",
+    "demand_levels": "forecast quantiles the plan is validated on",
+    "validation_span": "local hours simulated in validation",
+    "refine_budget_runs": "SUMO runs the plan refinement may spend (0: none)",
+    "max_unusable_volume_share": "stop when series too broken to use carry more than this share of the volume",
+    "off_grid": "a count off the 15-minute grid: \"refuse\" or \"snap\" (to the nearest interval)",
+}
+
+
+def _toml_value(v) -> str:
+    if v is None:
+        return '""'
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, (tuple, list)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    return '"' + str(v).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def district_toml(name: str, timezone: str, country: str) -> str:
+    """The config text: the [district] keys, then every setting at its default, commented."""
+    lines = [f"# District {name}, written by `signalplan district init`. Paths are relative to this folder.",
+             "", "[district]", f"name = {_toml_value(name)}",
+             f"timezone = {_toml_value(timezone)}          # IANA zone: naive count times are local time here",
+             f"country = {_toml_value(country)}                    # public-holiday calendar (ISO code)",
+             f'network = "{NETWORK}"', f'incumbent = "{INCUMBENT}"   # the programs on the street today',
+             f'history = "{HISTORY}"                   # Counts parquet dataset, one partition per local date', ""]
+    for section, cls in (("signal", SignalSettings), ("planning", PlanningSettings), ("data", DataSettings)):
+        lines.append(f"[{section}]")
+        for f in dataclasses.fields(cls):
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+            if default is None:
+                lines.append(f"# {f.name} = \"\"   # {COMMENTS.get(f.name, '')}")
+                continue
+            lines.append(f"{f.name} = {_toml_value(default)}   # {COMMENTS.get(f.name, '')}")
+        lines.append("")
+    lines += ["[schedule]", 'cron = "30 1 * * *"   # nightly, in the district\'s timezone', ""]
+    return "\n".join(lines)
+
+
+def _green_set(state: str, inter) -> set[tuple[str, str]]:
+    return {(lk.approach, lk.movement) for lk in inter.links if lk.index < len(state) and state[lk.index] == "G"}
+
+
+def export_incumbent(network: Network, out: Path) -> tuple[Path, list[str]]:
+    """The network's own programs as an additional file whose phases carry the planner's names
+    (each green phase the nearest of NTST/NLSL/ETWT/ELWL by the movements it serves; amber ':y',
+    clearance ':r'); the states are kept as they are, so SUMO runs the street's programs."""
+    by_tls = {i.tls_id: i for i in network.intersections.values()}
+    root = ET.Element("additional")
+    notes = []
+    for _, tl in ET.iterparse(network.path):
+        if tl.tag != "tlLogic" or tl.get("id") not in by_tls:
+            continue
+        inter = by_tls[tl.get("id")]
+        phases = [(p.get("duration"), p.get("state")) for p in tl.findall("phase")]
+        greens = [n for n, (_, st) in enumerate(phases) if "G" in st and "y" not in st]
+        if not greens:
+            notes.append(f"{inter.id}: its program has no green phase; kept out of the incumbent")
+            continue
+        phases = phases[greens[0]:] + phases[:greens[0]]       # a program starts with a green
+        target = {p: _green_set(inter.green_state(p), inter) for p in PHASES}
+        new = ET.SubElement(root, "tlLogic", id=tl.get("id"), type="static", programID="incumbent@00:00",
+                            offset=tl.get("offset", "0"))
+        current, used = None, []
+        for dur, st in phases:
+            if "G" in st and "y" not in st:
+                got = _green_set(st, inter)
+                current = max(PHASES, key=lambda p: len(got & target[p]) / max(1, len(got | target[p])))
+                used.append(current)
+                name = current
+            else:
+                name = f"{current}:{'y' if 'y' in st else 'r'}"
+            ET.SubElement(new, "phase", duration=dur, state=st, name=name)
+        ET.SubElement(new, "param", key="period", value="00:00-24:00")
+        if len(used) != len(set(used)) or len(used) > len(PHASES):
+            notes.append(f"{inter.id}: {len(used)} green phases, named by their nearest planner phase "
+                         f"({', '.join(used)}); SUMO runs them as they are")
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out, notes
+
+
+def detector_template(network: Network, out: Path) -> Path:
+    """Every incoming lane of every signalised approach, with the movements it serves; the
+    detector id is left for the engineer (blank: the lane has no detector)."""
+    rows = []
+    for inter in sorted(network.intersections.values(), key=lambda i: i.id):
+        lanes: dict[str, dict] = {}
+        for lk in inter.links:
+            r = lanes.setdefault(lk.from_lane, {"detector_id": "", "lane": lk.from_lane,
+                                                "intersection_id": inter.id, "approach": lk.approach,
+                                                "movement": set()})
+            r["movement"].add(lk.movement)
+        for r in lanes.values():
+            rows.append({**r, "movement": " ".join(m for m in "LTR" if m in r["movement"])})
+    pd.DataFrame(rows, columns=DETECTOR_COLUMNS).to_csv(out, index=False)
+    return out
+
+
+def movement_counts(counts: pd.DataFrame, detectors: pd.DataFrame, network: Network, where: str,
+                    notes: list[str]) -> pd.DataFrame:
+    """Detector counts as movement counts: a detector on a lane of one movement counts it; one
+    on a shared lane is split evenly over the movements it names (a survey's turning ratios
+    would do better); detectors of one movement add up."""
+    lane_moves = {}
+    for inter in network.intersections.values():
+        for lk in inter.links:
+            lane_moves.setdefault(lk.from_lane, (inter.id, lk.approach, set()))[2].add(lk.movement)
+    share_rows = []
+    seen: dict[str, int] = {}
+    for n, r in detectors.iterrows():
+        det = str(r.get("detector_id", "") or "").strip()
+        if not det or det == "nan":
+            continue
+        if det in seen:
+            raise UserError(f"{where}: row {n}: detector_id {det!r} is listed twice (also row {seen[det]}); "
+                            "expected each detector once")
+        seen[det] = n
+        lane = str(r.get("lane", "") or "").strip()
+        if lane and lane != "nan" and lane not in lane_moves:
+            raise UserError(f"{where}: row {n}: lane {lane!r} of detector {det!r} is not an incoming lane of "
+                            "a signalised junction in the network; expected a lane id from the template")
+        iid, app, moves = (lane_moves[lane] if lane and lane != "nan" else
+                           (str(r["intersection_id"]), str(r["approach"]), set()))
+        named = str(r.get("movement", "") or "").split()
+        moves = [m for m in "LTR" if m in (set(named) if named and named != ["nan"] else moves)]
+        if not moves:
+            raise UserError(f"{where}: row {n}: detector {det!r} has neither a lane nor a movement; "
+                            "expected a lane id or intersection_id, approach and movement")
+        if len(moves) > 1:
+            notes.append(f"{where}: detector {det} counts {'+'.join(moves)} on a shared lane: split evenly")
+        for m in moves:
+            share_rows.append({"detector": det, "intersection_id": iid, "approach": app, "movement": m,
+                               "share": 1.0 / len(moves)})
+    shares = pd.DataFrame(share_rows)
+    known = set(shares["detector"]) if len(shares) else set()
+    unmapped = sorted(set(counts["intersection_id"]) - known)
+    if unmapped:
+        notes.append(f"{where}: {len(unmapped)} detector(s) of the counts are not in it and were left out: "
+                     f"{', '.join(unmapped[:5])}{' ...' if len(unmapped) > 5 else ''}")
+    if shares.empty:
+        raise UserError(f"{where}: maps none of the counts' detectors; expected their ids in detector_id")
+    m = counts.drop(columns=["approach", "movement"]).rename(columns={"intersection_id": "detector"}).merge(
+        shares, on="detector")
+    m["count"] = m["count"] * m["share"]
+    m["missing"] = (m["quality"] == "missing").astype(int)
+    out = m.groupby([*KEYS, "interval_start", "interval_s"], as_index=False).agg(count=("count", "sum"),
+                                                                                missing=("missing", "max"))
+    out["quality"] = np.where(out.pop("missing") > 0, "missing", "ok")
+    out["count"] = np.rint(out["count"]).astype(np.int32)
+    return out
+
+
+def init_district(net: Path, out: Path, name: str | None = None, timezone: str = "UTC", country: str = "",
+                  counts: pd.DataFrame | None = None, detectors: Path | None = None,
+                  counts_name: str = "counts") -> list[str]:
+    """Write a district folder; returns notes on what was assumed or converted."""
+    from pipeline.history import write_counts
+    net, out = Path(net), Path(out)
+    if (out / "district.toml").exists():
+        raise UserError(f"{out}: already holds a district.toml; expected a new or empty folder for --out")
+    network = load_network(net)
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(net, out / NETWORK)
+    network = load_network(out / NETWORK)
+    (out / "district.toml").write_text(district_toml(name or out.name, timezone, country))
+    _, notes = export_incumbent(network, out / INCUMBENT)
+    if detectors is None:
+        detector_template(network, out / DETECTORS)
+        notes.append(f"{out / DETECTORS}: a template of every signalised lane; put each detector's id "
+                     "beside its lane for detector-level counts")
+    else:
+        shutil.copyfile(detectors, out / DETECTORS)
+    if counts is not None:
+        movement_keyed = set(counts["approach"]) != {"-"}
+        if not movement_keyed:
+            if detectors is None:
+                notes.append(f"{counts_name}: counts per detector, and no --detectors map: the history was "
+                             f"not written; fill in {out / DETECTORS} and run init again with --detectors")
+                return notes
+            counts = movement_counts(counts, pd.read_csv(out / DETECTORS, dtype=str), network,
+                                     str(detectors), notes)
+        write_counts(counts, out / HISTORY, timezone)
+    return notes
+
+
+def check_district(root: Path) -> list[str]:
+    """What a nightly run on this folder still lacks (empty: ready)."""
+    from pipeline.history import partition_dates, read_counts
+    missing = []
+    district = load_district(root)
+    network = load_network(district.network_file)
+    for tls, why in sorted(network.skipped.items()):
+        missing.append(f"signal {tls} keeps its current program: {why}")
+    if not district.incumbent_file.is_file():
+        missing.append(f"{district.incumbent_file}: no incumbent programs")
+    if not district.history_dir.is_dir():
+        missing.append(f"{district.history_dir}: no counts yet; write the Counts dataset (init --counts)")
+        return missing
+    days = partition_dates(district.history_dir)
+    counts = read_counts(district.history_dir, network, off_grid="snap")
+    need = district.planning.history_days
+    if len(days) < need:
+        missing.append(f"{district.history_dir}: {len(days)} day(s) of counts ({days[0]} .. {days[-1]}); "
+                       f"a nightly needs {need} ([planning] history_days)")
+    have = set(map(tuple, counts[KEYS].drop_duplicates().to_numpy()))
+    uncounted = [r for r in network.movement_table if (r["intersection_id"], r["approach"], r["movement"]) not in have]
+    if uncounted:
+        sample = ", ".join(f"{r['intersection_id']} {r['approach']} {r['movement']}" for r in uncounted[:5])
+        missing.append(f"{len(uncounted)} of {len(network.movement_table)} movements have no counts "
+                       f"({sample}{' ...' if len(uncounted) > 5 else ''}); they get no demand")
+    return missing
