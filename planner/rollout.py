@@ -42,6 +42,7 @@ class RolloutResult:
     policy_identity: dict
     messages_delivered: int = 0
     fallback_reasons: dict[str, int] = field(default_factory=dict)
+    cache_hits: int = 0               # decisions answered from the policy's decision cache
 
 
 class _SignalController:
@@ -120,7 +121,7 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
                         "period": period, "time_s": now, "intersection_id": o.intersection_id,
                         "phase": d.phase, "fallback": d.fallback, "fallback_reason": d.fallback_reason,
                         "reasoning": d.reasoning, "prompt_sha256": d.prompt_sha256,
-                        "output_tokens": d.output_tokens, "observation": o.to_dict(),
+                        "output_tokens": d.output_tokens, "cached": d.cached, "observation": o.to_dict(),
                         "messages_in": [{"from": m.sender, "text": m.text} for m in inbox],
                         "messages_out": [{"to": m.recipient, "text": m.text} for m in d.messages_out],
                         "policy": identity,
@@ -134,7 +135,8 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
         green_s={i: dict(c.green_s) for i, c in ctrl.items()}, decisions=decisions,
         fallbacks=fallbacks, att_s=metrics.network.mean_travel_time_s,
         awt_s=metrics.network.mean_waiting_s, metrics=metrics, policy_identity=identity,
-        messages_delivered=delivered, fallback_reasons=reasons)
+        messages_delivered=delivered, fallback_reasons=reasons,
+        cache_hits=sum(1 for d in decisions if d["cached"]))
 
 
 def _legal(d: Decision, obs) -> Decision:
@@ -143,7 +145,7 @@ def _legal(d: Decision, obs) -> Decision:
         return d
     return Decision(max_pressure_phase(obs), fallback=True, reasoning=d.reasoning,
                     prompt_sha256=d.prompt_sha256, output_tokens=d.output_tokens,
-                    fallback_reason="illegal phase from policy")
+                    fallback_reason="illegal phase from policy", cached=d.cached)
 
 
 def decisions_sha256(result: RolloutResult) -> str:

@@ -50,8 +50,14 @@ def reasoning_section(view: RunView) -> dict[str, Any]:
         periods.append({"period": period, "decisions": len(rows), "fallbacks": sum(1 for r in rows if r.get("fallback")),
                         "phases": ", ".join(f"{p} {n}" for p, n in phases.most_common())})
     fb_by_int = Counter(str(d.get("intersection_id")) for d in fallbacks)
+    fb_reasons = Counter(str(d.get("fallback_reason") or "unusable answer") for d in fallbacks)
+    asked = [d for d in decisions if d.get("prompt_sha256")]   # model decisions; rule policies have no prompt
+    hits = sum(1 for d in asked if d.get("cached"))
     return {"available": True, "total": len(decisions), "fallbacks": len(fallbacks),
             "fallback_share": f"{100 * len(fallbacks) / len(decisions):.1f} %",
+            "fallback_reasons": fb_reasons.most_common(),
+            "model_decisions": len(asked), "cache_hits": hits,
+            "cache_share": f"{100 * hits / len(asked):.1f} %" if asked else "",
             "fallback_by_intersection": sorted(fb_by_int.items()), "periods": periods,
             "torn": view.missing.get(rf.DECISIONS + ":torn"),
             "examples": [{"period": d.get("period"), "time": _clock(d.get("time_s")),

@@ -20,6 +20,7 @@ class Decision:
     messages_out: list[Message] = field(default_factory=list)
     output_tokens: int = 0
     fallback_reason: str = ""
+    cached: bool = False              # the answer came from the decision cache, not a new generation
 
 
 class Policy(Protocol):

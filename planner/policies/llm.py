@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+from collections import OrderedDict
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Protocol, Sequence
@@ -102,15 +103,83 @@ def weights_sha256(path: Path) -> str:
     return _SHA_CACHE[key]
 
 
+class DecisionCache:
+    """Generations by prompt hash: under greedy decoding an identical prompt gives the identical answer,
+    so it is generated once (the least recently used entries go first when it is full)."""
+
+    def __init__(self, max_entries: int = 20_000):
+        self.max_entries = max_entries
+        self._gens: OrderedDict[str, Generation] = OrderedDict()
+        self.hits = 0
+        self.lookups = 0
+
+    def get(self, key: str) -> Generation | None:
+        self.lookups += 1
+        gen = self._gens.get(key)
+        if gen is not None:
+            self.hits += 1
+            self._gens.move_to_end(key)
+        return gen
+
+    def put(self, key: str, gen: Generation) -> None:
+        self._gens[key] = gen
+        self._gens.move_to_end(key)
+        while len(self._gens) > self.max_entries:
+            self._gens.popitem(last=False)
+
+    def stats(self) -> dict:
+        return {"lookups": self.lookups, "hits": self.hits,
+                "hit_rate": round(self.hits / self.lookups, 4) if self.lookups else 0.0}
+
+
+def is_greedy(sampling: dict | Sampling | None) -> bool:
+    """Greedy decoding (temperature 0) is deterministic, the condition for caching answers."""
+    if isinstance(sampling, Sampling):
+        return sampling.temperature == 0
+    return bool(sampling) and float(sampling.get("temperature", 1.0)) == 0.0
+
+
 class LLMPolicy:
     """The Traffic-R1 control policy with any model behind any backend."""
 
     name = "llm"
 
-    def __init__(self, generator: Generator, allow_messages: bool = True):
+    def __init__(self, generator: Generator, allow_messages: bool = True, cache: bool = True):
         self.generator = generator
         self.allow_messages = allow_messages
         self._identity = generator.identity()
+        # Sampled answers differ by design; only greedy ones are cached.
+        self.cache = DecisionCache() if cache and is_greedy(self._identity.get("sampling")) else None
+
+    def cache_stats(self) -> dict:
+        """Lookups, hits and hit rate of the decision cache (all zero when it is off)."""
+        return {"enabled": self.cache is not None,
+                **(self.cache.stats() if self.cache else {"lookups": 0, "hits": 0, "hit_rate": 0.0})}
+
+    def _generate(self, prompts: Sequence[Prompt]) -> tuple[list[Generation], list[bool]]:
+        """One generation per prompt; cached prompts and repeats within the batch are not generated again."""
+        if self.cache is None:
+            return list(self.generator.generate(prompts)), [False] * len(prompts)
+        found = [self.cache.get(p.sha256) for p in prompts]
+        todo: dict[str, Prompt] = {}
+        for p, g in zip(prompts, found):
+            if g is None and p.sha256 not in todo:
+                todo[p.sha256] = p
+        fresh = dict(zip(todo, self.generator.generate(list(todo.values())))) if todo else {}
+        for key, gen in fresh.items():
+            self.cache.put(key, gen)
+        gens, cached, seen = [], [], set()
+        for p, g in zip(prompts, found):
+            if g is not None:
+                gens.append(g)
+                cached.append(True)
+            else:
+                gens.append(fresh[p.sha256])
+                cached.append(p.sha256 in seen)      # a repeat within the batch reused the first
+                if p.sha256 in seen:
+                    self.cache.hits += 1
+                seen.add(p.sha256)
+        return gens, cached
 
     def identity(self) -> dict:
         return self._identity
@@ -125,18 +194,18 @@ class LLMPolicy:
         if not observations:
             return []
         prompts = self.prompts(observations, messages)
-        gens = self.generator.generate(prompts)
+        gens, cached = self._generate(prompts)
         out = []
-        for obs, prompt, gen in zip(observations, prompts, gens):
+        for obs, prompt, gen, hit in zip(observations, prompts, gens, cached):
             parsed = parse_answer(gen.text, obs.intersection_id, prompt.recipients, obs.time_s)
             if parsed.phase is None:
                 reason = parsed.error if gen.finish_reason != "length" else f"{parsed.error} (token budget reached)"
                 out.append(Decision(max_pressure_phase(obs), fallback=True, reasoning=parsed.reasoning,
                                     prompt_sha256=prompt.sha256, output_tokens=gen.output_tokens,
-                                    fallback_reason=reason))
+                                    fallback_reason=reason, cached=hit))
             else:
                 out.append(Decision(parsed.phase, reasoning=parsed.reasoning, prompt_sha256=prompt.sha256,
-                                    messages_out=parsed.messages, output_tokens=gen.output_tokens))
+                                    messages_out=parsed.messages, output_tokens=gen.output_tokens, cached=hit))
         return out
 
 

@@ -83,7 +83,8 @@ class _Canned:
 
 def test_llm_policy_falls_back_to_max_pressure_and_says_why():
     obs = [paper_observation(), paper_observation()]
-    d = LLMPolicy(_Canned(["<think>ok</think>\\boxed{NLSL}", "I cannot decide."])).decide(obs, [[], []])
+    # two identical prompts with different canned answers: the decision cache is off to see both
+    d = LLMPolicy(_Canned(["<think>ok</think>\\boxed{NLSL}", "I cannot decide."]), cache=False).decide(obs, [[], []])
     assert (d[0].phase, d[0].fallback) == ("NLSL", False)
     assert (d[1].phase, d[1].fallback) == ("ETWT", True)      # ETWT has the largest pressure
     assert "no \\boxed" in d[1].fallback_reason
