@@ -54,11 +54,11 @@ def prepare(district_dir: str | None, out: str, intersection: str, text: str | N
             observation: str | None, backend: str | None, model: str | None,
             server: str = "http://127.0.0.1:8000/v1", timeout_s: float = 60.0,
             max_new_tokens: int = 512) -> IncidentRequest:
-    """Validate the operator's input: district, intersection, text, time, snapshot file, backend name."""
+    """Validate the operator's input: text, district, intersection, time, snapshot file, backend name."""
+    clean = clean_incident_text(text)        # first: it needs neither the network nor SUMO
     district = load_district(district_dir)
     network = load_network(district.network_file)
     check_intersection(network, intersection)
-    clean = clean_incident_text(text)
     at_s = parse_at(at, district.timezone)
     if observation is not None and not Path(observation).is_file():
         raise UserError(f"{observation}: observation file not found")
@@ -127,6 +127,7 @@ def record(req: IncidentRequest, at_s: int, state: dict, decision: IncidentDecis
     rec = decision_record(district=district.name, intersection_id=req.intersection_id, text=req.text,
                           at_s=at_s, state=state, decision=decision, check=result, created_utc=created_utc,
                           seconds=seconds)
+    rec.update(incident_card.confirm_window(utc_now(), district.planning.incident_confirm_within_min))
     return incident_card.write_record(Path(req.out), district.name, rec), rec
 
 

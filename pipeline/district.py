@@ -35,6 +35,10 @@ class PlanningSettings:
     policy: str = "max-pressure"
     backend: str | None = None
     model: str | None = None
+    server: str | None = None             # OpenAI-compatible server of the openai backend (…/v1)
+    max_new_tokens: int = 512             # the LLM's answer budget per decision
+    rollout_minutes: int = 60             # minutes of each period's design hour the policy drives
+    incident_confirm_within_min: int = 10  # an incident action not confirmed by then is stale, refused
     seeds: tuple[int, ...] = (1,)
     delay_margin: float = 0.05            # the plan must beat the incumbent's delay by this share
     period_boundaries: tuple[str, ...] = ()  # engineer-set "HH:MM" boundaries; empty: from forecast

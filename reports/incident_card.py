@@ -16,6 +16,7 @@ incident is final: it is confirmed or dismissed once.
 
 from __future__ import annotations
 
+import datetime as dt
 import json
 import os
 import re
@@ -33,6 +34,7 @@ RECORD = "decision.json"
 CARD = "card.html"
 OVERRIDE = "override.json"
 KIND = "incident"
+DEFAULT_CONFIRM_WITHIN_MIN = 10   # traffic moves on: an action proposed longer ago describes a past state
 OperatorDecision = Literal["confirmed", "dismissed"]
 _ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,120}$")
 
@@ -74,6 +76,32 @@ def write_record(runs_root: Path, district: str, record: dict[str, Any]) -> Path
     return final
 
 
+def confirm_window(proposed_utc: str, within_min: int = DEFAULT_CONFIRM_WITHIN_MIN) -> dict[str, Any]:
+    """When the proposal was written and until when it may be confirmed."""
+    proposed = _utc(proposed_utc)
+    return {"proposed_utc": proposed_utc, "confirm_within_min": within_min,
+            "confirm_by_utc": (proposed + dt.timedelta(minutes=within_min)).isoformat().replace("+00:00", "Z")}
+
+
+def _utc(stamp: str) -> dt.datetime:
+    return dt.datetime.fromisoformat(stamp.replace("Z", "+00:00"))
+
+
+def check_not_stale(record: dict[str, Any], now_utc: str) -> None:
+    """A confirmation after the record's window is refused: the state it was decided on has passed."""
+    proposed = record.get("proposed_utc") or record.get("created_utc")
+    if not proposed:
+        return
+    within = int(record.get("confirm_within_min") or DEFAULT_CONFIRM_WITHIN_MIN)
+    deadline = _utc(record.get("confirm_by_utc") or confirm_window(proposed, within)["confirm_by_utc"])
+    now = _utc(now_utc)
+    if now > deadline:
+        age = int((now - _utc(proposed)).total_seconds() // 60)
+        raise UserError(f"incident {record.get('incident_id')} was proposed {age} min ago ({proposed}); it is stale "
+                        f"after {within} min ([planning] incident_confirm_within_min): propose it again with "
+                        "signalplan incident, or dismiss it")
+
+
 def find_incident(runs_root: Path, incident_id: str) -> tuple[Path, dict[str, Any]]:
     """The record folder of an incident id under any district of the runs root, and its record."""
     if not _ID.match(incident_id or ""):
@@ -112,6 +140,8 @@ def decide_incident_record(runs_root: Path, incident_id: str, decision: Operator
         if prior is not None:
             raise UserError(f"incident {incident_id} was already {prior.get('decision')} by {prior.get('operator')} "
                             f"at {prior.get('time')}; a decision on an incident is final")
+        if decision == "confirmed":
+            check_not_stale(record, utc_now())
         action = record.get("action", {})
         entry = {"kind": KIND, "incident_id": incident_id, "district": record.get("district"),
                  "intersection_id": record.get("intersection_id"), "decision": decision,

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import argparse
 
-from reports import incident_card
-
 
 def register(sub: argparse._SubParsersAction) -> None:
     for name, verb in (("confirm", "confirmed"), ("dismiss", "dismissed")):
@@ -25,6 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _decide(args: argparse.Namespace) -> int:
+    from reports import incident_card    # here, not at import: building the parser stays fast
     rec = incident_card.decide_incident_record(args.out, args.incident_id, args.decision, args.operator, args.note)
     print(f"{rec['decision']}: incident {rec['incident_id']} ({rec['phase']} for {rec['hold_s']} s at "
           f"{rec['intersection_id']}) by {rec['operator']} at {rec['time']}")

@@ -29,7 +29,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--observation", metavar="FILE",
                    help="observation snapshot JSON (per intersection, approach and movement: queued and three "
                         "segment counts; see planner/incident/snapshot.py); default: simulate the district")
-    p.add_argument("--backend", help="max-pressure, transformers, vllm or openai (default: the district's policy)")
+    p.add_argument("--backend", help="rules, max-pressure, transformers, vllm or openai (default: the district's "
+                                     "LLM, else rules: the incident's category from the text, with the observation)")
     p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
     p.add_argument("--server", default="http://127.0.0.1:8000/v1", help="OpenAI-compatible server (openai backend)")
     p.add_argument("--timeout", type=float, default=60.0, help="seconds to wait for the LLM server (default 60)")
@@ -39,6 +40,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from planner.incident.text import clean_incident_text
+    clean_incident_text(args.text)      # a bad text is refused before Prefect, SUMO or a model load
     from flows.incident import prepare, run_incident
     req = prepare(args.district, args.out, args.intersection, args.text, args.at, args.observation, args.backend,
                   args.model, args.server, args.timeout, args.max_new_tokens)
@@ -54,6 +57,10 @@ def run(args: argparse.Namespace) -> int:
           f"({a['phase_label']}) for {a['hold_s']} s  [{who}{', fallback: ' + a['fallback_reason'] if a['fallback'] else ''}]")
     if a["reasoning"]:
         print(f"  reasoning: {a['reasoning'][:300]}")
+    rule = rec.get("rule") or {}
+    if rule and not rule.get("decided_by_rules"):
+        verdict = "agree" if rule["agrees"] else "DISAGREE: check before confirming"
+        print(f"  rules: {rule['phase']} ({rule.get('category') or 'no incident category'}); model and rules {verdict}")
     for m in a["messages_out"]:
         print(f"  message to {m['to']}: {m['text'][:120]}")
     for n in rec["neighbours"]:

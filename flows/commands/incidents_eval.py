@@ -16,7 +16,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "optional \"observation\"} (see data/incidents/).")
     p.add_argument("--set", required=True, type=Path, dest="set_file", metavar="FILE", help="incident set (.jsonl)")
     p.add_argument("--district", metavar="DIR", help="district whose configured policy is the default")
-    p.add_argument("--backend", help="max-pressure, transformers, vllm or openai (default: max-pressure)")
+    p.add_argument("--backend", help="rules, max-pressure, transformers, vllm or openai (default: rules, the "
+                                     "incident categories of the text with the observation; max-pressure ignores the text)")
     p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
     p.add_argument("--server", default="http://127.0.0.1:8000/v1")
     p.add_argument("--timeout", type=float, default=60.0)
@@ -31,7 +32,7 @@ def run(args: argparse.Namespace) -> int:
     from planner.incident.policy import incident_policy
     examples = load_examples(args.set_file)
     district = load_district(args.district)
-    policy = incident_policy(district, args.backend or "max-pressure", args.model, args.server, args.timeout,
+    policy = incident_policy(district, args.backend or "rules", args.model, args.server, args.timeout,
                              args.max_new_tokens)
     t0 = time.perf_counter()
     res = evaluate_set(policy, examples)
@@ -48,8 +49,12 @@ def run(args: argparse.Namespace) -> int:
     print(f"{args.set_file.name}: {res['n']} incidents, policy {ident.get('model') or ident.get('policy')} "
           f"({ident.get('backend')}): EAA {res['eaa']:.1%}, {res['fallbacks']} unusable answers "
           f"(max-pressure chose), {res['seconds']:.1f} s")
+    if "rule_agreement" in res:
+        print(f"  the rule policy agrees on {res['rule_agreement']:.0%} of the incidents (EAA of the rules "
+              f"alone {res['rule_eaa']:.1%})")
     for r in res["rows"]:
         mark = "ok " if r["correct"] else "-- "
+        cat = f"[{r['category'] or 'no category'}]"
         print(f"  {mark}{r['id']:<8} {r['phase']}{'*' if r['fallback'] else ' '} accepted {'/'.join(r['accepted']):<10} "
-              f"{r['text'][:70]}")
+              f"{cat:<20} {r['text'][:70]}")
     return 0

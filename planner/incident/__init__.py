@@ -2,8 +2,10 @@
 
 The steps, each a plain function the incident flow calls as a task, one module each:
 
-1. `text.clean_incident_text`: the operator's text is bounded (MAX_TEXT_CHARS), free of control
-   characters and of instructions to the model; anything else is refused with a clear message.
+1. `text.clean_incident_text`: the operator's text is bounded (MAX_TEXT_CHARS), valid UTF-8, free of
+   control characters and of instructions to the model; anything else is refused with a clear message.
+   `rules.read_incident` reads its category (blocked lane, congestion, emergency vehicle, pedestrians,
+   procession) and the road that implies serving; `rules.IncidentRulePolicy` decides on it with no model.
 2. Current state: `snapshot.load_snapshot` reads an observation snapshot (the shape a sensor feed
    sends, see `snapshot`), or `state.simulated_state` runs the district in SUMO under its active
    plan on the day's demand from WARMUP_S before the incident time and observes every signal then.
@@ -17,28 +19,30 @@ The steps, each a plain function the incident flow calls as a task, one module e
    accepted actions.
 
 `policy.incident_policy` picks the deciding policy; `record.decision_record` is what the operator
-confirms or dismisses. The names below are re-exported so `from planner.incident import X` keeps working.
+confirms or dismisses. The names below are re-exported so `from planner.incident import X` keeps working;
+they load on first use, so that checking an operator's text (`text`) does not wait for SUMO or pandas.
 """
 
-from planner.incident.check import PHASE_APPROACHES, SAMPLE_S, check_action
-from planner.incident.decision import (
-    MAX_HOLD_S, SATURATION_HEADWAY_S, START_UP_LOST_S, AgentDecision, IncidentDecision, decide_incident,
-    hold_seconds, relay_messages)
-from planner.incident.examples import DEFAULT_EVAL_OBSERVATION, IncidentExample, evaluate_set, load_examples
-from planner.incident.policy import INCIDENT_BACKENDS, incident_policy
-from planner.incident.record import PHASE_LABELS, decision_record, incident_id
-from planner.incident.snapshot import load_snapshot, observation_from_entry
-from planner.incident.state import (
-    CHECK_S, WARMUP_S, active_plan_file, current_phase, incident_demand, latest_nightly_routes, simulated_state)
-from planner.incident.text import (
-    MAX_TEXT_CHARS, affected_approaches, check_intersection, clean_incident_text, hhmm, parse_at)
+from importlib import import_module
 
-__all__ = [
-    "AgentDecision", "CHECK_S", "DEFAULT_EVAL_OBSERVATION", "INCIDENT_BACKENDS", "IncidentDecision",
-    "IncidentExample", "MAX_HOLD_S", "MAX_TEXT_CHARS", "PHASE_APPROACHES", "PHASE_LABELS", "SAMPLE_S",
-    "SATURATION_HEADWAY_S", "START_UP_LOST_S", "WARMUP_S", "active_plan_file", "affected_approaches",
-    "check_action", "check_intersection", "clean_incident_text", "current_phase", "decide_incident",
-    "decision_record", "evaluate_set", "hold_seconds", "hhmm", "incident_demand", "incident_id",
-    "incident_policy", "latest_nightly_routes", "load_examples", "load_snapshot", "observation_from_entry",
-    "parse_at", "relay_messages", "simulated_state",
-]
+_WHERE = {
+    "check": ("PHASE_APPROACHES", "SAMPLE_S", "check_action"),
+    "decision": ("MAX_HOLD_S", "SATURATION_HEADWAY_S", "START_UP_LOST_S", "AgentDecision", "IncidentDecision",
+                 "decide_incident", "hold_seconds", "relay_messages"),
+    "examples": ("DEFAULT_EVAL_OBSERVATION", "IncidentExample", "evaluate_set", "load_examples"),
+    "policy": ("INCIDENT_BACKENDS", "incident_policy"),
+    "record": ("PHASE_LABELS", "decision_record", "incident_id"),
+    "rules": ("IncidentReading", "IncidentRulePolicy", "read_incident", "rule_decision"),
+    "snapshot": ("load_snapshot", "observation_from_entry"),
+    "state": ("CHECK_S", "WARMUP_S", "active_plan_file", "current_phase", "incident_demand", "latest_nightly_routes",
+              "simulated_state"),
+    "text": ("MAX_TEXT_CHARS", "affected_approaches", "check_intersection", "clean_incident_text", "hhmm", "parse_at"),
+}
+_MODULE_OF = {name: mod for mod, names in _WHERE.items() for name in names}
+__all__ = sorted(_MODULE_OF)
+
+
+def __getattr__(name: str):
+    if name not in _MODULE_OF:
+        raise AttributeError(f"module 'planner.incident' has no attribute {name!r}")
+    return getattr(import_module(f"planner.incident.{_MODULE_OF[name]}"), name)

@@ -6,6 +6,8 @@ from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 from pipeline.network import PHASES, Network
+from planner.incident.rules import IncidentReading, rule_decision
+from planner.incident.text import hhmm
 from planner.messaging import MAX_MESSAGE_CHARS, Message, MessageBoard
 from planner.observation import Observation
 from planner.policies.base import Decision, Policy
@@ -43,6 +45,8 @@ class IncidentDecision:
     neighbours: list[AgentDecision]
     not_observed: list[str]            # neighbours that got the message but have no observation
     policy: dict
+    rule: dict = field(default_factory=dict)   # what the rule policy reads and chooses, beside the policy's
+    model_messages: list[dict] = field(default_factory=list)   # written by the model, not forwarded
 
 
 def hold_seconds(obs: Observation, phase: str) -> int:
@@ -68,13 +72,15 @@ def _agent(obs: Observation, d: Decision, half: int, inbox: Sequence[Message], o
                          [{"to": m.recipient, "text": m.text} for m in out], obs.to_dict())
 
 
-def relay_messages(sender: str, recipients: Sequence[str], text: str, phase: str, hold_s: int,
+def relay_messages(sender: str, recipients: Sequence[str], reading: IncidentReading, phase: str, hold_s: int,
                    time_s: float) -> list[Message]:
-    """What the reported intersection tells its neighbours when the policy wrote no message itself."""
-    body = f"Incident here: {text}"
-    tail = f" I hold {phase} for {hold_s} s."
-    body = body[:MAX_MESSAGE_CHARS - len(tail) - 1].rstrip() + ("…" if len(body) > MAX_MESSAGE_CHARS - len(tail) - 1 else "")
-    return [Message(sender, r, body + tail, time_s) for r in recipients]
+    """What the reported intersection tells its neighbours, built from structured fields only (category,
+    approaches, phase, hold): the operator's text is never forwarded, so nothing in it reaches another prompt."""
+    where = f" on the {'/'.join(reading.approaches)} approach" + ("es" if len(reading.approaches) > 1 else "") \
+        if reading.approaches else ""
+    what = reading.category or "incident"
+    body = f"Incident at {sender}: {what}{where}. {sender} holds {phase} for {hold_s} s from {hhmm(time_s)}."
+    return [Message(sender, r, body[:MAX_MESSAGE_CHARS], time_s) for r in recipients]
 
 
 def decide_incident(policy: Policy, network: Network, observations: dict[str, Observation],
@@ -85,7 +91,8 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
     obs = replace(observations[intersection_id], incident=text, neighbours=recipients)
     d = _legal(policy.decide([obs], [[]])[0], obs)
     hold = hold_seconds(obs, d.phase)
-    sent = list(d.messages_out) or relay_messages(intersection_id, recipients, text, d.phase, hold, obs.time_s)
+    rule, reading = rule_decision(obs)
+    sent = relay_messages(intersection_id, recipients, reading, d.phase, hold, obs.time_s)
     board.post(sent)
     action = _agent(obs, d, 1, [], sent)
     ids = [n for n in recipients if n in observations]
@@ -96,5 +103,8 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
         for o, inbox, nd in zip(neigh_obs, inboxes, policy.decide(neigh_obs, inboxes)):
             nd = _legal(nd, o)
             neighbours.append(_agent(o, nd, 2, inbox, nd.messages_out))
+    rule_view = {"phase": rule.phase, "reasoning": rule.reasoning, **reading.to_dict(),
+                 "agrees": rule.phase == d.phase, "decided_by_rules": policy.identity().get("policy") == "rules"}
     return IncidentDecision(action, neighbours, [n for n in recipients if n not in observations],
-                            policy.identity())
+                            policy.identity(), rule_view,
+                            [{"to": m.recipient, "text": m.text} for m in d.messages_out])

@@ -10,6 +10,7 @@ from typing import Any, Sequence
 from pipeline.errors import UserError
 from pipeline.network import PHASES
 from planner.incident.decision import _legal
+from planner.incident.rules import rule_decision
 from planner.incident.snapshot import observation_from_entry
 from planner.incident.text import clean_incident_text
 from planner.policies.base import Policy
@@ -67,11 +68,29 @@ def evaluate_set(policy: Policy, examples: Sequence[IncidentExample]) -> dict[st
     obs = [replace(observation_from_entry(f"X{k}", e.observation, 0.0, f"incident {e.id}"), incident=e.text)
            for k, e in enumerate(examples)]
     decisions = [_legal(d, o) for d, o in zip(policy.decide(obs, [[] for _ in obs]), obs)]
+    rules = [rule_decision(o) for o in obs]
     rows = [{"id": e.id, "text": e.text, "accepted": list(e.accepted), "phase": d.phase,
              "correct": d.phase in e.accepted, "fallback": d.fallback, "fallback_reason": d.fallback_reason,
-             "output_tokens": d.output_tokens} for e, d in zip(examples, decisions)]
+             "output_tokens": d.output_tokens, "category": reading.category, "rule_phase": rule.phase,
+             "reasoning": d.reasoning}
+            for e, d, (rule, reading) in zip(examples, decisions, rules)]
     usable = [r for r in rows if not r["fallback"]]
-    return {"n": len(rows), "eaa": round(sum(r["correct"] for r in rows) / len(rows), 3),
-            "fallbacks": len(rows) - len(usable),
-            "eaa_usable_answers": round(sum(r["correct"] for r in usable) / len(usable), 3) if usable else None,
-            "policy": policy.identity(), "rows": rows}
+    out = {"n": len(rows), "eaa": round(sum(r["correct"] for r in rows) / len(rows), 3),
+           "fallbacks": len(rows) - len(usable),
+           "eaa_usable_answers": round(sum(r["correct"] for r in usable) / len(usable), 3) if usable else None,
+           "policy": policy.identity(), "rows": rows,
+           "by_category": _by_category(rows)}
+    if policy.identity().get("policy") != "rules":     # how the rule policy would have answered, side by side
+        out["rule_agreement"] = round(sum(r["phase"] == r["rule_phase"] for r in rows) / len(rows), 3)
+        out["rule_eaa"] = round(sum(r["rule_phase"] in r["accepted"] for r in rows) / len(rows), 3)
+    return out
+
+
+def _by_category(rows: Sequence[dict]) -> dict[str, dict]:
+    """Items and correct answers per incident category the text was read as: where the misses are."""
+    out: dict[str, dict] = {}
+    for r in rows:
+        c = out.setdefault(r["category"] or "none", {"n": 0, "correct": 0})
+        c["n"] += 1
+        c["correct"] += int(r["correct"])
+    return dict(sorted(out.items()))

@@ -35,4 +35,5 @@ def decision_record(*, district: str, intersection_id: str, text: str, at_s: int
             "state": state,
             "action": action, "neighbours": [asdict(n) for n in decision.neighbours],
             "neighbours_not_observed": decision.not_observed, "check": check, "policy": decision.policy,
+            "rule": decision.rule, "model_messages": decision.model_messages,
             "status": "awaiting operator", "seconds": seconds}

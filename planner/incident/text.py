@@ -6,11 +6,19 @@ import datetime as dt
 import re
 import unicodedata
 
+from typing import TYPE_CHECKING
+
 from pipeline.errors import UserError
-from pipeline.network import APPROACHES, PHASES, Network
-from planner.observation import observer_for
+
+if TYPE_CHECKING:
+    from pipeline.network import Network
+
+# The network model loads SUMO's tools (a second or more): the text is checked without it.
+APPROACHES = ("N", "E", "S", "W")
+PHASE_NAMES = ("NTST", "NLSL", "ETWT", "ELWL")
 
 MAX_TEXT_CHARS = 2000            # a dispatcher's report fits; a pasted document does not
+_UNDECODABLE = re.compile(r"[\ud800-\udfff]")
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u200b-\u200f\u202a-\u202e\u2066-\u2069\ufeff]")
 # Phrases that address the model rather than describe the street: refused, never forwarded.
 _INSTRUCTION = re.compile(
@@ -34,7 +42,14 @@ def clean_incident_text(text: str | None) -> str:
     if text is None or not str(text).strip():
         raise UserError("the incident text is empty: describe what happened, e.g. --text \"a crash blocks "
                         "the eastbound through lane\"")
-    text = unicodedata.normalize("NFC", str(text))
+    text = str(text)
+    bad_byte = _UNDECODABLE.search(text)
+    if bad_byte:   # bytes that were not UTF-8 reach Python as lone surrogates (surrogateescape)
+        code = ord(bad_byte.group())
+        byte = f"byte 0x{code - 0xDC00:02X}" if 0xDC80 <= code <= 0xDCFF else f"U+{code:04X}"
+        raise UserError(f"the incident text is not valid UTF-8 ({byte} at position {bad_byte.start()}); "
+                        "send plain UTF-8 text")
+    text = unicodedata.normalize("NFC", text)
     if len(text) > MAX_TEXT_CHARS:
         raise UserError(f"the incident text is {len(text)} characters; at most {MAX_TEXT_CHARS} are accepted "
                         "(describe the incident, not the whole log)")
@@ -46,7 +61,7 @@ def clean_incident_text(text: str | None) -> str:
     if hit:
         raise UserError(f"the incident text reads as an instruction to the model ({hit.group().strip()[:40]!r}); "
                         "describe the incident only: the answer is always one of "
-                        f"{', '.join(PHASES)}, chosen from the traffic")
+                        f"{', '.join(PHASE_NAMES)}, chosen from the traffic")
     return " ".join(text.split())      # line breaks and tabs become single spaces
 
 
@@ -80,4 +95,5 @@ def hhmm(seconds: float) -> str:
 def check_intersection(network: Network, intersection_id: str) -> None:
     """The reported intersection must be a signal the planner controls (UserError otherwise)."""
     if intersection_id not in network.intersections:
+        from planner.observation import observer_for
         observer_for(network, intersection_id)    # raises the network's own clear message
