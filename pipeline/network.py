@@ -92,6 +92,12 @@ class Network:
     skipped: dict[str, str]  # tls id -> why the product cannot plan it
 
     @cached_property
+    def signals(self) -> dict:
+        """Every signal of the network, of any shape, on its incumbent's phase groups (`pipeline.signals`)."""
+        from pipeline.signals import read_signals
+        return read_signals(self.path)
+
+    @cached_property
     def movement_table(self) -> list[dict]:
         """Every (intersection, approach, movement) with its from/to edges: the Counts keys."""
         rows = []

@@ -46,21 +46,20 @@ def design_vehicles(routes: Path, begin_s: int, end_s: int, out: Path) -> Path:
     routeSampler writes `flow`s with a `number`; SUMO spaces their departures evenly, and so
     does this expansion.
     """
+    from pipeline.sumo.user_demand import departures as departures_of
     departures: list[tuple[float, str]] = []
+    named: dict[str, str] = {}
     for _, el in ET.iterparse(routes):
+        if el.tag == "route" and el.get("id") and el.get("edges"):
+            named[el.get("id")] = el.get("edges")   # a route defined once and named by its vehicles
         if el.tag not in ("vehicle", "flow"):
             continue
         route = el.find("route")
-        if route is None or not route.get("edges"):
+        edges = route.get("edges") if route is not None else named.get(el.get("route", ""))
+        if not edges:
             el.clear()
             continue
-        edges = route.get("edges")
-        if el.tag == "vehicle":
-            times = [float(el.get("depart", 0))]
-        else:
-            b, e, n = float(el.get("begin", 0)), float(el.get("end", 0)), int(el.get("number", 0))
-            times = [b + k * (e - b) / n for k in range(n)] if n else []
-        departures += [(t, edges) for t in times if begin_s <= t < end_s]
+        departures += [(t, edges) for t in departures_of(el) if begin_s <= t < end_s]
         el.clear()
     departures.sort()
     root = ET.Element("routes")

@@ -1,10 +1,12 @@
-"""`signalplan plan`: plan any SUMO network's four-leg signals for the span of the given demand.
+"""`signalplan plan`: plan every signal of any SUMO network for the span of the given demand.
 
-Demand is a route file or a Counts parquet file; the incumbent is the network's own programs.
-Plans are chosen as the nightly chooses them (`planner.choose`: candidates screened per period
-on its design hour, the best composed and refined in SUMO), every candidate and the composed
-plan are validated over the whole span, and the best measured is written as JSON and as a SUMO
-additional file. Junctions the planner cannot handle keep their programs and are reported.
+Demand is route files (vehicles, trips, flows; routed with duarouter where they need it), a
+`.sumocfg` given with `--config`, or a Counts parquet file; the incumbent is the network's own
+programs. A network of plain four-leg crosses is planned as the nightly plans (`planner.choose`);
+any other network is planned on each signal's own phases (`planner.keep_or_change`): Webster,
+Webster + tlsCoordinator and a SUMO search from them, validated with the incumbent on the same
+demand and seeds, and never worse than the best of them. The result is written as JSON and as a
+SUMO additional file; when nothing beats the street, it says "keep the current plan" and why.
 """
 
 from __future__ import annotations
@@ -36,14 +38,20 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Plan fixed time-of-day programs for the four-leg signals of a SUMO "
                                    "network over the span of the given demand, validate against the "
                                    "network's own programs, and write plan JSON and a SUMO additional.")
-    p.add_argument("--net", required=True, metavar="NET.net.xml", help="SUMO network")
-    demand = p.add_mutually_exclusive_group(required=True)
-    demand.add_argument("--routes", metavar="R.rou.xml", help="SUMO routes (vehicles or flows)")
+    p.add_argument("--net", metavar="NET.net.xml", help="SUMO network (default: the --config scenario's)")
+    demand = p.add_mutually_exclusive_group()
+    demand.add_argument("--routes", metavar="R.rou.xml[,R2...]",
+                        help="SUMO demand: vehicles, trips or flows (trips are routed with duarouter)")
     demand.add_argument("--counts", metavar="FILE", help="Counts parquet (a file or a dataset folder)")
-    p.add_argument("--config", metavar="district.toml", help="[signal] and [planning] settings to use")
+    p.add_argument("--config", metavar="X.sumocfg|district.toml",
+                   help="a SUMO scenario (its net, routes and additional files) or [signal]/[planning] settings")
+    p.add_argument("--settings", metavar="district.toml", help="[signal] and [planning] settings to use")
     p.add_argument("--out", metavar="DIR", default="plan-out", help="output folder (default: ./plan-out)")
     p.add_argument("--budget", type=int, metavar="RUNS", help="SUMO runs for refinement "
                                                               "(default: [planning] refine_budget_runs)")
+    p.add_argument("--four-phase", action="store_true",
+                   help="plan on the product's four phases as the nightly does (plain four-leg crosses only; "
+                        "default: each signal on its incumbent's own phases)")
     p.add_argument("--json", action="store_true", help="print a one-line JSON summary")
     p.set_defaults(func=run)
 
@@ -65,27 +73,41 @@ class Outcome:
 def run(args: argparse.Namespace) -> int:
     from pipeline.network import load_network
     t0 = time.perf_counter()
-    network = load_network(Path(args.net))
-    if not network.intersections:
-        raise UserError(f"{args.net}: no signal the planner can handle: " +
-                        "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
-    district = _district(network, Path(args.config) if args.config else None, Path(args.out))
+    scenario, settings = _config_files(args)
+    net_path = Path(args.net) if args.net else scenario.net if scenario else None
+    if net_path is None:
+        raise UserError("plan: no network; expected --net NET.net.xml or --config X.sumocfg")
+    if not (args.routes or args.counts or scenario):
+        raise UserError("plan: no demand; expected --routes, --counts or --config X.sumocfg")
+    network = load_network(net_path)
+    check_programs(network.path)
+    district = _district(network, settings, Path(args.out))
     from planner.constraints import check_settings
     check_settings(district.signal)
     for inter in network.intersections.values():
         check_settings(district.signal, inter)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    if args.routes:
-        routes = Path(args.routes)
-        if not routes.is_file():
-            raise UserError(f"--routes {routes}: file not found")
-        day = dt.date(2000, 1, 1)
-        demand = counts_from_routes(routes, network, day, district.timezone)
-    else:
+    if args.counts:
+        args.four_phase = True   # counts are keyed by four-leg approaches and turns
+        if network.skipped:
+            raise UserError(f"--counts {args.counts}: counts are keyed by four-leg approaches, and "
+                            f"{net_path.name} has other signals ({next(iter(network.skipped))}); expected --routes")
         demand, day, routes = _routes_from_counts(Path(args.counts), network, district, out)
+    else:
+        from pipeline.sumo.user_demand import routed_demand
+        files = ([Path(r) for r in args.routes.split(",")] if args.routes else list(scenario.routes))
+        extra = list(scenario.additional) if scenario else []
+        routes = routed_demand(network.path, files, extra, out / "routed.rou.xml")
+        day = dt.date(2000, 1, 1)
+        demand = counts_from_routes(routes, network, day, district.timezone, by_signal=not args.four_phase)
     if demand.empty:
         raise UserError("the demand crosses none of the network's signals")
+    if args.four_phase and network.skipped:
+        tls, why = next(iter(sorted(network.skipped.items())))
+        raise UserError(f"--four-phase: {tls} is not a plain four-leg cross ({why}); plan it without --four-phase")
+    if not args.four_phase:
+        return _report_any(network, district, demand, day, routes, out, args, t0)
     outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget)
     findings = [f"{tls}: kept its current program ({why})" for tls, why in sorted(network.skipped.items())]
     plan = outcome.plans[outcome.chosen]
@@ -104,16 +126,83 @@ def run(args: argparse.Namespace) -> int:
     (out / "screening.json").write_text(json.dumps({"per_period": c.per_period, "reasons": c.reasons,
                                                     "network": c.screening, "refinements": c.refinements},
                                                    indent=1, default=str))
-    if args.json:
-        print(json.dumps(summary))
-    else:
-        for line in [*findings, *outcome.reasons]:
-            print(line)
-        print(f"verdict: {summary['verdict']}")
-        for r in summary["reasons"]:
-            print(f"  - {r}")
-        print(f"plan: {summary['plan']}\nsumo: {summary['sumo']}")
+    _print(summary, [*findings, *outcome.reasons], args.json)
     return 0
+
+
+def _print(summary: dict, lines: list[str], as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(summary))
+        return
+    for line in lines:
+        print(line)
+    print(f"verdict: {summary['verdict']}")
+    for r in summary["reasons"]:
+        print(f"  - {r}")
+    print(f"plan: {summary['plan']}\nsumo: {summary['sumo']}")
+
+
+def _config_files(args: argparse.Namespace):
+    """The SUMO scenario and the settings file named by --config / --settings."""
+    from pipeline.sumo.user_demand import read_sumocfg
+    scenario, settings = None, Path(args.settings) if args.settings else None
+    if args.config and args.config.endswith(".sumocfg"):
+        scenario = read_sumocfg(Path(args.config))
+    elif args.config:
+        settings = Path(args.config)
+    return scenario, settings
+
+
+def check_programs(net: Path) -> None:
+    """Refuse a network whose signal programs SUMO itself rejects, with SUMO's own reason."""
+    from pipeline.sumo import run_binary
+    try:
+        run_binary("sumo", ["-n", str(net), "-e", "1", "--no-step-log", "--no-warnings"])
+    except RuntimeError as exc:
+        lines = [ln for ln in str(exc).splitlines() if "Error" in ln] or str(exc).splitlines()
+        raise UserError(f"{net}: SUMO rejects the network ({lines[0].split(': ', 1)[-1].strip()})") from exc
+
+
+def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, out: Path,
+                args: argparse.Namespace, t0: float) -> int:
+    """Plan a network on its incumbent's phases and write what the four-phase path writes."""
+    from pipeline.sumo.programs import plan_to_additional
+    decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget)
+    plan = decision.plans[decision.chosen]
+    plan.write(out / "plan.json")
+    plan_to_additional(plan, network, out / "plan.add.xml")
+    findings = [n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n]
+    summary = {"chosen": decision.chosen, "plan_id": plan.plan_id, "verdict": decision.verdict["verdict"],
+               "reasons": decision.verdict["reasons"], "notes": decision.verdict["notes"],
+               "selection": decision.reasons, "findings": findings,
+               "plan": str(out / "plan.json"), "sumo": str(out / "plan.add.xml"),
+               "wall_s": round(time.perf_counter() - t0, 1)}
+    (out / "validation.json").write_text(json.dumps({"network": decision.network_rows,
+                                                     "approaches": decision.approach_rows}, indent=1))
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    (out / "screening.json").write_text(json.dumps({"trials": decision.search.trials,
+                                                    "kept": decision.search.kept}, indent=1))
+    _print(summary, [*findings, *decision.reasons], args.json)
+    return 0
+
+
+def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
+                     budget_runs: int | None = None, map_fn=None, span_s: tuple[int, int] | None = None):
+    """Every signal planned on its incumbent's phases; the never-worse choice (`planner.keep_or_change`)."""
+    from planner.keep_or_change import decide
+    begin, end = span_s or demand_span(demand, day, district.timezone)
+    periods = span_periods(demand, day, district.timezone, begin, end)
+    frozen = {}
+    import sumolib
+    net = sumolib.net.readNet(str(network.path), withPrograms=True)
+    for sid, sig in network.signals.items():
+        conflicts = sig.conflicts(net)
+        if conflicts:
+            frozen[sid] = f"its current program has a conflict: {conflicts[0]}"
+    budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
+    window = (begin, min(end + CLEARANCE_S, 86400 + CLEARANCE_S))
+    return decide(network, district, demand, day, periods, routes, window, work, budget_runs=budget,
+                  frozen=frozen, map_fn=map_fn)
 
 
 def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
@@ -162,10 +251,19 @@ def span_periods(demand: pd.DataFrame, day: dt.date, timezone: str, begin_s: int
     return list(zip(hhmm[:-1], hhmm[1:]))
 
 
-def counts_from_routes(routes: Path, network, day: dt.date, timezone: str) -> pd.DataFrame:
-    """Movement counts per 15 minutes implied by a route file (by departure time): a P50 stand-in."""
-    key = {(r["from_edge"], r["to_edge"]): (r["intersection_id"], r["approach"], r["movement"])
-           for r in network.movement_table}
+def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_signal: bool = False
+                       ) -> pd.DataFrame:
+    """Movement counts per 15 minutes implied by a route file (by departure time): a P50 stand-in.
+
+    With `by_signal` a movement is (signal, incoming edge, outgoing edge) of any signal, not a
+    four-leg approach and turn."""
+    from pipeline.sumo.user_demand import departures
+    if by_signal:
+        key = {(lk.from_edge, lk.to_edge): (sig.id, lk.from_edge, lk.to_edge)
+               for sig in network.signals.values() for lk in sig.links if not lk.crossing_m}
+    else:
+        key = {(r["from_edge"], r["to_edge"]): (r["intersection_id"], r["approach"], r["movement"])
+               for r in network.movement_table}
     named: dict[str, str] = {}
     counts: dict[tuple, float] = defaultdict(float)
     try:
@@ -176,11 +274,7 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str) -> pd
                 continue
             inner = el.find("route")
             edges = (inner.get("edges") if inner is not None else named.get(el.get("route", ""), "")).split()
-            if el.tag == "vehicle":
-                departs = [float(el.get("depart", 0))]
-            else:
-                b, e, n = float(el.get("begin", 0)), float(el.get("end", 3600)), int(float(el.get("number", 0)))
-                departs = [b + k * (e - b) / n for k in range(n)]
+            departs = departures(el)
             for a, b2 in zip(edges, edges[1:]):
                 if (a, b2) in key:
                     for dep in departs:
@@ -192,16 +286,14 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str) -> pd
     rows = [{"intersection_id": i, "approach": a, "movement": m, "interval_s": INTERVAL_S,
              "interval_start": mid + pd.Timedelta(seconds=k * INTERVAL_S), "count": c, "p50": c}
             for (i, a, m, k), c in counts.items() if 0 <= k < 96]
-    return _dense(pd.DataFrame(rows), network)
+    return _dense(pd.DataFrame(rows), sorted(set(key.values())))
 
 
-def _dense(df: pd.DataFrame, network) -> pd.DataFrame:
+def _dense(df: pd.DataFrame, keys: list[tuple]) -> pd.DataFrame:
     """Every movement in every interval of the span (zeros where nothing was counted)."""
     if df.empty:
         return df
-    idx = pd.MultiIndex.from_product(
-        [sorted({(r["intersection_id"], r["approach"], r["movement"]) for r in network.movement_table}),
-         sorted(df["interval_start"].unique())], names=["key", "interval_start"])
+    idx = pd.MultiIndex.from_product([keys, sorted(df["interval_start"].unique())], names=["key", "interval_start"])
     df = df.assign(key=list(zip(df.intersection_id, df.approach, df.movement)))
     full = df.groupby(["key", "interval_start"])[["count", "p50"]].sum().reindex(idx, fill_value=0).reset_index()
     full[["intersection_id", "approach", "movement"]] = pd.DataFrame(full["key"].tolist(), index=full.index)

@@ -10,8 +10,9 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from pipeline.errors import UserError
-from pipeline.network import Network
+from pipeline.network import PHASES, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
+from pipeline.signals import Signal
 
 
 def program_id(plan_name: str, period: PeriodProgram) -> str:
@@ -24,9 +25,15 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
     root.set("plan_id", plan.plan_id)
     for ip in plan.intersections:
         inter = network.intersections.get(ip.intersection_id)
-        if inter is None:
-            raise UserError(f"plan {plan.plan_id}: intersection {ip.intersection_id!r} is not a "
-                            f"signal of {network.path.name}")
+        if inter is None or not _four_phase(ip):
+            sig = network.signals.get(ip.intersection_id)
+            if sig is None:
+                raise UserError(f"plan {plan.plan_id}: intersection {ip.intersection_id!r} is not a "
+                                f"signal of {network.path.name}")
+            for period in ip.periods:
+                _write_on_groups(root, sig, period, program_id(plan.name, period))
+            _write_waut(root, plan, ip, sig.id)
+            continue
         for period in ip.periods:
             tl = ET.SubElement(root, "tlLogic", id=inter.tls_id, type="static",
                                programID=program_id(plan.name, period), offset=str(period.offset_s))
@@ -42,16 +49,44 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
                     ET.SubElement(tl, "phase", duration=str(ph.all_red_s), state=inter.red_state(),
                                   name=f"{ph.name}:r")
             ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
-        if len(ip.periods) > 1:
-            waut = ET.SubElement(root, "WAUT", id=f"waut_{inter.tls_id}", refTime="0",
-                                 startProg=program_id(plan.name, ip.periods[0]))
-            for period in ip.periods:
-                ET.SubElement(waut, "wautSwitch", time=str(minutes(period.start) * 60),
-                              to=program_id(plan.name, period))
-            ET.SubElement(root, "wautJunction", wautID=f"waut_{inter.tls_id}", junctionID=inter.tls_id)
+        _write_waut(root, plan, ip, inter.tls_id)
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return out
+
+
+def _four_phase(ip: IntersectionPlan) -> bool:
+    """Whether a junction's plan is on the product's four phases (else on the incumbent's groups)."""
+    return all(ph.name in (*PHASES, "PED") for period in ip.periods for ph in period.phases)
+
+
+def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str) -> None:
+    if len(ip.periods) > 1:
+        waut = ET.SubElement(root, "WAUT", id=f"waut_{tls_id}", refTime="0",
+                             startProg=program_id(plan.name, ip.periods[0]))
+        for period in ip.periods:
+            ET.SubElement(waut, "wautSwitch", time=str(minutes(period.start) * 60),
+                          to=program_id(plan.name, period))
+        ET.SubElement(root, "wautJunction", wautID=f"waut_{tls_id}", junctionID=tls_id)
+
+
+def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_id: str) -> None:
+    """One period on the incumbent's phase groups: each green with its own states, then the
+    incumbent's change interval as it is (`P0`, `P0:y`, `P0:r`, `P0:r2`...)."""
+    tl = ET.SubElement(root, "tlLogic", id=sig.id, type="static", programID=prog_id, offset=str(period.offset_s))
+    for ph in period.phases:
+        g = sig.group(ph.name)
+        if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
+            raise ValueError(f"{sig.id} {ph.name}: change interval {ph.yellow_s}+{ph.all_red_s} s differs "
+                             f"from the incumbent's {g.yellow_s}+{g.all_red_s} s")
+        ET.SubElement(tl, "phase", duration=str(ph.green_s), state=g.green_state, name=ph.name)
+        seen: dict[str, int] = {}
+        for state, dur in g.change:
+            kind = "y" if "y" in state.lower() else "r"
+            seen[kind] = seen.get(kind, 0) + 1
+            suffix = kind if seen[kind] == 1 else f"{kind}{seen[kind]}"
+            ET.SubElement(tl, "phase", duration=str(dur), state=state, name=f"{ph.name}:{suffix}")
+    ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
 
 
 def additional_to_periods(path: Path, network: Network) -> dict[str, list[PeriodProgram]]:
@@ -60,7 +95,8 @@ def additional_to_periods(path: Path, network: Network) -> dict[str, list[Period
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as exc:
         raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
-    by_tls = {i.tls_id: i.id for i in network.intersections.values()}
+    by_tls = {s: s for s in network.signals}
+    by_tls.update({i.tls_id: i.id for i in network.intersections.values()})
     out: dict[str, list[PeriodProgram]] = {}
     for tl in root.iter("tlLogic"):
         iid = by_tls.get(tl.get("id"))
@@ -75,10 +111,12 @@ def additional_to_periods(path: Path, network: Network) -> dict[str, list[Period
             base, _, part = name.partition(":")
             if not part:
                 phases.append(PhaseTiming(base, dur, 0, 0))
-            elif part == "y":
-                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, dur, phases[-1].all_red_s)
-            elif part == "r":
-                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, phases[-1].yellow_s, dur)
+            elif part.startswith("y"):
+                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, phases[-1].yellow_s + dur,
+                                         phases[-1].all_red_s)
+            elif part.startswith("r"):
+                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, phases[-1].yellow_s,
+                                         phases[-1].all_red_s + dur)
         if not phases or any(not p.name for p in phases):
             raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')} has unnamed "
                             "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")

@@ -78,6 +78,9 @@ class Simulation:
         self._lanes = {
             (i.id, app): [f"{e}_{k}" for e in chain for k in range(_lanes_of(network, e))]
             for i in network.intersections.values() for app, chain in i.approach_chains.items()}
+        for sig in _beyond_four_phase(network):  # a road into any other signal is an approach too
+            for edge, chain in sig.incoming.items():
+                self._lanes[(sig.id, edge)] = [f"{e}_{k}" for e in chain for k in range(_lanes_of(network, e))]
 
     # -- lifecycle ---------------------------------------------------------------------------
     def __enter__(self) -> "Simulation":
@@ -161,7 +164,23 @@ class Simulation:
                 out.append(ApproachMetrics(inter.id, app, round(delay, 2), level_of_service(delay),
                                            round(self._queue_sum.get((inter.id, app), 0.0) / n, 2),
                                            self._queue_max.get((inter.id, app), 0.0), vehicles))
+        for sig in _beyond_four_phase(self.network):
+            for edge, chain in sorted(sig.incoming.items()):
+                total = sum(loss.get(e, (0.0, 0))[0] for e in chain)
+                vehicles = loss.get(chain[0], (0.0, 0))[1]
+                delay = total / vehicles if vehicles else 0.0
+                out.append(ApproachMetrics(sig.id, edge, round(delay, 2), level_of_service(delay),
+                                           round(self._queue_sum.get((sig.id, edge), 0.0) / n, 2),
+                                           self._queue_max.get((sig.id, edge), 0.0), vehicles))
         return out
+
+
+def _beyond_four_phase(network: Network) -> list:
+    """Signals the four-phase reading does not cover (none on a network of plain four-leg crosses)."""
+    if not network.skipped:
+        return []
+    covered = {i.tls_id for i in network.intersections.values()}
+    return [s for s in network.signals.values() if s.id not in covered]
 
 
 _LANE_COUNTS: dict[str, dict[str, int]] = {}

@@ -32,28 +32,37 @@ def grid3(tmp_path_factory) -> tuple[Path, Path]:
     return net, routes
 
 
-def test_plan_command_plans_four_leg_signals_and_keeps_the_rest(grid3, tmp_path, capsys):
+@pytest.mark.slow
+def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, capsys):
     net, routes = grid3
     out = tmp_path / "out"
     assert main(["plan", "--net", str(net), "--routes", str(routes), "--out", str(out), "--budget", "3",
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     network = load_network(net)
-    assert "A1" in network.skipped and len(network.intersections) == 8
-    assert any(f.startswith("A1: kept its current program") for f in summary["findings"])
+    assert "A1" in network.skipped   # a three-leg junction: planned too, on its incumbent's phases
     plan = Plan.read(out / "plan.json")
     assert plan.plan_id == summary["plan_id"] and plan.name == summary["chosen"]
-    assert {ip.intersection_id for ip in plan.intersections} == set(network.intersections)
+    assert {ip.intersection_id for ip in plan.intersections} == set(network.signals)
     from pipeline.district import SignalSettings
-    for ip in plan.intersections:
-        for prog in ip.periods:
-            assert violations(prog, network.intersections[ip.intersection_id], SignalSettings()) == []
-    assert set(additional_to_periods(out / "plan.add.xml", network)) == set(network.intersections)
-    assert "A1" not in (out / "plan.add.xml").read_text()
-    assert summary["verdict"] in ("recommended", "not recommended")
-    assert summary["verdict"] == "recommended" or summary["reasons"]
+    from planner.retiming import violations as limits
+    if plan.name != "incumbent":
+        for ip in plan.intersections:
+            for prog in ip.periods:
+                assert limits(prog, network.signals[ip.intersection_id], SignalSettings()) == []
+    assert set(additional_to_periods(out / "plan.add.xml", network)) == set(network.signals)
     rows = json.loads((out / "validation.json").read_text())["network"]
-    assert {"incumbent", "webster", "webster+offsets"} <= {r["variant"] for r in rows}
+    delay = {}
+    for r in rows:
+        delay.setdefault(r["variant"], []).append(r["mean_delay_s"])
+    assert {"incumbent", "webster", "webster+tlsCoordinator", "candidate"} <= set(delay)
+    mean = {v: sum(x) / len(x) for v, x in delay.items()}
+    # never worse than the street or the tools on the same demand and seeds (within the queue guard)
+    assert summary["verdict"] in ("recommended", "keep the current plan") and summary["reasons"]
+    if summary["verdict"] == "recommended":
+        assert mean[summary["chosen"]] <= mean["incumbent"]
+    else:
+        assert summary["chosen"] == "incumbent"
 
 
 @pytest.mark.parametrize("settings, named", [
@@ -74,3 +83,33 @@ def test_plan_command_refuses_impossible_settings(grid3, tmp_path, capsys, setti
 def test_plan_command_rejects_a_missing_route_file(grid3, tmp_path, capsys):
     code = main(["plan", "--net", str(grid3[0]), "--routes", str(tmp_path / "nope.rou.xml")])
     assert code == 2 and "not found" in capsys.readouterr().err
+
+
+def test_plan_command_rejects_routes_naming_a_missing_edge(grid3, tmp_path, capsys):
+    bad = tmp_path / "bad.rou.xml"
+    bad.write_text('<routes><vehicle id="v1" depart="0"><route edges="A0A1 nowhere"/></vehicle></routes>')
+    code = main(["plan", "--net", str(grid3[0]), "--routes", str(bad), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2 and "vehicle v1" in err and "'nowhere'" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_plan_command_rejects_a_sumocfg_naming_a_missing_file(grid3, tmp_path, capsys):
+    cfg = tmp_path / "x.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{grid3[0]}"/>'
+                   '<route-files value="missing.rou.xml"/></input></configuration>')
+    code = main(["plan", "--config", str(cfg), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2 and "missing.rou.xml" in err and "does not exist" in err and "Traceback" not in err
+
+
+def test_plan_command_rejects_a_program_sumo_rejects(grid3, tmp_path, capsys):
+    text = grid3[0].read_text()
+    start = text.index('<phase duration="')
+    state_at = text.index('state="', start) + len('state="')
+    broken = tmp_path / "broken.net.xml"
+    broken.write_text(text[:state_at] + "G" + text[state_at:])   # one state character too many
+    code = main(["plan", "--net", str(broken), "--routes", str(grid3[1]), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2 and "SUMO rejects the network" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1

@@ -1,0 +1,154 @@
+"""Plan quality on public SUMO scenarios: the product's plan against the street and SUMO's tools.
+
+For every scenario folder (a `.sumocfg` with its net and routes) `signalplan plan`'s planning runs
+on the scenario's own demand, then the incumbent, Webster (`tlsCycleAdaptation.py`), Webster +
+`tlsCoordinator.py`, the product's recommended plan and adaptive max-pressure on the incumbent's
+phases (a reference, not a plan) are simulated on the same demand and seeds. Printed per network:
+mean time loss, travel time, max queue, teleports, and whether the goals hold (plan <= 0.95 x the
+best of the three tools, <= 1.05 x max-pressure). Rows are appended to `--table` as they finish.
+
+    .venv/bin/python benchmarks/plan_quality_networks.py /work/shared/data/networks --budget 12
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+from statistics import mean
+
+from flows.commands.plan import CLEARANCE_S, counts_from_routes, demand_span, plan_any_network
+from pipeline.network import load_network
+from pipeline.sumo.user_demand import read_sumocfg, routed_demand
+
+REFERENCE = "max-pressure"
+DECISION_S = 5
+
+
+def max_pressure(job: tuple) -> dict:
+    """Adaptive max-pressure over each signal's incumbent phases, one run in this process."""
+    import libsumo
+
+    from pipeline.district import SignalSettings
+    from pipeline.sumo.simulation import Simulation
+    from planner.retiming import min_greens
+    net, routes, begin, end, seed = job
+    network = load_network(Path(net))
+    signals = network.signals
+    mins = {s: min_greens(sig, SignalSettings()) for s, sig in signals.items()}
+    state = {s: {"group": 0, "since": begin, "change": []} for s in signals}
+    sim = Simulation(network, Path(routes), [], begin, end, seed)
+    with sim:
+        while sim.time_s < end:
+            t = sim.time_s
+            for s, sig in signals.items():
+                st = state[s]
+                if st["change"]:            # inside the change interval towards the next group
+                    phase_state, until = st["change"][0]
+                    if t >= until:
+                        st["change"].pop(0)
+                        if not st["change"]:
+                            libsumo.trafficlight.setRedYellowGreenState(s, sig.groups[st["group"]].green_state)
+                            st["since"] = t
+                        else:
+                            libsumo.trafficlight.setRedYellowGreenState(s, st["change"][0][0])
+                    continue
+                g = sig.groups[st["group"]]
+                if t == begin:
+                    libsumo.trafficlight.setRedYellowGreenState(s, g.green_state)
+                if t - st["since"] < mins[s][g.name] or int(t - begin) % DECISION_S:
+                    continue
+                best = max(range(len(sig.groups)), key=lambda k: _pressure(sig, sig.groups[k].green_state))
+                if best != st["group"] and _pressure(sig, sig.groups[best].green_state) > _pressure(sig, g.green_state):
+                    at, change = t, []
+                    for cs, d in g.change:
+                        at += d
+                        change.append((cs, at))
+                    st["group"] = best
+                    if change:
+                        st["change"] = change
+                        libsumo.trafficlight.setRedYellowGreenState(s, change[0][0])
+                    else:
+                        libsumo.trafficlight.setRedYellowGreenState(s, sig.groups[best].green_state)
+                        st["since"] = t
+            sim.step()
+        res = sim.result()
+    return {"variant": REFERENCE, "seed": seed, **res.network.__dict__}
+
+
+def _pressure(sig, green_state: str) -> float:
+    import libsumo
+    total = 0.0
+    for lk in sig.links:
+        if lk.crossing_m or green_state[lk.index] not in "Gg":
+            continue
+        out_lanes = libsumo.edge.getLaneNumber(lk.to_edge) or 1
+        total += libsumo.lane.getLastStepVehicleNumber(lk.from_lane) - libsumo.edge.getLastStepVehicleNumber(lk.to_edge) / out_lanes
+    return total
+
+
+def bench(folder: Path, work: Path, budget: int, seeds: tuple[int, ...]) -> dict:
+    from dataclasses import replace
+
+    from flows.commands.plan import _district
+    from planner.selection import parallel_map
+    cfg = read_sumocfg(next(folder.glob("*.sumocfg")))
+    network = load_network(cfg.net)
+    routes = routed_demand(network.path, list(cfg.routes), list(cfg.additional), work / "routed.rou.xml")
+    district = _district(network, None, work)
+    district = replace(district, planning=replace(district.planning, seeds=seeds))
+    import datetime as dt
+    day = dt.date(2000, 1, 1)
+    demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
+    t0 = time.process_time()
+    decision = plan_any_network(network, district, demand, day, routes, work, budget_runs=budget)
+    begin, end = demand_span(demand, day, district.timezone)
+    window = (begin, end + CLEARANCE_S)
+    mp = parallel_map(max_pressure, [(str(network.path), str(routes), *window, s) for s in seeds])
+    rows = decision.network_rows + mp
+    table = {}
+    for v in sorted({r["variant"] for r in rows}):
+        mine = [r for r in rows if r["variant"] == v]
+        table[v] = {k: round(mean(r[k] for r in mine), 2) for k in
+                    ("mean_delay_s", "mean_travel_time_s", "queue_max_veh", "teleports")}
+    plan = decision.chosen
+    table["plan"] = dict(table[plan], source=plan)
+    tools = min(table[v]["mean_delay_s"] for v in ("incumbent", "webster", "webster+tlsCoordinator") if v in table)
+    return {"network": folder.name, "signals": len(network.signals), "verdict": decision.verdict["verdict"],
+            "table": table, "plan_vs_tools": round(table["plan"]["mean_delay_s"] / tools, 3),
+            "plan_vs_max_pressure": round(table["plan"]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3),
+            "cpu_s_main": round(time.process_time() - t0, 1)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("networks", type=Path, help="folder of scenario folders, each with a .sumocfg")
+    ap.add_argument("--budget", type=int, default=12, help="design-hour search runs per network")
+    ap.add_argument("--seeds", default="1,2,3")
+    ap.add_argument("--only", help="comma-separated scenario names")
+    ap.add_argument("--work", type=Path, default=Path("/tmp/signalplan-bench-networks"))
+    ap.add_argument("--table", type=Path, default=Path("/tmp/signalplan-bench-networks/table.jsonl"))
+    args = ap.parse_args(argv)
+    seeds = tuple(int(s) for s in args.seeds.split(","))
+    folders = sorted(p for p in args.networks.iterdir() if p.is_dir() and any(p.glob("*.sumocfg")))
+    if args.only:
+        order = args.only.split(",")
+        folders = sorted((f for f in folders if f.name in order), key=lambda f: order.index(f.name))
+    args.table.parent.mkdir(parents=True, exist_ok=True)
+    for folder in folders:
+        r = bench(folder, args.work / folder.name, args.budget, seeds)
+        with args.table.open("a") as fh:
+            fh.write(json.dumps(r) + "\n")
+        print(f"\n{r['network']} ({r['signals']} signals): {r['verdict']}; plan = {r['table']['plan']['source']}")
+        print(f"{'variant':24s} {'time loss':>9s} {'travel':>8s} {'max q':>6s} {'telep':>6s}")
+        for v, m in r["table"].items():
+            print(f"{v:24s} {m['mean_delay_s']:9.1f} {m['mean_travel_time_s']:8.1f} {m['queue_max_veh']:6.0f} "
+                  f"{m['teleports']:6.1f}")
+        print(f"plan / best tool {r['plan_vs_tools']:.3f} (goal <= 0.95); plan / max-pressure "
+              f"{r['plan_vs_max_pressure']:.3f} (goal <= 1.05)", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

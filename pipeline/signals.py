@@ -1,0 +1,180 @@
+"""Every signal of a SUMO network as its incumbent program runs it: any shape, any phase sequence.
+
+A *signal* is one `tlLogic` (a junction or a joined cluster of junctions) with every link it
+controls: U-turns, shared lanes and pedestrian crossings included. Its incumbent program is read
+as *phase groups*: one green phase (a phase with no yellow) followed by the change interval that
+ends it (its yellow and red-only phases). Plans on the incumbent's own phases keep each group's
+states and its change interval and change only green durations, cycle and offset.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sumolib
+
+from pipeline.network import _chain_back
+
+
+@dataclass(frozen=True)
+class SignalLink:
+    """One controlled link: a lane-to-lane connection (or a pedestrian crossing) of the signal."""
+
+    index: int
+    from_edge: str
+    to_edge: str
+    from_lane: str
+    to_lane: str
+    direction: str             # SUMO's turn direction: s, l, r, t, L, R (or "" for a crossing)
+    crossing_m: float = 0.0    # length of the crosswalk when the link is a pedestrian crossing
+
+
+@dataclass(frozen=True)
+class PhaseGroup:
+    """One green phase of the incumbent and the change interval that follows it."""
+
+    name: str                             # "P0", "P1", ... in the incumbent's order
+    green_state: str
+    green_s: int
+    change: tuple[tuple[str, int], ...]   # (state, seconds) of the yellow and red-only phases after it
+
+    @property
+    def yellow_s(self) -> int:
+        return sum(d for s, d in self.change if "y" in s.lower())
+
+    @property
+    def all_red_s(self) -> int:
+        return sum(d for s, d in self.change if "y" not in s.lower())
+
+
+@dataclass
+class Signal:
+    """A signal with its links, incoming roads and incumbent phase groups."""
+
+    id: str
+    nodes: tuple[str, ...]
+    x: float
+    y: float
+    links: list[SignalLink]
+    groups: tuple[PhaseGroup, ...]
+    offset_s: int
+    incoming: dict[str, list[str]] = field(default_factory=dict)  # incoming edge -> edges back to the last junction
+
+    @property
+    def n_links(self) -> int:
+        return len(self.links)
+
+    @property
+    def cycle_s(self) -> int:
+        return sum(g.green_s + g.yellow_s + g.all_red_s for g in self.groups)
+
+    def group(self, name: str) -> PhaseGroup:
+        for g in self.groups:
+            if g.name == name:
+                return g
+        raise KeyError(f"{self.id}: no phase {name!r}; the incumbent has "
+                       + ", ".join(g.name for g in self.groups))
+
+    def crossing_time_m(self, group: PhaseGroup) -> float:
+        """Longest crosswalk the group gives a green: what its pedestrian minimum must clear."""
+        return max((lk.crossing_m for lk in self.links
+                    if lk.crossing_m and lk.index < len(group.green_state)
+                    and group.green_state[lk.index] in "Gg"), default=0.0)
+
+    def conflicts(self, net: sumolib.net.Net) -> list[str]:
+        """Pairs of links the incumbent gives priority green together although their paths cross
+        and neither yields to the other: a program no plan should be built on."""
+        out = []
+        by_index = {lk.index: lk for lk in self.links}
+        conns = _connections(net, self.id)
+        for g in self.groups:
+            major = [i for i, c in enumerate(g.green_state) if c == "G" and i in conns and not by_index[i].crossing_m]
+            for a_pos, a in enumerate(major):
+                for b in major[a_pos + 1:]:
+                    ca, cb = conns[a], conns[b]
+                    node = ca.getFrom().getToNode() if hasattr(ca, "getFrom") else None
+                    if node is None or node is not cb.getFrom().getToNode():
+                        continue
+                    ia, ib = node.getLinkIndex(ca), node.getLinkIndex(cb)
+                    if ia < 0 or ib < 0 or not node.areFoes(ia, ib):
+                        continue
+                    if not (node.forbids(ca, cb) or node.forbids(cb, ca)):
+                        out.append(f"phase {g.name} gives links {a} and {b} priority green across each other")
+        return out
+
+
+def _connections(net: sumolib.net.Net, tls_id: str) -> dict[int, sumolib.net.connection.Connection]:
+    """Link index -> the sumolib connection it controls (vehicle links only)."""
+    out = {}
+    for in_lane, out_lane, idx in net.getTLSSecure(tls_id).getConnections():
+        for c in in_lane.getOutgoing():
+            if c.getToLane() == out_lane:
+                out[idx] = c
+    return out
+
+
+def read_signals(path: Path) -> dict[str, Signal]:
+    """Every traffic light of a network with its incumbent program as phase groups."""
+    net = sumolib.net.readNet(str(path), withPrograms=True, withPedestrianConnections=True)
+    return {tls.getID(): signal_of(net, tls) for tls in net.getTrafficLights()}
+
+
+def signal_of(net: sumolib.net.Net, tls) -> Signal:
+    links: dict[int, SignalLink] = {}
+    nodes: dict[str, tuple[float, float]] = {}
+    incoming: dict[str, list[str]] = {}
+    for in_lane, out_lane, idx in tls.getConnections():
+        in_edge, out_edge = in_lane.getEdge(), out_lane.getEdge()
+        if "crossing" in (in_edge.getFunction(), out_edge.getFunction()):   # walking area -> crosswalk
+            walk = out_lane if out_edge.getFunction() == "crossing" else in_lane
+            links.setdefault(idx, SignalLink(idx, in_edge.getID(), out_edge.getID(), in_lane.getID(),
+                                             out_lane.getID(), "", crossing_m=max(0.1, round(walk.getLength(), 1))))
+            continue
+        direction = next((c.getDirection() for c in in_lane.getOutgoing() if c.getToLane() == out_lane), "")
+        links.setdefault(idx, SignalLink(idx, in_edge.getID(), out_edge.getID(), in_lane.getID(), out_lane.getID(),
+                                             direction))
+        node = in_edge.getToNode()
+        nodes[node.getID()] = node.getCoord()
+        if in_edge.getID() not in incoming:
+            incoming[in_edge.getID()] = _chain_back(in_edge)
+    program = next(iter(tls.getPrograms().values()))
+    groups, offset = phase_groups([(ph.state, int(round(float(ph.duration)))) for ph in program.getPhases()],
+                                  int(round(float(program._offset))) if hasattr(program, "_offset") else 0)
+    xs = [c[0] for c in nodes.values()] or [0.0]
+    ys = [c[1] for c in nodes.values()] or [0.0]
+    return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),
+                  links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming)
+
+
+def is_green(state: str) -> bool:
+    """A phase that serves traffic: some green and no yellow."""
+    return "y" not in state.lower() and any(c in "Gg" for c in state)
+
+
+def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0) -> tuple[tuple[PhaseGroup, ...], int]:
+    """The incumbent's (state, seconds) phases as groups, and the offset of the first group's green.
+
+    A program that opens with its change interval is rotated so that a group starts the cycle; the
+    offset moves with it, so the program runs exactly as before.
+    """
+    first = next((k for k, (s, _) in enumerate(phases) if is_green(s)), None)
+    if first is None:   # no phase ever green: one group that keeps the program as it is
+        return (PhaseGroup("P0", phases[0][0], phases[0][1], tuple(phases[1:])),), offset_s
+    lead = sum(d for _, d in phases[:first])
+    rotated = phases[first:] + phases[:first]
+    groups: list[PhaseGroup] = []
+    for state, dur in rotated:
+        if is_green(state):
+            groups.append(PhaseGroup(f"P{len(groups)}", state, dur, ()))
+        else:
+            g = groups[-1]
+            groups[-1] = PhaseGroup(g.name, g.green_state, g.green_s, (*g.change, (state, dur)))
+    # SUMO's offset shifts the program start; starting `lead` seconds later into the cycle
+    return tuple(groups), offset_s - lead if lead else offset_s
+
+
+def crossing_seconds(crossing_m: float, walk_s: int, speed_mps: float) -> int:
+    """Walk interval plus clearance over one crosswalk."""
+    return walk_s + math.ceil(crossing_m / speed_mps) if crossing_m else 0

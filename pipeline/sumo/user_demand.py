@@ -1,0 +1,133 @@
+"""Demand as users have it: route files with vehicles, trips and flows, or a SUMO `.sumocfg`.
+
+Every edge a file names is checked against the network first, so a wrong edge is one line that
+names the file and the vehicle. Trips and flows given by origin and destination are routed with
+duarouter, as SUMO would route them; the result is one route file with embedded routes that every
+simulation, `tlsCycleAdaptation.py` and `tlsCoordinator.py` read alike.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sumolib
+
+from pipeline.errors import UserError
+from pipeline.sumo import run_binary
+
+_DEMAND_TAGS = ("vehicle", "trip", "flow")
+
+
+@dataclass(frozen=True)
+class SumoConfig:
+    """What a `.sumocfg` names: the network, its demand and additional files, and its time span."""
+
+    net: Path
+    routes: tuple[Path, ...]
+    additional: tuple[Path, ...] = field(default=())
+    begin_s: int | None = None
+    end_s: int | None = None
+
+
+def read_sumocfg(path: Path) -> SumoConfig:
+    """The files of a SUMO configuration, each checked to exist (relative paths from its folder)."""
+    if not path.is_file():
+        raise UserError(f"--config {path}: file not found")
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise UserError(f"--config {path}: not a readable SUMO configuration ({exc})") from exc
+
+    def values(tag: str) -> list[Path]:
+        el = root.find(f".//{tag}")
+        if el is None or not el.get("value"):
+            return []
+        files = [path.parent / v.strip() for v in el.get("value").split(",") if v.strip()]
+        for f in files:
+            if not f.is_file():
+                raise UserError(f"--config {path}: <{tag}> names {f.name}, which does not exist "
+                                f"(looked in {f.parent})")
+        return files
+
+    nets = values("net-file")
+    if not nets:
+        raise UserError(f"--config {path}: no <net-file>; expected the network the scenario runs on")
+    routes = values("route-files")
+    if not routes:
+        raise UserError(f"--config {path}: no <route-files>; expected the scenario's demand")
+
+    def time(tag: str) -> int | None:
+        el = root.find(f".//{tag}")
+        return int(float(el.get("value"))) if el is not None and el.get("value") else None
+
+    return SumoConfig(nets[0], tuple(routes), tuple(values("additional-files")), time("begin"), time("end"))
+
+
+def check_edges(route_file: Path, net: sumolib.net.Net, net_name: str) -> bool:
+    """Refuse a route file naming an edge the network lacks; True when some demand needs routing."""
+    needs_routing = False
+    try:
+        for _, el in ET.iterparse(route_file):
+            if el.tag == "route" and el.get("id") and el.get("edges"):   # a named route of its own
+                _known(el.get("edges").split(), net, route_file, f"route {el.get('id')}", net_name)
+            elif el.tag in _DEMAND_TAGS:
+                inner = el.find("route")
+                edges = [el.get(k) for k in ("from", "to") if el.get(k)] + (el.get("via") or "").split()
+                edges += (inner.get("edges") or "").split() if inner is not None else []
+                _known(edges, net, route_file, f"{el.tag} {el.get('id')}", net_name)
+                if inner is None and not el.get("route") and (el.get("from") or el.get("to")):
+                    needs_routing = True
+                el.clear()
+    except ET.ParseError as exc:
+        raise UserError(f"{route_file}: not a readable SUMO route file ({exc})") from exc
+    return needs_routing
+
+
+def _known(edges: list[str], net: sumolib.net.Net, route_file: Path, what: str, net_name: str) -> None:
+    for e in edges:
+        if not net.hasEdge(e):
+            raise UserError(f"{route_file}: {what} names edge {e!r}, which {net_name} does not have")
+
+
+def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path], out: Path) -> Path:
+    """One route file with every vehicle routed: the given file when it already is one, else
+    duarouter's routes for all of them (trips and flows by origin and destination included)."""
+    for f in route_files:
+        if not f.is_file():
+            raise UserError(f"--routes {f}: file not found")
+    net = sumolib.net.readNet(str(net_path))
+    needs = [check_edges(f, net, net_path.name) for f in route_files]
+    if len(route_files) == 1 and not any(needs) and not additional:
+        return route_files[0]
+    out.parent.mkdir(parents=True, exist_ok=True)
+    args = ["-n", str(net_path), "-r", ",".join(str(f) for f in route_files), "-o", str(out),
+            "--no-step-log", "--no-warnings", "--ignore-errors", "false", "--write-trips", "false"]
+    if additional:
+        args += ["-a", ",".join(str(a) for a in additional)]
+    try:
+        run_binary("duarouter", args)
+    except RuntimeError as exc:
+        last = str(exc).strip().splitlines()[-1] if str(exc).strip() else str(exc)
+        raise UserError(f"{', '.join(f.name for f in route_files)}: duarouter cannot route the demand ({last})") from exc
+    return out
+
+
+def departures(el: ET.Element) -> list[float]:
+    """Departure times of one `vehicle`, `trip` or `flow` element, as SUMO spaces a flow's vehicles."""
+    if el.tag != "flow":
+        dep = el.get("depart", "0")
+        return [float(dep)] if dep.replace(".", "", 1).isdigit() else [0.0]
+    b, e = float(el.get("begin", 0)), float(el.get("end", 3600))
+    if el.get("number"):
+        n = int(float(el.get("number")))
+    elif el.get("vehsPerHour") or el.get("perHour"):
+        n = int(round((e - b) * float(el.get("vehsPerHour") or el.get("perHour")) / 3600))
+    elif el.get("period"):
+        n = int((e - b) // max(float(el.get("period").split("(")[-1].rstrip(")") or 1), 1e-6))
+    elif el.get("probability"):
+        n = int(round((e - b) * float(el.get("probability"))))
+    else:
+        n = 0
+    return [b + k * (e - b) / n for k in range(n)] if n else []

@@ -1,0 +1,251 @@
+"""Plans for any network on the incumbent's own phases, searched in SUMO from SUMO's own tools.
+
+Per period, on its design hour: Webster (`tlsCycleAdaptation.py`) and Webster with
+`tlsCoordinator.py` offsets are the baselines; the product's plan starts from the better of them
+and of Webster's greens on a range of cycles, then a pattern search in SUMO moves the cycle
+(network-wide and per signal) and green between each signal's phases, with the coordinator's
+offsets recomputed for every trial on a network of several signals. Finally each signal is tried
+on its incumbent program: where the street's own program measures better, it is kept, and why.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import dataclass, field
+from pathlib import Path
+from statistics import mean
+
+import pandas as pd
+
+from pipeline.district import District
+from pipeline.network import Network
+from pipeline.plan import PeriodProgram, Plan
+from pipeline.signals import Signal
+from pipeline.sumo.programs import plan_to_additional
+from planner.candidates import design_vehicles
+from planner.distill import design_hour
+from planner.retiming import coordinator_offsets, greens, incumbent_program, plan_of, program, webster_greens
+from planner.selection import MapFn, SimJob, parallel_map, simulate_job
+
+WEBSTER = "webster"
+COORDINATED = "webster+tlsCoordinator"
+CANDIDATE = "candidate"
+CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screened beside Webster's own
+WARMUP_S = 600
+MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
+QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
+
+Programs = dict[str, PeriodProgram]
+
+
+@dataclass
+class Search:
+    """The plans of a network and the evidence: every trial of every period, the signals kept."""
+
+    plans: dict[str, Plan]
+    trials: list[dict] = field(default_factory=list)
+    kept: dict[str, str] = field(default_factory=dict)      # signal -> why its incumbent program stays
+
+
+class _Probe:
+    """Runs one period's trial programs on its design hour: (mean delay, max queue) per trial."""
+
+    def __init__(self, network: Network, routes: Path, window: tuple[int, int], seed: int, work: Path,
+                 map_fn: MapFn | None, log: list[dict], label: str):
+        self.network, self.routes, self.window, self.seed = network, routes, window, seed
+        self.work, self.map_fn, self.log, self.label = work, map_fn, log, label
+        self.runs = 0
+
+    def __call__(self, trials: list[tuple[str, Programs | None]]) -> list[tuple[float, float]]:
+        jobs = []
+        for k, (name, progs) in enumerate(trials):
+            adds: tuple[str, ...] = ()
+            if progs is not None:
+                plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
+                adds = (str(plan_to_additional(plan, self.network, self.work / f"{self.label}-{self.runs + k}.add.xml")),)
+            jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, self.seed, {}))
+        self.runs += len(jobs)
+        rows = [n for n, _ in parallel_map(simulate_job, jobs, self.map_fn)]
+        for (name, _), r in zip(trials, rows):
+            self.log.append({"period": self.label, "trial": name, "mean_delay_s": r["mean_delay_s"],
+                             "queue_max_veh": r["queue_max_veh"], "teleports": r["teleports"]})
+        return [(r["mean_delay_s"], r["queue_max_veh"]) for r in rows]
+
+
+def _whole_day(prog: PeriodProgram) -> PeriodProgram:
+    return PeriodProgram("00:00", "24:00", prog.cycle_s, prog.offset_s, prog.phases)
+
+
+def search_network(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
+                   periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
+                   map_fn: MapFn | None = None, frozen: set[str] = frozenset()) -> Search:
+    """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
+
+    Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
+    """
+    work.mkdir(parents=True, exist_ok=True)
+    signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
+    settings = district.signal
+    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
+    seed = district.planning.seeds[0]
+    chosen: dict[str, dict[str, list[PeriodProgram]]] = {n: {s: [] for s in signals}
+                                                         for n in (WEBSTER, COORDINATED, CANDIDATE)}
+    out = Search(plans={})
+    per_period_budget = max(0, budget_runs // max(1, len(periods)))
+    for start, end in periods:
+        b, e = design_hour(demand, start, end, midnight)
+        label = f"{start.replace(':', '')}"
+        veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
+        probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label)
+        tool = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        web = {s: _whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
+                                     settings)) for s, sig in signals.items()}
+        coord = _coordinate(network, web, veh, work / f"coord-{label}")
+        best, kept = _search_period(network, district, signals, web, coord, veh, probe, per_period_budget, work, label)
+        for s in frozen:
+            for name in chosen:
+                chosen[name].setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
+        for s in signals:
+            chosen[WEBSTER][s].append(_in_period(web[s], start, end))
+            chosen[COORDINATED][s].append(_in_period(coord[s], start, end))
+            chosen[CANDIDATE][s].append(_in_period(best[s], start, end))
+        for s, why in kept.items():
+            out.kept[s] = f"{start}-{end}: {why}"
+    args = dict(district=district.name, target_date=day.isoformat())
+    out.plans = {
+        WEBSTER: plan_of(chosen[WEBSTER], name=WEBSTER, notes=(
+            "greens from SUMO tlsCycleAdaptation.py on each period's design hour, the incumbent's phases",), **args),
+        COORDINATED: plan_of(chosen[COORDINATED], name=COORDINATED, notes=(
+            "Webster's programs with SUMO tlsCoordinator.py offsets",), **args),
+        CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
+            "the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
+            f"tlsCoordinator ({len(out.trials)} design-hour runs)",), **args)}
+    return out
+
+
+def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
+    return PeriodProgram(start, end, prog.cycle_s, prog.offset_s, prog.phases)
+
+
+def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path) -> Programs:
+    """The programs with tlsCoordinator.py offsets (unchanged on a network of one signal)."""
+    if len(progs) < 2:
+        return dict(progs)
+    plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
+    add = plan_to_additional(plan, network, stem.with_suffix(".programs.add.xml"))
+    offsets = coordinator_offsets(network.path, add, vehicles, stem.with_suffix(".offsets.add.xml"))
+    return {s: PeriodProgram(p.start, p.end, p.cycle_s, offsets.get(s, p.offset_s) % p.cycle_s, p.phases)
+            for s, p in progs.items()}
+
+
+def _search_period(network: Network, district: District, signals: dict[str, Signal], web: Programs,
+                   coord: Programs, vehicles: Path, probe: _Probe, budget: int, work: Path, label: str
+                   ) -> tuple[Programs, dict[str, str]]:
+    """The period's best programs found within `budget` design-hour runs, and the signals kept."""
+    settings = district.signal
+    several = len(signals) > 1
+    n = iter(range(10 ** 6))
+
+    def build(cycles: dict[str, int], splits: dict[str, dict[str, float]]) -> Programs:
+        progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s]) for s in signals}
+        return _coordinate(network, progs, vehicles, work / f"coord-{label}-{next(n)}") if several else progs
+
+    base_cycles = {s: p.cycle_s for s, p in web.items()}
+    base_splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in web.items()}
+    screen: list[tuple[str, Programs | None]] = [("incumbent", None), (WEBSTER, web)]
+    if several:
+        screen.append((COORDINATED, coord))
+    for f in CYCLE_FACTORS:
+        cyc = {s: int(round(c * f)) for s, c in base_cycles.items()}
+        screen.append((f"cycle x{f}", build(cyc, base_splits)))
+    scores = probe(screen)
+    incumbent_score = scores[0]
+    starts = [(sc, name, progs) for sc, (name, progs) in zip(scores[1:], screen[1:])]
+    (delay, queue), _, best = min(starts, key=lambda x: x[0][0])
+    cycles = {s: p.cycle_s for s, p in best.items()}
+    splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
+    cycle_step, green_step = 10, 4
+    left = budget - probe.runs
+    while left > 0:
+        specs = []   # network-wide moves first: they are what a small budget should try
+        for d in (cycle_step, -cycle_step):
+            specs.append((f"all cycles {d:+d}", {s: c + d for s, c in cycles.items()}, splits))
+        if several:
+            specs += [(f"{s} cycle {d:+d}", {**cycles, s: cycles[s] + d}, splits)
+                      for d in (cycle_step, -cycle_step) for s in signals]
+        specs += [(f"{s} {g} {d:+d} s", cycles, {**splits, s: _shift(sp, g, d)})
+                  for s, sp in splits.items() for g in sp for d in (green_step, -green_step)]
+        built = []
+        seen = {_key(best)}
+        for name, cyc, spl in specs:
+            if len(built) >= left:
+                break
+            progs = build(cyc, spl)
+            if _key(progs) not in seen:   # a move the limits absorb would spend a run on nothing
+                seen.add(_key(progs))
+                built.append((name, progs, cyc, spl))
+        if not built:
+            if cycle_step > 2 or green_step > 1:
+                cycle_step, green_step = max(2, cycle_step // 2), max(1, green_step // 2)
+                continue
+            break
+        results = probe([(name, progs) for name, progs, _, _ in built])
+        left -= len(built)
+        good = [(r, b) for r, b in zip(results, built) if r[0] < delay * (1 - MIN_GAIN) and r[1] <= queue * (1 + QUEUE_SLACK)]
+        if good:
+            (delay, queue), (_, best, cycles, splits) = min(good, key=lambda x: x[0][0])
+            cycles = {s: p.cycle_s for s, p in best.items()}
+            splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
+        elif cycle_step > 2 or green_step > 1:
+            cycle_step, green_step = max(2, cycle_step // 2), max(1, green_step // 2)
+        else:
+            break
+    kept = _keep_where_better(signals, best, (delay, queue), incumbent_score, probe)
+    for s in kept:
+        best[s] = _whole_day(incumbent_program(signals[s], "00:00", "24:00"))
+    return best, kept
+
+
+def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
+                       incumbent: tuple[float, float], probe: _Probe) -> dict[str, str]:
+    """Signals whose incumbent program, put back alone into the plan, measures better than its retiming."""
+    if len(signals) == 1:
+        s = next(iter(signals))
+        if incumbent[0] <= score[0]:
+            return {s: f"its current program measured {incumbent[0]:.1f} s mean delay, its best retiming "
+                       f"{score[0]:.1f} s"}
+        return {}
+    trials = [(f"{s} on its incumbent", {**best, s: _whole_day(incumbent_program(signals[s], "00:00", "24:00"))})
+              for s in signals]
+    results = probe(trials)
+    better = {s: r for s, r in zip(signals, results) if r[0] < score[0] and r[1] <= score[1] * (1 + QUEUE_SLACK)}
+    if not better:
+        return {}
+    together = {**best, **{s: _whole_day(incumbent_program(signals[s], "00:00", "24:00")) for s in better}}
+    (both,) = probe([("kept together", together)])
+    if both[0] >= score[0] and len(better) > 1:   # together they do not help: keep only the best one
+        s = min(better, key=lambda k: better[k][0])
+        better = {s: better[s]}
+    return {s: f"with its current program the network measured {r[0]:.1f} s mean delay, with its "
+               f"retiming {score[0]:.1f} s" for s, r in better.items()}
+
+
+def _shift(split: dict[str, float], group: str, d: float) -> dict[str, float]:
+    """`d` seconds more green for one group, taken from (or given to) the others in proportion."""
+    others = {k: v for k, v in split.items() if k != group}
+    total = sum(others.values()) or 1.0
+    out = {k: max(0.0, v - d * v / total) for k, v in others.items()}
+    out[group] = max(0.0, split[group] + d)
+    return out
+
+
+def _key(progs: Programs) -> tuple:
+    return tuple(sorted((s, p.cycle_s, p.offset_s, tuple(ph.green_s for ph in p.phases)) for s, p in progs.items()))
+
+
+def mean_by_variant(rows: list[dict], metric: str) -> dict[str, float]:
+    """Mean of one network metric per variant over its runs."""
+    out: dict[str, list[float]] = {}
+    for r in rows:
+        out.setdefault(r["variant"], []).append(r[metric])
+    return {v: mean(xs) for v, xs in out.items()}

@@ -1,0 +1,93 @@
+"""The never-worse choice for a network planned on its incumbent's phases.
+
+The incumbent, Webster, Webster + tlsCoordinator and the searched plan are simulated on the same
+demand and seeds over the whole span; the plan recommended is the one with the least mean delay
+within the max-queue guard, the incumbent included: when nothing beats the street, the answer is
+"keep the current plan" and why, with the signals the search kept on their own programs named.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import dataclass
+from pathlib import Path
+from statistics import mean
+
+import pandas as pd
+
+from pipeline.district import District
+from pipeline.network import Network
+from pipeline.plan import Plan
+from planner.incumbent_search import CANDIDATE, COORDINATED, WEBSTER, Search, search_network
+from planner.retiming import incumbent_program, plan_of, violations
+from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan
+
+KEEP = "keep the current plan"
+
+
+@dataclass
+class Decision:
+    """The plans, their validation and what is recommended (a plan, or the incumbent kept)."""
+
+    plans: dict[str, Plan]
+    network_rows: list[dict]
+    approach_rows: list[dict]
+    chosen: str
+    reasons: list[str]
+    verdict: dict
+    search: Search
+
+
+def incumbent_plan(network: Network, district: District, day: dt.date,
+                   periods: list[tuple[str, str]]) -> Plan:
+    """The programs on the street as a plan: what "keep the current plan" exports."""
+    return plan_of({s: [incumbent_program(sig, a, b) for a, b in periods] for s, sig in network.signals.items()},
+                   district=district.name, target_date=day.isoformat(), name=INCUMBENT,
+                   notes=("the network's own programs, unchanged",))
+
+
+def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
+           periods: list[tuple[str, str]], routes: Path, window: tuple[int, int], work: Path, *,
+           budget_runs: int, frozen: dict[str, str], map_fn: MapFn | None = None) -> Decision:
+    """Search, validate every plan and the incumbent on all seeds, and choose without ever losing."""
+    search = search_network(network, district, demand, day, periods, routes, work / "search",
+                            budget_runs=budget_runs, map_fn=map_fn, frozen=set(frozen))
+    plans = dict(search.plans)
+    if len(network.signals) - len(frozen) < 2:
+        plans.pop(COORDINATED, None)   # one signal: no offsets to coordinate, the same as Webster
+    for name, plan in plans.items():
+        broken = [v for ip in plan.intersections for p in ip.periods
+                  for v in violations(p, network.signals[ip.intersection_id], district.signal)
+                  if ip.intersection_id not in frozen]
+        if broken:
+            raise AssertionError(f"plan {name} breaks its limits: " + "; ".join(broken[:5]))
+    net_rows, app_rows = evaluate({INCUMBENT: None, **plans}, network, {"p50": routes},
+                                  list(district.planning.seeds), *window, work / "eval", map_fn)
+    chosen, reasons = select_plan(by_variant(net_rows), exclude=())
+    delay = {v: mean(r["mean_delay_s"] for r in rows) for v, rows in by_variant(net_rows).items()}
+    base = delay[INCUMBENT]
+    notes = [f"{v}: mean delay {d:.1f} s ({(d - base) / base:+.1%} against the incumbent)" if base else
+             f"{v}: mean delay {d:.1f} s" for v, d in sorted(delay.items())]
+    notes += [f"{s}: kept on its current program ({why})" for s, why in sorted(frozen.items())]
+    notes += [f"{s}: keep the current program ({why})" for s, why in sorted(search.kept.items())]
+    if chosen == INCUMBENT:
+        plans[INCUMBENT] = incumbent_plan(network, district, day, periods)
+        best = min((v for v in delay if v != INCUMBENT), key=lambda v: delay[v], default=None)
+        if best is None:
+            why = "no plan to compare"
+        elif delay[best] < base:   # less delay, but a longer worst queue than the guard allows
+            queue = {v: mean(r["queue_max_veh"] for r in rows) for v, rows in by_variant(net_rows).items()}
+            why = (f"{best} measured {delay[best]:.1f} s mean delay against the incumbent's {base:.1f} s, but "
+                   f"its worst queue ({queue[best]:.0f} veh) is above the max-queue guard (the incumbent's "
+                   f"{queue[INCUMBENT]:.0f} veh + 10 %)")
+        else:
+            why = (f"no plan beats the current programs: the best, {best}, measured {delay[best]:.1f} s mean "
+                   f"delay against the incumbent's {base:.1f} s")
+        verdict = {"verdict": KEEP, "reasons": [why], "notes": notes}
+    else:
+        verdict = {"verdict": "recommended", "reasons": [
+            f"{chosen}: {delay[chosen]:.1f} s mean delay against the incumbent's {base:.1f} s and "
+            + ", ".join(f"{v} {delay[v]:.1f} s" for v in (WEBSTER, COORDINATED, CANDIDATE)
+                        if v in delay and v != chosen)], "notes": notes}
+    verdict["plan_id"] = plans[chosen].plan_id
+    return Decision(plans, net_rows, app_rows, chosen, reasons, verdict, search)

@@ -1,0 +1,146 @@
+"""Programs on the incumbent's own phases: every signal of any shape, retimed within its limits.
+
+Each phase group of the incumbent (`pipeline.signals`) keeps its link states and its change
+interval; a plan changes its green, the cycle and the offset. Greens come from SUMO's
+`tlsCycleAdaptation.py` (Webster on the critical flow of each phase, for any program) and
+offsets from `tlsCoordinator.py`; the search in `planner.incumbent_search` starts from them.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections import Counter
+from pathlib import Path
+
+from pipeline.district import SignalSettings
+from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
+from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
+from pipeline.sumo import run_tool
+
+
+def min_greens(sig: Signal, settings: SignalSettings) -> dict[str, int]:
+    """Least green per group: the district's minimum, or the incumbent's own green where the street
+    already runs a shorter one (a short leading or clearing phase), raised to the pedestrian time
+    of any crosswalk the group gives a green."""
+    out = {}
+    for g in sig.groups:
+        ped = crossing_seconds(sig.crossing_time_m(g), settings.pedestrian_walk_s, settings.pedestrian_speed_mps)
+        out[g.name] = max(min(settings.min_green_s, max(g.green_s, 1)), ped)
+    return out
+
+
+def _change_s(g: PhaseGroup) -> int:
+    return g.yellow_s + g.all_red_s
+
+
+def floor_cycle_s(sig: Signal, settings: SignalSettings) -> int:
+    """The shortest cycle the minimum greens and the incumbent's change intervals allow."""
+    mins = min_greens(sig, settings)
+    return sum(mins.values()) + sum(_change_s(g) for g in sig.groups)
+
+
+def program(sig: Signal, start: str, end: str, greens: dict[str, float], settings: SignalSettings,
+            cycle_s: int | None = None, offset_s: int = 0) -> PeriodProgram:
+    """A program on the incumbent's groups from desired greens, within the limits.
+
+    Greens are lifted to their minimums; with `cycle_s` they are rescaled (above the minimums) to
+    fill that cycle, else the cycle is what they need. The cycle stays within the district's limits
+    unless the minimums alone need more.
+    """
+    mins = min_greens(sig, settings)
+    change = sum(_change_s(g) for g in sig.groups)
+    floor = sum(mins.values()) + change
+    wanted = {g.name: max(float(greens.get(g.name, 0.0)), float(mins[g.name])) for g in sig.groups}
+    cycle = cycle_s if cycle_s is not None else round(sum(wanted.values())) + change
+    cycle = int(max(floor, min(settings.max_cycle_s, max(cycle, settings.min_cycle_s))))
+    extra = {k: wanted[k] - mins[k] for k in wanted}
+    total_extra = sum(extra.values())
+    spare = cycle - floor
+    raw = {k: spare * (extra[k] / total_extra if total_extra > 0 else 1 / len(extra)) for k in extra}
+    split = {k: mins[k] + math.floor(raw[k]) for k in raw}
+    left = cycle - change - sum(split.values())
+    for k in sorted(raw, key=lambda k: raw[k] - math.floor(raw[k]), reverse=True)[:left]:
+        split[k] += 1
+    phases = tuple(PhaseTiming(g.name, split[g.name], g.yellow_s, g.all_red_s) for g in sig.groups)
+    return PeriodProgram(start, end, cycle, offset_s % cycle, phases)
+
+
+def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
+    """The incumbent's program as it runs, as one period."""
+    phases = tuple(PhaseTiming(g.name, g.green_s, g.yellow_s, g.all_red_s) for g in sig.groups)
+    cycle = sum(p.duration_s for p in phases)
+    return PeriodProgram(start, end, cycle, sig.offset_s % cycle if cycle else 0, phases)
+
+
+def greens(prog: PeriodProgram) -> dict[str, int]:
+    return {p.name: p.green_s for p in prog.phases}
+
+
+def violations(prog: PeriodProgram, sig: Signal, settings: SignalSettings) -> list[str]:
+    """Every limit a program on the incumbent's groups breaks, as sentences an engineer can act on."""
+    out = []
+    names = [p.name for p in prog.phases]
+    if names != [g.name for g in sig.groups]:
+        out.append(f"{sig.id} {prog.start}-{prog.end}: phases {names} are not the incumbent's "
+                   f"{[g.name for g in sig.groups]}")
+        return out
+    mins = min_greens(sig, settings)
+    for ph, g in zip(prog.phases, sig.groups):
+        where = f"{sig.id} {prog.start}-{prog.end} {ph.name}"
+        if ph.green_s < mins[g.name]:
+            out.append(f"{where}: green {ph.green_s} s below the minimum {mins[g.name]} s")
+        if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
+            out.append(f"{where}: change interval {ph.yellow_s}+{ph.all_red_s} s, the incumbent runs "
+                       f"{g.yellow_s}+{g.all_red_s} s")
+    if prog.cycle_s > max(settings.max_cycle_s, floor_cycle_s(sig, settings)):
+        out.append(f"{sig.id} {prog.start}-{prog.end}: cycle {prog.cycle_s} s above the maximum "
+                   f"{settings.max_cycle_s} s")
+    return out
+
+
+def common_yellow_s(signals: dict[str, Signal], default: int) -> int:
+    """The yellow most of the incumbent's change intervals use (what tlsCycleAdaptation writes)."""
+    yellows = Counter(d for s in signals.values() for g in s.groups for st, d in g.change if "y" in st.lower())
+    if not yellows:
+        return 0 if any(g.change for s in signals.values() for g in s.groups) else default
+    return yellows.most_common(1)[0][0]
+
+
+def webster_greens(net: Path, signals: dict[str, Signal], vehicles: Path, begin_s: int,
+                   settings: SignalSettings, out: Path) -> dict[str, dict[str, int]]:
+    """tlsCycleAdaptation.py on one design hour: green seconds per (signal, group).
+
+    The tool keeps each program's phase sequence and rewrites green durations, so the k-th green
+    phase of its output is group Pk. A signal without traffic in the hour gets no program.
+    """
+    change = Counter(_change_s(g) for s in signals.values() for g in s.groups).most_common(1)
+    run_tool("tlsCycleAdaptation.py", [
+        "-n", str(net), "-r", str(vehicles), "-o", str(out), "-b", str(begin_s),
+        "-y", str(common_yellow_s(signals, settings.yellow_s)),
+        "-l", str(change[0][0] if change else settings.yellow_s + settings.all_red_s),
+        "-g", str(settings.min_green_s), "--min-cycle", str(settings.min_cycle_s),
+        "--max-cycle", str(settings.max_cycle_s), "-R",
+        "-H", f"{3600 / settings.saturation_flow_vphpl:.3f}", "-p", "webster"])
+    result: dict[str, dict[str, int]] = {}
+    for tl in ET.parse(out).getroot().iter("tlLogic"):
+        sig = signals.get(tl.get("id"))
+        if sig is None:
+            continue
+        green_phases = [int(round(float(ph.get("duration")))) for ph in tl.iter("phase") if is_green(ph.get("state"))]
+        if len(green_phases) == len(sig.groups):
+            result[sig.id] = {g.name: d for g, d in zip(sig.groups, green_phases)}
+    return result
+
+
+def coordinator_offsets(net: Path, programs: Path, vehicles: Path, out: Path) -> dict[str, int]:
+    """tlsCoordinator.py offsets (seconds) for the programs of an additional file on one hour's routes."""
+    run_tool("tlsCoordinator.py", ["-n", str(net), "-r", str(vehicles), "-a", str(programs), "-o", str(out)])
+    return {tl.get("id"): int(round(float(tl.get("offset", 0)))) for tl in ET.parse(out).getroot().iter("tlLogic")}
+
+
+def plan_of(programs: dict[str, list[PeriodProgram]], *, district: str, target_date: str, name: str,
+            notes: tuple[str, ...] = ()) -> Plan:
+    """A Plan of per-signal period programs (keyed by signal id)."""
+    return Plan(district=district, target_date=target_date, name=name, inputs={}, policy={"policy": "none"},
+                notes=notes, intersections=tuple(IntersectionPlan(i, tuple(ps)) for i, ps in sorted(programs.items())))

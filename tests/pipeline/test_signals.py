@@ -1,0 +1,87 @@
+"""Signals of any shape read as they are (U-turns, T-junctions, crossings) and written back on their own phases."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from pipeline.district import SignalSettings
+from pipeline.network import load_network
+from pipeline.plan import IntersectionPlan, Plan
+from pipeline.signals import phase_groups
+from pipeline.sumo import run_binary
+from pipeline.sumo.programs import additional_to_periods, plan_to_additional
+from pipeline.sumo.simulation import run_fixed_time
+from planner.retiming import incumbent_program, min_greens, program, violations
+
+
+@pytest.fixture(scope="module")
+def real_net(tmp_path_factory) -> Path:
+    """A 3x2 grid as netconvert builds real ones: U-turn links, corner T-junctions, crosswalks."""
+    d = tmp_path_factory.mktemp("real")
+    net = d / "real.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.x-number", "3", "--grid.y-number", "2", "--grid.length", "200",
+                               "--default-junction-type", "traffic_light", "-L", "2",
+                               "--sidewalks.guess", "--crossings.guess", "-o", str(net)])
+    return net
+
+
+def test_every_signal_is_read_whatever_its_shape(real_net):
+    network = load_network(real_net)
+    signals = network.signals
+    assert len(signals) == 6
+    # the four-phase reading refuses these (U-turns, three legs); the signal reading keeps every link
+    assert network.skipped and set(network.skipped) <= set(signals)
+    assert any(lk.direction == "t" for s in signals.values() for lk in s.links)
+    assert any(lk.crossing_m > 0 for s in signals.values() for lk in s.links)
+    for sig in signals.values():
+        assert sig.groups and sum(g.green_s + g.yellow_s + g.all_red_s for g in sig.groups) == sig.cycle_s
+        assert all(len(g.green_state) == sig.n_links for g in sig.groups)
+
+
+def test_a_program_that_opens_with_its_change_interval_is_rotated_not_lost():
+    groups, offset = phase_groups([("yyrr", 3), ("GGrr", 30), ("rrGG", 20), ("rryy", 3)], offset_s=0)
+    assert [(g.green_state, g.green_s, g.change) for g in groups] == [
+        ("GGrr", 30, ()), ("rrGG", 20, (("rryy", 3), ("yyrr", 3)))]
+    assert offset == -3
+
+
+def test_plan_on_the_incumbent_phases_keeps_states_and_sumo_runs_it(real_net, tmp_path):
+    network = load_network(real_net)
+    settings = SignalSettings()
+    programs = {}
+    for sid, sig in network.signals.items():
+        inc = incumbent_program(sig, "00:00", "24:00")
+        prog = program(sig, "00:00", "24:00", {g.name: 2 * g.green_s for g in sig.groups}, settings, cycle_s=70)
+        assert prog.cycle_s == 70 and violations(prog, sig, settings) == []
+        assert [p.name for p in prog.phases] == [p.name for p in inc.phases]
+        assert all(p.green_s >= min_greens(sig, settings)[p.name] for p in prog.phases)
+        programs[sid] = (prog,)
+    plan = Plan(district="real", target_date="2000-01-01", name="retimed", inputs={}, policy={},
+                intersections=tuple(IntersectionPlan(s, ps) for s, ps in sorted(programs.items())))
+    add = plan_to_additional(plan, network, tmp_path / "plan.add.xml")
+    back = additional_to_periods(add, network)
+    assert {s: tuple(ps) for s, ps in back.items()} == programs
+    text = add.read_text()
+    for sig in network.signals.values():   # every incumbent state, U-turns and crosswalks included
+        for g in sig.groups:
+            assert f'state="{g.green_state}"' in text
+    from pipeline.sumo import run_tool
+    routes = tmp_path / "r.rou.xml"
+    run_tool("randomTrips.py", ["-n", str(real_net), "-r", str(routes), "-o", str(tmp_path / "t.xml"), "-e", "300",
+                                "-p", "2", "--validate", "--seed", "3"])
+    res = run_fixed_time(network, routes, [add], 0, 400, 1)
+    assert res.network.vehicles_loaded > 50 and res.network.teleports == 0
+    assert {a.intersection_id for a in res.approaches} >= set(network.skipped)
+
+
+def test_a_short_incumbent_phase_is_its_own_minimum_and_crosswalks_raise_it(real_net):
+    network = load_network(real_net)
+    settings = SignalSettings(min_green_s=7)
+    for sig in network.signals.values():
+        mins = min_greens(sig, settings)
+        for g in sig.groups:
+            assert mins[g.name] >= min(7, g.green_s)
+            if sig.crossing_time_m(g):
+                assert mins[g.name] >= settings.pedestrian_walk_s
