@@ -36,8 +36,10 @@ def grid3(tmp_path_factory) -> tuple[Path, Path]:
 def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, capsys):
     net, routes = grid3
     out = tmp_path / "out"
-    assert main(["plan", "--net", str(net), "--routes", str(routes), "--out", str(out), "--budget", "3",
-                 "--json"]) == 0
+    cfg = tmp_path / "grid3.sumocfg"   # a scenario as users have it: net and routes named by a .sumocfg
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="{routes}"/>'
+                   '</input></configuration>')
+    assert main(["plan", "--config", str(cfg), "--out", str(out), "--budget", "3", "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     network = load_network(net)
     assert "A1" in network.skipped   # a three-leg junction: planned too, on its incumbent's phases

@@ -1,0 +1,59 @@
+"""Demand as users have it: trips and flows by origin and destination routed with duarouter, a .sumocfg read."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from pipeline.errors import UserError
+from pipeline.sumo import run_binary
+from pipeline.sumo.user_demand import read_sumocfg, routed_demand
+
+
+@pytest.fixture(scope="module")
+def net(tmp_path_factory):
+    d = tmp_path_factory.mktemp("ud")
+    out = d / "g.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "2", "--grid.length", "200", "--grid.attach-length", "100",
+                               "--default-junction-type", "traffic_light", "--no-turnarounds", "true", "-o", str(out)])
+    return out
+
+
+def test_trips_and_flows_without_routes_are_routed_by_duarouter(net, tmp_path):
+    trips = tmp_path / "trips.xml"
+    trips.write_text('<routes><trip id="t1" depart="0" from="left0A0" to="A1top0"/>'
+                     '<flow id="f1" begin="0" end="600" number="5" from="bottom1B0" to="B1right1"/></routes>')
+    routed = routed_demand(net, [trips], [], tmp_path / "routed.rou.xml")
+    root = ET.parse(routed).getroot()
+    vehicles = {el.get("id"): el.find("route").get("edges").split() for el in root if el.tag in ("vehicle", "flow")}
+    assert vehicles["t1"][0] == "left0A0" and vehicles["t1"][-1] == "A1top0" and len(vehicles["t1"]) >= 3
+    # duarouter writes a flow as its vehicles, spaced as SUMO spaces them
+    flow = [v for k, v in vehicles.items() if k.startswith("f1.")]
+    assert len(flow) == 5 and all(v[0] == "bottom1B0" and v[-1] == "B1right1" for v in flow)
+
+
+def test_a_file_already_routed_is_used_as_it_is(net, tmp_path):
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text('<routes><vehicle id="v" depart="0"><route edges="left0A0 A0B0"/></vehicle></routes>')
+    assert routed_demand(net, [routes], [], tmp_path / "out.rou.xml") == routes
+
+
+def test_an_unroutable_trip_is_one_line(net, tmp_path):
+    trips = tmp_path / "trips.xml"
+    trips.write_text('<routes><trip id="t1" depart="0" from="A0left0" to="left0A0"/></routes>')
+    with pytest.raises(UserError, match="duarouter cannot route"):
+        routed_demand(net, [trips], [], tmp_path / "routed.rou.xml")
+
+
+def test_sumocfg_names_its_files_relative_to_itself(net, tmp_path):
+    (tmp_path / "d.rou.xml").write_text("<routes/>")
+    cfg = tmp_path / "s.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="d.rou.xml"/></input>'
+                   '<time><begin value="25200"/><end value="28800"/></time></configuration>')
+    sc = read_sumocfg(cfg)
+    assert sc.net == net and sc.routes == (tmp_path / "d.rou.xml",) and (sc.begin_s, sc.end_s) == (25200, 28800)
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="d.rou.xml"/>'
+                   '<additional-files value="vtypes.add.xml"/></input></configuration>')
+    with pytest.raises(UserError, match="additional-files> names vtypes.add.xml, which does not exist"):
+        read_sumocfg(cfg)
