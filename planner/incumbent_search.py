@@ -24,7 +24,8 @@ from pipeline.signals import Signal
 from pipeline.sumo.programs import plan_to_additional
 from planner.candidates import design_vehicles
 from planner.distill import design_hour
-from planner.retiming import coordinator_offsets, greens, incumbent_program, plan_of, program, webster_greens
+from planner.retiming import (can_skip, coordinator_offsets, greens, incumbent_program, plan_of, program, redundant,
+                              webster_greens)
 from planner.selection import MapFn, SimJob, parallel_map, simulate_job
 
 WEBSTER = "webster"
@@ -147,7 +148,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     n = iter(range(10 ** 6))
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]]) -> Programs:
-        progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s]) for s in signals}
+        """Programs from per-signal greens: a group without a green in `splits` is left out."""
+        progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
+                            skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         return _coordinate(network, progs, vehicles, work / f"coord-{label}-{next(n)}") if several else progs
 
     base_cycles = {s: p.cycle_s for s, p in web.items()}
@@ -158,6 +161,15 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     for f in CYCLE_FACTORS:
         cyc = {s: int(round(c * f)) for s, c in base_cycles.items()}
         screen.append((f"cycle x{f}", build(cyc, base_splits)))
+    # phases the design hour hardly needs, left out where every movement keeps a green elsewhere
+    lean = {s: {k: v for k, v in sp.items() if k not in redundant(signals[s], sp)} for s, sp in base_splits.items()}
+    if lean != base_splits:
+        for f in (1.0, *CYCLE_FACTORS[:2]):
+            need = {s: int(round(sum(sp.values()) + sum(signals[s].group(k).yellow_s + signals[s].group(k).all_red_s
+                                                         for k in sp))) for s, sp in lean.items()}
+            screen.append((f"redundant phases left out, cycle x{f}",
+                           build({s: max(int(round(c * f)), district.signal.min_cycle_s) for s, c in need.items()},
+                                 lean)))
     scores = probe(screen)
     incumbent_score = scores[0]
     starts = [(sc, name, progs) for sc, (name, progs) in zip(scores[1:], screen[1:])]
@@ -175,6 +187,14 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                       for d in (cycle_step, -cycle_step) for s in signals]
         specs += [(f"{s} {g} {d:+d} s", cycles, {**splits, s: _shift(sp, g, d)})
                   for s, sp in splits.items() for g in sp for d in (green_step, -green_step)]
+        for s, sp in splits.items():   # leave a phase out, or bring one back at its minimum
+            left_out = frozenset(g.name for g in signals[s].groups) - set(sp)
+            for g in signals[s].groups:
+                if g.name in sp and len(sp) > 1 and can_skip(signals[s], left_out | {g.name}):
+                    specs.append((f"{s} without {g.name}", cycles, {**splits, s: {k: v for k, v in sp.items()
+                                                                                   if k != g.name}}))
+                elif g.name in left_out and can_skip(signals[s], left_out - {g.name}):
+                    specs.append((f"{s} with {g.name} again", cycles, {**splits, s: {**sp, g.name: 0.0}}))
         built = []
         seen = {_key(best)}
         for name, cyc, spl in specs:

@@ -34,24 +34,51 @@ def _change_s(g: PhaseGroup) -> int:
     return g.yellow_s + g.all_red_s
 
 
-def floor_cycle_s(sig: Signal, settings: SignalSettings) -> int:
+def floor_cycle_s(sig: Signal, settings: SignalSettings, skip: frozenset[str] = frozenset()) -> int:
     """The shortest cycle the minimum greens and the incumbent's change intervals allow."""
     mins = min_greens(sig, settings)
-    return sum(mins.values()) + sum(_change_s(g) for g in sig.groups)
+    return sum(mins[g.name] + _change_s(g) for g in sig.groups if g.name not in skip)
+
+
+def _served(state: str) -> set[int]:
+    return {i for i, c in enumerate(state) if c in "Gg"}
+
+
+def _end_state(g: PhaseGroup) -> str:
+    return g.change[-1][0] if g.change else g.green_state
+
+
+def can_skip(sig: Signal, skip: frozenset[str]) -> bool:
+    """Whether the incumbent may run without the groups in `skip`: every link it ever gives a green
+    keeps a green in a group that stays, and every change interval that now leads into another group
+    still ends each green it does not carry on (no green straight to red)."""
+    kept = [g for g in sig.groups if g.name not in skip]
+    if not kept:
+        return False
+    every = set().union(*(_served(g.green_state) for g in sig.groups))
+    if not every <= set().union(*(_served(g.green_state) for g in kept)):
+        return False
+    for a, b in zip(kept, kept[1:] + kept[:1]):
+        if any(c in "Gg" and n not in "Gg" for c, n in zip(_end_state(a), b.green_state)):
+            return False
+    return True
 
 
 def program(sig: Signal, start: str, end: str, greens: dict[str, float], settings: SignalSettings,
-            cycle_s: int | None = None, offset_s: int = 0) -> PeriodProgram:
+            cycle_s: int | None = None, offset_s: int = 0, skip: frozenset[str] = frozenset()) -> PeriodProgram:
     """A program on the incumbent's groups from desired greens, within the limits.
 
     Greens are lifted to their minimums; with `cycle_s` they are rescaled (above the minimums) to
     fill that cycle, else the cycle is what they need. The cycle stays within the district's limits
-    unless the minimums alone need more.
+    unless the minimums alone need more. Groups in `skip` (see `can_skip`) are left out.
     """
-    mins = min_greens(sig, settings)
-    change = sum(_change_s(g) for g in sig.groups)
+    if skip and not can_skip(sig, skip):
+        raise ValueError(f"{sig.id}: the incumbent cannot run without {sorted(skip)}")
+    groups = [g for g in sig.groups if g.name not in skip]
+    mins = {k: v for k, v in min_greens(sig, settings).items() if k not in skip}
+    change = sum(_change_s(g) for g in groups)
     floor = sum(mins.values()) + change
-    wanted = {g.name: max(float(greens.get(g.name, 0.0)), float(mins[g.name])) for g in sig.groups}
+    wanted = {g.name: max(float(greens.get(g.name, 0.0)), float(mins[g.name])) for g in groups}
     cycle = cycle_s if cycle_s is not None else round(sum(wanted.values())) + change
     cycle = int(max(floor, min(settings.max_cycle_s, max(cycle, settings.min_cycle_s))))
     extra = {k: wanted[k] - mins[k] for k in wanted}
@@ -62,8 +89,13 @@ def program(sig: Signal, start: str, end: str, greens: dict[str, float], setting
     left = cycle - change - sum(split.values())
     for k in sorted(raw, key=lambda k: raw[k] - math.floor(raw[k]), reverse=True)[:left]:
         split[k] += 1
-    phases = tuple(PhaseTiming(g.name, split[g.name], g.yellow_s, g.all_red_s) for g in sig.groups)
+    phases = tuple(PhaseTiming(g.name, split[g.name], g.yellow_s, g.all_red_s) for g in groups)
     return PeriodProgram(start, end, cycle, offset_s % cycle, phases)
+
+
+def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:
+    """The incumbent's groups a program leaves out."""
+    return frozenset(g.name for g in sig.groups) - {p.name for p in prog.phases}
 
 
 def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
@@ -71,6 +103,15 @@ def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
     phases = tuple(PhaseTiming(g.name, g.green_s, g.yellow_s, g.all_red_s) for g in sig.groups)
     cycle = sum(p.duration_s for p in phases)
     return PeriodProgram(start, end, cycle, sig.offset_s % cycle if cycle else 0, phases)
+
+
+def redundant(sig: Signal, by_green: dict[str, float]) -> frozenset[str]:
+    """The groups that can be left out, least-green first, as long as `can_skip` holds."""
+    skip: frozenset[str] = frozenset()
+    for name in sorted(by_green, key=lambda k: (by_green[k], k)):
+        if can_skip(sig, skip | {name}):
+            skip = skip | {name}
+    return skip
 
 
 def greens(prog: PeriodProgram) -> dict[str, int]:
@@ -81,19 +122,24 @@ def violations(prog: PeriodProgram, sig: Signal, settings: SignalSettings) -> li
     """Every limit a program on the incumbent's groups breaks, as sentences an engineer can act on."""
     out = []
     names = [p.name for p in prog.phases]
-    if names != [g.name for g in sig.groups]:
-        out.append(f"{sig.id} {prog.start}-{prog.end}: phases {names} are not the incumbent's "
-                   f"{[g.name for g in sig.groups]}")
+    order = [g.name for g in sig.groups]
+    if not set(names) <= set(order) or names != [n for n in order if n in names]:
+        out.append(f"{sig.id} {prog.start}-{prog.end}: phases {names} are not the incumbent's {order} in its order")
         return out
+    skip = skipped(sig, prog)
+    if skip and not can_skip(sig, skip):
+        out.append(f"{sig.id} {prog.start}-{prog.end}: without {sorted(skip)} a movement loses its green "
+                   "or a green ends without its change interval")
     mins = min_greens(sig, settings)
-    for ph, g in zip(prog.phases, sig.groups):
+    for ph in prog.phases:
+        g = sig.group(ph.name)
         where = f"{sig.id} {prog.start}-{prog.end} {ph.name}"
         if ph.green_s < mins[g.name]:
             out.append(f"{where}: green {ph.green_s} s below the minimum {mins[g.name]} s")
         if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
             out.append(f"{where}: change interval {ph.yellow_s}+{ph.all_red_s} s, the incumbent runs "
                        f"{g.yellow_s}+{g.all_red_s} s")
-    if prog.cycle_s > max(settings.max_cycle_s, floor_cycle_s(sig, settings)):
+    if prog.cycle_s > max(settings.max_cycle_s, floor_cycle_s(sig, settings, skip)):
         out.append(f"{sig.id} {prog.start}-{prog.end}: cycle {prog.cycle_s} s above the maximum "
                    f"{settings.max_cycle_s} s")
     return out

@@ -85,3 +85,19 @@ def test_a_short_incumbent_phase_is_its_own_minimum_and_crosswalks_raise_it(real
             assert mins[g.name] >= min(7, g.green_s)
             if sig.crossing_time_m(g):
                 assert mins[g.name] >= settings.pedestrian_walk_s
+
+
+def test_a_phase_is_left_out_only_where_every_movement_keeps_a_green_and_no_green_ends_abruptly():
+    from pipeline.signals import Signal
+    from planner.retiming import can_skip, redundant
+    # paired phases (N+S through, E+W through) and single-approach phases that repeat them
+    groups, _ = phase_groups([("GGrr", 20), ("rrrr", 3), ("rrGG", 20), ("rrrr", 3),
+                              ("Grrr", 10), ("rrrr", 3), ("rGrr", 5), ("rrrr", 3)])
+    sig = Signal("J", ("J",), 0, 0, [], groups, 0)
+    assert can_skip(sig, frozenset({"P2", "P3"})) and not can_skip(sig, frozenset({"P0", "P2"}))
+    assert redundant(sig, {"P0": 20, "P1": 20, "P2": 10, "P3": 5}) == {"P2", "P3"}
+    prog = program(sig, "00:00", "24:00", {"P0": 30, "P1": 20}, SignalSettings(), skip=frozenset({"P2", "P3"}))
+    assert [p.name for p in prog.phases] == ["P0", "P1"] and violations(prog, sig, SignalSettings()) == []
+    # a green that the next phase does not carry on, with no change interval between: never left out
+    abrupt, _ = phase_groups([("GGrr", 20), ("GGGG", 5), ("rrGG", 20), ("rryy", 3)])
+    assert not can_skip(Signal("K", ("K",), 0, 0, [], abrupt, 0), frozenset({"P1"}))
