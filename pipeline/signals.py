@@ -84,24 +84,26 @@ class Signal:
                     and group.green_state[lk.index] in "Gg"), default=0.0)
 
     def conflicts(self, net: sumolib.net.Net) -> list[str]:
-        """Pairs of links the incumbent gives priority green together although their paths cross
-        and neither yields to the other: a program no plan should be built on."""
+        """Through movements from different roads that the incumbent gives priority green together
+        although their paths cross: a program no plan should be built on. (Permissive turns given
+        `G`, and streams merging into one lane, are left to SUMO's right-of-way, as the street runs them.)"""
         out = []
         by_index = {lk.index: lk for lk in self.links}
         conns = _connections(net, self.id)
         for g in self.groups:
-            major = [i for i, c in enumerate(g.green_state) if c == "G" and i in conns and not by_index[i].crossing_m]
-            for a_pos, a in enumerate(major):
-                for b in major[a_pos + 1:]:
+            major = [i for i, c in enumerate(g.green_state)
+                     if c == "G" and i in conns and by_index[i].direction == "s"]
+            for pos, a in enumerate(major):
+                for b in major[pos + 1:]:
                     ca, cb = conns[a], conns[b]
-                    node = ca.getFrom().getToNode() if hasattr(ca, "getFrom") else None
-                    if node is None or node is not cb.getFrom().getToNode():
+                    node = ca.getFrom().getToNode()
+                    if (node is not cb.getFrom().getToNode() or ca.getFrom() == cb.getFrom()
+                            or ca.getToLane() == cb.getToLane()):
                         continue
                     ia, ib = node.getLinkIndex(ca), node.getLinkIndex(cb)
-                    if ia < 0 or ib < 0 or not node.areFoes(ia, ib):
-                        continue
-                    if not (node.forbids(ca, cb) or node.forbids(cb, ca)):
-                        out.append(f"phase {g.name} gives links {a} and {b} priority green across each other")
+                    if ia >= 0 and ib >= 0 and node.areFoes(ia, ib):
+                        out.append(f"phase {g.name} gives through links {a} ({ca.getFrom().getID()}) and {b} "
+                                   f"({cb.getFrom().getID()}) green across each other")
         return out
 
 

@@ -24,8 +24,8 @@ from pipeline.signals import Signal
 from pipeline.sumo.programs import plan_to_additional
 from planner.candidates import design_vehicles
 from planner.distill import design_hour
-from planner.retiming import (can_skip, coordinator_offsets, greens, incumbent_program, plan_of, program, redundant,
-                              webster_greens)
+from planner.retiming import (can_skip, coordinator_offsets, greens, incumbent_program, lean_structures, plan_of,
+                              program, webster_greens)
 from planner.selection import MapFn, SimJob, parallel_map, simulate_job
 
 WEBSTER = "webster"
@@ -161,15 +161,17 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     for f in CYCLE_FACTORS:
         cyc = {s: int(round(c * f)) for s, c in base_cycles.items()}
         screen.append((f"cycle x{f}", build(cyc, base_splits)))
-    # phases the design hour hardly needs, left out where every movement keeps a green elsewhere
-    lean = {s: {k: v for k, v in sp.items() if k not in redundant(signals[s], sp)} for s, sp in base_splits.items()}
-    if lean != base_splits:
-        for f in (1.0, *CYCLE_FACTORS[:2]):
-            need = {s: int(round(sum(sp.values()) + sum(signals[s].group(k).yellow_s + signals[s].group(k).all_red_s
-                                                         for k in sp))) for s, sp in lean.items()}
-            screen.append((f"redundant phases left out, cycle x{f}",
+    # the fewest of the incumbent's phases that serve every movement, where that is fewer than all
+    lean = {s: lean_structures(signals[s], sp) for s, sp in base_splits.items()}
+    for k in range(max((len(v) for v in lean.values()), default=0)):
+        splits_k = {s: ({g: v for g, v in sp.items() if g not in lean[s][k]} if k < len(lean[s]) else sp)
+                    for s, sp in base_splits.items()}
+        need = {s: int(round(sum(sp.values()) + sum(signals[s].group(g).yellow_s + signals[s].group(g).all_red_s
+                                                     for g in sp))) for s, sp in splits_k.items()}
+        for f in (1.0, CYCLE_FACTORS[1]):
+            screen.append((f"fewer phases ({k + 1}), cycle x{f}",
                            build({s: max(int(round(c * f)), district.signal.min_cycle_s) for s, c in need.items()},
-                                 lean)))
+                                 splits_k)))
     scores = probe(screen)
     incumbent_score = scores[0]
     starts = [(sc, name, progs) for sc, (name, progs) in zip(scores[1:], screen[1:])]

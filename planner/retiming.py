@@ -53,7 +53,7 @@ def can_skip(sig: Signal, skip: frozenset[str]) -> bool:
     keeps a green in a group that stays, and every change interval that now leads into another group
     still ends each green it does not carry on (no green straight to red)."""
     kept = [g for g in sig.groups if g.name not in skip]
-    if not kept:
+    if len(kept) < min(2, len(sig.groups)):   # a signal always on one phase would stop no one
         return False
     every = set().union(*(_served(g.green_state) for g in sig.groups))
     if not every <= set().union(*(_served(g.green_state) for g in kept)):
@@ -105,13 +105,27 @@ def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
     return PeriodProgram(start, end, cycle, sig.offset_s % cycle if cycle else 0, phases)
 
 
-def redundant(sig: Signal, by_green: dict[str, float]) -> frozenset[str]:
-    """The groups that can be left out, least-green first, as long as `can_skip` holds."""
-    skip: frozenset[str] = frozenset()
-    for name in sorted(by_green, key=lambda k: (by_green[k], k)):
-        if can_skip(sig, skip | {name}):
-            skip = skip | {name}
-    return skip
+def lean_structures(sig: Signal, by_green: dict[str, float], n: int = 2) -> list[frozenset[str]]:
+    """Up to `n` sets of groups to leave out: the fewest phases that still serve every movement
+    (`can_skip`), those keeping the most of Webster's green first. Searched exhaustively for up to
+    12 groups, greedily (least green first) above that."""
+    names = [g.name for g in sig.groups]
+    if len(names) > 12:
+        skip: frozenset[str] = frozenset()
+        for name in sorted(by_green, key=lambda k: (by_green[k], k)):
+            if can_skip(sig, skip | {name}):
+                skip = skip | {name}
+        return [skip] if skip else []
+    from itertools import combinations
+    found: list[tuple[int, float, frozenset[str]]] = []
+    for size in range(2, len(names)):
+        for keep in combinations(names, size):
+            skip = frozenset(names) - set(keep)
+            if can_skip(sig, skip):
+                found.append((size, -sum(by_green.get(k, 0.0) for k in keep), skip))
+        if len(found) >= n:
+            break
+    return [skip for _, _, skip in sorted(found, key=lambda f: (f[0], f[1], sorted(f[2])))[:n]]
 
 
 def greens(prog: PeriodProgram) -> dict[str, int]:

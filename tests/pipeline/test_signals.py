@@ -89,15 +89,34 @@ def test_a_short_incumbent_phase_is_its_own_minimum_and_crosswalks_raise_it(real
 
 def test_a_phase_is_left_out_only_where_every_movement_keeps_a_green_and_no_green_ends_abruptly():
     from pipeline.signals import Signal
-    from planner.retiming import can_skip, redundant
+    from planner.retiming import can_skip, lean_structures
     # paired phases (N+S through, E+W through) and single-approach phases that repeat them
     groups, _ = phase_groups([("GGrr", 20), ("rrrr", 3), ("rrGG", 20), ("rrrr", 3),
                               ("Grrr", 10), ("rrrr", 3), ("rGrr", 5), ("rrrr", 3)])
     sig = Signal("J", ("J",), 0, 0, [], groups, 0)
     assert can_skip(sig, frozenset({"P2", "P3"})) and not can_skip(sig, frozenset({"P0", "P2"}))
-    assert redundant(sig, {"P0": 20, "P1": 20, "P2": 10, "P3": 5}) == {"P2", "P3"}
+    assert lean_structures(sig, {"P0": 20, "P1": 20, "P2": 10, "P3": 5})[0] == {"P2", "P3"}
+    assert not can_skip(sig, frozenset({"P1", "P2", "P3"}))   # never down to one phase
     prog = program(sig, "00:00", "24:00", {"P0": 30, "P1": 20}, SignalSettings(), skip=frozenset({"P2", "P3"}))
     assert [p.name for p in prog.phases] == ["P0", "P1"] and violations(prog, sig, SignalSettings()) == []
     # a green that the next phase does not carry on, with no change interval between: never left out
     abrupt, _ = phase_groups([("GGrr", 20), ("GGGG", 5), ("rrGG", 20), ("rryy", 3)])
     assert not can_skip(Signal("K", ("K",), 0, 0, [], abrupt, 0), frozenset({"P1"}))
+
+
+def test_an_incumbent_giving_crossing_throughs_green_together_is_a_conflict(tmp_path):
+    import sumolib
+
+    from pipeline.signals import read_signals
+    good = tmp_path / "good.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "2", "--grid.length", "200", "--grid.attach-length", "100",
+                               "--default-junction-type", "traffic_light", "--no-turnarounds", "true", "-o", str(good)])
+    text = good.read_text()
+    at = text.index('state="', text.index('<tlLogic id="A0"')) + len('state="')
+    width = text.index('"', at) - at
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text(text[:at] + "G" * width + text[at + width:])   # every link green at once
+    for path, expected in ((good, set()), (bad, {"A0"})):
+        net = sumolib.net.readNet(str(path), withPrograms=True)
+        found = {s for s, sig in read_signals(path).items() if sig.conflicts(net)}
+        assert found == expected
