@@ -112,6 +112,8 @@ def bench(folder: Path, work: Path, budget: int, seeds: tuple[int, ...]) -> dict
         mine = [r for r in rows if r["variant"] == v]
         table[v] = {k: round(mean(r[k] for r in mine), 2) for k in
                     ("mean_delay_s", "mean_travel_time_s", "queue_max_veh", "teleports")}
+    (work / "trials.json").write_text(json.dumps({"trials": decision.search.trials, "kept": decision.search.kept,
+                                                  "verdict": decision.verdict}, indent=1))
     plan = decision.chosen
     table["plan"] = dict(table[plan], source=plan)
     tools = min(table[v]["mean_delay_s"] for v in ("incumbent", "webster", "webster+tlsCoordinator") if v in table)

@@ -2,9 +2,10 @@
 
 Per period, on its design hour: Webster (`tlsCycleAdaptation.py`) and Webster with
 `tlsCoordinator.py` offsets are the baselines; the product's plan starts from the better of them
-and of Webster's greens on a range of cycles, then a pattern search in SUMO moves the cycle
-(network-wide and per signal) and green between each signal's phases, with the coordinator's
-offsets recomputed for every trial on a network of several signals. Finally each signal is tried
+and of Webster's greens on a range of cycles and on the fewest of the incumbent's phases that
+serve every movement, then a pattern search in SUMO moves the cycle (network-wide and per
+signal) and green between each signal's phases, and leaves phases out or brings them back, with
+the coordinator's offsets recomputed for every trial on a network of several signals. Finally each signal is tried
 on its incumbent program: where the street's own program measures better, it is kept, and why.
 """
 

@@ -95,7 +95,8 @@ def additional_to_periods(path: Path, network: Network) -> dict[str, list[Period
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as exc:
         raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
-    by_tls = {s: s for s in network.signals}
+    # signals the four-phase reading skips are read on their own phases (none on plain crosses)
+    by_tls = {s: s for s in network.signals} if network.skipped else {}
     by_tls.update({i.tls_id: i.id for i in network.intersections.values()})
     out: dict[str, list[PeriodProgram]] = {}
     for tl in root.iter("tlLogic"):
