@@ -173,8 +173,9 @@ def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0) -> tuple[tupl
         else:
             g = groups[-1]
             groups[-1] = PhaseGroup(g.name, g.green_state, g.green_s, (*g.change, (state, dur)))
-    # SUMO's offset shifts the program start; starting `lead` seconds later into the cycle
-    return tuple(groups), offset_s - lead if lead else offset_s
+    # SUMO runs a program at (time + offset) into its cycle: starting `lead` seconds later into the
+    # cycle is an offset `lead` larger (checked in libsumo against the unrotated program)
+    return tuple(groups), offset_s + lead
 
 
 def crossing_seconds(crossing_m: float, walk_s: int, speed_mps: float) -> int:

@@ -44,7 +44,7 @@ def test_a_program_that_opens_with_its_change_interval_is_rotated_not_lost():
     groups, offset = phase_groups([("yyrr", 3), ("GGrr", 30), ("rrGG", 20), ("rryy", 3)], offset_s=0)
     assert [(g.green_state, g.green_s, g.change) for g in groups] == [
         ("GGrr", 30, ()), ("rrGG", 20, (("rryy", 3), ("yyrr", 3)))]
-    assert offset == -3
+    assert offset == 3
 
 
 def test_plan_on_the_incumbent_phases_keeps_states_and_sumo_runs_it(real_net, tmp_path):
