@@ -173,8 +173,8 @@ def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0) -> tuple[tupl
         else:
             g = groups[-1]
             groups[-1] = PhaseGroup(g.name, g.green_state, g.green_s, (*g.change, (state, dur)))
-    # SUMO runs a program at (time + offset) into its cycle: starting `lead` seconds later into the
-    # cycle is an offset `lead` larger (checked in libsumo against the unrotated program)
+    # SUMO runs a program at (time - offset) into its cycle; with the change interval moved to the
+    # end, the same instants need an offset `lead` larger (checked in libsumo against the original)
     return tuple(groups), offset_s + lead
 
 
