@@ -8,6 +8,12 @@ the product goals: WAPE <= 0.80 x seasonal naive and <= 0.90 x same-weekday mean
     .venv/bin/python benchmarks/forecast_accuracy.py [--days N] [--only NAME ...]
 
 `i94_hourly_year` backtests the last 365 days of I-94 (about 5 minutes); `--days` sets the others.
+`pems_detectors` is a district of 12 detectors made from the real PeMS lane (train and test
+months, 5-minute flow summed to 15 minutes): detector k counts each real vehicle with its own
+probability (binomial thinning, so every detector is a real sub-stream with its own noise),
+and five carry the faults real estates have: one with two days of data in the month, one
+missing its last 10 days, one stuck for 6 hours on 3 days, one dead for a day, one missing 3
+days. Nothing was tuned on it: the model and the checks run with the settings they ship with.
 """
 
 from __future__ import annotations
@@ -27,7 +33,7 @@ from pipeline.district import load_district
 from pipeline.history import read_counts
 from pipeline.network import load_network
 
-REAL = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real"
+REAL = Path(os.environ.get("SIGNALPLAN_SHARED", Path(__file__).resolve().parents[1].parent / "shared")) / "data" / "real"
 GOALS = {"vs_seasonal_naive": 0.80, "vs_weekday_mean": 0.90}
 COVERAGE = (0.75, 0.85)
 TRAIN_S = 20.0
@@ -58,7 +64,41 @@ def pems():
     return (read_table(path, [], "5 Minutes", "Lane 1 Flow (Veh/5 Minutes)"), PlainLocale("UTC", "US"), None), None
 
 
-DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i94_hourly_year": i94}
+def pems_detectors():
+    """Twelve detectors thinned from the real PeMS lane, five of them with realistic faults."""
+    import numpy as np
+    import pandas as pd
+    paths = [REAL / f"pems_detector_5min_{part}.csv" for part in ("train", "test")]
+    if not all(p.is_file() for p in paths):
+        return None, f"{paths[0]} absent"
+    lane = pd.concat([read_table(p, [], "5 Minutes", "Lane 1 Flow (Veh/5 Minutes)") for p in paths])
+    lane = lane.assign(interval_start=lane["interval_start"].dt.floor("15min")).groupby(
+        "interval_start", as_index=False)["count"].sum()
+    rng = np.random.default_rng(12)
+    share = rng.uniform(0.3, 0.9, 12)
+    frames = []
+    for k, p in enumerate(share):
+        frames.append(pd.DataFrame({"intersection_id": f"D{k:02d}", "approach": "-", "movement": "-",
+                                    "interval_start": lane["interval_start"], "interval_s": np.int32(900),
+                                    "count": rng.binomial(lane["count"].to_numpy(int), p).astype(np.int32),
+                                    "quality": "ok"}))
+    c = pd.concat(frames, ignore_index=True)
+    day = c["interval_start"].dt.date
+    days = sorted(day.unique())
+    month = days[-30:]
+    det = c["intersection_id"]
+    drop = ((det == "D00") & day.isin(month) & ~day.isin(month[3:5])      # two days of data in the month
+            | (det == "D01") & day.isin(days[-10:])                         # missing its last 10 days
+            | (det == "D04") & day.isin([month[6], month[13], month[20]]))  # three lost days
+    hours = c["interval_start"].dt.hour
+    stuck = (det == "D02") & day.isin([month[8], month[15], month[22]]) & hours.between(9, 14)
+    c.loc[stuck, "count"] = 41
+    c.loc[(det == "D03") & (day == month[18]), "count"] = 0              # dead for a day
+    return (c[~drop].reset_index(drop=True), PlainLocale("UTC", "US"), None), None
+
+
+DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i94_hourly_year": i94,
+            "pems_detectors": pems_detectors}
 # One week is 168 hours of I-94: a single weekend event moves its ratio by a few points. The
 # last year, each day forecast from its own 30 days, says what the model is worth there.
 BACKTEST_DAYS = {"i94_hourly_year": 365}
@@ -78,6 +118,13 @@ def report(name: str, r: dict, wall_s: float) -> list[str]:
               f"AM {x['wape_am_peak']:.3f}  PM {x['wape_pm_peak']:.3f}")
     ratios = r["ratios"]["model"]
     print("  model WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in ratios.items()))
+    if r.get("excluded"):
+        print(f"  metrics cover {r['metrics_cover']['series']} of {r['series']} series; excluded:")
+        for key, e in r["excluded"].items():
+            print(f"    {key}: fallback {e['fallback']}, up to {e['bad_share_max']:.0%} bad, "
+                  f"{e['volume_share_max']:.1%} of the volume, on {len(e['origins'])} of {len(r['days'])} days")
+        if r.get("fallback"):
+            print(f"  fallbacks' WAPE where they served and the day was measured: {r['fallback']['wape']:.3f}")
     cov = m["model"]["coverage_p10_p90"]
     print(f"  model P10-P90 coverage {cov:.1%}; training at most {r['train_s_max']:.1f} s wall, "
           f"{r['train_cpu_s_max']:.1f} s CPU (load average {os.getloadavg()[0]:.1f} on "

@@ -72,6 +72,7 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
         raise UserError(f"only {len(targets)} day(s) with counts after the first two; a {days}-day "
                         "backtest needs more (use --days)")
     skipped = [str(d) for d in span if d not in measured_days and d >= targets[0]]
+    all_keys = counts[KEYS].drop_duplicates()   # a detector silent for a whole window is still one
     scored: dict[str, list[pd.DataFrame]] = {n: [] for n in forecasters}
     fallback_scored: list[pd.DataFrame] = []
     excluded: dict[str, dict] = {}
@@ -80,7 +81,7 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
         start = target - dt.timedelta(days=history_days)
         in_window = ((local_day >= start) & (local_day < target)).to_numpy()
         history, findings = check_and_repair(counts[in_window], district, network,
-                                             max_unusable_share=max_unusable_share)
+                                             max_unusable_share=max_unusable_share, expected=all_keys)
         n_findings += len(findings)
         drop = excluded_keys(findings)
         for f in findings:

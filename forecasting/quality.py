@@ -33,14 +33,16 @@ REQUIRED = [*KEYS, "interval_start", "count"]
 
 def check_and_repair(counts: pd.DataFrame, district=None, network=None,
                      max_bad_share: float = MAX_BAD_SHARE,
-                     max_unusable_share: float | None = None) -> tuple[pd.DataFrame, list[dict]]:
+                     max_unusable_share: float | None = None,
+                     expected: pd.DataFrame | None = None) -> tuple[pd.DataFrame, list[dict]]:
     """Check a Counts history, impute what is bad, and return (repaired counts, findings).
 
     The repaired frame covers every usable key and interval of every local day in the history,
     with quality `imputed` where a value was re-estimated. A series past `max_bad_share` keeps
     only its good rows and gets an `unusable_series` finding naming its fallback; UserError when
     such series carry more than `max_unusable_share` of the volume (default: the district's
-    `[data] max_unusable_volume_share`).
+    `[data] max_unusable_volume_share`). `expected` (KEYS columns) names series that must be
+    there: one with no row in the window is then excluded like any other, not lost silently.
     """
     data = getattr(district, "data", None)
     if max_unusable_share is None:
@@ -48,11 +50,12 @@ def check_and_repair(counts: pd.DataFrame, district=None, network=None,
     with warnings.catch_warnings():   # medians of all-missing slots are NaN on purpose
         warnings.simplefilter("ignore", RuntimeWarning)
         return _check_and_repair(counts, district, network, max_bad_share, max_unusable_share,
-                                 getattr(data, "off_grid", "refuse"))
+                                 getattr(data, "off_grid", "refuse"), expected)
 
 
 def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: float,
-                      max_unusable_share: float, off_grid: str) -> tuple[pd.DataFrame, list[dict]]:
+                      max_unusable_share: float, off_grid: str,
+                      expected: pd.DataFrame | None) -> tuple[pd.DataFrame, list[dict]]:
     missing = [c for c in REQUIRED if c not in counts.columns]
     if missing:
         raise UserError(f"counts lack column(s) {missing}; expected {REQUIRED}")
@@ -68,7 +71,11 @@ def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: fl
     counts = snap_off_grid(counts, off_grid, tz, findings)
     counts = _duplicates(counts, tz, findings)
     counts, impossible = _impossible(counts, tz, district, network, findings)
-    cube = to_cube(counts, tz)
+    keys = None
+    if expected is not None:
+        keys = (pd.concat([expected[KEYS], counts[KEYS]]).astype(str).drop_duplicates()
+                .sort_values(KEYS).reset_index(drop=True))
+    cube = to_cube(counts, tz, keys=keys)
     bad = np.zeros(cube.values.shape, dtype=bool)
     _gaps(cube, impossible, findings, bad)
     _clock_changes(cube, findings)

@@ -89,3 +89,28 @@ def test_three_of_ten_intersections_dead(sample, sample_network):
     for iid in dead:   # each dead signal's total is within a factor of two of what it carried
         est, true = fc[_of(fc, iid)]["p50"].sum(), actual[_of(actual, iid)]["count"].sum()
         assert 0.5 * true < est < 2.0 * true, (iid, est, true)
+
+
+def test_backtest_lists_excluded_series_and_what_its_metrics_cover(tmp_path, capsys):
+    from flows.cli import main
+    import json
+    rng = np.random.default_rng(4)
+    ts = pd.date_range("2024-05-06", periods=32 * 24, freq="60min")
+    h = ts.hour.to_numpy()
+    shape = 5 + 60 * np.exp(-0.5 * (h - 8) ** 2) + 50 * np.exp(-0.5 * (h - 17) ** 2)
+    rows = []
+    for s in "abcdef":
+        part = pd.DataFrame({"sensor": s, "time": ts, "volume": rng.poisson(shape)})
+        if s == "a":        # the detector: two days of data in the month
+            part = part[part["time"].dt.date.isin([dt.date(2024, 5, 9), dt.date(2024, 5, 10)])]
+        if s == "b":        # missing its last 10 days
+            part = part[part["time"] < pd.Timestamp("2024-05-28")]
+        rows.append(part)
+    pd.concat(rows).to_csv(tmp_path / "c.csv", index=False)
+    assert main(["backtest", "--counts", str(tmp_path / "c.csv"), "--key", "sensor", "--time", "time",
+                 "--value", "volume", "--days", "1", "--json", "--max-unusable-share", "0.4"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["excluded"]["a"]["fallback"] == "none" and r["excluded"]["b"]["fallback"] == "own_profile"
+    assert r["metrics_cover"]["series"] == 4 and r["series"] == 6
+    assert r["models"]["model"]["rows"] == 4 * 24          # the headline covers the usable series only
+    assert r["last_day"] == "2024-06-06" and r["fallback"] is None   # b has no counts that day to score
