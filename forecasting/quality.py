@@ -390,7 +390,7 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
         f = _finding(UNUSABLE, key, None, int(bad[s].sum()),
                      f"{share[s]:.0%} of intervals bad (days {span}); about "
                      f"{volume[s] / total:.1%} of the district's volume",
-                     f"excluded from the model; forecast from {served[s].replace('_', ' ')}"
+                     f"excluded from the model; forecast from {SERVED_BY[served[s]]}"
                      if served[s] != "none" else "excluded from the model; no fallback: not forecast")
         f.update(fallback=served[s], bad_share=round(float(share[s]), 4),
                  volume_share=round(float(volume[s] / total), 4), volume_limit=max_share)
@@ -403,6 +403,11 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
                         f"limit of {max_share:.0%} ([data] max_unusable_volume_share): "
                         f"{'; '.join(names[:8])}{more}; repair these detectors or raise the limit")
     return unusable
+
+
+SERVED_BY = {"own_profile": "its own weekday profile over its good days",
+             "neighbours": "flow conservation with its upstream signal",
+             "design": "the incumbent's capacity at the district's degree of saturation", "none": ""}
 
 
 def _key_text(key: tuple) -> str:
