@@ -108,6 +108,10 @@ def peak_mib() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def _share(x: float | None) -> str:
+    return "unknown share" if x is None else f"{x:.1%}"
+
+
 def report(name: str, r: dict, wall_s: float) -> list[str]:
     """Print one data set's figures; return the goals it misses."""
     m = r["models"]
@@ -122,7 +126,7 @@ def report(name: str, r: dict, wall_s: float) -> list[str]:
         print(f"  metrics cover {r['metrics_cover']['series']} of {r['series']} series; excluded:")
         for key, e in r["excluded"].items():
             print(f"    {key}: fallback {e['fallback']}, up to {e['bad_share_max']:.0%} bad, "
-                  f"{e['volume_share_max']:.1%} of the volume, on {len(e['origins'])} of {len(r['days'])} days")
+                  f"{_share(e['volume_share_max'])} of the volume, on {len(e['origins'])} of {len(r['days'])} days")
         if r.get("fallback"):
             print(f"  fallbacks' WAPE where they served and the day was measured: {r['fallback']['wape']:.3f}")
     cov = m["model"]["coverage_p10_p90"]

@@ -92,7 +92,10 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
                                          "volume_share_max": 0.0})
                 e["origins"].append(str(target))
                 e["bad_share_max"] = max(e["bad_share_max"], f["bad_share"])
-                e["volume_share_max"] = max(e["volume_share_max"], f["volume_share"])
+                if f["volume_share"] is None or e["volume_share_max"] is None:
+                    e["volume_share_max"] = None      # no good count at some origin: unknown
+                else:
+                    e["volume_share_max"] = max(e["volume_share_max"], f["volume_share"])
         actual = _measured(counts[(local_day == target).to_numpy()])
         for name, fn in forecasters.items():
             t0 = time.perf_counter()

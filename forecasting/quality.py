@@ -377,8 +377,10 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
                   getattr(district, "incumbent_additional", None),
                   getattr(getattr(district, "signal", None), "saturation_flow_vphpl", 1800))
     volume = planes["p50"].sum(axis=1)
+    unknown = np.zeros(len(volume), dtype=bool)
     for s in np.flatnonzero(unusable):
         if served[s] == "none":       # no estimate: the little it counted is all we know of it
+            unknown[s] = bool(np.isnan(clean[s]).all())
             with np.errstate(all="ignore"):
                 volume[s] = float(np.nan_to_num(np.nanmean(clean[s]))) * cube.slots
     total = max(float(volume.sum()), 1e-9)
@@ -388,12 +390,14 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
         days = [str(cube.days[d]) for d in np.flatnonzero(bad[s].mean(axis=1) > 0.25)]
         span = f"{days[0]}..{days[-1]}" if len(days) > 2 else ", ".join(days) or "scattered"
         f = _finding(UNUSABLE, key, None, int(bad[s].sum()),
-                     f"{share[s]:.0%} of intervals bad (days {span}); about "
-                     f"{volume[s] / total:.1%} of the district's volume",
+                     f"{share[s]:.0%} of intervals bad (days {span}); " +
+                     ("its volume is unknown: no good count in the window" if unknown[s] else
+                      f"about {volume[s] / total:.1%} of the district's volume"),
                      f"excluded from the model; forecast from {SERVED_BY[served[s]]}"
                      if served[s] != "none" else "excluded from the model; no fallback: not forecast")
         f.update(fallback=served[s], bad_share=round(float(share[s]), 4),
-                 volume_share=round(float(volume[s] / total), 4), volume_limit=max_share)
+                 volume_share=None if unknown[s] else round(float(volume[s] / total), 4),
+                 volume_limit=max_share)
         findings.append(f)
         names.append(f"{_key_text(key)} ({share[s]:.0%} bad; days {span})")
     lost = float(volume[unusable].sum() / total)

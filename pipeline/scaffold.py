@@ -62,6 +62,14 @@ def _toml_value(v) -> str:
     return '"' + str(v).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
+def settings_defaults(cls) -> dict[str, object]:
+    """Each setting of a config section and its default (a dataclass or a pydantic model)."""
+    if hasattr(cls, "model_fields"):
+        return {n: f.get_default(call_default_factory=True) for n, f in cls.model_fields.items()}
+    return {f.name: f.default if f.default is not dataclasses.MISSING else f.default_factory()
+            for f in dataclasses.fields(cls)}
+
+
 def district_toml(name: str, timezone: str, country: str) -> str:
     """The config text: the [district] keys, then every setting at its default, commented."""
     lines = [f"# District {name}, written by `signalplan district init`. Paths are relative to this folder.",
@@ -72,12 +80,11 @@ def district_toml(name: str, timezone: str, country: str) -> str:
              f'history = "{HISTORY}"                   # Counts parquet dataset, one partition per local date', ""]
     for section, cls in (("signal", SignalSettings), ("planning", PlanningSettings), ("data", DataSettings)):
         lines.append(f"[{section}]")
-        for f in dataclasses.fields(cls):
-            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+        for name, default in settings_defaults(cls).items():
             if default is None:
-                lines.append(f"# {f.name} = \"\"   # {COMMENTS.get(f.name, '')}")
+                lines.append(f"# {name} = \"\"   # {COMMENTS.get(name, '')}")
                 continue
-            lines.append(f"{f.name} = {_toml_value(default)}   # {COMMENTS.get(f.name, '')}")
+            lines.append(f"{name} = {_toml_value(default)}   # {COMMENTS.get(name, '')}")
         lines.append("")
     lines += ["[schedule]", 'cron = "30 1 * * *"   # nightly, in the district\'s timezone', ""]
     return "\n".join(lines)

@@ -96,8 +96,9 @@ def quality_section(view: RunView) -> dict[str, Any]:
                                             if f.get(k) not in (None, "-")),
                           "bad": f"{float(f.get('bad_share', 0)):.0%}",
                           "fallback": FALLBACK_TEXT.get(str(f.get("fallback")), str(f.get("fallback"))),
-                          "volume": f"{float(f.get('volume_share', 0)):.1%}"} for f in excluded],
-            "excluded_share": f"{sum(float(f.get('volume_share', 0)) for f in excluded):.1%}",
+                          "volume": "unknown" if f.get("volume_share") is None
+                          else f"{float(f['volume_share']):.1%}"} for f in excluded],
+            "excluded_share": f"{sum(float(f.get('volume_share') or 0) for f in excluded):.1%}",
             "excluded_limit": f"{float(excluded[0].get('volume_limit', 0.2)):.0%}" if excluded else "",
             "imputed": imputed,
             "imputed_why": None if view.imputed_by_intersection is not None else view.missing.get("history", "")}

@@ -79,6 +79,10 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _share(x: float | None) -> str:
+    return "unknown share" if x is None else f"{x:.1%}"
+
+
 def format_table(result: dict) -> str:
     """Human-readable metrics per forecaster and the model's WAPE ratios to each baseline."""
     lines = [f"backtest over {len(result['days'])} day(s), first scored {result['first_day']}, last scored "
@@ -98,7 +102,7 @@ def format_table(result: dict) -> str:
                      f"excluded (too much bad data), served by a fallback:")
         for key, e in result["excluded"].items():
             lines.append(f"  {key}: {e['fallback'].replace('_', ' ')}, up to {e['bad_share_max']:.0%} bad, "
-                         f"{e['volume_share_max']:.1%} of the volume, on {len(e['origins'])} of "
+                         f"{_share(e['volume_share_max'])} of the volume, on {len(e['origins'])} of "
                          f"{len(result['days'])} day(s)")
         fb = result.get("fallback")
         if fb:

@@ -17,6 +17,7 @@ from flows.cli import main
 from pipeline.district import DataSettings, PlanningSettings, SignalSettings, load_district
 from pipeline.history import read_counts
 from pipeline.network import PHASES, load_network
+from pipeline.scaffold import settings_defaults
 from pipeline.sumo.programs import plan_from_additional
 
 REPO = Path(__file__).resolve().parents[2]
@@ -49,7 +50,7 @@ def test_init_from_movement_counts_is_ready_for_a_nightly(tmp_path, capsys, samp
     raw = tomllib.loads((out / "district.toml").read_text())
     for section, cls in (("signal", SignalSettings), ("planning", PlanningSettings), ("data", DataSettings)):
         text = (out / "district.toml").read_text()
-        assert all(f"{f} = " in text for f in cls.__dataclass_fields__), section
+        assert all(f"{f} = " in text for f in settings_defaults(cls)), section
         assert section in raw
     network = load_network(district.network_file)
     back = read_counts(district.history_dir, network)
