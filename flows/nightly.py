@@ -24,7 +24,7 @@ from flows.runners import simulation_slot
 from pipeline import runfolder as rf
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
-from pipeline.history import history_window, partition_dates
+from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import load_network
 from pipeline.plan import Plan, minutes
 from pipeline.schema import FORECAST
@@ -106,7 +106,8 @@ def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tupl
     network = load_network(district.network_file)
     counts = history_window(district.history_dir, target, district.planning.history_days, network,
                             district.data.off_grid)
-    repaired, findings = check_and_repair(counts, district, network)
+    repaired, findings = check_and_repair(counts, district, network,
+                                          expected=series_keys(district.history_dir))
     rf.write_json(run / rf.FINDINGS, findings)
     out = run / REPAIRED_HISTORY
     repaired.to_parquet(out.with_suffix(".tmp"), index=False)

@@ -105,6 +105,15 @@ def read_counts(dataset_dir: Path | str, network: Network | None = None,
     return pa.concat_tables(tables).to_pandas()
 
 
+def series_keys(dataset_dir: Path | str) -> pd.DataFrame:
+    """Every (intersection, approach, movement) the dataset has ever counted: a series silent for a
+    whole window is then known to be missing rather than never there."""
+    parts = _partitions(Path(dataset_dir))
+    keys = [pq.read_table(p, columns=_SORT[:3]).group_by(_SORT[:3]).aggregate([]) for p in parts.values()]
+    return (pa.concat_tables(keys).to_pandas().drop_duplicates().sort_values(_SORT[:3])
+            .reset_index(drop=True))
+
+
 def history_window(dataset_dir: Path | str, target_date: dt.date | str, days: int,
                    network: Network, off_grid: str = "refuse") -> pd.DataFrame:
     """The `days` local days just before `target_date`, validated against the network."""

@@ -114,3 +114,16 @@ def test_backtest_lists_excluded_series_and_what_its_metrics_cover(tmp_path, cap
     assert r["metrics_cover"]["series"] == 4 and r["series"] == 6
     assert r["models"]["model"]["rows"] == 4 * 24          # the headline covers the usable series only
     assert r["last_day"] == "2024-06-06" and r["fallback"] is None   # b has no counts that day to score
+
+
+def test_a_detector_silent_for_the_whole_window_is_excluded_not_lost(sample, sample_network):
+    from pipeline.history import series_keys
+    district, counts, actual = sample
+    c = counts[~_of(counts, "B1", "W", "T")]                 # not one row in the window
+    expected = series_keys(district.history_dir)
+    assert len(expected) == 120
+    history, findings = check_and_repair(c, district, sample_network, expected=expected)
+    f = _unusable(findings)[("B1", "W", "T")]
+    assert f["fallback"] == "neighbours" and f["bad_share"] == 1.0
+    fc = forecast_with_fallbacks(history, findings, TARGET, district, sample_network, weekday_mean)
+    assert len(fc) == 120 * 96 and fc[_of(fc, "B1", "W", "T")]["p50"].sum() > 0
