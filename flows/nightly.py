@@ -249,7 +249,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     from planner.distill import design_hour
     from planner.periods import periods_from_forecast
     midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
-    periods = periods_from_forecast(fc, district.planning.period_boundaries)
+    periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
     futures = []
     for start, end in periods:
         b, e = design_hour(fc, start, end, midnight)

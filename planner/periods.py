@@ -57,10 +57,27 @@ def segment(volumes: np.ndarray, n_periods: int = DEFAULT_PERIODS,
 
 
 def periods_from_forecast(forecast: pd.DataFrame, boundaries: tuple[str, ...] = (),
-                          n_periods: int = DEFAULT_PERIODS) -> list[tuple[str, str]]:
-    """The day's periods as ("HH:MM", "HH:MM") pairs; engineer boundaries win when given."""
+                          n_periods: int = DEFAULT_PERIODS, timezone: str | None = None) -> list[tuple[str, str]]:
+    """The day's periods as ("HH:MM", "HH:MM") pairs; engineer boundaries win when given.
+
+    With the district's `timezone` a boundary is the local clock time of its interval, so a
+    clock-change day (92 or 100 quarter hours) still has periods of 00:00..24:00 local time; a
+    cut inside the repeated hour of a fall-back day, which no clock can name, is dropped.
+    """
     if boundaries:
         cuts = sorted({"00:00", *boundaries, "24:00"})
         return list(zip(cuts[:-1], cuts[1:]))
     vol = volume_matrix(forecast)
-    return [(_hhmm(a), _hhmm(b)) for a, b in segment(vol, n_periods)]
+    bounds = segment(vol, n_periods)
+    if timezone is None:
+        return [(_hhmm(a), _hhmm(b)) for a, b in bounds]
+    starts = pd.DatetimeIndex(sorted(forecast["interval_start"].unique()))
+    local = starts.tz_convert(timezone) if starts.tz is not None else starts.tz_localize("UTC").tz_convert(timezone)
+    labels = [f"{t.hour:02d}:{t.minute:02d}" for t in local] + ["24:00"]
+    cuts = ["00:00"]
+    for _, b in bounds:
+        if labels[b] > cuts[-1]:
+            cuts.append(labels[b])
+    if cuts[-1] != "24:00":
+        cuts[-1] = "24:00"
+    return list(zip(cuts[:-1], cuts[1:]))

@@ -181,3 +181,23 @@ def test_off_grid_partition_row_is_named(tmp_path):
                                         r"15-minute grid"):
         read_counts(tmp_path / "h")
     assert len(read_counts(tmp_path / "h", off_grid="snap")) == 96
+
+
+@pytest.mark.parametrize("zone,spring,fall", DST)
+def test_plan_periods_are_local_clock_time_on_clock_change_days(zone, spring, fall):
+    from planner.periods import periods_from_forecast
+    for day, n in ((spring, 92), (fall, 100)):
+        c = synthetic_counts(movement_keys(1).head(3), day - dt.timedelta(days=14), 14, zone)
+        loc = PlainLocale(zone)
+        fc = weekday_mean(c, day, loc)
+        assert fc["interval_start"].nunique() == n
+        periods = periods_from_forecast(fc, timezone=zone)
+        cuts = [a for a, _ in periods] + [periods[-1][1]]
+        assert cuts[0] == "00:00" and cuts[-1] == "24:00" and cuts == sorted(set(cuts))
+        # counted by interval, a cut after the change is an hour off the clock (and a fall-back
+        # day would end at 25:00); read on the local clock it is where the clocks say
+        by_index = [a for a, _ in periods_from_forecast(fc)][1:]
+        hour = 1 if n == 92 else -1
+        moved = [f"{(int(a[:2]) * 60 + int(a[3:]) + 60 * hour) // 60:02d}:{a[3:]}" for a in by_index if a >= "04:00"]
+        assert moved and set(moved) <= set(cuts)
+        assert periods_from_forecast(fc)[-1][1] == ("23:00" if n == 92 else "25:00")
