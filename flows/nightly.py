@@ -25,7 +25,7 @@ from flows.runtime import one_line_user_errors, retry_unless_user_error
 from pipeline import runfolder as rf
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
-from pipeline.history import history_window, partition_dates
+from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import load_network
 from pipeline.plan import Plan, minutes
 from pipeline.runstate import set_aside_previous, write_state
@@ -115,7 +115,8 @@ def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tupl
     network = load_network(district.network_file)
     counts = history_window(district.history_dir, target, district.planning.history_days, network,
                             district.data.off_grid)
-    repaired, findings = check_and_repair(counts, district, network)
+    repaired, findings = check_and_repair(counts, district, network,
+                                          expected=series_keys(district.history_dir))
     rf.write_json(run / rf.FINDINGS, findings)
     out = run / REPAIRED_HISTORY
     repaired.to_parquet(out.with_suffix(".tmp"), index=False)
@@ -288,7 +289,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     from planner.distill import design_hour
     from planner.periods import periods_from_forecast
     midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
-    periods = periods_from_forecast(fc, district.planning.period_boundaries)
+    periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
     futures = []
     for start, end in periods:
         b, e = design_hour(fc, start, end, midnight)

@@ -33,14 +33,16 @@ REQUIRED = [*KEYS, "interval_start", "count"]
 
 def check_and_repair(counts: pd.DataFrame, district=None, network=None,
                      max_bad_share: float = MAX_BAD_SHARE,
-                     max_unusable_share: float | None = None) -> tuple[pd.DataFrame, list[dict]]:
+                     max_unusable_share: float | None = None,
+                     expected: pd.DataFrame | None = None) -> tuple[pd.DataFrame, list[dict]]:
     """Check a Counts history, impute what is bad, and return (repaired counts, findings).
 
     The repaired frame covers every usable key and interval of every local day in the history,
     with quality `imputed` where a value was re-estimated. A series past `max_bad_share` keeps
     only its good rows and gets an `unusable_series` finding naming its fallback; UserError when
     such series carry more than `max_unusable_share` of the volume (default: the district's
-    `[data] max_unusable_volume_share`).
+    `[data] max_unusable_volume_share`). `expected` (KEYS columns) names series that must be
+    there: one with no row in the window is then excluded like any other, not lost silently.
     """
     data = getattr(district, "data", None)
     if max_unusable_share is None:
@@ -48,11 +50,12 @@ def check_and_repair(counts: pd.DataFrame, district=None, network=None,
     with warnings.catch_warnings():   # medians of all-missing slots are NaN on purpose
         warnings.simplefilter("ignore", RuntimeWarning)
         return _check_and_repair(counts, district, network, max_bad_share, max_unusable_share,
-                                 getattr(data, "off_grid", "refuse"))
+                                 getattr(data, "off_grid", "refuse"), expected)
 
 
 def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: float,
-                      max_unusable_share: float, off_grid: str) -> tuple[pd.DataFrame, list[dict]]:
+                      max_unusable_share: float, off_grid: str,
+                      expected: pd.DataFrame | None) -> tuple[pd.DataFrame, list[dict]]:
     missing = [c for c in REQUIRED if c not in counts.columns]
     if missing:
         raise UserError(f"counts lack column(s) {missing}; expected {REQUIRED}")
@@ -68,7 +71,11 @@ def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: fl
     counts = snap_off_grid(counts, off_grid, tz, findings)
     counts = _duplicates(counts, tz, findings)
     counts, impossible = _impossible(counts, tz, district, network, findings)
-    cube = to_cube(counts, tz)
+    keys = None
+    if expected is not None:
+        keys = (pd.concat([expected[KEYS], counts[KEYS]]).astype(str).drop_duplicates()
+                .sort_values(KEYS).reset_index(drop=True))
+    cube = to_cube(counts, tz, keys=keys)
     bad = np.zeros(cube.values.shape, dtype=bool)
     _gaps(cube, impossible, findings, bad)
     _clock_changes(cube, findings)
@@ -370,8 +377,10 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
                   getattr(district, "incumbent_additional", None),
                   getattr(getattr(district, "signal", None), "saturation_flow_vphpl", 1800))
     volume = planes["p50"].sum(axis=1)
+    unknown = np.zeros(len(volume), dtype=bool)
     for s in np.flatnonzero(unusable):
         if served[s] == "none":       # no estimate: the little it counted is all we know of it
+            unknown[s] = bool(np.isnan(clean[s]).all())
             with np.errstate(all="ignore"):
                 volume[s] = float(np.nan_to_num(np.nanmean(clean[s]))) * cube.slots
     total = max(float(volume.sum()), 1e-9)
@@ -381,12 +390,14 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
         days = [str(cube.days[d]) for d in np.flatnonzero(bad[s].mean(axis=1) > 0.25)]
         span = f"{days[0]}..{days[-1]}" if len(days) > 2 else ", ".join(days) or "scattered"
         f = _finding(UNUSABLE, key, None, int(bad[s].sum()),
-                     f"{share[s]:.0%} of intervals bad (days {span}); about "
-                     f"{volume[s] / total:.1%} of the district's volume",
-                     f"excluded from the model; forecast from {served[s].replace('_', ' ')}"
+                     f"{share[s]:.0%} of intervals bad (days {span}); " +
+                     ("its volume is unknown: no good count in the window" if unknown[s] else
+                      f"about {volume[s] / total:.1%} of the district's volume"),
+                     f"excluded from the model; forecast from {SERVED_BY[served[s]]}"
                      if served[s] != "none" else "excluded from the model; no fallback: not forecast")
         f.update(fallback=served[s], bad_share=round(float(share[s]), 4),
-                 volume_share=round(float(volume[s] / total), 4), volume_limit=max_share)
+                 volume_share=None if unknown[s] else round(float(volume[s] / total), 4),
+                 volume_limit=max_share)
         findings.append(f)
         names.append(f"{_key_text(key)} ({share[s]:.0%} bad; days {span})")
     lost = float(volume[unusable].sum() / total)
@@ -396,6 +407,11 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
                         f"limit of {max_share:.0%} ([data] max_unusable_volume_share): "
                         f"{'; '.join(names[:8])}{more}; repair these detectors or raise the limit")
     return unusable
+
+
+SERVED_BY = {"own_profile": "its own weekday profile over its good days",
+             "neighbours": "flow conservation with its upstream signal",
+             "design": "the incumbent's capacity at the district's degree of saturation", "none": ""}
 
 
 def _key_text(key: tuple) -> str:
