@@ -1,5 +1,6 @@
 """Policy throughput: decisions per second and output tokens per decision for each backend,
-one at a time and batched, the small model's fallback rate, and the cost of one observation.
+one at a time and batched, the small model's fallback rate, the cost of one observation, and the
+decision cache (the same observations asked again: hit rate and decisions per second).
 
     python benchmarks/policy_throughput.py [--backends max-pressure,fixed-time,transformers,transformers-gguf,vllm,openai]
                                            [--server URL] [--max-new-tokens 128] [--batch 10] [--rounds 1]
@@ -64,15 +65,17 @@ def make(backend: str, args):
         return MaxPressurePolicy()
     if backend == "fixed-time":
         return FixedTimePolicy()
+    # generation itself is measured with the decision cache off; `cached_pass` measures the cache
     if backend in ("transformers", "transformers-gguf"):
         from planner.policies.transformers_backend import TransformersGenerator
-        return LLMPolicy(TransformersGenerator(GGUF if backend.endswith("gguf") else HF, s, batch_size=args.batch))
+        return LLMPolicy(TransformersGenerator(GGUF if backend.endswith("gguf") else HF, s, batch_size=args.batch),
+                         cache=False)
     if backend == "vllm":
         from planner.policies.vllm_backend import VllmGenerator
-        return LLMPolicy(VllmGenerator(HF, s, max_model_len=2048))
+        return LLMPolicy(VllmGenerator(HF, s, max_model_len=2048), cache=False)
     if backend == "openai":
         from planner.policies.openai_backend import OpenAIGenerator
-        return LLMPolicy(OpenAIGenerator(args.server, sampling=s, timeout_s=600))
+        return LLMPolicy(OpenAIGenerator(args.server, sampling=s, timeout_s=600), cache=False)
     raise SystemExit(f"unknown backend {backend}")
 
 
@@ -91,6 +94,17 @@ def measure(policy, obs: list, batch: int, rounds: int) -> dict:
     dt = time.perf_counter() - t
     return {"decisions": dec, "seconds": dt, "decisions_per_s": dec / dt, "tokens_per_decision": toks / dec,
             "fallback_rate": fb / dec, "calls": n}
+
+
+def cached_pass(policy, obs: list, batch: int) -> dict:
+    """The observations decided twice with the decision cache on: the second pass is all hits."""
+    from planner.policies.llm import DecisionCache
+    policy.cache = DecisionCache()
+    first = measure(policy, obs, batch, 1)
+    second = measure(policy, obs, batch, 1)
+    stats = policy.cache_stats()
+    policy.cache = None
+    return {**second, "hit_rate": stats["hit_rate"], "first_decisions_per_s": first["decisions_per_s"]}
 
 
 def main() -> int:
@@ -121,6 +135,11 @@ def main() -> int:
             print(f"{backend:<18}{mode:<10}{r['decisions']:>10}{r['seconds']:>9.2f}{r['decisions_per_s']:>12.2f}"
                   f"{r['tokens_per_decision']:>9.1f}{r['fallback_rate']:>10.0%}")
         ident = policy.identity()
+        if getattr(policy, "cache_stats", None):
+            c = cached_pass(policy, obs, args.batch)
+            print(f"{backend:<18}{'cached':<10}{c['decisions']:>10}{c['seconds']:>9.2f}{c['decisions_per_s']:>12.2f}"
+                  f"{c['tokens_per_decision']:>9.1f}{c['fallback_rate']:>10.0%}   decision cache: hit rate "
+                  f"{c['hit_rate']:.0%} over two passes (first pass {c['first_decisions_per_s']:.2f} dec/s)")
         if ident.get("model"):
             print(f"  {backend}: model {ident['model']} (not Traffic-R1), load {load_s:.1f} s, "
                   f"max_new_tokens {args.max_new_tokens}")

@@ -36,7 +36,10 @@ CODE_VERSION = source_version()
 
 
 def _keyed(value: Any) -> Any:
-    """A file path becomes (path, content hash); anything else is keyed as it is."""
+    """A file path becomes (path, content hash), a policy its identity (model, weights' hash,
+    sampling); anything else is keyed as it is."""
+    if callable(getattr(value, "identity", None)) and callable(getattr(value, "decide", None)):
+        return {"policy": value.identity()}
     if isinstance(value, (str, Path)) and str(value) and len(str(value)) < 4096:
         p = Path(value)
         try:

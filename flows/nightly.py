@@ -31,6 +31,7 @@ from pipeline.schema import FORECAST
 from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
+from planner.policies.base import Policy
 
 LOG = logging.getLogger("signalplan.nightly")
 STAGES = ("load", "forecast", "demand", "plan", "validate", "report")
@@ -69,6 +70,7 @@ def preflight(district_dir: str | None, target_date: str | None) -> dt.date:
                         "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
     if not district.incumbent_file.is_file():
         raise UserError(f"{district.incumbent_file}: incumbent plan not found ([district] incumbent)")
+    check_policy_config(district)
     target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
     history_window(district.history_dir, target, district.planning.history_days, network)
     return target
@@ -82,19 +84,42 @@ def default_target_date(district: District) -> dt.date:
     return dates[-1] + dt.timedelta(days=1)
 
 
-def _policy(district: District):
-    """The policy that drives the planning rollouts, as the district config names it."""
+def policy_model(district: District) -> str | None:
+    """The configured model: a path relative to the district folder when it names one there; for the
+    openai backend, the served model's name as written."""
+    model = district.planning.model
+    if model and district.planning.backend != "openai" and not Path(model).is_absolute() \
+            and (district.root / model).exists():
+        return str((district.root / model).resolve())
+    return model
+
+
+def check_policy_config(district: District) -> None:
+    """The configured policy, backend and model path, checked before any model loads or Prefect starts."""
+    from planner.policies.registry import check_policy
+    p = district.planning
     try:
-        from planner.policies import make_policy
-    except ImportError:
-        make_policy = None
-    if make_policy is not None:
-        return make_policy(district.planning.policy, backend=district.planning.backend,
-                           model=district.planning.model)
-    if district.planning.policy != "max-pressure":
-        raise UserError(f"[planning] policy={district.planning.policy!r} is not available here")
-    from planner.policies.max_pressure import MaxPressurePolicy
-    return MaxPressurePolicy()
+        check_policy(p.policy, p.backend, policy_model(district))
+    except UserError as exc:
+        raise UserError(f"{district.root / 'district.toml'}: [planning] {exc}") from None
+    if p.max_new_tokens < 1 or p.rollout_minutes < 1:
+        raise UserError(f"{district.root / 'district.toml'}: [planning] max_new_tokens and rollout_minutes "
+                        "must be at least 1")
+
+
+def _policy(district: District) -> Policy:
+    """The policy that drives the planning rollouts, as the district config names it, built once per run."""
+    from planner.policies.llm import Sampling
+    from planner.policies.registry import DEFAULT_SERVER, make_policy
+    p = district.planning
+    return make_policy(p.policy, backend=p.backend, model=policy_model(district),
+                       sampling=Sampling(max_new_tokens=p.max_new_tokens), server=p.server or DEFAULT_SERVER)
+
+
+def _in_flow_process(policy: Policy) -> bool:
+    """A model policy stays in the flow's process: loaded once, it drives every period's rollout in turn
+    (a model does not travel to pool workers, and one libsumo simulation runs per process)."""
+    return policy.name == "llm"
 
 
 # -- tasks: each a thin wrapper of plain functions ------------------------------------------
@@ -150,15 +175,16 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
 @task(name="policy-rollout", cache_policy=STAGE_CACHE, retries=TRANSIENT_RETRIES,
       retry_delay_seconds=RETRY_DELAY_S)
 def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
-                 period: str) -> dict:
+                 period: str, policy: Policy) -> dict:
     """Closed-loop policy run of one period's design hour: green seconds per phase and decisions."""
     from planner.rollout import run_rollout
     district = load_district(district_dir)
     network = load_network(district.network_file)
     with simulation_slot():
-        res = run_rollout(network, Path(routes), begin_s, end_s, _policy(district), seed, period=period)
+        res = run_rollout(network, Path(routes), begin_s, end_s, policy, seed, period=period)
     return {"period": period, "begin_s": begin_s, "end_s": end_s, "green_s": res.green_s,
-            "decisions": res.decisions, "fallbacks": res.fallbacks, "policy": res.policy_identity,
+            "decisions": res.decisions, "fallbacks": res.fallbacks, "cache_hits": res.cache_hits,
+            "fallback_reasons": res.fallback_reasons, "policy": res.policy_identity,
             "att_s": res.att_s, "awt_s": res.awt_s}
 
 
@@ -217,6 +243,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     run_id = rf.run_id_for(inputs, settings)
     run = rf.run_dir(Path(out), district.name, target.isoformat(), run_id)
     _log_to(run / rf.LOG)
+    check_policy_config(district)
     policy = _policy(district)
     rf.write_json(run / rf.INPUTS, {
         "run_id": run_id, "district": district.name, "target_date": target.isoformat(),
@@ -247,14 +274,23 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     from planner.periods import periods_from_forecast
     midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
     periods = periods_from_forecast(fc, district.planning.period_boundaries)
-    futures = []
+    spans = []
     for start, end in periods:
         b, e = design_hour(fc, start, end, midnight)
-        futures.append(rollout_task.submit(district_dir, routes[("p50", seeds[0])], b, e, seeds[0],
-                                           f"{start}-{end}"))
-    rollouts = [f.result() for f in futures]
+        spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
+    args = [(district_dir, routes[("p50", seeds[0])], b, e, seeds[0], name, policy) for b, e, name in spans]
+    if _in_flow_process(policy):
+        try:
+            rollouts = [rollout_task(*a) for a in args]
+        finally:
+            close = getattr(getattr(policy, "generator", None), "close", None)
+            if close:
+                close()
+    else:
+        rollouts = [f.result() for f in [rollout_task.submit(*a) for a in args]]
     with open(run / rf.DECISIONS, "w") as f:
         for ro in rollouts:
+            ro["n_decisions"] = len(ro["decisions"])
             for d in ro.pop("decisions"):
                 f.write(json.dumps(d, default=str) + "\n")
     rf.write_json(run / rf.ROLLOUTS, rollouts)
@@ -273,8 +309,9 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
                                      target_date=target.isoformat(), name="incumbent")
     incumbent.write(run / rf.INCUMBENT)
+    n_decisions = sum(ro["n_decisions"] for ro in rollouts)
     clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, "
-                       f"{sum(r['fallbacks'] for r in rollouts)} fallbacks)")
+                       f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions)")
 
     clock.start("validate")
     webster = choice.candidates.get("webster+offsets")

@@ -15,26 +15,38 @@ BACKENDS = ("transformers", "vllm", "openai")
 DEFAULT_SERVER = "http://127.0.0.1:8000/v1"
 
 
+def check_policy(name: str, backend: str | None = None, model: str | None = None) -> None:
+    """The policy settings a run needs, checked without loading a model (UserError naming what is wrong)."""
+    if name not in POLICIES:
+        raise UserError(f"unknown policy {name!r}; expected one of {', '.join(POLICIES)}")
+    if name != "llm":
+        return
+    if backend not in BACKENDS:
+        raise UserError(f"policy llm needs --backend ([planning] backend in district.toml), one of "
+                        f"{', '.join(BACKENDS)}; got {backend!r}")
+    if backend == "openai":
+        return
+    if not model:
+        raise UserError(f"backend {backend} needs --model ([planning] model): a local HF folder or, for "
+                        "transformers, a .gguf file")
+    if not Path(model).exists():
+        raise UserError(f"{model}: model not found")
+
+
 def make_policy(name: str, backend: str | None = None, model: str | None = None,
                 sampling: Sampling = Sampling(), server: str = DEFAULT_SERVER, timeout_s: float = 120.0,
                 allow_messages: bool = True) -> Policy:
     """A policy from its name; `llm` needs a backend and (except for `openai`) a local model path."""
+    check_policy(name, backend, model)
     if name == "fixed-time":
         return FixedTimePolicy()
     if name == "max-pressure":
         return MaxPressurePolicy()
-    if name != "llm":
-        raise UserError(f"unknown policy {name!r}; expected one of {', '.join(POLICIES)}")
-    if backend not in BACKENDS:
-        raise UserError(f"policy llm needs --backend, one of {', '.join(BACKENDS)}")
     if backend == "openai":
         from planner.policies.openai_backend import OpenAIGenerator
-        return LLMPolicy(OpenAIGenerator(server, model, sampling, timeout_s=timeout_s), allow_messages)
-    if not model:
-        raise UserError(f"backend {backend} needs --model (a local HF folder or, for transformers, a .gguf file)")
+        return LLMPolicy(OpenAIGenerator(server or DEFAULT_SERVER, model, sampling, timeout_s=timeout_s),
+                         allow_messages)
     path = Path(model)
-    if not path.exists():
-        raise UserError(f"{path}: model not found")
     if backend == "transformers":
         from planner.policies.transformers_backend import TransformersGenerator
         return LLMPolicy(TransformersGenerator(path, sampling), allow_messages)
