@@ -25,6 +25,8 @@ from planner.incident.check import check_action
 from planner.incident.decision import IncidentDecision, decide_incident
 from planner.incident.policy import INCIDENT_BACKENDS, incident_policy
 from planner.incident.record import decision_record
+from planner.incident.rules import read_incident
+from planner.incident.scenario import scenario_for
 from planner.incident.snapshot import load_snapshot
 from planner.incident.state import WARMUP_S, active_plan_file, incident_demand, simulated_state
 from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, parse_at
@@ -110,8 +112,11 @@ def decide(req: IncidentRequest, observations: dict[str, Any], policy: Any = Non
 def check(req: IncidentRequest, routes: str, plan_file: str, at_s: int, decision: IncidentDecision) -> dict:
     """The SUMO check of the action against keeping the plan."""
     _, network = _context(req)
+    reading = read_incident(req.text)
+    scenario = scenario_for(network.intersections[req.intersection_id], reading)
     result = check_action(network, Path(routes), Path(plan_file), at_s, req.intersection_id,
-                          decision.action.phase, decision.action.hold_s, affected_approaches(req.text), req.seed)
+                          decision.action.phase, decision.action.hold_s, affected_approaches(req.text), req.seed,
+                          scenario)
     if req.observation:
         result["note"] = ("The decision used the observation file; the check starts from the simulated state "
                           "at the same time.")

@@ -65,7 +65,11 @@ def run(args: argparse.Namespace) -> int:
         print(f"  message to {m['to']}: {m['text'][:120]}")
     for n in rec["neighbours"]:
         print(f"  neighbour {n['intersection_id']} (next half-step): {n['phase']} for {n['hold_s']} s")
-    print(f"  check {chk['from']}-{chk['to']} (action held vs plan):")
+    print(f"  check {chk['from']}-{chk['to']} (action held vs plan), {chk['scenario']['label']}:")
+    ev = chk.get("emergency_vehicle")
+    if ev:
+        print(f"    emergency vehicle travel {ev['plan']['emergency_travel_s']} -> {ev['action']['emergency_travel_s']} s, "
+              f"waiting {ev['plan']['emergency_waiting_s']} -> {ev['action']['emergency_waiting_s']} s")
     for row in chk["rows"]:
         if row["scope"] in ("intersection", "network") or row["affected"]:
             print(f"    {row['label']:<16} delay {row['plan']['delay_veh_s']:>9.0f} -> {row['action']['delay_veh_s']:>9.0f} "

@@ -10,6 +10,7 @@ import libsumo
 
 from pipeline.network import APPROACHES, PHASE_MOVEMENTS, Network
 from pipeline.sumo.simulation import Simulation
+from planner.incident.scenario import Scenario, ScenarioRun
 from planner.incident.state import CHECK_S, WARMUP_S, current_phase
 from planner.incident.text import hhmm
 from planner.rollout import ALL_RED_S, YELLOW_S
@@ -54,12 +55,14 @@ def _approach_lanes(network: Network) -> dict[tuple[str, str], list[str]]:
 
 
 def _branch(network: Network, routes: Path, plan_file: Path, at_s: int, seed: int, intersection_id: str,
-            phase: str | None, hold_s: int) -> dict[str, dict]:
-    """One check run: identical to the other up to `at_s` (same seed), then the action or the plan."""
+            phase: str | None, hold_s: int, scenario: Scenario = Scenario()) -> dict[str, dict]:
+    """One check run: identical to the other up to `at_s` (same seed), then the incident and the action or the plan."""
     inter = network.intersections[intersection_id]
     end = at_s + CHECK_S
     with Simulation(network, routes, [plan_file], max(0, at_s - WARMUP_S), end + 1, seed) as sim:
         sim.step(at_s)
+        incident = ScenarioRun(scenario, inter)
+        incident.apply(sim.time_s)
         lanes = _approach_lanes(network)
         groups = {f"{intersection_id}:{app}": lanes[(intersection_id, app)] for app in APPROACHES
                   if (intersection_id, app) in lanes}
@@ -95,7 +98,8 @@ def _branch(network: Network, routes: Path, plan_file: Path, at_s: int, seed: in
             sim.step(t + SAMPLE_S)
             t = sim.time_s
             meter.sample(SAMPLE_S)
-        return meter.rows()
+            incident.sample(t, SAMPLE_S)
+        return {**meter.rows(), "incident": incident.result()}
 
 
 def _phase_names(tls: str, program: str) -> list[str]:
@@ -106,10 +110,13 @@ def _phase_names(tls: str, program: str) -> list[str]:
 
 
 def check_action(network: Network, routes: Path, plan_file: Path, at_s: int, intersection_id: str, phase: str,
-                 hold_s: int, affected: Sequence[str], seed: int = 1) -> dict[str, Any]:
-    """The proposed action held against keeping the active plan: queue and delay over CHECK_S, side by side."""
-    keep = _branch(network, routes, plan_file, at_s, seed, intersection_id, None, 0)
-    act = _branch(network, routes, plan_file, at_s, seed, intersection_id, phase, hold_s)
+                 hold_s: int, affected: Sequence[str], seed: int = 1,
+                 scenario: Scenario = Scenario()) -> dict[str, Any]:
+    """The proposed action held against keeping the active plan, both under the incident's scenario:
+    queue and delay over CHECK_S side by side, and the emergency vehicle's travel and waiting time."""
+    keep = _branch(network, routes, plan_file, at_s, seed, intersection_id, None, 0, scenario)
+    act = _branch(network, routes, plan_file, at_s, seed, intersection_id, phase, hold_s, scenario)
+    inc_keep, inc_act = keep.pop("incident"), act.pop("incident")
     rows = []
     for group in keep:
         label = group.split(":")[1] + " approach" if ":" in group else group
@@ -122,4 +129,6 @@ def check_action(network: Network, routes: Path, plan_file: Path, at_s: int, int
     net = next(r for r in rows if r["scope"] == "network")
     return {"horizon_s": CHECK_S, "seed": seed, "from": hhmm(at_s), "to": hhmm(at_s + CHECK_S),
             "rows": rows, "network_delay_change_veh_s": net["delay_change_veh_s"],
-            "action_better_network": net["action"]["delay_veh_s"] <= net["plan"]["delay_veh_s"]}
+            "action_better_network": net["action"]["delay_veh_s"] <= net["plan"]["delay_veh_s"],
+            "scenario": {**scenario.to_dict(), "closed_lanes": inc_keep["closed_lanes"]},
+            "emergency_vehicle": {"plan": inc_keep, "action": inc_act} if scenario.emergency_from else None}

@@ -1,0 +1,116 @@
+"""The incident itself in the SUMO check: a blocked lane closed, an emergency vehicle driven along its path.
+
+Both check runs (hold the action, keep the plan) apply the same scenario at the incident time, so the
+action is judged under the incident and not under normal traffic:
+
+- *blocked lane* (and pedestrians in a crosswalk): the through lane nearest the kerb on each named
+  approach, at the stop line, is closed to every vehicle class (libsumo lane permissions); vehicles
+  already on it may leave, no new one enters;
+- *emergency vehicle*: one vehicle of SUMO's class `emergency` departs at the incident time from the
+  far end of the named approach and drives straight through; its travel and waiting time to the
+  exit edge are measured (the paper's AETT/AEWT for one vehicle).
+
+Other categories (congestion, processions) change demand, not the road: no scenario is applied.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+import libsumo
+
+from pipeline.network import Intersection
+from planner.incident.rules import IncidentReading
+
+EV_ID = "incident-emergency-vehicle"
+EV_TYPE = "incident-emergency"
+CLOSES_LANE = ("blocked lane", "pedestrians")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """What is changed in the simulation at the incident time."""
+
+    closed_on: tuple[str, ...] = ()          # approaches whose kerbside through lane is closed
+    emergency_from: str | None = None         # approach the emergency vehicle arrives on
+    label: str = "no change to the road (the category changes demand, not the network)"
+
+    def to_dict(self) -> dict:
+        return {"closed_on": list(self.closed_on), "emergency_from": self.emergency_from, "label": self.label}
+
+
+def scenario_for(inter: Intersection, reading: IncidentReading) -> Scenario:
+    """The scenario the incident's reading implies at this intersection."""
+    if reading.category in CLOSES_LANE and reading.approaches:
+        return Scenario(closed_on=reading.approaches,
+                        label=f"{reading.category}: the kerbside through lane of the {'/'.join(reading.approaches)} "
+                              "approach closed at the stop line")
+    if reading.category == "emergency vehicle" and len(reading.approaches) == 1:
+        app = reading.approaches[0]
+        return Scenario(emergency_from=app, label=f"an emergency vehicle arrives on the {app} approach and drives "
+                                                  "straight through")
+    return Scenario()
+
+
+def _through_lane(inter: Intersection, approach: str) -> int:
+    """Index of the kerbside lane of the approach's stop-line edge that leads straight on (0 if none does)."""
+    edge, exit_edge = inter.approach_edges[approach], inter.exit_edges.get((approach, "T"))
+    for k in range(libsumo.edge.getLaneNumber(edge)):
+        if any(link[0].rsplit("_", 1)[0] == exit_edge for link in libsumo.lane.getLinks(f"{edge}_{k}")):
+            return k
+    return 0
+
+
+@dataclass
+class ScenarioRun:
+    """The scenario applied in one running simulation, and the emergency vehicle's measures."""
+
+    scenario: Scenario
+    inter: Intersection
+    depart_s: float = 0.0
+    ev_exit_s: float | None = None
+    ev_waiting_s: float = 0.0
+    _route: list[str] = field(default_factory=list)
+    _seen: bool = False
+    closed_lanes: list[str] = field(default_factory=list)
+
+    def apply(self, now_s: float) -> None:
+        """Close the lanes and insert the emergency vehicle, at the incident time."""
+        for app in self.scenario.closed_on:
+            lane = f"{self.inter.approach_edges[app]}_{_through_lane(self.inter, app)}"
+            libsumo.lane.setDisallowed(lane, ["all"])
+            self.closed_lanes.append(lane)
+        app = self.scenario.emergency_from
+        if app is None:
+            return
+        chain = self.inter.approach_chains.get(app) or [self.inter.approach_edges[app]]
+        exit_edge = self.inter.exit_edges[(app, "T")]
+        self._route = list(libsumo.simulation.findRoute(chain[-1], exit_edge).edges)
+        libsumo.route.add(f"{EV_ID}-route", self._route)
+        if EV_TYPE not in libsumo.vehicletype.getIDList():
+            libsumo.vehicletype.copy("DEFAULT_VEHTYPE", EV_TYPE)
+            libsumo.vehicletype.setVehicleClass(EV_TYPE, "emergency")
+        libsumo.vehicle.add(EV_ID, f"{EV_ID}-route", typeID=EV_TYPE, departLane="best", departSpeed="max")
+        self.depart_s = now_s
+
+    def sample(self, now_s: float, dt_s: float) -> None:
+        """Follow the emergency vehicle until it reaches the exit edge (to the sampling step)."""
+        if self.scenario.emergency_from is None or self.ev_exit_s is not None:
+            return
+        if EV_ID not in libsumo.vehicle.getIDList():
+            if self._seen:                        # gone: its route ends on the exit edge
+                self.ev_exit_s = now_s
+            return
+        self._seen = True
+        if libsumo.vehicle.getSpeed(EV_ID) < 0.1:
+            self.ev_waiting_s += dt_s
+        if libsumo.vehicle.getRoadID(EV_ID) == self._route[-1]:
+            self.ev_exit_s = now_s
+
+    def result(self) -> dict:
+        if self.scenario.emergency_from is None:
+            return {"closed_lanes": self.closed_lanes}
+        travel = None if self.ev_exit_s is None else round(self.ev_exit_s - self.depart_s, 1)
+        return {"closed_lanes": self.closed_lanes, "emergency_travel_s": travel,
+                "emergency_waiting_s": round(self.ev_waiting_s, 1)}
