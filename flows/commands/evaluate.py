@@ -68,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
             rows.append({"policy": name, "model": ident.get("model"), "backend": ident.get("backend"),
                          "att_s": r.att_s, "awt_s": r.awt_s, "delay_s": m.mean_delay_s,
                          "throughput": m.throughput_veh, "unfinished": m.unfinished, "teleports": m.teleports,
-                         "decisions": len(r.decisions), "fallbacks": r.fallbacks, "identity": ident})
+                         "decisions": len(r.decisions), "fallbacks": r.fallbacks, "cache_hits": r.cache_hits,
+                         "identity": ident})
             close = getattr(getattr(policy, "generator", None), "close", None)
             if close:
                 close()
@@ -83,9 +84,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"{args.net.name}: {len(network.intersections)} signals, {args.begin}-{args.end} s, seed {args.seed}"
           + (f"; not controlled: {', '.join(sorted(network.skipped))}" if network.skipped else ""))
     print(f"{'policy':<14}{'model':<24}{'ATT s':>8}{'AWT s':>8}{'delay s':>9}{'through':>9}{'unfin':>7}"
-          f"{'decisions':>10}{'fallbacks':>10}")
+          f"{'decisions':>10}{'fallbacks':>10}{'cached':>8}")
     for r in rows:
         model = str(r["model"] or "-")[:23]
         print(f"{r['policy']:<14}{model:<24}{r['att_s']:>8.1f}{r['awt_s']:>8.1f}{r['delay_s']:>9.1f}"
-              f"{r['throughput']:>9}{r['unfinished']:>7}{r['decisions']:>10}{r['fallbacks']:>10}")
+              f"{r['throughput']:>9}{r['unfinished']:>7}{r['decisions']:>10}{r['fallbacks']:>10}{r['cache_hits']:>8}")
     return 0
