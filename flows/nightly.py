@@ -244,10 +244,13 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     run = rf.run_dir(Path(out), district.name, target.isoformat(), run_id)
     _log_to(run / rf.LOG)
     check_policy_config(district)
-    policy = _policy(district)
+    # Until the plan stage builds it, the policy is known by its settings: a model loads only where it
+    # drives rollouts (with torch loaded in this process the forecast took over 20 min instead of ~1 here).
+    configured = {"policy": district.planning.policy, "backend": district.planning.backend,
+                  "model": district.planning.model}
     rf.write_json(run / rf.INPUTS, {
         "run_id": run_id, "district": district.name, "target_date": target.isoformat(),
-        "inputs": inputs, "versions": _versions(), "policy": policy.identity(), "seeds": seeds,
+        "inputs": inputs, "versions": _versions(), "policy": configured, "seeds": seeds,
         "demand_levels": levels, "history": str(district.history_dir.resolve()),
         "created_utc": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
         "flow_run_id": _flow_run_id()})
@@ -274,6 +277,8 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     from planner.periods import periods_from_forecast
     midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
     periods = periods_from_forecast(fc, district.planning.period_boundaries)
+    policy = _policy(district)
+    rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})
     spans = []
     for start, end in periods:
         b, e = design_hour(fc, start, end, midnight)
