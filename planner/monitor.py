@@ -59,9 +59,15 @@ class Step:
     name: str
 
 
-@lru_cache(maxsize=8)
 def network_conflicts(network_file: str) -> dict[str, SignalConflicts]:
     """Every traffic light's link foes and yields, from the network's junction requests."""
+    from pipeline.runfolder import sha256_file
+    return _conflicts(network_file, sha256_file(Path(network_file)))
+
+
+@lru_cache(maxsize=8)
+def _conflicts(network_file: str, sha256: str) -> dict[str, SignalConflicts]:
+    """Read once per network content: an edited file at the same path is read again."""
     net = sumolib.net.readNet(network_file, withFoes=True, withPrograms=False)
     network = load_network(Path(network_file))
     labels = {inter.tls_id: {lk.index: f"{lk.approach} {lk.movement}" for lk in inter.links}

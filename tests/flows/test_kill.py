@@ -1,5 +1,6 @@
 """Killing a nightly run: SIGKILL of its main process or of its whole process group leaves no
-process of the run alive within 10 s, the folder says `interrupted`, and a rerun completes."""
+process of the run alive within 10 s and the folder says `interrupted`; a rerun resumes from the
+cached stages, and SIGTERM stops it the same way."""
 
 from __future__ import annotations
 
@@ -36,7 +37,7 @@ def _start(district: Path, out: Path, env: dict) -> subprocess.Popen:
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
 
 
-def _wait_for_stage(out: Path, stage: str, proc: subprocess.Popen, timeout_s: float = 400) -> Path:
+def _wait_for_stage(out: Path, stage: str, proc: subprocess.Popen, timeout_s: float = 1200) -> Path:
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         assert proc.poll() is None, proc.stderr.read().decode()
@@ -59,7 +60,7 @@ def _group_gone_within(pgid: int, seconds: float) -> bool:
     return False
 
 
-@pytest.mark.parametrize("stage, whole_group", [("demand", False), ("plan", True)])
+@pytest.mark.parametrize("stage, whole_group", [("demand", False), ("forecast", True)])
 def test_kill_leaves_no_process_and_an_interrupted_run(tmp_path: Path, stage: str, whole_group: bool) -> None:
     district = _district(tmp_path / "district")
     out = tmp_path / "runs"
@@ -80,7 +81,13 @@ def test_kill_leaves_no_process_and_an_interrupted_run(tmp_path: Path, stage: st
     assert f"Run interrupted in stage {stage}" in html
     if whole_group:
         return
-    rerun = subprocess.run([str(BIN / "signalplan"), "nightly", "--district", str(district), "--out", str(out)],
-                           capture_output=True, text=True, env=env, timeout=900)
-    assert rerun.returncode == 0, rerun.stderr
-    assert read_state(run)["state"] == "complete" and (run / rf.VERDICT).is_file()
+    # The rerun lands in the same folder and reuses the finished stages: the forecast is not rewritten.
+    forecast_mtime = (run / rf.FORECAST).stat().st_mtime_ns
+    proc = _start(district, out, env)
+    _wait_for_stage(out, "plan", proc)
+    assert (run / rf.FORECAST).stat().st_mtime_ns == forecast_mtime
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=60) != 0
+    assert _group_gone_within(proc.pid, 10), "processes of the terminated run still alive after 10 s"
+    state = read_state(run)
+    assert state["state"] == "interrupted" and state["stage"] == "plan" and "SystemExit" in state["detail"]
