@@ -90,4 +90,5 @@ def test_kill_leaves_no_process_and_an_interrupted_run(tmp_path: Path, stage: st
     assert proc.wait(timeout=60) != 0
     assert _group_gone_within(proc.pid, 10), "processes of the terminated run still alive after 10 s"
     state = read_state(run)
-    assert state["state"] == "interrupted" and state["stage"] == "plan" and "SystemExit" in state["detail"]
+    assert state["state"] == "interrupted" and state["stage"] == "plan"
+    assert "TerminationSignal" in state["detail"] or "SystemExit" in state["detail"]   # Prefect's own, or ours
