@@ -63,7 +63,9 @@ def violations(program: PeriodProgram, inter: Intersection, signal: SignalSettin
     mins[PED_PHASE] = ped_phase_green_s(inter, signal)
     for ph in program.phases:
         where = f"{inter.id} {program.start}-{program.end} {ph.name}"
-        if ph.green_s < mins.get(ph.name, signal.min_green_s):
+        if ph.name not in mins:
+            out.append(f"{where}: not a phase of the plan (expected {', '.join(mins)})")
+        elif ph.green_s < mins[ph.name]:
             out.append(f"{where}: green {ph.green_s} s below the minimum {mins[ph.name]} s")
         if ph.name != PED_PHASE and ph.yellow_s != signal.yellow_s:
             out.append(f"{where}: yellow {ph.yellow_s} s, the district sets {signal.yellow_s} s")

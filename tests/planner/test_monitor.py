@@ -46,3 +46,14 @@ def test_a_permissive_green_that_yields_is_not_a_conflict() -> None:
     faults = check_program("J", "x", 0, _program((20, "gG"), (3, "yy"), (2, "rr"), (20, "Gr"), (3, "yr"),
                                                  (2, "rr")), FOES, SIG)
     assert any("conflict and are green together (g/G)" in f for f in faults), faults
+
+
+def test_unknown_phase_names_are_a_fault_not_a_crash() -> None:
+    from pipeline.plan import PeriodProgram, PhaseTiming
+    from planner.constraints import violations
+
+    class _Inter:
+        id, crossing_m = "J", {}
+    prog = PeriodProgram("00:00", "24:00", 60, 0, (PhaseTiming("P2", 55, 3, 2),))
+    faults = violations(prog, _Inter(), SIG)
+    assert any("P2: not a phase of the plan" in f for f in faults), faults
