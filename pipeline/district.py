@@ -48,7 +48,7 @@ class PlanningSettings:
     model: str | None = None
     server: str | None = None               # OpenAI-compatible base URL for backend "openai"
     max_new_tokens: Annotated[int, Field(ge=16, le=4096)] = 512  # the LLM's answer budget per decision
-    rollout_minutes: Annotated[int, Field(ge=5, le=60)] = 60  # minutes of each period's design hour the policy drives
+    rollout_minutes: Annotated[int, Field(ge=1, le=60)] = 60  # minutes of each period's design hour the policy drives
     incident_confirm_within_min: Annotated[int, Field(ge=1, le=240)] = 10  # an unconfirmed incident action then is stale
     seeds: Annotated[tuple[int, ...], Field(min_length=1)] = (1,)
     delay_margin: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.05  # the plan must beat the incumbent's delay by this share
