@@ -26,7 +26,7 @@ from pipeline.sumo.programs import plan_to_additional
 from planner.candidates import design_vehicles
 from planner.distill import design_hour
 from planner.retiming import (can_skip, coordinator_offsets, greens, incumbent_program, lean_structures, plan_of,
-                              program, webster_greens)
+                              program, violations, webster_greens)
 from planner.selection import MapFn, SimJob, parallel_map, simulate_job
 
 WEBSTER = "webster"
@@ -47,6 +47,7 @@ class Search:
     plans: dict[str, Plan]
     trials: list[dict] = field(default_factory=list)
     kept: dict[str, str] = field(default_factory=dict)      # signal -> why its incumbent program stays
+    notes: list[str] = field(default_factory=list)          # what the tools could not do, and for whom
 
 
 class _Probe:
@@ -99,7 +100,9 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
         probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label)
-        tool = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
+            out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
         web = {s: _whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
                                      settings)) for s, sig in signals.items()}
         coord = _coordinate(network, web, veh, work / f"coord-{label}")
@@ -176,6 +179,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     scores = probe(screen)
     incumbent_score = scores[0]
     starts = [(sc, name, progs) for sc, (name, progs) in zip(scores[1:], screen[1:])]
+    street = {s: _whole_day(incumbent_program(sig, "00:00", "24:00")) for s, sig in signals.items()}
+    if not any(violations(p, signals[s], settings) for s, p in street.items()):
+        starts.append((incumbent_score, "incumbent", street))   # a well-tuned street is searched around too
     (delay, queue), _, best = min(starts, key=lambda x: x[0][0])
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}

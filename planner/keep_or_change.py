@@ -66,9 +66,13 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
     chosen, reasons = select_plan(by_variant(net_rows), exclude=())
     delay = {v: mean(r["mean_delay_s"] for r in rows) for v, rows in by_variant(net_rows).items()}
     base = delay[INCUMBENT]
+    if chosen != INCUMBENT and delay[chosen] >= base:   # the incumbent is always within its own queue guard
+        chosen = INCUMBENT   # no less delay than the street (often the street's own programs): keep them
+        reasons.insert(0, f"{INCUMBENT}: no plan has less mean delay than the current programs")
     notes = [f"{v}: mean delay {d:.1f} s ({(d - base) / base:+.1%} against the incumbent)" if base else
              f"{v}: mean delay {d:.1f} s" for v, d in sorted(delay.items())]
     notes += [f"{s}: kept on its current program ({why})" for s, why in sorted(frozen.items())]
+    notes += search.notes
     notes += [f"{s}: keep the current program ({why})" for s, why in sorted(search.kept.items())]
     if chosen == INCUMBENT:
         plans[INCUMBENT] = incumbent_plan(network, district, day, periods)

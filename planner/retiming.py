@@ -168,29 +168,46 @@ def common_yellow_s(signals: dict[str, Signal], default: int) -> int:
 
 
 def webster_greens(net: Path, signals: dict[str, Signal], vehicles: Path, begin_s: int,
-                   settings: SignalSettings, out: Path) -> dict[str, dict[str, int]]:
-    """tlsCycleAdaptation.py on one design hour: green seconds per (signal, group).
+                   settings: SignalSettings, out: Path) -> tuple[dict[str, dict[str, int]], dict[str, str]]:
+    """tlsCycleAdaptation.py on one design hour: green seconds per (signal, group), and the signals
+    the tool fails on with its reason (it crashes on some junction shapes; it is then run signal by
+    signal so that one such junction does not cost the others their Webster greens).
 
     The tool keeps each program's phase sequence and rewrites green durations, so the k-th green
     phase of its output is group Pk. A signal without traffic in the hour gets no program.
     """
     change = Counter(_change_s(g) for s in signals.values() for g in s.groups).most_common(1)
-    run_tool("tlsCycleAdaptation.py", [
-        "-n", str(net), "-r", str(vehicles), "-o", str(out), "-b", str(begin_s),
-        "-y", str(common_yellow_s(signals, settings.yellow_s)),
-        "-l", str(change[0][0] if change else settings.yellow_s + settings.all_red_s),
-        "-g", str(settings.min_green_s), "--min-cycle", str(settings.min_cycle_s),
-        "--max-cycle", str(settings.max_cycle_s), "-R",
-        "-H", f"{3600 / settings.saturation_flow_vphpl:.3f}", "-p", "webster"])
+    args = ["-n", str(net), "-r", str(vehicles), "-b", str(begin_s),
+            "-y", str(common_yellow_s(signals, settings.yellow_s)),
+            "-l", str(change[0][0] if change else settings.yellow_s + settings.all_red_s),
+            "-g", str(settings.min_green_s), "--min-cycle", str(settings.min_cycle_s),
+            "--max-cycle", str(settings.max_cycle_s), "-R",
+            "-H", f"{3600 / settings.saturation_flow_vphpl:.3f}", "-p", "webster"]
+    failed: dict[str, str] = {}
+    try:
+        run_tool("tlsCycleAdaptation.py", [*args, "-o", str(out)])
+        outputs = [out]
+    except RuntimeError:
+        outputs = []
+        for k, sid in enumerate(sorted(signals)):
+            one = out.with_name(f"{out.stem}-{k}.xml")
+            others = ",".join(s for s in sorted(signals) if s != sid) or "none"
+            try:
+                run_tool("tlsCycleAdaptation.py", [*args, "-o", str(one), "--skip", others])
+                outputs.append(one)
+            except RuntimeError as exc:
+                failed[sid] = "tlsCycleAdaptation.py fails on it: " + str(exc).strip().splitlines()[-1][:160]
     result: dict[str, dict[str, int]] = {}
-    for tl in ET.parse(out).getroot().iter("tlLogic"):
-        sig = signals.get(tl.get("id"))
-        if sig is None:
-            continue
-        green_phases = [int(round(float(ph.get("duration")))) for ph in tl.iter("phase") if is_green(ph.get("state"))]
-        if len(green_phases) == len(sig.groups):
-            result[sig.id] = {g.name: d for g, d in zip(sig.groups, green_phases)}
-    return result
+    for path in outputs:
+        for tl in ET.parse(path).getroot().iter("tlLogic"):
+            sig = signals.get(tl.get("id"))
+            if sig is None:
+                continue
+            green_phases = [int(round(float(ph.get("duration")))) for ph in tl.iter("phase")
+                            if is_green(ph.get("state"))]
+            if len(green_phases) == len(sig.groups):
+                result[sig.id] = {g.name: d for g, d in zip(sig.groups, green_phases)}
+    return result, failed
 
 
 def coordinator_offsets(net: Path, programs: Path, vehicles: Path, out: Path) -> dict[str, int]:
