@@ -212,7 +212,13 @@ def webster_greens(net: Path, signals: dict[str, Signal], vehicles: Path, begin_
 
 def coordinator_offsets(net: Path, programs: Path, vehicles: Path, out: Path) -> dict[str, int]:
     """tlsCoordinator.py offsets (seconds) for the programs of an additional file on one hour's routes."""
-    run_tool("tlsCoordinator.py", ["-n", str(net), "-r", str(vehicles), "-a", str(programs), "-o", str(out)])
+    # the tool reads routes line by line (sumolib's parse_fast): one element per line
+    lined = vehicles.with_name(vehicles.stem + ".lined.xml")
+    if not lined.is_file():
+        tree = ET.parse(vehicles)
+        ET.indent(tree)
+        tree.write(lined)
+    run_tool("tlsCoordinator.py", ["-n", str(net), "-r", str(lined), "-a", str(programs), "-o", str(out)])
     return {tl.get("id"): int(round(float(tl.get("offset", 0)))) for tl in ET.parse(out).getroot().iter("tlLogic")}
 
 
