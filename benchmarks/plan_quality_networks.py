@@ -18,7 +18,12 @@ import time
 from pathlib import Path
 from statistics import mean
 
-from flows.commands.plan import CLEARANCE_S, counts_from_routes, demand_span, plan_any_network
+from flows.commands.plan import (
+    CLEARANCE_S,
+    counts_from_routes,
+    demand_span,
+    plan_any_network,
+)
 from pipeline.network import load_network
 from pipeline.sumo.user_demand import read_sumocfg, routed_demand
 
@@ -45,7 +50,7 @@ def max_pressure(job: tuple) -> dict:
             for s, sig in signals.items():
                 st = state[s]
                 if st["change"]:            # inside the change interval towards the next group
-                    phase_state, until = st["change"][0]
+                    _phase_state, until = st["change"][0]
                     if t >= until:
                         st["change"].pop(0)
                         if not st["change"]:

@@ -142,8 +142,8 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
         if in_edge.getID() not in incoming:
             incoming[in_edge.getID()] = _chain_back(in_edge)
     program = next(iter(tls.getPrograms().values()))
-    groups, offset = phase_groups([(ph.state, int(round(float(ph.duration)))) for ph in program.getPhases()],
-                                  int(round(float(program._offset))) if hasattr(program, "_offset") else 0)
+    groups, offset = phase_groups([(ph.state, round(float(ph.duration))) for ph in program.getPhases()],
+                                  round(float(program._offset)) if hasattr(program, "_offset") else 0)
     xs = [c[0] for c in nodes.values()] or [0.0]
     ys = [c[1] for c in nodes.values()] or [0.0]
     return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),

@@ -25,8 +25,17 @@ from pipeline.signals import Signal
 from pipeline.sumo.programs import plan_to_additional
 from planner.candidates import design_vehicles
 from planner.distill import design_hour
-from planner.retiming import (can_skip, coordinator_offsets, greens, incumbent_program, lean_structures, plan_of,
-                              program, violations, webster_greens)
+from planner.retiming import (
+    can_skip,
+    coordinator_offsets,
+    greens,
+    incumbent_program,
+    lean_structures,
+    plan_of,
+    program,
+    violations,
+    webster_greens,
+)
 from planner.selection import MapFn, SimJob, parallel_map, simulate_job
 
 WEBSTER = "webster"
@@ -108,23 +117,23 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         coord = _coordinate(network, web, veh, work / f"coord-{label}")
         best, kept = _search_period(network, district, signals, web, coord, veh, probe, per_period_budget, work, label)
         for s in frozen:
-            for name in chosen:
-                chosen[name].setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
+            for programs in chosen.values():
+                programs.setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
         for s in signals:
             chosen[WEBSTER][s].append(_in_period(web[s], start, end))
             chosen[COORDINATED][s].append(_in_period(coord[s], start, end))
             chosen[CANDIDATE][s].append(_in_period(best[s], start, end))
         for s, why in kept.items():
             out.kept[s] = f"{start}-{end}: {why}"
-    args = dict(district=district.name, target_date=day.isoformat())
+    args = {"district": district.name, "target_date": day.isoformat()}
     out.plans = {
         WEBSTER: plan_of(chosen[WEBSTER], name=WEBSTER, notes=(
             "greens from SUMO tlsCycleAdaptation.py on each period's design hour, the incumbent's phases",), **args),
         COORDINATED: plan_of(chosen[COORDINATED], name=COORDINATED, notes=(
             "Webster's programs with SUMO tlsCoordinator.py offsets",), **args),
         CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
-            "the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
-            f"tlsCoordinator ({len(out.trials)} design-hour runs)",), **args)}
+            ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
+             f"tlsCoordinator ({len(out.trials)} design-hour runs)"),), **args)}
     return out
 
 
@@ -163,18 +172,18 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     if several:
         screen.append((COORDINATED, coord))
     for f in CYCLE_FACTORS:
-        cyc = {s: int(round(c * f)) for s, c in base_cycles.items()}
+        cyc = {s: round(c * f) for s, c in base_cycles.items()}
         screen.append((f"cycle x{f}", build(cyc, base_splits)))
     # the fewest of the incumbent's phases that serve every movement, where that is fewer than all
     lean = {s: lean_structures(signals[s], sp) for s, sp in base_splits.items()}
     for k in range(max((len(v) for v in lean.values()), default=0)):
         splits_k = {s: ({g: v for g, v in sp.items() if g not in lean[s][k]} if k < len(lean[s]) else sp)
                     for s, sp in base_splits.items()}
-        need = {s: int(round(sum(sp.values()) + sum(signals[s].group(g).yellow_s + signals[s].group(g).all_red_s
-                                                     for g in sp))) for s, sp in splits_k.items()}
+        need = {s: round(sum(sp.values()) + sum(signals[s].group(g).yellow_s + signals[s].group(g).all_red_s
+                                                     for g in sp)) for s, sp in splits_k.items()}
         for f in (1.0, CYCLE_FACTORS[1]):
             screen.append((f"fewer phases ({k + 1}), cycle x{f}",
-                           build({s: max(int(round(c * f)), district.signal.min_cycle_s) for s, c in need.items()},
+                           build({s: max(round(c * f), district.signal.min_cycle_s) for s, c in need.items()},
                                  splits_k)))
     scores = probe(screen)
     incumbent_score = scores[0]

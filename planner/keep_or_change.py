@@ -18,7 +18,13 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import Plan
-from planner.incumbent_search import CANDIDATE, COORDINATED, WEBSTER, Search, search_network
+from planner.incumbent_search import (
+    CANDIDATE,
+    COORDINATED,
+    WEBSTER,
+    Search,
+    search_network,
+)
 from planner.retiming import incumbent_program, plan_of, violations
 from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan
 

@@ -203,7 +203,7 @@ def webster_greens(net: Path, signals: dict[str, Signal], vehicles: Path, begin_
             sig = signals.get(tl.get("id"))
             if sig is None:
                 continue
-            green_phases = [int(round(float(ph.get("duration")))) for ph in tl.iter("phase")
+            green_phases = [round(float(ph.get("duration"))) for ph in tl.iter("phase")
                             if is_green(ph.get("state"))]
             if len(green_phases) == len(sig.groups):
                 result[sig.id] = {g.name: d for g, d in zip(sig.groups, green_phases)}
@@ -219,7 +219,7 @@ def coordinator_offsets(net: Path, programs: Path, vehicles: Path, out: Path) ->
         ET.indent(tree)
         tree.write(lined)
     run_tool("tlsCoordinator.py", ["-n", str(net), "-r", str(lined), "-a", str(programs), "-o", str(out)])
-    return {tl.get("id"): int(round(float(tl.get("offset", 0)))) for tl in ET.parse(out).getroot().iter("tlLogic")}
+    return {tl.get("id"): round(float(tl.get("offset", 0))) for tl in ET.parse(out).getroot().iter("tlLogic")}
 
 
 def plan_of(programs: dict[str, list[PeriodProgram]], *, district: str, target_date: str, name: str,

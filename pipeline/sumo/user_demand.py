@@ -123,11 +123,11 @@ def departures(el: ET.Element) -> list[float]:
     if el.get("number"):
         n = int(float(el.get("number")))
     elif el.get("vehsPerHour") or el.get("perHour"):
-        n = int(round((e - b) * float(el.get("vehsPerHour") or el.get("perHour")) / 3600))
+        n = round((e - b) * float(el.get("vehsPerHour") or el.get("perHour")) / 3600)
     elif el.get("period"):
         n = int((e - b) // max(float(el.get("period").split("(")[-1].rstrip(")") or 1), 1e-6))
     elif el.get("probability"):
-        n = int(round((e - b) * float(el.get("probability"))))
+        n = round((e - b) * float(el.get("probability")))
     else:
         n = 0
     return [b + k * (e - b) / n for k in range(n)] if n else []

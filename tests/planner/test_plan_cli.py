@@ -12,7 +12,6 @@ from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.sumo import run_binary, run_tool
 from pipeline.sumo.programs import additional_to_periods
-from planner.constraints import violations
 
 
 @pytest.fixture(scope="module")
