@@ -25,8 +25,17 @@ from pipeline.signals import Signal
 from pipeline.sumo.programs import plan_to_additional
 from planner.candidates import design_vehicles
 from planner.distill import design_hour
-from planner.retiming import (can_skip, coordinator_offsets, greens, incumbent_program, lean_structures, plan_of,
-                              program, webster_greens)
+from planner.retiming import (
+    can_skip,
+    coordinator_offsets,
+    greens,
+    incumbent_program,
+    lean_structures,
+    plan_of,
+    program,
+    violations,
+    webster_greens,
+)
 from planner.selection import MapFn, SimJob, parallel_map, simulate_job
 
 WEBSTER = "webster"
@@ -47,6 +56,7 @@ class Search:
     plans: dict[str, Plan]
     trials: list[dict] = field(default_factory=list)
     kept: dict[str, str] = field(default_factory=dict)      # signal -> why its incumbent program stays
+    notes: list[str] = field(default_factory=list)          # what the tools could not do, and for whom
 
 
 class _Probe:
@@ -99,29 +109,31 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
         probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label)
-        tool = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
+            out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
         web = {s: _whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
                                      settings)) for s, sig in signals.items()}
         coord = _coordinate(network, web, veh, work / f"coord-{label}")
         best, kept = _search_period(network, district, signals, web, coord, veh, probe, per_period_budget, work, label)
         for s in frozen:
-            for name in chosen:
-                chosen[name].setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
+            for programs in chosen.values():
+                programs.setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
         for s in signals:
             chosen[WEBSTER][s].append(_in_period(web[s], start, end))
             chosen[COORDINATED][s].append(_in_period(coord[s], start, end))
             chosen[CANDIDATE][s].append(_in_period(best[s], start, end))
         for s, why in kept.items():
             out.kept[s] = f"{start}-{end}: {why}"
-    args = dict(district=district.name, target_date=day.isoformat())
+    args = {"district": district.name, "target_date": day.isoformat()}
     out.plans = {
         WEBSTER: plan_of(chosen[WEBSTER], name=WEBSTER, notes=(
             "greens from SUMO tlsCycleAdaptation.py on each period's design hour, the incumbent's phases",), **args),
         COORDINATED: plan_of(chosen[COORDINATED], name=COORDINATED, notes=(
             "Webster's programs with SUMO tlsCoordinator.py offsets",), **args),
         CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
-            "the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
-            f"tlsCoordinator ({len(out.trials)} design-hour runs)",), **args)}
+            ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
+             f"tlsCoordinator ({len(out.trials)} design-hour runs)"),), **args)}
     return out
 
 
@@ -160,22 +172,25 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     if several:
         screen.append((COORDINATED, coord))
     for f in CYCLE_FACTORS:
-        cyc = {s: int(round(c * f)) for s, c in base_cycles.items()}
+        cyc = {s: round(c * f) for s, c in base_cycles.items()}
         screen.append((f"cycle x{f}", build(cyc, base_splits)))
     # the fewest of the incumbent's phases that serve every movement, where that is fewer than all
     lean = {s: lean_structures(signals[s], sp) for s, sp in base_splits.items()}
     for k in range(max((len(v) for v in lean.values()), default=0)):
         splits_k = {s: ({g: v for g, v in sp.items() if g not in lean[s][k]} if k < len(lean[s]) else sp)
                     for s, sp in base_splits.items()}
-        need = {s: int(round(sum(sp.values()) + sum(signals[s].group(g).yellow_s + signals[s].group(g).all_red_s
-                                                     for g in sp))) for s, sp in splits_k.items()}
+        need = {s: round(sum(sp.values()) + sum(signals[s].group(g).yellow_s + signals[s].group(g).all_red_s
+                                                     for g in sp)) for s, sp in splits_k.items()}
         for f in (1.0, CYCLE_FACTORS[1]):
             screen.append((f"fewer phases ({k + 1}), cycle x{f}",
-                           build({s: max(int(round(c * f)), district.signal.min_cycle_s) for s, c in need.items()},
+                           build({s: max(round(c * f), district.signal.min_cycle_s) for s, c in need.items()},
                                  splits_k)))
     scores = probe(screen)
     incumbent_score = scores[0]
     starts = [(sc, name, progs) for sc, (name, progs) in zip(scores[1:], screen[1:])]
+    street = {s: _whole_day(incumbent_program(sig, "00:00", "24:00")) for s, sig in signals.items()}
+    if not any(violations(p, signals[s], settings) for s, p in street.items()):
+        starts.append((incumbent_score, "incumbent", street))   # a well-tuned street is searched around too
     (delay, queue), _, best = min(starts, key=lambda x: x[0][0])
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
