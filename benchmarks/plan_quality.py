@@ -42,10 +42,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--work", default="/tmp/signalplan-bench", help="scratch folder")
     ap.add_argument("--reuse", action="store_true", help="reuse the forecast and routes of an earlier run")
     args = ap.parse_args(argv)
+    import pandas as pd
+
     from flows.commands.plan import CLEARANCE_S, plan_network, span_periods
     from planner.distill import design_hour
     from planner.selection import by_variant, evaluate, parallel_map
-    import pandas as pd
 
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)

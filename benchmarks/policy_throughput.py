@@ -27,8 +27,9 @@ GGUF = CACHE / "smollm2-135m-instruct-gguf" / "SmolLM2-135M-Instruct.Q4_1.gguf"
 
 def district_observations(tmp: Path) -> tuple[list, float]:
     """Observations of all ten signals after 10 simulated minutes, and ms per observation."""
-    import pipeline.sumo  # noqa: F401
     import libsumo
+
+    import pipeline.sumo  # noqa: F401
     from pipeline.network import load_network
     from pipeline.sumo import run_tool
     from pipeline.sumo.simulation import Simulation

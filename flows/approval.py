@@ -93,7 +93,7 @@ async def _resume(flow_run_id: str, run_input: dict) -> bool:
     async with get_client() as client:
         try:
             healthy = await asyncio.wait_for(client.api_healthcheck(), HEALTHCHECK_TIMEOUT_S)
-        except (asyncio.TimeoutError, OSError):
+        except (TimeoutError, OSError):
             return False
         if healthy is not None:      # api_healthcheck returns the exception when unreachable
             return False

@@ -7,9 +7,8 @@ import importlib
 import pkgutil
 import sys
 
-from pipeline.errors import UserError
-
 import flows.commands
+from pipeline.errors import UserError
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -27,7 +27,7 @@ from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import load_network
-from pipeline.plan import Plan, minutes
+from pipeline.plan import minutes
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST
 from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
@@ -295,7 +295,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         "inputs": inputs, "versions": _versions(), "policy": configured, "seeds": seeds,
         "demand_levels": levels, "history": str(district.history_dir.resolve()),
         "district_dir": str(district.root.resolve()), "network_file": str(district.network_file.resolve()),
-        "created_utc": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
+        "created_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "flow_run_id": _flow_run_id()})
 
     clock.start("load")

@@ -15,13 +15,12 @@ from pathlib import Path
 from prefect import flow, task
 from prefect.cache_policies import NO_CACHE
 
+from flows.runners import simulation_slot
 from pipeline.district import load_district
 from pipeline.history import read_counts
 from pipeline.network import load_network
 from pipeline.plan import minutes
 from pipeline.regions import DEFAULT_MAX_SIGNALS, Region, merge_network_rows, simulate_region, split_regions
-
-from flows.runners import simulation_slot
 
 
 def region_run(district_dir: str, region: Region, day: dt.date, begin_s: int, end_s: int, seed: int,

@@ -13,10 +13,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from flows.runners import RunnerKind, configured
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
-
-from flows.runners import RunnerKind, configured
 
 log = logging.getLogger(__name__)
 

@@ -10,19 +10,18 @@ from __future__ import annotations
 
 import datetime as dt
 import time
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
-
-from pipeline.errors import UserError
-from pipeline.schema import KEYS
 
 from forecasting.baselines import BASELINES
 from forecasting.cube import PlainLocale, local_day_and_slot
 from forecasting.fallback import UNUSABLE, excluded_keys, forecast_with_fallbacks
 from forecasting.model import forecast_day
 from forecasting.quality import check_and_repair
+from pipeline.errors import UserError
+from pipeline.schema import KEYS
 
 Forecaster = Callable[..., pd.DataFrame]
 AM_PEAK = (7, 9)    # local hours [from, to): the commuter peaks a plan is judged on

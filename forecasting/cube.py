@@ -53,7 +53,7 @@ class Cube:
     def weekdays(self) -> np.ndarray:
         return np.array([d.weekday() for d in self.days])
 
-    def window(self, first: int, stop: int) -> "Cube":
+    def window(self, first: int, stop: int) -> Cube:
         """The days [first, stop) of this cube (views, not copies)."""
         return Cube(self.keys, self.days[first:stop], self.interval_s, self.timezone,
                     self.values[:, first:stop], self.imputed[:, first:stop])

@@ -14,15 +14,13 @@ from __future__ import annotations
 
 import datetime as dt
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from pipeline.schema import KEYS
-
 from forecasting.cube import Cube, from_cube, local_day_and_slot, to_cube
+from pipeline.schema import KEYS
 
 UNUSABLE = "unusable_series"    # the finding that names an excluded series
 MIN_GOOD_DAYS = 3               # fewer well-counted days than this is no profile

@@ -9,17 +9,16 @@ from __future__ import annotations
 
 import datetime as dt
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import holidays as holidays_lib
 import numpy as np
 import pandas as pd
 
+from forecasting.cube import Cube
 from pipeline.errors import UserError
 from pipeline.schema import KEYS
-
-from forecasting.cube import Cube
 
 
 @dataclass
@@ -29,7 +28,7 @@ class DayContext:
     past: np.ndarray            # [S, d, T], days before the target only
     past_days: list[dt.date]
     target: dt.date
-    calendar: "Calendar"
+    calendar: Calendar
     group: np.ndarray           # [S] intersection index of each series
     upstream: np.ndarray        # [S] intersection index feeding the series' approach, -1 if none
     n_groups: int
@@ -93,7 +92,7 @@ def _smooth(plane: np.ndarray, k: int = 1) -> np.ndarray:
     return np.nanmean(np.stack([padded[:, i:i + T] for i in range(2 * k + 1)]), axis=0)
 
 
-def _quarter_hour(c: "DayContext") -> int:
+def _quarter_hour(c: DayContext) -> int:
     """Slots within 15 minutes either side for sub-quarter-hour data (noisy); none at 15 min and above."""
     interval_s = 86400 // c.past.shape[2]
     return 900 // interval_s if interval_s < 900 else 0
@@ -274,7 +273,7 @@ class Graph:
     n_groups: int
 
     @classmethod
-    def of(cls, keys: pd.DataFrame, network=None) -> "Graph":
+    def of(cls, keys: pd.DataFrame, network=None) -> Graph:
         ids = sorted(keys["intersection_id"].unique())
         index = {i: n for n, i in enumerate(ids)}
         group = keys["intersection_id"].map(index).to_numpy()

@@ -15,11 +15,10 @@ import lightgbm as lgb
 import numpy as np
 import pandas as pd
 
-from pipeline.errors import UserError
-from pipeline.schema import KEYS
-
 from forecasting.cube import Cube, PlainLocale, from_cube, local_day_and_slot, to_cube
 from forecasting.features import FEATURES, Calendar, Graph, day_features, holiday_calendar
+from pipeline.errors import UserError
+from pipeline.schema import KEYS
 
 QUANTILES = {"p10": 0.1, "p50": 0.5, "p90": 0.9}
 MIN_PAST_DAYS = 7           # training days need a week behind them for the weekly lag
@@ -54,7 +53,7 @@ class History:
     target: dt.date
 
     @classmethod
-    def build(cls, history: pd.DataFrame, target: dt.date, district=None, network=None) -> "History":
+    def build(cls, history: pd.DataFrame, target: dt.date, district=None, network=None) -> History:
         """Keep only local days before `target` (day-ahead honesty), up to the day before it."""
         loc = district or PlainLocale()
         if history.empty:
@@ -172,7 +171,7 @@ class QuantileModel:
     blend: float = 0.5           # P50 = blend x trees + (1 - blend) x level, picked on the calibration days
     base: Level = field(default_factory=Level)   # the level's profile and persistence, picked on the training days
 
-    def fit(self, x: pd.DataFrame, y: np.ndarray, day: np.ndarray) -> "QuantileModel":
+    def fit(self, x: pd.DataFrame, y: np.ndarray, day: np.ndarray) -> QuantileModel:
         t0, c0 = time.perf_counter(), time.process_time()
         keep = _subsample(len(y), MAX_TRAIN_ROWS)
         x, y, day = x.iloc[keep], y[keep], day[keep]

@@ -16,10 +16,9 @@ from zoneinfo import ZoneInfo
 import numpy as np
 import pandas as pd
 
+from forecasting.cube import Cube, from_cube, to_cube
 from pipeline.errors import UserError
 from pipeline.schema import KEYS
-
-from forecasting.cube import Cube, from_cube, to_cube
 
 MAX_BAD_SHARE = 0.25        # above this share of repaired intervals a series is excluded
 MAX_UNUSABLE_VOLUME_SHARE = 0.2   # excluded series may carry at most this share of the volume
@@ -294,7 +293,7 @@ def _dead(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
     mask = np.zeros(flat.shape, dtype=bool)
     mask[silent] = measured[silent]
     mask = mask.reshape(cube.values.shape) & ~bad
-    _per_day(cube, mask, "dead_detector", lambda s, d: f"zero counts all day, and on every day of the window",
+    _per_day(cube, mask, "dead_detector", lambda s, d: "zero counts all day, and on every day of the window",
              "imputed", findings)
     bad |= mask
 
@@ -319,7 +318,7 @@ def _clock_changes(cube: Cube, findings: list[dict]) -> None:
     for day in cube.days:
         a = dt.datetime.combine(day, dt.time(0), tzinfo=tz)
         b = dt.datetime.combine(day + dt.timedelta(days=1), dt.time(0), tzinfo=tz)
-        hours = (b.astimezone(dt.timezone.utc) - a.astimezone(dt.timezone.utc)).total_seconds() / 3600
+        hours = (b.astimezone(dt.UTC) - a.astimezone(dt.UTC)).total_seconds() / 3600
         if hours != 24:
             findings.append(_finding("clock_change", None, day, 0, f"local day has {hours:g} hours",
                                      "intervals read by local time of day; a repeated hour is averaged"))

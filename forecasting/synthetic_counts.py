@@ -12,9 +12,8 @@ import datetime as dt
 import numpy as np
 import pandas as pd
 
-from pipeline.schema import KEYS
-
 from forecasting.cube import day_intervals, local_day_and_slot
+from pipeline.schema import KEYS
 
 _SCALE = {"T": 1.0, "L": 0.35, "R": 0.25}
 

@@ -159,6 +159,7 @@ def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan
                         cron: str) -> None:
     """Rules that span keys: the constraints module's limits, the zone, the cron, the policy."""
     from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
+
     from planner.constraints import check_settings
     try:
         ZoneInfo(d.timezone)

@@ -199,7 +199,7 @@ def _read_partition(path: Path, day: dt.date, keys: set[tuple[str, str, str]] | 
                         f"expected {INTERVAL_S}")
     # a local date is at most 14 h away from its UTC date: anything farther is misfiled
     ts = table.column("interval_start").cast(pa.int64()).to_numpy()
-    midnight = int(dt.datetime.combine(day, dt.time(0), dt.timezone.utc).timestamp())
+    midnight = int(dt.datetime.combine(day, dt.time(0), dt.UTC).timestamp())
     off = (ts < midnight - 14 * 3600) | (ts >= midnight + 38 * 3600)
     if off.any():
         row = int(np.flatnonzero(off)[0])

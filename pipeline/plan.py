@@ -85,7 +85,7 @@ class Plan:
         raise KeyError(intersection_id)
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Plan":
+    def from_dict(cls, d: dict) -> Plan:
         if d.get("schema_version") != SCHEMA_VERSION:
             raise UserError(f"plan schema_version {d.get('schema_version')!r}; this version reads {SCHEMA_VERSION}")
         inters = tuple(
@@ -102,7 +102,7 @@ class Plan:
         return plan
 
     @classmethod
-    def read(cls, path: Path) -> "Plan":
+    def read(cls, path: Path) -> Plan:
         try:
             data = Path(path).read_bytes()
         except OSError as exc:
@@ -110,7 +110,7 @@ class Plan:
         return cls.parse(data, path)
 
     @classmethod
-    def parse(cls, data: bytes, source: Path | str) -> "Plan":
+    def parse(cls, data: bytes, source: Path | str) -> Plan:
         """A plan from the bytes of its JSON; any defect is one UserError naming `source`."""
         try:
             return cls.from_dict(json.loads(data))

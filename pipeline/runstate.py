@@ -34,7 +34,7 @@ def write_state(run: Path, state: RunState, stage: str | None = None, detail: st
     """Record the run's state atomically, with the process that owns it."""
     return rf.write_json(Path(run) / STATE, {
         "state": state, "stage": stage, "detail": detail, "pid": os.getpid(), "host": socket.gethostname(),
-        "time": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")})
+        "time": dt.datetime.now(dt.UTC).isoformat(timespec="seconds")})
 
 
 def read_state(run: Path) -> dict[str, Any] | None:

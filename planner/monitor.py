@@ -28,9 +28,9 @@ from pathlib import Path
 import sumolib
 
 from pipeline.district import SignalSettings
+from pipeline.errors import UserError
 from pipeline.network import Network, load_network
 from pipeline.plan import minutes
-from pipeline.errors import UserError
 
 GREEN = "Gg"
 YELLOW = "y"
@@ -269,8 +269,9 @@ def _phase_rule_faults(data: bytes, network: Network, signal: SignalSettings) ->
 
 def sumo_load_faults(data: bytes, network_file: Path) -> list[str]:
     """SUMO's own verdict: the network with these programs loads and steps once."""
-    from pipeline.sumo import binary
     import subprocess
+
+    from pipeline.sumo import binary
     with tempfile.TemporaryDirectory(prefix="monitor-") as tmp:
         add = Path(tmp) / "programs.add.xml"
         add.write_bytes(data)

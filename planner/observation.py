@@ -15,6 +15,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+
+# isort: split
 import libsumo
 
 from pipeline.errors import UserError

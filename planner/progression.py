@@ -21,8 +21,15 @@ import numpy as np
 from pipeline.district import SignalSettings
 from pipeline.network import PHASE_MOVEMENTS, Intersection, Network
 from pipeline.plan import PeriodProgram
-from planner.offsets import (COORDINATED, START_UP_S, align_arterials, arterial_links, arterials,
-                             coordinate_chain, coordinated_green_start)
+from planner.offsets import (
+    COORDINATED,
+    START_UP_S,
+    align_arterials,
+    arterial_links,
+    arterials,
+    coordinate_chain,
+    coordinated_green_start,
+)
 from planner.synthesis import DesignFlows, greens_of, program_from_greens
 
 ANALYSIS_H = 0.25          # HCM analysis period T, hours

@@ -52,7 +52,7 @@ class Steps:
     left_s: int = 2
     speed: float = 0.1
 
-    def halved(self) -> "Steps":
+    def halved(self) -> Steps:
         return Steps(max(self.cycle_s // 2, 5), max(self.arterial_s // 2, 2), max(self.left_s // 2, 1),
                      max(self.speed / 2, 0.05))
 

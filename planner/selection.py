@@ -8,11 +8,11 @@ in its task runner; the default is a process pool.
 from __future__ import annotations
 
 import tempfile
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from statistics import mean
-from typing import Callable, Iterable, Mapping, Sequence
 
 from pipeline.network import Network, load_network
 from pipeline.plan import Plan

@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import datetime as dt
 import logging
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import jinja2
 
@@ -52,7 +53,7 @@ def render_report(run_dir: Path) -> Path:
     run_dir = Path(run_dir)
     view = load_run(run_dir)
     chartset = charts.ChartSet()
-    generated = dt.datetime.now(dt.timezone.utc).replace(microsecond=0)
+    generated = dt.datetime.now(dt.UTC).replace(microsecond=0)
     context = {
         "district": view.district, "target_date": view.target_date, "run_id": view.run_id,
         "generated": generated.isoformat().replace("+00:00", "Z"),

@@ -64,7 +64,7 @@ def _decide(args: argparse.Namespace, decision: approval.Decision,
         print(f"warning: validation marked plan {run.plan.plan_id} {run.verdict!s}; approving it as an override",
               file=sys.stderr)
     if approval.flow_run_id(run.run_dir):
-        from flows.approval import resume_if_paused   # Prefect loads only for runs made by a flow run
+        from flows.approval import resume_if_paused  # Prefect loads only for runs made by a flow run
         if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert, override=override):
             print(f"{decision}: resumed flow run {approval.flow_run_id(run.run_dir)}, which records the decision "
                   f"for plan {run.plan.plan_id}")

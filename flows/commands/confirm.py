@@ -23,7 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _decide(args: argparse.Namespace) -> int:
-    from reports import incident_card    # here, not at import: building the parser stays fast
+    from reports import incident_card  # here, not at import: building the parser stays fast
     rec = incident_card.decide_incident_record(args.out, args.incident_id, args.decision, args.operator, args.note)
     print(f"{rec['decision']}: incident {rec['incident_id']} ({rec['phase']} for {rec['hold_s']} s at "
           f"{rec['intersection_id']}) by {rec['operator']} at {rec['time']}")

@@ -32,6 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.date:
         import datetime as dt
+
         from pipeline.errors import UserError
         try:
             dt.date.fromisoformat(args.date)

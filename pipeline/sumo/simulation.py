@@ -15,6 +15,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+
+# isort: split
 import libsumo
 
 from pipeline.los import level_of_service
@@ -83,7 +85,7 @@ class Simulation:
                 self._lanes[(sig.id, edge)] = [f"{e}_{k}" for e in chain for k in range(_lanes_of(network, e))]
 
     # -- lifecycle ---------------------------------------------------------------------------
-    def __enter__(self) -> "Simulation":
+    def __enter__(self) -> Simulation:
         tmp = Path(self._tmp.name)
         edge_add = tmp / "edgedata.add.xml"
         edge_add.write_text(

@@ -329,8 +329,8 @@ def _inject_faults(network: Network, keys: list[tuple[str, str, str]], counts: n
             counts[key, span] = value
         i, a, m = keys[key]
         faults.append(Fault(kind, i, a, m, history_days[day],
-                            dt.datetime.fromtimestamp(int(starts[span[0]]), dt.timezone.utc),
-                            dt.datetime.fromtimestamp(int(starts[span[-1]]) + INTERVAL_S, dt.timezone.utc),
+                            dt.datetime.fromtimestamp(int(starts[span[0]]), dt.UTC),
+                            dt.datetime.fromtimestamp(int(starts[span[-1]]) + INTERVAL_S, dt.UTC),
                             len(span), value))
     return faults
 

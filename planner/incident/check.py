@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+
+# isort: split
 import libsumo
 
 from pipeline.network import APPROACHES, PHASE_MOVEMENTS, Network

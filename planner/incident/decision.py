@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Sequence
 
 from pipeline.network import PHASES, Network
 from planner.incident.rules import IncidentReading, rule_decision

@@ -22,8 +22,8 @@ pressure. With no category, or no approach named, the observation alone decides 
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 from pipeline.network import APPROACHES
 from planner.incident.text import affected_approaches

@@ -18,6 +18,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+
+# isort: split
 import libsumo
 
 from pipeline.network import Intersection

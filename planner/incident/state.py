@@ -10,6 +10,8 @@ from pathlib import Path
 import pandas as pd
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+
+# isort: split
 import libsumo
 
 from pipeline import runfolder as rf

@@ -5,7 +5,6 @@ from __future__ import annotations
 import datetime as dt
 import re
 import unicodedata
-
 from typing import TYPE_CHECKING
 
 from pipeline.errors import UserError

@@ -9,9 +9,9 @@ vLLM server the answer format is enforced by a `structured_outputs` regex. Start
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Sequence
 
 import httpx
 

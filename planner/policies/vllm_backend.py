@@ -13,8 +13,8 @@ import json
 import os
 import subprocess
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 from pipeline.errors import UserError
 from planner.policies.llm import Generation, Sampling, answer_regex, model_identity

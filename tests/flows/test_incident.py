@@ -174,7 +174,7 @@ def _record(out: Path, iid: str, proposed: str, within_min: int = 10) -> Path:
 def test_a_stale_confirmation_is_refused_and_a_fresh_one_accepted(capsys, tmp_path):
     import datetime as dt
     out = tmp_path / "runs"
-    now = dt.datetime.now(dt.timezone.utc).replace(microsecond=0)
+    now = dt.datetime.now(dt.UTC).replace(microsecond=0)
     stamp = lambda minutes: (now - dt.timedelta(minutes=minutes)).isoformat().replace("+00:00", "Z")  # noqa: E731
     stale = _record(out, "20260101T000000Z-B0-aaaaaa", stamp(11))
     assert main(["confirm", stale.name, "--operator", "Li Wei", "--out", str(out)]) == 2

@@ -9,13 +9,13 @@ must be counted, not hidden, in decisions.jsonl, rollouts.json and the report.
 
 from __future__ import annotations
 
-from markupsafe import escape
 import importlib.util
 import json
 import os
 from pathlib import Path
 
 import pytest
+from markupsafe import escape
 
 from pipeline import runfolder as rf
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import datetime as dt
 import json
 from pathlib import Path
 
@@ -11,10 +10,9 @@ import pandas as pd
 import pytest
 
 from flows.cli import main
-from pipeline.errors import UserError
-
 from forecasting.backtest import backtest
 from forecasting.tables import read_table
+from pipeline.errors import UserError
 
 REAL = Path(__file__).resolve().parents[3] / "shared" / "data" / "real"
 PEMS = REAL / "pems_detector_5min_test.csv"

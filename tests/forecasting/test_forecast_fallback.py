@@ -9,13 +9,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.district import load_district
-from pipeline.errors import UserError
-from pipeline.history import read_counts
-
 from forecasting.baselines import weekday_mean
 from forecasting.fallback import forecast_with_fallbacks
 from forecasting.quality import check_and_repair
+from pipeline.district import load_district
+from pipeline.errors import UserError
+from pipeline.history import read_counts
 
 TARGET = dt.date(2026, 10, 14)   # a Wednesday of the sample history, after the National Day week
 
@@ -92,8 +91,9 @@ def test_three_of_ten_intersections_dead(sample, sample_network):
 
 
 def test_backtest_lists_excluded_series_and_what_its_metrics_cover(tmp_path, capsys):
-    from flows.cli import main
     import json
+
+    from flows.cli import main
     rng = np.random.default_rng(4)
     ts = pd.date_range("2024-05-06", periods=32 * 24, freq="60min")
     h = ts.hour.to_numpy()

@@ -8,12 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.schema import FORECAST, KEYS
-
 from forecasting.baselines import BASELINES
 from forecasting.cube import PlainLocale
 from forecasting.model import History, forecast_day, pick_level
 from forecasting.synthetic_counts import local_days, movement_keys, synthetic_counts
+from pipeline.schema import FORECAST, KEYS
 
 LOC = PlainLocale("Asia/Shanghai", "CN")
 FIRST = dt.date(2024, 3, 4)

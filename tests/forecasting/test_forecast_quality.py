@@ -8,11 +8,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.errors import UserError
-
 from forecasting.cube import PlainLocale
 from forecasting.quality import check_and_repair
 from forecasting.synthetic_counts import local_days, movement_keys, synthetic_counts
+from pipeline.errors import UserError
 
 LOC = PlainLocale("Asia/Shanghai", "CN")
 FIRST = dt.date(2024, 4, 8)

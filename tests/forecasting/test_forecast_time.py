@@ -4,21 +4,19 @@ off-grid counts are refused or snapped; bad time input is one line naming file, 
 from __future__ import annotations
 
 import datetime as dt
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
 from flows.cli import main
-from pipeline.errors import UserError
-from pipeline.history import read_counts, write_counts
-
 from forecasting.baselines import weekday_mean
 from forecasting.cube import PlainLocale, day_intervals, local_day_and_slot
 from forecasting.quality import check_and_repair
 from forecasting.synthetic_counts import movement_keys, synthetic_counts
-from forecasting.tables import counts_from_table, read_table
+from forecasting.tables import counts_from_table
+from pipeline.errors import UserError
+from pipeline.history import read_counts, write_counts
 
 # (zone, spring-forward day, fall-back day)
 DST = [("Australia/Melbourne", dt.date(2024, 10, 6), dt.date(2024, 4, 7)),

@@ -11,7 +11,6 @@ import pytest
 
 from flows.cli import main
 from pipeline.district import PlanningSettings, load_district
-from pipeline.errors import UserError
 
 
 def _edit(district: Path, old: str, new: str) -> Path:

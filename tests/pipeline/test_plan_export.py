@@ -3,17 +3,14 @@
 from __future__ import annotations
 
 import json
-import sys
-from pathlib import Path
 
 import pytest
+from conftest import SAMPLE
 
 from pipeline.errors import UserError
 from pipeline.network import load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
-
-from conftest import SAMPLE
 
 
 def _plan(network) -> Plan:
@@ -51,8 +48,9 @@ def test_edited_plan_json_is_refused(tmp_path):
 
 
 def test_sumo_loads_the_programs_and_switches_by_time(tmp_path):
-    import pipeline.sumo  # noqa: F401
     import libsumo
+
+    import pipeline.sumo  # noqa: F401
     network = load_network(SAMPLE / "network.net.xml")
     add = plan_to_additional(_plan(network), network, tmp_path / "plan.add.xml")
     libsumo.start([pipeline.sumo.binary("sumo"), "-n", str(network.path), "-a", str(add),

@@ -8,13 +8,12 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import SAMPLE
 
+from pipeline.los import level_of_service
 from pipeline.network import PHASES, load_network
 from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
-from pipeline.los import level_of_service
 from pipeline.sumo.simulation import run_fixed_time
-
-from conftest import SAMPLE
 
 DAY = dt.date(2026, 10, 19)
 TZ = "Asia/Shanghai"

@@ -9,9 +9,17 @@ import pytest
 
 from pipeline.district import District, SignalSettings
 from pipeline.network import PHASES, load_network
-from pipeline.sumo import binary, run_binary, run_tool
-from planner.candidates import (WEBSTER, WEBSTER_OFFSETS, WEBSTER_PROGRESSION, assert_safe, build_candidates,
-                                design_vehicles, name_greens, run_cycle_adaptation)
+from pipeline.sumo import run_binary, run_tool
+from planner.candidates import (
+    WEBSTER,
+    WEBSTER_OFFSETS,
+    WEBSTER_PROGRESSION,
+    assert_safe,
+    build_candidates,
+    design_vehicles,
+    name_greens,
+    run_cycle_adaptation,
+)
 from planner.selection import select_plan
 
 DAY = dt.date(2000, 1, 1)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pytest
+from conftest import SAMPLE
 
 from pipeline.district import SignalSettings
 from pipeline.errors import UserError
@@ -12,8 +13,6 @@ from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming
 from planner.constraints import check_settings, minimum_greens, pedestrian_time_s, violations
 from planner.synthesis import program_from_greens, retime
-
-from conftest import SAMPLE
 
 SIG = SignalSettings(pedestrian_phase_hours=("07:00-09:00",))
 

@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import pipeline.sumo  # noqa: F401  (SUMO_HOME before libsumo)
+
+# isort: split
 import libsumo
 import pytest
+from conftest import SAMPLE
 
 from pipeline.district import SignalSettings
 from pipeline.network import load_network
@@ -12,8 +15,6 @@ from pipeline.plan import IntersectionPlan, Plan
 from pipeline.sumo.programs import plan_to_additional, program_id
 from planner.offsets import START_UP_S, arterial_links, arterials, coordinate_period, green_wave, pair_offset
 from planner.synthesis import program_from_greens
-
-from conftest import SAMPLE
 
 SIG = SignalSettings()
 

@@ -3,17 +3,22 @@
 from __future__ import annotations
 
 import pytest
+from conftest import SAMPLE
 
 from pipeline.district import SignalSettings
 from pipeline.network import load_network
 from pipeline.plan import PeriodProgram
 from planner.constraints import violations
 from planner.offsets import arterial_links, arterials, coordinate_chain
-from planner.progression import (arterial_delay, movement_delay_s, progress_period, progression_cycle,
-                                 through_flows, with_slack)
+from planner.progression import (
+    arterial_delay,
+    movement_delay_s,
+    progress_period,
+    progression_cycle,
+    through_flows,
+    with_slack,
+)
 from planner.synthesis import DesignFlows, greens_of, program_from_greens
-
-from conftest import SAMPLE
 
 SIG = SignalSettings()
 

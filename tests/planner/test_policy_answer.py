@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from planner.answer import MAX_ANSWER_CHARS, MAX_REASONING_CHARS, parse_answer
-from planner.policies.llm import LLMPolicy, Generation, Sampling
 from planner.observation import DirectionCounts, Observation, PhaseObservation
+from planner.policies.llm import Generation, LLMPolicy, Sampling
 
 
 def paper_observation() -> Observation:

@@ -7,15 +7,16 @@ from pathlib import Path
 import pytest
 
 import pipeline.sumo  # noqa: F401
+
+# isort: split
 import libsumo
+from conftest import SAMPLE, random_routes
 
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, load_network
 from pipeline.sumo import run_binary
 from pipeline.sumo.simulation import Simulation
 from planner.observation import Observer, observer_for
-
-from conftest import SAMPLE, random_routes
 
 NET = SAMPLE / "network.net.xml"
 

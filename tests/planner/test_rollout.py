@@ -5,13 +5,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from conftest import SAMPLE, random_routes
 
 from pipeline.network import PHASES
 from planner.policies.fixed_time import FixedTimePolicy
 from planner.policies.max_pressure import MaxPressurePolicy
 from planner.rollout import GREEN_S, decisions_sha256, run_rollout
-
-from conftest import SAMPLE, random_routes
 
 NET = SAMPLE / "network.net.xml"
 

@@ -22,9 +22,9 @@ import pytest
 
 from pipeline import runfolder as rf
 from pipeline.district import SAMPLE_DISTRICT, load_district
-from pipeline.runstate import write_state
 from pipeline.network import APPROACHES, Intersection, Network, load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
+from pipeline.runstate import write_state
 from pipeline.schema import COUNTS, FORECAST
 from pipeline.sumo.demand import DemandFit
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
@@ -66,7 +66,7 @@ def _period(inter: Intersection, start: str, end: str, cycle: int, offset: int) 
 
 
 def _local_midnight_utc(day: dt.date) -> dt.datetime:
-    return dt.datetime.combine(day, dt.time(0), tzinfo=dt.timezone.utc) - dt.timedelta(hours=UTC_OFFSET_H)
+    return dt.datetime.combine(day, dt.time(0), tzinfo=dt.UTC) - dt.timedelta(hours=UTC_OFFSET_H)
 
 
 def _write_history(root: Path, network: Network, rng: random.Random) -> Path:

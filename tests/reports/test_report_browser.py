@@ -6,8 +6,8 @@ Playwright drives the system Chromium (`apt-get install chromium`); it never dow
 from __future__ import annotations
 
 import shutil
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 import pytest
 
