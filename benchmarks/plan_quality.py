@@ -99,7 +99,8 @@ def main(argv: list[str] | None = None) -> int:
         if f is None and a is None:
             continue
         inc, wo = table["actual"]["incumbent"], table["actual"].get("webster+offsets")
-        ratio = lambda ref: f"{a['mean_delay_s'] / ref['mean_delay_s']:.3f}" if a and ref else "-"  # noqa: E731
+        def ratio(ref, a=a):
+            return f"{a['mean_delay_s'] / ref['mean_delay_s']:.3f}" if a and ref else "-"
         print(f"{v:26s} {f['mean_delay_s'] if f else float('nan'):9.1f} {f['queue_max_veh'] if f else 0:8.0f} "
               f"{a['mean_delay_s'] if a else float('nan'):10.1f} {a['queue_max_veh'] if a else 0:9.0f} "
               f"{ratio(inc):>13s} {ratio(wo):>11s}")

@@ -22,7 +22,10 @@ from pipeline.runfolder import sha256_file
 PACKAGES = ("pipeline", "forecasting", "planner", "flows", "reports")
 
 
-def source_version(root: Path = Path(__file__).resolve().parents[1]) -> str:
+_ROOT = Path(__file__).resolve().parents[1]
+
+
+def source_version(root: Path = _ROOT) -> str:
     """sha256 over every Python source of the product's packages, in path order."""
     h = hashlib.sha256()
     for pkg in PACKAGES:

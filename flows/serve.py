@@ -55,7 +55,8 @@ def build_deployments(district_dir: str | None, out: str | Path = "runs", runner
     try:
         schedule = Cron(district.schedule_cron, timezone=district.timezone)
     except ValueError as exc:
-        raise UserError(f"{district.root / 'district.toml'}: [schedule] cron {district.schedule_cron!r}: {exc}")
+        raise UserError(f"{district.root / 'district.toml'}: [schedule] cron "
+                        f"{district.schedule_cron!r}: {exc}") from None
     nightly_flow = configured(nightly, out_dir, runner, workers, dask_address)
     deployments = [nightly_flow.to_deployment(
         name=district.name, schedule=schedule,

@@ -296,10 +296,10 @@ def day_features(cube: Cube, day_pos: int, target: dt.date, hol: Calendar,
         warnings.simplefilter("ignore", RuntimeWarning)   # means of all-missing slots are NaN on purpose
         for t in TRANSFORMS:
             a = np.asarray(t.fn(ctx), dtype=float)
-            plane = {"series-slot": lambda: a,
-                     "series": lambda: np.repeat(a[:, None], T, axis=1),
-                     "slot": lambda: np.repeat(a[None, :], S, axis=0),
-                     "day": lambda: np.full((S, T), a.reshape(-1)[0])}[t.per]()
+            plane = {"series-slot": lambda a=a: a,
+                     "series": lambda a=a: np.repeat(a[:, None], T, axis=1),
+                     "slot": lambda a=a: np.repeat(a[None, :], S, axis=0),
+                     "day": lambda a=a: np.full((S, T), a.reshape(-1)[0])}[t.per]()
             cols[t.name] = np.where(np.isfinite(plane), plane, np.nan).reshape(-1)
     frame = pd.DataFrame(cols)
     for k in KEYS:

@@ -89,7 +89,7 @@ def check_settings(signal: SignalSettings, inter: Intersection | None = None) ->
         try:
             ws, we = (minutes(t) for t in window.split("-"))
         except ValueError:
-            raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: expected 'HH:MM-HH:MM'")
+            raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: expected 'HH:MM-HH:MM'") from None
         if not 0 <= ws < we <= 24 * 60:
             raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: start must be before end")
     if inter is not None and signal.pedestrian_phase_hours:

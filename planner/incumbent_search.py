@@ -70,7 +70,7 @@ class _Probe:
 
     def __call__(self, trials: list[tuple[str, Programs | None]]) -> list[tuple[float, float]]:
         jobs = []
-        for k, (name, progs) in enumerate(trials):
+        for k, (_name, progs) in enumerate(trials):
             adds: tuple[str, ...] = ()
             if progs is not None:
                 plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")

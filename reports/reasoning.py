@@ -33,7 +33,7 @@ def reasoning_section(view: RunView) -> dict[str, Any]:
     chosen: list[dict[str, Any]] = []
     # One decision per period, rotating over intersections, so the sample spans the day and the
     # district; then a few fallbacks, because those are the decisions the model got wrong.
-    for i, (period, rows) in enumerate(sorted(by_period.items())):
+    for i, (_period, rows) in enumerate(sorted(by_period.items())):
         ints = sorted({str(r.get("intersection_id")) for r in rows})
         want = ints[i % len(ints)] if ints else None
         pick = [r for r in rows if not r.get("fallback") and str(r.get("intersection_id")) == want] or \

@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             dt.date.fromisoformat(args.date)
         except ValueError:
-            raise UserError(f"--date {args.date!r}: expected YYYY-MM-DD")
+            raise UserError(f"--date {args.date!r}: expected YYYY-MM-DD") from None
     if args.dask_address and args.runner != "dask":
         from pipeline.errors import UserError
         raise UserError("--dask-address needs --runner dask")

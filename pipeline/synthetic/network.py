@@ -69,7 +69,7 @@ def build_grid_network(column_gaps_m: list[float], row_gaps_m: list[float], out_
         frm = {e.get("to"): e.get("from") for e in edges.getroot().iter("edge")}
         nxt = {e.get("from"): e.get("to") for e in edges.getroot().iter("edge")
                if e.get("from") in node_el and node_el[e.get("from")].get("type") == "priority"}
-        for nid, n in node_el.items():
+        for nid in node_el:
             if nid in pos:
                 continue
             up, down = frm[nid], nxt[nid]

@@ -20,6 +20,7 @@ from planner.rollout import ALL_RED_S, YELLOW_S
 
 SAMPLE_S = 5                     # queue and delay sampling step of the check
 PHASE_APPROACHES = {p: apps for p, (apps, _) in PHASE_MOVEMENTS.items()}
+_NO_SCENARIO = Scenario()            # the default: the road as it is
 
 
 class _Meter:
@@ -58,7 +59,7 @@ def _approach_lanes(network: Network) -> dict[tuple[str, str], list[str]]:
 
 
 def _branch(network: Network, routes: Path, plan_file: Path, at_s: int, seed: int, intersection_id: str,
-            phase: str | None, hold_s: int, scenario: Scenario = Scenario()) -> dict[str, dict]:
+            phase: str | None, hold_s: int, scenario: Scenario = _NO_SCENARIO) -> dict[str, dict]:
     """One check run: identical to the other up to `at_s` (same seed), then the incident and the action or the plan."""
     inter = network.intersections[intersection_id]
     end = at_s + CHECK_S
@@ -114,7 +115,7 @@ def _phase_names(tls: str, program: str) -> list[str]:
 
 def check_action(network: Network, routes: Path, plan_file: Path, at_s: int, intersection_id: str, phase: str,
                  hold_s: int, affected: Sequence[str], seed: int = 1,
-                 scenario: Scenario = Scenario()) -> dict[str, Any]:
+                 scenario: Scenario = _NO_SCENARIO) -> dict[str, Any]:
     """The proposed action held against keeping the active plan, both under the incident's scenario:
     queue and delay over CHECK_S side by side, and the emergency vehicle's travel and waiting time."""
     keep = _branch(network, routes, plan_file, at_s, seed, intersection_id, None, 0, scenario)

@@ -35,6 +35,9 @@ class Sampling:
     seed: int = 0
 
 
+DEFAULT_SAMPLING = Sampling()
+
+
 @dataclass
 class Generation:
     """One backend output: the text and how many tokens it took."""
@@ -63,9 +66,10 @@ def answer_regex(max_new_tokens: int, with_message: bool = True) -> str:
     so the engine compiles it once.
     """
     think = min(MAX_THINK_CHARS, max(16, 2 * (max_new_tokens - 48)))
-    rx = r"<think>[^<>\\]{1,%d}</think>\n?\\boxed\{(%s)\}" % (think, "|".join(PHASES))
+    rx = r"<think>[^<>\\]{1," + str(think) + r"}</think>\n?\\boxed\{(" + "|".join(PHASES) + r")\}"
     if with_message:
-        rx += r'(\n<message to="[A-Za-z0-9_.:#-]{1,64}">[^<>\\\n]{1,%d}</message>)?' % min(MAX_MESSAGE_CHARS, 200)
+        rx += (r'(\n<message to="[A-Za-z0-9_.:#-]{1,64}">[^<>\\\n]{1,' + str(min(MAX_MESSAGE_CHARS, 200))
+               + r'}</message>)?')
     return rx
 
 

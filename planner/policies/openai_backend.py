@@ -16,14 +16,14 @@ from pathlib import Path
 import httpx
 
 from pipeline.errors import UserError
-from planner.policies.llm import Generation, Sampling, answer_regex, model_identity
+from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, answer_regex, model_identity
 from planner.prompt import Prompt
 
 
 class OpenAIGenerator:
     """Chat completions from `base_url` (…/v1); `model` defaults to the first model the server lists."""
 
-    def __init__(self, base_url: str, model: str | None = None, sampling: Sampling = Sampling(),
+    def __init__(self, base_url: str, model: str | None = None, sampling: Sampling = DEFAULT_SAMPLING,
                  timeout_s: float = 120.0, concurrency: int = 16, structured: bool = True,
                  api_key: str = "EMPTY"):
         self.base_url = base_url.rstrip("/")

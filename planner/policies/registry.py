@@ -7,7 +7,7 @@ from pathlib import Path
 from pipeline.errors import UserError
 from planner.policies.base import Policy
 from planner.policies.fixed_time import FixedTimePolicy
-from planner.policies.llm import LLMPolicy, Sampling
+from planner.policies.llm import DEFAULT_SAMPLING, LLMPolicy, Sampling
 from planner.policies.max_pressure import MaxPressurePolicy
 
 POLICIES = ("fixed-time", "max-pressure", "llm")
@@ -34,7 +34,7 @@ def check_policy(name: str, backend: str | None = None, model: str | None = None
 
 
 def make_policy(name: str, backend: str | None = None, model: str | None = None,
-                sampling: Sampling = Sampling(), server: str = DEFAULT_SERVER, timeout_s: float = 120.0,
+                sampling: Sampling = DEFAULT_SAMPLING, server: str = DEFAULT_SERVER, timeout_s: float = 120.0,
                 allow_messages: bool = True) -> Policy:
     """A policy from its name; `llm` needs a backend and (except for `openai`) a local model path."""
     check_policy(name, backend, model)

@@ -8,14 +8,14 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from pipeline.errors import UserError
-from planner.policies.llm import Generation, Sampling, model_identity, offline_hub
+from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, model_identity, offline_hub
 from planner.prompt import Prompt
 
 
 class TransformersGenerator:
     """Batched generation with transformers; a `.gguf` path is loaded with `gguf_file=` (dequantised)."""
 
-    def __init__(self, model: Path, sampling: Sampling = Sampling(), batch_size: int = 8,
+    def __init__(self, model: Path, sampling: Sampling = DEFAULT_SAMPLING, batch_size: int = 8,
                  dtype: str | None = None, gguf_file: str | None = None, threads: int | None = None):
         model = Path(model)
         if not model.exists():

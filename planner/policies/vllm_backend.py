@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from pipeline.errors import UserError
-from planner.policies.llm import Generation, Sampling, answer_regex, model_identity
+from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, answer_regex, model_identity
 from planner.prompt import Prompt
 
 WORKER = Path(__file__).with_name("vllm_worker.py")
@@ -57,7 +57,7 @@ SERVE_ENV = {"VLLM_CPU_KVCACHE_SPACE": "1", "HF_HUB_OFFLINE": "1", "VLLM_NO_USAG
 class VllmGenerator:
     """Batched constrained generation with vLLM; `model` is a local HF folder (vLLM does not load GGUF)."""
 
-    def __init__(self, model: Path, sampling: Sampling = Sampling(), max_model_len: int = 4096,
+    def __init__(self, model: Path, sampling: Sampling = DEFAULT_SAMPLING, max_model_len: int = 4096,
                  structured: bool = True, start_timeout_s: float = 600.0):
         model = Path(model)
         if not model.exists():

@@ -12,6 +12,7 @@ import os
 import socket
 from pathlib import Path
 
+import jinja2
 import pytest
 
 from flows.cli import main
@@ -224,6 +225,6 @@ def test_small_model_decides_an_incident(capsys, tmp_path):
 
 
 def test_a_record_that_cannot_be_written_whole_leaves_nothing(tmp_path):
-    with pytest.raises(Exception):
+    with pytest.raises(jinja2.UndefinedError):
         incident_card.write_record(tmp_path, "sample", {"incident_id": "20260101T000000Z-B0-abcdef"})
     assert list((tmp_path / "sample" / incident_card.INCIDENTS).iterdir()) == []

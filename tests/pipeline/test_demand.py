@@ -126,7 +126,10 @@ def test_same_seed_same_counts(tmp_path, network, generated):
     key = ["intersection_id", "approach", "movement", "interval_start"]
     a = _local(read_counts(again.history_dir, network)).sort_values(key).reset_index(drop=True)
     b = first_two.sort_values(key).reset_index(drop=True)
-    clean = lambda df: df[[k not in faulted for k in zip(df.intersection_id, df.approach, df.movement)]]
+
+    def clean(df):
+        return df[[k not in faulted for k in zip(df.intersection_id, df.approach, df.movement)]]
+
     assert clean(a)["count"].tolist() == clean(b)["count"].tolist()
 
 

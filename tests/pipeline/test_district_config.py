@@ -7,6 +7,7 @@ import dataclasses
 import time
 from pathlib import Path
 
+import pydantic
 import pytest
 
 from flows.cli import main
@@ -68,5 +69,5 @@ def test_the_sample_config_and_the_new_keys(district_copy: Path) -> None:
 def test_settings_stay_typed_when_replaced() -> None:
     p = dataclasses.replace(PlanningSettings(), refine_budget_runs=0)
     assert p.refine_budget_runs == 0
-    with pytest.raises(Exception):
+    with pytest.raises(pydantic.ValidationError):
         dataclasses.replace(PlanningSettings(), seeds=1)

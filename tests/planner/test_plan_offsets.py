@@ -79,7 +79,7 @@ def test_sumo_starts_the_program_at_its_offset(network, tmp_path):
     try:
         assert libsumo.trafficlight.getProgram(inter.tls_id) == program_id("wave", prog)
         names = {}
-        for t in range(0, 130):
+        for _ in range(0, 130):
             names[int(libsumo.simulation.getTime())] = libsumo.trafficlight.getPhaseName(inter.tls_id)
             libsumo.simulationStep()
     finally:
