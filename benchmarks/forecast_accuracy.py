@@ -33,7 +33,8 @@ from pipeline.district import load_district
 from pipeline.history import read_counts
 from pipeline.network import load_network
 
-REAL = Path(os.environ.get("SIGNALPLAN_SHARED", Path(__file__).resolve().parents[1].parent / "shared")) / "data" / "real"
+REAL = (Path(os.environ.get("SIGNALPLAN_SHARED", Path(__file__).resolve().parents[1].parent / "shared"))
+        / "data" / "real")
 GOALS = {"vs_seasonal_naive": 0.80, "vs_weekday_mean": 0.90}
 COVERAGE = (0.75, 0.85)
 TRAIN_S = 20.0

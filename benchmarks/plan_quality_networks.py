@@ -89,7 +89,8 @@ def _pressure(sig, green_state: str) -> float:
         if lk.crossing_m or green_state[lk.index] not in "Gg":
             continue
         out_lanes = libsumo.edge.getLaneNumber(lk.to_edge) or 1
-        total += libsumo.lane.getLastStepVehicleNumber(lk.from_lane) - libsumo.edge.getLastStepVehicleNumber(lk.to_edge) / out_lanes
+        total += (libsumo.lane.getLastStepVehicleNumber(lk.from_lane)
+                  - libsumo.edge.getLastStepVehicleNumber(lk.to_edge) / out_lanes)
     return total
 
 

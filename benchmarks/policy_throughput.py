@@ -2,7 +2,8 @@
 one at a time and batched, the small model's fallback rate, the cost of one observation, and the
 decision cache (the same observations asked again: hit rate and decisions per second).
 
-    python benchmarks/policy_throughput.py [--backends max-pressure,fixed-time,transformers,transformers-gguf,vllm,openai]
+    python benchmarks/policy_throughput.py
+        [--backends max-pressure,fixed-time,transformers,transformers-gguf,vllm,openai]
                                            [--server URL] [--max-new-tokens 128] [--batch 10] [--rounds 1]
 
 Observations come from a real libsumo run of the bundled district. LLM figures are for the small

@@ -91,7 +91,8 @@ class History:
         return pd.concat(xs, ignore_index=True), np.concatenate(ys), np.concatenate(ds)
 
 
-LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d", "lag_1d")
+LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d",
+                  "lag_1d")
 LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype_smooth",
                     "daytype_midweek_median", "median_mix")
 PERSISTENCE = (0.0, 0.2, 0.4, 0.6)   # candidate exponents of yesterday's busy-or-slow factor

@@ -49,9 +49,11 @@ class PlanningSettings:
     server: str | None = None               # OpenAI-compatible base URL for backend "openai"
     max_new_tokens: Annotated[int, Field(ge=16, le=4096)] = 512  # the LLM's answer budget per decision
     rollout_minutes: Annotated[int, Field(ge=1, le=60)] = 60  # minutes of each period's design hour the policy drives
-    incident_confirm_within_min: Annotated[int, Field(ge=1, le=240)] = 10  # an unconfirmed incident action then is stale
+    # an unconfirmed incident action then is stale
+    incident_confirm_within_min: Annotated[int, Field(ge=1, le=240)] = 10
     seeds: Annotated[tuple[int, ...], Field(min_length=1)] = (1,)
-    delay_margin: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.05  # the plan must beat the incumbent's delay by this share
+    # the plan must beat the incumbent's delay by this share
+    delay_margin: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.05
     period_boundaries: tuple[HHMM, ...] = ()  # engineer-set "HH:MM" boundaries; empty: from forecast
     history_days: Annotated[int, Field(ge=7, le=400)] = 30
     demand_levels: Annotated[tuple[Literal["p10", "p50", "p90"], ...], Field(min_length=1)] = ("p50", "p90")

@@ -74,7 +74,8 @@ class _Probe:
             adds: tuple[str, ...] = ()
             if progs is not None:
                 plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
-                adds = (str(plan_to_additional(plan, self.network, self.work / f"{self.label}-{self.runs + k}.add.xml")),)
+                add_file = self.work / f"{self.label}-{self.runs + k}.add.xml"
+                adds = (str(plan_to_additional(plan, self.network, add_file)),)
             jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, self.seed, {}))
         self.runs += len(jobs)
         rows = [n for n, _ in parallel_map(simulate_job, jobs, self.map_fn)]
@@ -229,7 +230,8 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             break
         results = probe([(name, progs) for name, progs, _, _ in built])
         left -= len(built)
-        good = [(r, b) for r, b in zip(results, built) if r[0] < delay * (1 - MIN_GAIN) and r[1] <= queue * (1 + QUEUE_SLACK)]
+        good = [(r, b) for r, b in zip(results, built)
+                if r[0] < delay * (1 - MIN_GAIN) and r[1] <= queue * (1 + QUEUE_SLACK)]
         if good:
             (delay, queue), (_, best, cycles, splits) = min(good, key=lambda x: x[0][0])
             cycles = {s: p.cycle_s for s, p in best.items()}

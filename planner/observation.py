@@ -6,7 +6,8 @@ are aggregated into one input (as in the deployment the paper describes) and cou
 the stop line on a lane of length L (d <= L/3, <= 2L/3, beyond). Right-turn-only lanes are left
 out: right turns are always allowed. The observed stretch is the whole approach back to the
 previous junction (the paper's lane is a road between intersections): where a turn-lane pocket
-splits the road, vehicles upstream of the pocket count for the movement their route takes next. Each phase also carries its max-pressure number: queued
+splits the road, vehicles upstream of the pocket count for the movement their route takes next.
+Each phase also carries its max-pressure number: queued
 vehicles on its movements' incoming lanes minus those on their outgoing lanes.
 """
 

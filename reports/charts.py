@@ -23,7 +23,8 @@ CONFIG = {"displaylogo": False, "responsive": True,
 
 def _layout(fig: go.Figure, height: int, **kw) -> go.Figure:
     # The "none" template keeps plotly's default theme (about 8 kB per figure) out of the page.
-    fig.update_layout(template="none", height=height, margin=dict(l=70, r=20, t=36, b=40), font=dict(family=FONT, size=12),
+    fig.update_layout(template="none", height=height, margin=dict(l=70, r=20, t=36, b=40),
+                      font=dict(family=FONT, size=12),
                       paper_bgcolor="white", plot_bgcolor="white", hoverlabel=dict(font_family=FONT), **kw)
     fig.update_xaxes(showline=True, linecolor="#c9ced6", gridcolor="#eef0f3")
     fig.update_yaxes(showline=True, linecolor="#c9ced6", gridcolor="#eef0f3")

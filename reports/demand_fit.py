@@ -41,7 +41,8 @@ def demand_fit_section(view: RunView) -> dict[str, Any]:
         lines.append({"label": f"{str(f.get('level', '?')).upper()}, seed {f.get('seed', '?')}",
                       "text": f"{share:.1%} of {f.get('counts', 0):,} turn counts within GEH "
                               f"{f.get('geh_threshold', 5):g} (worst {float(f.get('geh_max', 0)):.1f}); "
-                              f"{short:,} of {counted:,} counted turning movements short ({short / max(counted, 1):.2%}), "
+                              f"{short:,} of {counted:,} counted turning movements short "
+                              f"({short / max(counted, 1):.2%}), "
                               f"{extra:,} extra",
                       "good": share >= GOOD_SHARE})
     if not lines:

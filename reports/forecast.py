@@ -85,7 +85,8 @@ def quality_section(view: RunView) -> dict[str, Any]:
     for iid, by in sorted((view.imputed_by_intersection or {}).items()):
         total = sum(by.values())
         imputed.append({"id": iid, "rows": total, "imputed": by.get("imputed", 0), "missing": by.get("missing", 0),
-                        "share": f"{100 * (by.get('imputed', 0) + by.get('missing', 0)) / total:.2f} %" if total else "—"})
+                        "share": (f"{100 * (by.get('imputed', 0) + by.get('missing', 0)) / total:.2f} %"
+                                  if total else "—")})
     actions = Counter(str(f.get("action") or "none") for f in findings or [] if isinstance(f, dict))
     excluded = [f for f in findings or [] if isinstance(f, dict) and f.get("check") == "unusable_series"]
     return {"available": findings is not None,

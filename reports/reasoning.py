@@ -47,7 +47,8 @@ def reasoning_section(view: RunView) -> dict[str, Any]:
     periods = []
     for period, rows in sorted(by_period.items()):
         phases = Counter(str(r.get("phase")) for r in rows)
-        periods.append({"period": period, "decisions": len(rows), "fallbacks": sum(1 for r in rows if r.get("fallback")),
+        periods.append({"period": period, "decisions": len(rows),
+                        "fallbacks": sum(1 for r in rows if r.get("fallback")),
                         "phases": ", ".join(f"{p} {n}" for p, n in phases.most_common())})
     fb_by_int = Counter(str(d.get("intersection_id")) for d in fallbacks)
     fb_reasons = Counter(str(d.get("fallback_reason") or "unusable answer") for d in fallbacks)

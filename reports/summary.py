@@ -55,7 +55,8 @@ def summary_section(view: RunView) -> dict[str, Any]:
             cells = []
             for v in variants:
                 val = means[v][key]
-                cells.append({"value": number(val, unit, key in COUNT_METRICS) if val is not None or key not in ALWAYS_SHOWN else "not reported",
+                shown = val is not None or key not in ALWAYS_SHOWN
+                cells.append({"value": number(val, unit, key in COUNT_METRICS) if shown else "not reported",
                               "change": change(base, val, better) if v != "incumbent" else None})
             lines.append({"label": label, "unit": unit, "cells": cells, "always": key in ALWAYS_SHOWN})
         tables.append({"demand": demand, "demand_label": DEMAND_LABEL.get(demand, demand), "seeds": seeds,
@@ -77,6 +78,7 @@ def _headline(means: dict[str, dict[str, float | None]]) -> list[dict[str, Any]]
         if key not in HEADLINE:
             continue
         new, base = means["candidate"].get(key), means.get("incumbent", {}).get(key)
-        out.append({"label": label, "value": number(new, unit, key in COUNT_METRICS) + (f" {unit}" if unit and new is not None else ""),
+        value = number(new, unit, key in COUNT_METRICS) + (f" {unit}" if unit and new is not None else "")
+        out.append({"label": label, "value": value,
                     "change": change(base, new, better) if "incumbent" in means else None})
     return out

@@ -32,7 +32,8 @@ def verdict_section(view: RunView) -> dict[str, Any]:
                 "why": view.missing.get(rf.VERDICT, "verdict.json is not valid")}
     verdict = str(v.get("verdict") or "")
     reasons = v.get("reasons") or []
-    state = "recommended" if verdict == "recommended" else "not-recommended" if verdict == "not recommended" else "unknown"
+    state = ("recommended" if verdict == "recommended"
+             else "not-recommended" if verdict == "not recommended" else "unknown")
     stale = view.plan is not None and v.get("plan_id") not in (None, view.plan.plan_id)
     return {"state": state, "title": {"recommended": "Recommended", "not-recommended": "Not recommended"}.get(
                 state, f"Verdict: {verdict or 'none'}"),

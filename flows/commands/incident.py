@@ -53,7 +53,8 @@ def run(args: argparse.Namespace) -> int:
     pol = rec["policy"]
     who = pol.get("model") and f"{pol.get('backend')}, {pol.get('model')}" or pol.get("policy")
     print(f"incident {rec['incident_id']} at {rec['intersection_id']} {rec['at']}: {a['phase']} "
-          f"({a['phase_label']}) for {a['hold_s']} s  [{who}{', fallback: ' + a['fallback_reason'] if a['fallback'] else ''}]")
+          f"({a['phase_label']}) for {a['hold_s']} s  "
+          f"[{who}{', fallback: ' + a['fallback_reason'] if a['fallback'] else ''}]")
     if a["reasoning"]:
         print(f"  reasoning: {a['reasoning'][:300]}")
     rule = rec.get("rule") or {}
@@ -67,11 +68,13 @@ def run(args: argparse.Namespace) -> int:
     print(f"  check {chk['from']}-{chk['to']} (action held vs plan), {chk['scenario']['label']}:")
     ev = chk.get("emergency_vehicle")
     if ev:
-        print(f"    emergency vehicle travel {ev['plan']['emergency_travel_s']} -> {ev['action']['emergency_travel_s']} s, "
+        print(f"    emergency vehicle travel {ev['plan']['emergency_travel_s']} -> "
+              f"{ev['action']['emergency_travel_s']} s, "
               f"waiting {ev['plan']['emergency_waiting_s']} -> {ev['action']['emergency_waiting_s']} s")
     for row in chk["rows"]:
         if row["scope"] in ("intersection", "network") or row["affected"]:
-            print(f"    {row['label']:<16} delay {row['plan']['delay_veh_s']:>9.0f} -> {row['action']['delay_veh_s']:>9.0f} "
+            print(f"    {row['label']:<16} delay {row['plan']['delay_veh_s']:>9.0f} -> "
+                  f"{row['action']['delay_veh_s']:>9.0f} "
                   f"veh*s   queue mean {row['plan']['queue_mean_veh']:>6.1f} -> {row['action']['queue_mean_veh']:>6.1f}"
                   f"   max {row['plan']['queue_max_veh']:>4.0f} -> {row['action']['queue_max_veh']:>4.0f}")
     print(f"  record: {folder}  (card: {folder / 'card.html'})")

@@ -17,7 +17,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--set", required=True, type=Path, dest="set_file", metavar="FILE", help="incident set (.jsonl)")
     p.add_argument("--district", metavar="DIR", help="district whose configured policy is the default")
     p.add_argument("--backend", help="rules, max-pressure, transformers, vllm or openai (default: rules, the "
-                                     "incident categories of the text with the observation; max-pressure ignores the text)")
+                                     "incident categories of the text with the observation; "
+                                     "max-pressure ignores the text)")
     p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
     p.add_argument("--server", default="http://127.0.0.1:8000/v1")
     p.add_argument("--timeout", type=float, default=60.0)
@@ -55,6 +56,7 @@ def run(args: argparse.Namespace) -> int:
     for r in res["rows"]:
         mark = "ok " if r["correct"] else "-- "
         cat = f"[{r['category'] or 'no category'}]"
-        print(f"  {mark}{r['id']:<8} {r['phase']}{'*' if r['fallback'] else ' '} accepted {'/'.join(r['accepted']):<10} "
+        print(f"  {mark}{r['id']:<8} {r['phase']}{'*' if r['fallback'] else ' '} "
+              f"accepted {'/'.join(r['accepted']):<10} "
               f"{cat:<20} {r['text'][:70]}")
     return 0

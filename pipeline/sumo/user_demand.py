@@ -110,7 +110,8 @@ def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path
         run_binary("duarouter", args)
     except RuntimeError as exc:
         last = str(exc).strip().splitlines()[-1] if str(exc).strip() else str(exc)
-        raise UserError(f"{', '.join(f.name for f in route_files)}: duarouter cannot route the demand ({last})") from exc
+        raise UserError(f"{', '.join(f.name for f in route_files)}: duarouter cannot route the demand "
+                        f"({last})") from exc
     return out
 
 

@@ -57,7 +57,8 @@ CONGESTION = _words(r"congest", r"jam", r"backed\s+up", r"backing\s+up", r"back(
 PEDESTRIAN = _words(r"pedestrians?", r"crosswalk", r"zebra\s+crossing", r"walkers?", r"crowd", r"students?\s+(are\s+)?"
                     r"(crossing|waiting)", r"children", r"kids", r"people\s+(on|in|crossing|blocking)", r"wheelchair")
 BLOCKED = _words(r"accident", r"crash", r"collision", r"collided", r"rear[\s-]end", r"wreck", r"stall",
-                 r"broken[\s-]down", r"broke\s+down", r"breakdown", r"disabled\s+(vehicle|truck|car|bus)", r"spun\s+out", r"overturn",
+                 r"broken[\s-]down", r"broke\s+down", r"breakdown", r"disabled\s+(vehicle|truck|car|bus)",
+                 r"spun\s+out", r"overturn",
                  r"stopped", r"parked", r"double[\s-]parked", r"loading", r"unloading", r"crew", r"road\s*works?",
                  r"construction", r"work\s+zone", r"maintenance", r"repair", r"debris", r"(oil|fuel|load)\s+spill",
                  r"spilled", r"pothole", r"sinkhole", r"flood", r"water\s+main", r"fallen\s+tree", r"tree\s+down",
@@ -157,7 +158,8 @@ def rule_decision(obs: Observation) -> tuple[Decision, IncidentReading]:
     # through first on a tie: it carries most of a road's traffic
     phase = max(options, key=lambda p: (obs.phases[p].pressure, p == options[0]))
     if len(options) > 1:
-        why = f"{reading.because}; of {'/'.join(options)} {phase} has the larger pressure ({obs.phases[phase].pressure})"
+        why = (f"{reading.because}; of {'/'.join(options)} {phase} has the larger pressure "
+               f"({obs.phases[phase].pressure})")
     else:
         why = f"{reading.because}: {phase}"
     return Decision(phase, reasoning=why), reading

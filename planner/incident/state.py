@@ -97,7 +97,8 @@ def current_phase(network: Network, intersection_id: str) -> str | None:
     return None
 
 
-def simulated_state(network: Network, routes: Path, plan_file: Path, at_s: int, seed: int = 1) -> dict[str, Observation]:
+def simulated_state(network: Network, routes: Path, plan_file: Path, at_s: int,
+                    seed: int = 1) -> dict[str, Observation]:
     """Every signal's observation at the incident time, from SUMO under the active plan."""
     begin = max(0, at_s - WARMUP_S)
     with Simulation(network, routes, [plan_file], begin, at_s + 1, seed) as sim:

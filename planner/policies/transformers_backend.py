@@ -26,7 +26,8 @@ class TransformersGenerator:
             import torch
             from transformers import AutoModelForCausalLM, AutoTokenizer
         except ImportError as exc:
-            raise UserError(f"the transformers backend needs the 'llm' extra (torch, transformers, gguf): {exc}") from exc
+            raise UserError(f"the transformers backend needs the 'llm' extra (torch, transformers, gguf): "
+                            f"{exc}") from exc
         if model.is_file():
             folder, gguf_file = model.parent, model.name
         else:

@@ -208,7 +208,8 @@ def test_the_rule_policy_reads_the_text_and_meets_the_goal(capsys, name):
 
 @pytest.mark.llm
 @pytest.mark.slow
-@pytest.mark.skipif(not (SMOLLM2 / "config.json").is_file(), reason=f"no SmolLM2 at {SMOLLM2}: run tools/fetch_smollm2.py")
+@pytest.mark.skipif(not (SMOLLM2 / "config.json").is_file(),
+                    reason=f"no SmolLM2 at {SMOLLM2}: run tools/fetch_smollm2.py")
 @pytest.mark.skipif(importlib.util.find_spec("transformers") is None, reason="transformers not installed")
 def test_small_model_decides_an_incident(capsys, tmp_path):
     out = tmp_path / "runs"

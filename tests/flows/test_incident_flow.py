@@ -15,7 +15,8 @@ from flows.serve import build_deployments
 def test_deployment_parameters_match_the_command():
     params = inspect.signature(incident.fn).parameters
     assert {"intersection", "text", "district_dir", "out", "at", "observation", "backend", "model"} <= set(params)
-    assert params["intersection"].default is inspect.Parameter.empty and params["text"].default is inspect.Parameter.empty
+    assert params["intersection"].default is inspect.Parameter.empty
+    assert params["text"].default is inspect.Parameter.empty
 
 
 def test_served_with_the_district(tmp_path):

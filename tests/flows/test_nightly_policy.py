@@ -10,7 +10,8 @@ from flows.cli import main
 def _configure(district, **settings) -> None:
     cfg = district / "district.toml"
     lines = "".join(f"{k} = {v!r}\n".replace("'", '"') for k, v in settings.items())
-    cfg.write_text(cfg.read_text().replace('policy = "max-pressure"', "").replace("[planning]\n", "[planning]\n" + lines))
+    cfg.write_text(cfg.read_text().replace('policy = "max-pressure"', "")
+                   .replace("[planning]\n", "[planning]\n" + lines))
 
 
 @pytest.mark.parametrize("settings, fragment", [

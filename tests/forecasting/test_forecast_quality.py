@@ -106,7 +106,8 @@ def test_clock_change_day_is_reported():
 
 def test_shifted_controller_clock_is_reported(clean):
     c = clean.copy()
-    late = (local_days(c, LOC.timezone) >= FIRST + dt.timedelta(days=6)).to_numpy() & (c["intersection_id"] == "I0").to_numpy()
+    late = ((local_days(c, LOC.timezone) >= FIRST + dt.timedelta(days=6)).to_numpy()
+            & (c["intersection_id"] == "I0").to_numpy())
     c.loc[late, "interval_start"] = c.loc[late, "interval_start"] + pd.Timedelta(hours=1)
     _, findings = check_and_repair(c, LOC)
     shifted = [f for f in _checks(findings, "clock_change") if f["intersection_id"] == "I0"]

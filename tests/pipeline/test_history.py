@@ -76,7 +76,8 @@ def test_local_tz_column_needs_no_timezone(tmp_path, network):
 
 
 def test_read_between_dates_and_window(dataset, network):
-    assert read_counts(dataset, start="2026-09-02", end="2026-09-03")["interval_start"].dt.tz_convert(TZ).dt.date.nunique() == 2
+    got = read_counts(dataset, start="2026-09-02", end="2026-09-03")
+    assert got["interval_start"].dt.tz_convert(TZ).dt.date.nunique() == 2
     win = history_window(dataset, dt.date(2026, 9, 6), 3, network)
     assert sorted(win["interval_start"].dt.tz_convert(TZ).dt.date.unique()) == [dt.date(2026, 9, d) for d in (3, 4, 5)]
 
@@ -123,7 +124,8 @@ def test_unknown_intersection_names_file_row_and_id(dataset, network):
     table = table.set_column(0, COUNTS.field("intersection_id"), pa.array(ids, pa.string()))
     pq.write_table(table, _part(dataset, "2026-09-04"))
     read_counts(dataset)  # without a network the id cannot be judged
-    with pytest.raises(UserError, match=r"date=2026-09-04/part-0.parquet: row 12: intersection_id 'Z9' is not in the network"):
+    with pytest.raises(UserError, match=r"date=2026-09-04/part-0.parquet: row 12: "
+                                        r"intersection_id 'Z9' is not in the network"):
         read_counts(dataset, network)
 
 

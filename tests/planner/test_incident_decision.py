@@ -126,7 +126,8 @@ def test_shipped_sets_load_and_score_with_max_pressure(name, n):
 
 def test_bad_set_lines_name_the_line(tmp_path):
     path = tmp_path / "set.jsonl"
-    path.write_text('{"id": "a", "text": "crash", "accepted": ["NTST"]}\n{"id": "b", "text": "crash", "accepted": ["PED"]}\n')
+    path.write_text('{"id": "a", "text": "crash", "accepted": ["NTST"]}\n'
+                    '{"id": "b", "text": "crash", "accepted": ["PED"]}\n')
     with pytest.raises(UserError, match=r"set.jsonl:2: 'accepted'"):
         load_examples(path)
 

@@ -45,8 +45,10 @@ def test_categories_and_the_phase_they_imply(text, category, road, phase):
 
 def test_the_observation_chooses_within_the_served_road():
     heavy_left = {"approaches": {**DEFAULT_EVAL_OBSERVATION["approaches"],
-                                 "E": {"T": {"queued": 1, "segments": [0, 0, 0]}, "L": {"queued": 14, "segments": [2, 1, 0]}},
-                                 "W": {"T": {"queued": 1, "segments": [0, 0, 0]}, "L": {"queued": 9, "segments": [1, 0, 0]}}}}
+                                 "E": {"T": {"queued": 1, "segments": [0, 0, 0]},
+                                       "L": {"queued": 14, "segments": [2, 1, 0]}},
+                                 "W": {"T": {"queued": 1, "segments": [0, 0, 0]},
+                                       "L": {"queued": 9, "segments": [1, 0, 0]}}}}
     d, reading = rule_decision(obs("A bus broke down in the southbound lane.", heavy_left))
     assert reading.road == "EW" and d.phase == "ELWL" and "pressure" in d.reasoning
 

@@ -65,7 +65,8 @@ def test_green_wave_offsets_score_better_than_no_offsets(network):
     design = arterial_heavy(network)
     programs = {i: p for i, p in off_peak(network, 96).items() if i in chain}
     waved = coordinate_chain(network, chain, programs, SIG, through_flows(design), 96)
-    assert arterial_delay(network, chain, waved, design, SIG) < 0.9 * arterial_delay(network, chain, programs, design, SIG)
+    assert (arterial_delay(network, chain, waved, design, SIG)
+            < 0.9 * arterial_delay(network, chain, programs, design, SIG))
 
 
 def test_progression_cycle_is_found_between_webster_and_the_maximum(network):

@@ -12,7 +12,8 @@ from planner.retiming import coordinator_offsets, incumbent_program, plan_of
 def test_tls_coordinator_sees_every_vehicle_of_the_design_hour(tmp_path):
     net = tmp_path / "row.net.xml"
     run_binary("netgenerate", ["--grid", "--grid.x-number", "4", "--grid.y-number", "1", "--grid.length", "250",
-                               "--grid.attach-length", "150", "--default-junction-type", "traffic_light", "-o", str(net)])
+                               "--grid.attach-length", "150", "--default-junction-type", "traffic_light",
+                               "-o", str(net)])
     routes = tmp_path / "r.rou.xml"
     run_tool("randomTrips.py", ["-n", str(net), "-r", str(routes), "-o", str(tmp_path / "t.xml"), "-e", "600",
                                 "-p", "3", "--fringe-factor", "max", "--validate", "--seed", "5"])

@@ -32,9 +32,11 @@ GGUF = CACHE / "smollm2-135m-instruct-gguf" / "SmolLM2-135M-Instruct.Q4_1.gguf"
 needs_hf = pytest.mark.skipif(not (HF / "config.json").is_file(),
                               reason=f"no converted SmolLM2 at {HF}: run tools/fetch_smollm2.py")
 needs_gguf = pytest.mark.skipif(not GGUF.is_file(), reason=f"no SmolLM2 GGUF at {GGUF}: run tools/fetch_smollm2.py")
-needs_torch = pytest.mark.skipif(importlib.util.find_spec("transformers") is None or importlib.util.find_spec("torch") is None,
+needs_torch = pytest.mark.skipif(importlib.util.find_spec("transformers") is None
+                                 or importlib.util.find_spec("torch") is None,
                                  reason="transformers/torch not installed (pip install -e '.[llm]')")
-needs_vllm = pytest.mark.skipif(vllm_python() is None, reason="vLLM not installed (.venv-vllm or SIGNALPLAN_VLLM_PYTHON)")
+needs_vllm = pytest.mark.skipif(vllm_python() is None,
+                                reason="vLLM not installed (.venv-vllm or SIGNALPLAN_VLLM_PYTHON)")
 
 
 def observations(n: int) -> list[Observation]:

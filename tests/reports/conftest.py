@@ -203,7 +203,8 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
     plan = Plan(district=DISTRICT, target_date=TARGET_DATE.isoformat(), name="policy-distilled",
                 inputs=inputs_hashes, policy=policy,
                 intersections=tuple(IntersectionPlan(iid, tuple(
-                    _period(network.intersections[iid], s, e, c, (17 * i) % c) for s, e, c in PERIODS)) for i, iid in enumerate(ids)),
+                    _period(network.intersections[iid], s, e, c, (17 * i) % c) for s, e, c in PERIODS))
+                    for i, iid in enumerate(ids)),
                 notes=tuple(n for n in (plan_note,) if n))
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO)
@@ -241,7 +242,8 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
     for level, seed, short in (("p50", 1, 0), ("p90", 1, 2400)):   # P90 left short: the report must say so
         fit = DemandFit(counted=60_000, short=short, extra=12, counts=4800,
                         geh_ok=4800 - short // 3, geh_max=3.1 + short / 100)
-        rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed), {"level": level, "seed": seed, **fit.to_dict()})
+        rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed),
+                      {"level": level, "seed": seed, **fit.to_dict()})
     rf.write_json(run / rf.VERDICT, {**seal, "verdict": "recommended", "monitor": [],
                                      "reasons": ["mean delay 16% below the incumbent on P50 demand",
                                                  "no more unfinished or teleported vehicles than the incumbent"]})

@@ -109,8 +109,9 @@ def test_cli_resumes_a_paused_flow_run(run_folder: Path, prefect_harness) -> Non
     resumed = False
     for _ in range(120):
         time.sleep(0.5)
+        correction = approval.ExpertCorrection("B1", "06:30-09:30", "ETWT")
         if approval.flow_run_id(run_folder) and resume_if_paused(run_folder, "rejected", "A", "night cycle",
-                                                                  approval.ExpertCorrection("B1", "06:30-09:30", "ETWT")):
+                                                                  correction):
             resumed = True
             break
     worker.join(60)
