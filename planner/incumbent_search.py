@@ -12,9 +12,12 @@ on its incumbent program: where the street's own program measures better, it is 
 from __future__ import annotations
 
 import datetime as dt
+from collections.abc import Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field
 from pathlib import Path
 from statistics import mean
+from typing import cast
 
 import pandas as pd
 
@@ -68,7 +71,7 @@ class _Probe:
         self.work, self.map_fn, self.log, self.label = work, map_fn, log, label
         self.runs = 0
 
-    def __call__(self, trials: list[tuple[str, Programs | None]]) -> list[tuple[float, float]]:
+    def __call__(self, trials: Sequence[tuple[str, Programs | None]]) -> list[tuple[float, float]]:
         jobs = []
         for k, (_name, progs) in enumerate(trials):
             adds: tuple[str, ...] = ()
@@ -91,7 +94,7 @@ def _whole_day(prog: PeriodProgram) -> PeriodProgram:
 
 def search_network(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
                    periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
-                   map_fn: MapFn | None = None, frozen: set[str] = frozenset()) -> Search:
+                   map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset()) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
@@ -188,7 +191,8 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                                  splits_k)))
     scores = probe(screen)
     incumbent_score = scores[0]
-    starts = [(sc, name, progs) for sc, (name, progs) in zip(scores[1:], screen[1:])]
+    # only the first screen entry (the incumbent itself) has no programs
+    starts = [(sc, name, cast(Programs, progs)) for sc, (name, progs) in zip(scores[1:], screen[1:])]
     street = {s: _whole_day(incumbent_program(sig, "00:00", "24:00")) for s, sig in signals.items()}
     if not any(violations(p, signals[s], settings) for s, p in street.items()):
         starts.append((incumbent_score, "incumbent", street))   # a well-tuned street is searched around too
@@ -214,7 +218,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                                                                                    if k != g.name}}))
                 elif g.name in left_out and can_skip(signals[s], left_out - {g.name}):
                     specs.append((f"{s} with {g.name} again", cycles, {**splits, s: {**sp, g.name: 0.0}}))
-        built = []
+        built: list[tuple[str, Programs, dict[str, int], dict[str, dict[str, float]]]] = []
         seen = {_key(best)}
         for name, cyc, spl in specs:
             if len(built) >= left:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import xml.etree.ElementTree as ET
 from collections import Counter
+from collections.abc import Mapping
 from pathlib import Path
 
 from pipeline.district import SignalSettings
@@ -64,7 +65,7 @@ def can_skip(sig: Signal, skip: frozenset[str]) -> bool:
     return True
 
 
-def program(sig: Signal, start: str, end: str, greens: dict[str, float], settings: SignalSettings,
+def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], settings: SignalSettings,
             cycle_s: int | None = None, offset_s: int = 0, skip: frozenset[str] = frozenset()) -> PeriodProgram:
     """A program on the incumbent's groups from desired greens, within the limits.
 

@@ -10,6 +10,7 @@ added in the mandatory windows.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import pandas as pd
@@ -116,7 +117,7 @@ def _apportion(total: int, share: dict[str, float], mins: dict[str, int]) -> dic
     return greens
 
 
-def program_from_greens(inter: Intersection, start: str, end: str, greens: dict[str, float],
+def program_from_greens(inter: Intersection, start: str, end: str, greens: Mapping[str, float],
                         signal: SignalSettings, cycle_s: int | None = None, offset_s: int = 0) -> PeriodProgram:
     """A constraint-abiding program from desired greens per phase (any source: Webster, a search).
 

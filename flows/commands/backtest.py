@@ -12,8 +12,13 @@ import dataclasses
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from pipeline.errors import UserError
+
+if TYPE_CHECKING:
+    from forecasting.cube import PlainLocale
+    from pipeline.district import District
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -49,6 +54,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _run(args: argparse.Namespace) -> int:
     from forecasting.backtest import backtest
     from forecasting.cube import PlainLocale, check_timezone
+    district: PlainLocale | District
     if args.counts:
         from forecasting.tables import read_table
         check_timezone(args.timezone, "--timezone")

@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 from pipeline.errors import UserError
 
@@ -52,7 +53,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"{args.net}: no four-leg signalised intersection to control: "
                         + "; ".join(f"{k}: {v}" for k, v in sorted(network.skipped.items())))
     sampling = Sampling(max_new_tokens=args.max_new_tokens, temperature=args.temperature, seed=args.seed)
-    rows, log = [], None
+    rows: list[dict[str, Any]] = []
+    log = None
     if args.decisions:
         args.decisions.parent.mkdir(parents=True, exist_ok=True)
         log = open(args.decisions, "w")
@@ -85,8 +87,9 @@ def run(args: argparse.Namespace) -> int:
           + (f"; not controlled: {', '.join(sorted(network.skipped))}" if network.skipped else ""))
     print(f"{'policy':<14}{'model':<24}{'ATT s':>8}{'AWT s':>8}{'delay s':>9}{'through':>9}{'unfin':>7}"
           f"{'decisions':>10}{'fallbacks':>10}{'cached':>8}")
-    for r in rows:
-        model = str(r["model"] or "-")[:23]
-        print(f"{r['policy']:<14}{model:<24}{r['att_s']:>8.1f}{r['awt_s']:>8.1f}{r['delay_s']:>9.1f}"
-              f"{r['throughput']:>9}{r['unfinished']:>7}{r['decisions']:>10}{r['fallbacks']:>10}{r['cache_hits']:>8}")
+    for row in rows:
+        model = str(row["model"] or "-")[:23]
+        print(f"{row['policy']:<14}{model:<24}{row['att_s']:>8.1f}{row['awt_s']:>8.1f}{row['delay_s']:>9.1f}"
+              f"{row['throughput']:>9}{row['unfinished']:>7}{row['decisions']:>10}{row['fallbacks']:>10}"
+              f"{row['cache_hits']:>8}")
     return 0
