@@ -68,6 +68,7 @@ class Guard:
     def done(self) -> None:
         """The run ended on its own: nothing to reap."""
         try:
+            assert self._proc.stdin is not None   # opened with stdin=PIPE
             self._proc.stdin.write(DONE)
             self._proc.stdin.close()
         except (BrokenPipeError, ValueError):

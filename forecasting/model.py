@@ -133,7 +133,7 @@ def pick_level(x: pd.DataFrame, y: np.ndarray) -> Level:
     training row is built from the days before it only."""
     errors = {how: np.abs(level(x, how) - 1.0 - y).sum()
               for how in (Level(b, p) for b in LEVEL_CANDIDATES for p in PERSISTENCE)}
-    return min(errors, key=errors.get)
+    return min(errors, key=lambda k: errors[k])
 
 
 def _subsample(n: int, cap: int) -> np.ndarray:
@@ -187,7 +187,7 @@ class QuantileModel:
             q, scale = _raw_quantiles(aux, x[cal], self.base), level(x[cal], self.base)
             # how far to trust the trees' P50 over the level: on a single series they mostly add noise
             err = {w: np.abs(w * q["p50"] + (1 - w) * (scale - 1.0) - y[cal]).sum() for w in BLENDS}
-            self.blend = min(err, key=err.get)
+            self.blend = min(err, key=lambda k: err[k])
             # symmetric split-conformal score for the two-sided 80 % band, relative to the level so
             # busy and quiet rows share it (one-sided 90 % scores each undercover their union)
             score = np.maximum(q["p10"] - y[cal], y[cal] - q["p90"]) / scale

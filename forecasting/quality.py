@@ -341,7 +341,7 @@ def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
         for d in range(len(cube.days)):
             ref = refs[weekend[d]]
             err = {k: np.abs(np.roll(prof[d], -k * per_hour) - ref).sum() for k in (-1, 0, 1)}
-            best.append(min(err, key=err.get) if ref.sum() > 0 and err[0] > 1.15 * min(err.values()) else 0)
+            best.append(min(err, key=lambda k: err[k]) if ref.sum() > 0 and err[0] > 1.15 * min(err.values()) else 0)
         best = np.array(best)
         for start, n, k in _runs(best.astype(float)):
             if k != 0 and n >= 3:     # a lasting shift, not one odd day

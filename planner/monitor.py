@@ -21,9 +21,11 @@ from __future__ import annotations
 import io
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import cast
 
 import sumolib
 
@@ -228,8 +230,8 @@ def check_bytes(data: bytes, network_file: Path, signal: SignalSettings, *, netw
             out.append(f"{tls_id} program {program_id}: unreadable number ({exc})")
             continue
         out += check_program(tls_id, program_id, offset, steps, sig, signal)
-        span = next((p.get("value") for p in tl.iter("param") if p.get("key") == "period"), "00:00-24:00")
-        periods.setdefault(tls_id, []).append(tuple(span.split("-", 1)))
+        span = cast(str, next((p.get("value") for p in tl.iter("param") if p.get("key") == "period"), "00:00-24:00"))
+        periods.setdefault(tls_id, []).append(cast("tuple[str, str]", tuple(span.split("-", 1))))
     for tls_id, spans in sorted(periods.items()):
         out += _coverage_faults(tls_id, spans)
     if not periods:
@@ -240,7 +242,7 @@ def check_bytes(data: bytes, network_file: Path, signal: SignalSettings, *, netw
     return out
 
 
-def _coverage_faults(tls_id: str, spans: list[tuple[str, ...]]) -> list[str]:
+def _coverage_faults(tls_id: str, spans: Sequence[tuple[str, ...]]) -> list[str]:
     """The periods of one light must tile the day, so a program runs at every moment."""
     try:
         ordered = sorted((minutes(s), minutes(e)) for s, e in spans)

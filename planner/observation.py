@@ -14,6 +14,7 @@ vehicles on its movements' incoming lanes minus those on their outgoing lanes.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from typing import cast
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 
@@ -162,7 +163,8 @@ class Observer:
             # queued in (the whole approach, as observed) minus queued on the exit lanes
             pressure = sum(c.early_queued for c in counts) - sum(
                 halting(ln) for a in apps for ln in self._out[(a, mov)])
-            phases[phase] = PhaseObservation(phase, apps, counts, int(pressure))
+            phases[phase] = PhaseObservation(phase, cast("tuple[str, str]", apps),
+                                             cast("tuple[DirectionCounts, DirectionCounts]", counts), int(pressure))
         return Observation(self.intersection.id, float(time_s), phases, current_phase, incident,
                            neighbours)
 

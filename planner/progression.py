@@ -126,7 +126,7 @@ def progression_cycle(network: Network, chains: list[list[str]], programs: dict[
             stretched = {i: with_slack(programs[i], network.intersections[i], signal, cycle) for i in chain}
             coordinated = coordinate_chain(network, chain, stretched, signal, flows, cycle, speed_factor)
             scores[cycle] += arterial_delay(network, chain, coordinated, design, signal, speed_factor)
-    return min(scores, key=scores.get), scores
+    return min(scores, key=lambda k: scores[k]), scores
 
 
 def progress_period(network: Network, programs: dict[str, PeriodProgram], signal: SignalSettings,

@@ -31,7 +31,7 @@ import json
 import os
 import re
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -347,7 +347,7 @@ def _atomic_write(data: bytes, dst: Path) -> None:
 
 
 def export_active(run: RunUnderReview, record: dict[str, Any], programs: bytes,
-                  superseded: list[dict[str, Any]] = ()) -> Path:
+                  superseded: Sequence[dict[str, Any]] = ()) -> Path:
     """Write the approved plan (the bytes that were checked) as the district's active plan;
     active.json goes last, names it and the earlier approvals for its date that it supersedes."""
     folder = run.district_dir / ACTIVE
@@ -490,6 +490,7 @@ def decide(run_dir: Path | str, decision: Decision, reviewer: str | None, note: 
             superseded = _superseded_by(run, log, time, reviewer)
             for rec in superseded:
                 _append(folder / APPROVALS, rec)
+            assert programs is not None   # check_decision returns the checked bytes for an approval
             export_active(run, record, programs, superseded)
     return record
 

@@ -28,7 +28,7 @@ def choice_section(view: RunView) -> dict[str, Any]:
     periods = []
     for period in dict.fromkeys(str(r.get("period")) for r in rows):
         mine = {str(r.get("variant")): r for r in rows if str(r.get("period")) == period}
-        winner = per_period.get(period)
+        winner: Any = per_period.get(period)
         cells = []
         for v in variants:
             r = mine.get(v)

@@ -20,14 +20,14 @@ DEMAND_LABEL = {"p50": "Forecast demand (P50)", "p90": "High demand (P90)"}
 
 def variant_order(rows: list[dict[str, Any]]) -> list[str]:
     """Variants present in the rows, incumbent first, unknown ones last."""
-    seen = {r.get("variant") for r in rows if r.get("variant")}
+    seen = {r["variant"] for r in rows if r.get("variant")}
     return [v for v in VARIANT_ORDER if v in seen] + sorted(seen - set(VARIANT_ORDER))
 
 
 def demand_order(rows: list[dict[str, Any]], view: RunView) -> list[str]:
     """Demand levels present in the rows, in the order the run declared them."""
     declared = list((view.inputs or {}).get("demand_levels") or [])
-    seen = {r.get("demand") for r in rows if r.get("demand")}
+    seen = {r["demand"] for r in rows if r.get("demand")}
     return [d for d in declared if d in seen] + sorted(seen - set(declared))
 
 

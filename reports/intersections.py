@@ -24,7 +24,7 @@ def intersections_section(view: RunView, chartset: charts.ChartSet) -> dict[str,
     if view.plan is None:
         return {"available": False, "why": view.missing.get(rf.PLAN, "no plan")}
     approach_rows_available = bool((view.validation or {}).get("approaches"))
-    items = []
+    items: list[dict[str, Any]] = []
     for ip in view.plan.intersections:
         iid = ip.intersection_id
         plans = {}
@@ -58,13 +58,13 @@ def _period_rows(ip: IntersectionPlan) -> list[dict[str, Any]]:
 
 def _approach_table(view: RunView, iid: str) -> list[dict[str, Any]]:
     rows = [r for r in (view.validation or {}).get("approaches") or [] if r.get("intersection_id") == iid]
-    groups: dict[tuple[str, str, str], list[dict[str, Any]]] = defaultdict(list)
+    groups: dict[tuple[Any, Any, Any], list[dict[str, Any]]] = defaultdict(list)
     for r in rows:
         groups[(r.get("demand"), r.get("approach"), r.get("variant"))].append(r)
     out = []
     for demand in demand_order(rows, view):
         for app in sorted({r.get("approach") for r in rows if r.get("demand") == demand}, key=str):
-            line = {"demand": str(demand).upper(), "approach": app, "variants": []}
+            line: dict[str, Any] = {"demand": str(demand).upper(), "approach": app, "variants": []}
             base = seed_mean([r.get("control_delay_s") for r in groups.get((demand, app, "incumbent"), [])])
             for v in variant_order(rows):
                 delay = seed_mean([r.get("control_delay_s") for r in groups.get((demand, app, v), [])])

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import IO
 
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
@@ -89,7 +90,7 @@ def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_
     ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
 
 
-def additional_to_periods(path: Path, network: Network) -> dict[str, list[PeriodProgram]]:
+def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str, list[PeriodProgram]]:
     """Read the programs of a SUMO additional file back as periods per intersection."""
     try:
         root = ET.parse(path).getroot()

@@ -70,7 +70,7 @@ def evaluate_set(policy: Policy, examples: Sequence[IncidentExample]) -> dict[st
            for k, e in enumerate(examples)]
     decisions = [_legal(d, o) for d, o in zip(policy.decide(obs, [[] for _ in obs]), obs)]
     rules = [rule_decision(o) for o in obs]
-    rows = [{"id": e.id, "text": e.text, "accepted": list(e.accepted), "phase": d.phase,
+    rows: list[dict[str, Any]] = [{"id": e.id, "text": e.text, "accepted": list(e.accepted), "phase": d.phase,
              "correct": d.phase in e.accepted, "fallback": d.fallback, "fallback_reason": d.fallback_reason,
              "output_tokens": d.output_tokens, "category": reading.category, "rule_phase": rule.phase,
              "reasoning": d.reasoning}

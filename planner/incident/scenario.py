@@ -83,11 +83,11 @@ class ScenarioRun:
             lane = f"{self.inter.approach_edges[app]}_{_through_lane(self.inter, app)}"
             libsumo.lane.setDisallowed(lane, ["all"])
             self.closed_lanes.append(lane)
-        app = self.scenario.emergency_from
-        if app is None:
+        origin = self.scenario.emergency_from
+        if origin is None:
             return
-        chain = self.inter.approach_chains.get(app) or [self.inter.approach_edges[app]]
-        exit_edge = self.inter.exit_edges[(app, "T")]
+        chain = self.inter.approach_chains.get(origin) or [self.inter.approach_edges[origin]]
+        exit_edge = self.inter.exit_edges[(origin, "T")]
         self._route = list(libsumo.simulation.findRoute(chain[-1], exit_edge).edges)
         libsumo.route.add(f"{EV_ID}-route", self._route)
         if EV_TYPE not in libsumo.vehicletype.getIDList():

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Network
@@ -53,7 +53,7 @@ def observation_from_entry(intersection_id: str, entry: Any, time_s: float, wher
             q = _count(cell.get("queued", 0), f"{where}: {app}.{mov}.queued")
             s = [_count(v, f"{where}: {app}.{mov}.segments") for v in segs]
             counts.append(DirectionCounts(q, *s))
-        phases[phase] = PhaseObservation(phase, directions, (counts[0], counts[1]),
+        phases[phase] = PhaseObservation(phase, cast("tuple[str, str]", directions), (counts[0], counts[1]),
                                          sum(c.early_queued for c in counts))
     current = entry.get("current_phase")
     if current is not None and current not in PHASES:

@@ -141,7 +141,9 @@ def is_greedy(sampling: dict | Sampling | None) -> bool:
     """Greedy decoding (temperature 0) is deterministic, the condition for caching answers."""
     if isinstance(sampling, Sampling):
         return sampling.temperature == 0
-    return bool(sampling) and float(sampling.get("temperature", 1.0)) == 0.0
+    if not sampling:
+        return False
+    return float(sampling.get("temperature", 1.0)) == 0.0
 
 
 class LLMPolicy:

@@ -122,6 +122,7 @@ class VllmGenerator:
     def close(self) -> None:
         """Stop the child engine, if any."""
         if self._proc and self._proc.poll() is None:
+            assert self._proc.stdin is not None   # opened with stdin=PIPE
             self._proc.stdin.close()
             try:
                 self._proc.wait(timeout=30)
