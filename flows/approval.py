@@ -11,7 +11,7 @@ from __future__ import annotations
 import asyncio
 import logging
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 from uuid import UUID
 
 from prefect.input import RunInput
@@ -113,7 +113,7 @@ def resume_if_paused(run_dir: Path, decision: str, reviewer: str, note: str | No
     # Without a configured API URL Prefect would start a throwaway local API that knows no runs.
     if not flow_run_id or not PREFECT_API_URL.value():
         return False
-    run_input = {"decision": decision, "reviewer": reviewer, "note": note, "override": override}
+    run_input: dict[str, Any] = {"decision": decision, "reviewer": reviewer, "note": note, "override": override}
     if expert is not None:
         run_input.update(period=expert.period, intersection=expert.intersection_id, action=expert.action,
                          splits=dict(expert.splits) or None)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import datetime as dt
 import time
 from dataclasses import dataclass, field
+from typing import cast
 
 import lightgbm as lgb
 import numpy as np
@@ -155,7 +156,9 @@ def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: Le
 
 def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame, base: Level) -> dict[str, np.ndarray]:
     scale = level(x, base)
-    return {n: (1.0 + b.predict(x[FEATURES], num_threads=NUM_THREADS)) * scale for n, b in boosters.items()}
+    # Booster.predict on a frame gives an array (its annotation also allows sparse-matrix lists)
+    return {n: (1.0 + cast(np.ndarray, b.predict(x[FEATURES], num_threads=NUM_THREADS))) * scale
+            for n, b in boosters.items()}
 
 
 @dataclass

@@ -66,7 +66,9 @@ def settings_defaults(cls) -> dict[str, object]:
     """Each setting of a config section and its default (a dataclass or a pydantic model)."""
     if hasattr(cls, "model_fields"):
         return {n: f.get_default(call_default_factory=True) for n, f in cls.model_fields.items()}
-    return {f.name: f.default if f.default is not dataclasses.MISSING else f.default_factory()
+    # every settings field has a default or a default factory
+    return {f.name: f.default if f.default is not dataclasses.MISSING
+            else f.default_factory()  # type: ignore[misc,operator]  # mypy cannot narrow the factory
             for f in dataclasses.fields(cls)}
 
 
@@ -155,7 +157,7 @@ def movement_counts(counts: pd.DataFrame, detectors: pd.DataFrame, network: Netw
     """Detector counts as movement counts: a detector on a lane of one movement counts it; one
     on a shared lane is split evenly over the movements it names (a survey's turning ratios
     would do better); detectors of one movement add up."""
-    lane_moves = {}
+    lane_moves: dict[str, tuple[str, str, set[str]]] = {}
     for inter in network.intersections.values():
         for lk in inter.links:
             lane_moves.setdefault(lk.from_lane, (inter.id, lk.approach, set()))[2].add(lk.movement)

@@ -159,7 +159,8 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
             steps[k] = steps[k].halved()
 
     while active and budget >= per_trial:
-        trials, shrunk = [], False
+        trials: list[tuple[int, Knobs]] = []
+        shrunk = False
         for k in list(active):
             current = programs(k, best[k])
             # a move the constraints absorb (green already at its minimum) would spend a run on nothing

@@ -143,6 +143,7 @@ def decide_incident_record(runs_root: Path, incident_id: str, decision: Operator
         if decision == "confirmed":
             check_not_stale(record, utc_now())
         action = record.get("action", {})
+        assert operator is not None   # refused above when missing or blank
         entry = {"kind": KIND, "incident_id": incident_id, "district": record.get("district"),
                  "intersection_id": record.get("intersection_id"), "decision": decision,
                  "operator": operator.strip(), "note": (note or "").strip() or None, "time": utc_now(),

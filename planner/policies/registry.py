@@ -46,6 +46,7 @@ def make_policy(name: str, backend: str | None = None, model: str | None = None,
         from planner.policies.openai_backend import OpenAIGenerator
         return LLMPolicy(OpenAIGenerator(server or DEFAULT_SERVER, model, sampling, timeout_s=timeout_s),
                          allow_messages)
+    assert model is not None   # check_policy refuses a local backend without a model
     path = Path(model)
     if backend == "transformers":
         from planner.policies.transformers_backend import TransformersGenerator

@@ -6,6 +6,7 @@ import os
 import threading
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any, cast
 
 from pipeline.errors import UserError
 from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, model_identity, offline_hub
@@ -61,7 +62,7 @@ class TransformersGenerator:
         torch, tok, s = self._torch, self.tokenizer, self.sampling
         texts = [tok.apply_chat_template(p.chat(), tokenize=False, add_generation_prompt=True) for p in prompts]
         enc = tok(texts, return_tensors="pt", padding=True)
-        kw = {"do_sample": s.temperature > 0}
+        kw: dict[str, Any] = {"do_sample": s.temperature > 0}
         if s.temperature > 0:
             kw.update(temperature=s.temperature, top_p=s.top_p)
             torch.manual_seed(s.seed)
@@ -76,7 +77,7 @@ class TransformersGenerator:
                 if t in (tok.eos_token_id, tok.pad_token_id):
                     n = k
                     break
-            gens.append(Generation(tok.decode(row[:n], skip_special_tokens=True), n,
+            gens.append(Generation(cast(str, tok.decode(row[:n], skip_special_tokens=True)), n,   # one row: one str
                                    "stop" if n < len(row) else "length"))
         return gens
 
