@@ -13,6 +13,7 @@ import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 from prefect import flow, task
@@ -41,7 +42,7 @@ REPAIRED_HISTORY = "history-repaired.parquet"   # the checked history the foreca
 # Worth a retry: a SUMO crash, a model server timeout. Data and config errors are not.
 TRANSIENT_RETRIES = 2
 RETRY_DELAY_S = 5
-RETRY = {"retries": TRANSIENT_RETRIES, "retry_delay_seconds": RETRY_DELAY_S,
+RETRY: dict[str, Any] = {"retries": TRANSIENT_RETRIES, "retry_delay_seconds": RETRY_DELAY_S,
          "retry_condition_fn": retry_unless_user_error}
 one_line_user_errors()   # here too: task runs log from the pool's worker processes
 
@@ -242,7 +243,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
                         "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
     target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
     seeds = list(district.planning.seeds)
-    levels = list(district.planning.demand_levels)
+    levels: list[str] = list(district.planning.demand_levels)
     inputs = {"network": rf.sha256_file(district.network_file),
               "incumbent": rf.sha256_file(district.incumbent_file),
               "history": rf.sha256_tree(district.history_dir),
@@ -310,9 +311,9 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.start("demand")
     cache = Path(out) / ".cache"
     candidate_routes(network, cache)  # once, before the parallel demand tasks read it
-    routes = {(lvl, s): demand_task.submit(district_dir, fc_path, target, lvl, s, run, cache)
-              for lvl in levels for s in seeds}
-    routes = {k: f.result() for k, f in routes.items()}
+    futures = {(lvl, s): demand_task.submit(district_dir, fc_path, target, lvl, s, run, cache)
+               for lvl in levels for s in seeds}
+    routes = {k: f.result() for k, f in futures.items()}
     clock.stop("demand", f"({len(routes)} route sets)")
 
     clock.start("plan")

@@ -15,6 +15,7 @@ from __future__ import annotations
 import datetime as dt
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -149,7 +150,8 @@ def fill(keys: pd.DataFrame, excluded: np.ndarray, planes: dict[str, np.ndarray]
             continue
         if cap[s] > 0 and saturation["p50"] is not None:
             for q in QUANTILES:
-                planes[q][s] = cap[s] * np.nan_to_num(saturation[q])
+                # every level is None or none is: the P50 check covers them all
+                planes[q][s] = cap[s] * np.nan_to_num(cast(np.ndarray, saturation[q]))
             served[s] = "design"
         else:
             served[s] = "none"

@@ -248,7 +248,7 @@ def _runs(x: np.ndarray):
 
 def _flag_runs(cube: Cube, check: str, keep, detail: str, action: str, findings, bad) -> None:
     flat = cube.values.reshape(len(cube.keys), -1)
-    mask = np.zeros(flat.shape, dtype=bool)
+    mask: np.ndarray = np.zeros(flat.shape, dtype=bool)
     for s in range(flat.shape[0]):
         for start, n, v in _runs(flat[s]):
             if not np.isnan(v) and keep(s, start, n, v):
@@ -337,13 +337,12 @@ def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
         prof = np.nan_to_num(np.nansum(cube.values[idx], axis=0))    # [D, T]
         weekend = cube.weekdays() >= 5
         refs = {w: np.median(prof[weekend == w], axis=0) for w in (False, True) if (weekend == w).any()}
-        best = []
+        best: list[int] = []
         for d in range(len(cube.days)):
             ref = refs[weekend[d]]
             err = {k: np.abs(np.roll(prof[d], -k * per_hour) - ref).sum() for k in (-1, 0, 1)}
             best.append(min(err, key=lambda k: err[k]) if ref.sum() > 0 and err[0] > 1.15 * min(err.values()) else 0)
-        best = np.array(best)
-        for start, n, k in _runs(best.astype(float)):
+        for start, n, k in _runs(np.array(best).astype(float)):
             if k != 0 and n >= 3:     # a lasting shift, not one odd day
                 days = [str(cube.days[d]) for d in range(start, start + n)]
                 findings.append(_finding("clock_change", (inter, None, None), days[0], int(n),
@@ -378,7 +377,7 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
     volume = planes["p50"].sum(axis=1)
     unknown = np.zeros(len(volume), dtype=bool)
     for s in np.flatnonzero(unusable):
-        if served[s] == "none":       # no estimate: the little it counted is all we know of it
+        if served[int(s)] == "none":       # no estimate: the little it counted is all we know of it
             unknown[s] = bool(np.isnan(clean[s]).all())
             with np.errstate(all="ignore"):
                 volume[s] = float(np.nan_to_num(np.nanmean(clean[s]))) * cube.slots
@@ -392,9 +391,9 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
                      f"{share[s]:.0%} of intervals bad (days {span}); " +
                      ("its volume is unknown: no good count in the window" if unknown[s] else
                       f"about {volume[s] / total:.1%} of the district's volume"),
-                     f"excluded from the model; forecast from {SERVED_BY[served[s]]}"
-                     if served[s] != "none" else "excluded from the model; no fallback: not forecast")
-        f.update(fallback=served[s], bad_share=round(float(share[s]), 4),
+                     f"excluded from the model; forecast from {SERVED_BY[served[int(s)]]}"
+                     if served[int(s)] != "none" else "excluded from the model; no fallback: not forecast")
+        f.update(fallback=served[int(s)], bad_share=round(float(share[s]), 4),
                  volume_share=None if unknown[s] else round(float(volume[s] / total), 4),
                  volume_limit=max_share)
         findings.append(f)

@@ -138,11 +138,11 @@ def _localize(ts: pd.Series, timezone: str, where: str, series: pd.Series | None
 
 def infer_interval(counts: pd.DataFrame, name: str) -> int:
     """The table's regular interval in seconds: the usual step between one series' timestamps."""
-    steps = []
+    step_parts: list[np.ndarray] = []
     for _, g in counts.groupby(KEYS, sort=False):
         t = np.unique(pd.DatetimeIndex(g["interval_start"]).as_unit("s").asi8)
-        steps.append(np.diff(t))
-    steps = np.concatenate(steps) if steps else np.array([], dtype=np.int64)
+        step_parts.append(np.diff(t))
+    steps = np.concatenate(step_parts) if step_parts else np.array([], dtype=np.int64)
     if steps.size == 0:
         raise UserError(f"{name}: fewer than two timestamps per series; cannot infer the interval")
     values, freq = np.unique(steps, return_counts=True)

@@ -15,6 +15,7 @@ import datetime as dt
 import hashlib
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
@@ -92,19 +93,20 @@ def region_edges(network: Network, region: Region) -> list[str]:
         for chain in inter.approach_chains.values():
             edges.update(chain)
         for edge in net.getNode(iid).getOutgoing():
-            chain, nxt = [], edge
-            while nxt is not None and len(chain) < 10:
-                chain.append(nxt)
+            road: list[Any] = []   # sumolib edges
+            nxt = edge
+            while nxt is not None and len(road) < 10:
+                road.append(nxt)
                 node = nxt.getToNode()
                 outs = node.getOutgoing()
                 # a turn-lane split node passes the road on; a junction or the fringe ends it
                 nxt = outs[0] if len(outs) == 1 and len(node.getIncoming()) == 1 else None
-            end = chain[-1].getToNode().getID()
-            if end in network.intersections and end not in inside and len(chain) > 1:
+            end = road[-1].getToNode().getID()
+            if end in network.intersections and end not in inside and len(road) > 1:
                 # stop short of the neighbour's junction: its node would otherwise join this
                 # road to the road back, and that approach would measure both directions
-                chain = chain[:-1]
-            edges.update(e.getID() for e in chain)
+                road = road[:-1]
+            edges.update(e.getID() for e in road)
     return sorted(edges)
 
 

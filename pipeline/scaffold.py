@@ -175,10 +175,10 @@ def movement_counts(counts: pd.DataFrame, detectors: pd.DataFrame, network: Netw
         if lane and lane != "nan" and lane not in lane_moves:
             raise UserError(f"{where}: row {n}: lane {lane!r} of detector {det!r} is not an incoming lane of "
                             "a signalised junction in the network; expected a lane id from the template")
-        iid, app, moves = (lane_moves[lane] if lane and lane != "nan" else
-                           (str(r["intersection_id"]), str(r["approach"]), set()))
+        iid, app, lane_set = (lane_moves[lane] if lane and lane != "nan" else
+                              (str(r["intersection_id"]), str(r["approach"]), set()))
         named = str(r.get("movement", "") or "").split()
-        moves = [m for m in "LTR" if m in (set(named) if named and named != ["nan"] else moves)]
+        moves = [m for m in "LTR" if m in (set(named) if named and named != ["nan"] else lane_set)]
         if not moves:
             raise UserError(f"{where}: row {n}: detector {det!r} has neither a lane nor a movement; "
                             "expected a lane id or intersection_id, approach and movement")

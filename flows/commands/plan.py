@@ -123,6 +123,7 @@ def run(args: argparse.Namespace) -> int:
                                                      "approaches": outcome.approach_rows}, indent=1))
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     c = outcome.choice
+    assert c is not None   # plan_network always records its choice
     (out / "screening.json").write_text(json.dumps({"per_period": c.per_period, "reasons": c.reasons,
                                                     "network": c.screening, "refinements": c.refinements},
                                                    indent=1, default=str))
