@@ -63,7 +63,7 @@ def green_shares(network, incumbent: Path | None) -> dict[str, np.ndarray]:
         green = np.zeros(n)
         for d, st in phases:
             green[:len(st)] += d * np.array([c in "Gg" for c in st])
-        shares.setdefault(el.get("id"), []).append(green / total)
+        shares.setdefault(cast(str, el.get("id")), []).append(green / total)
         el.clear()
     return {k: np.mean(v, axis=0) for k, v in shares.items()}
 

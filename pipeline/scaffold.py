@@ -12,6 +12,7 @@ import dataclasses
 import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -106,15 +107,15 @@ def export_incumbent(network: Network, out: Path) -> tuple[Path, list[str]]:
     for _, tl in ET.iterparse(network.path):
         if tl.tag != "tlLogic" or tl.get("id") not in by_tls:
             continue
-        inter = by_tls[tl.get("id")]
-        phases = [(p.get("duration"), p.get("state")) for p in tl.findall("phase")]
+        inter = by_tls[cast(str, tl.get("id"))]
+        phases = [(cast(str, p.get("duration")), cast(str, p.get("state"))) for p in tl.findall("phase")]
         greens = [n for n, (_, st) in enumerate(phases) if "G" in st and "y" not in st]
         if not greens:
             notes.append(f"{inter.id}: its program has no green phase; kept out of the incumbent")
             continue
         phases = phases[greens[0]:] + phases[:greens[0]]       # a program starts with a green
         target = {p: _green_set(inter.green_state(p), inter) for p in PHASES}
-        new = ET.SubElement(root, "tlLogic", id=tl.get("id"), type="static", programID="incumbent@00:00",
+        new = ET.SubElement(root, "tlLogic", id=cast(str, tl.get("id")), type="static", programID="incumbent@00:00",
                             offset=tl.get("offset", "0"))
         current, used = None, []
         for dur, st in phases:

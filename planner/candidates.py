@@ -14,6 +14,7 @@ import datetime as dt
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import cast
 
 import pandas as pd
 
@@ -51,7 +52,7 @@ def design_vehicles(routes: Path, begin_s: int, end_s: int, out: Path) -> Path:
     named: dict[str, str] = {}
     for _, el in ET.iterparse(routes):
         if el.tag == "route" and el.get("id") and el.get("edges"):
-            named[el.get("id")] = el.get("edges")   # a route defined once and named by its vehicles
+            named[cast(str, el.get("id"))] = cast(str, el.get("edges"))   # a route defined once, named by its vehicles
         if el.tag not in ("vehicle", "flow"):
             continue
         route = el.find("route")
@@ -84,7 +85,7 @@ def run_cycle_adaptation(network: Network, district: District, vehicles: Path, b
         "--skip", ",".join(sorted(network.skipped)) or "none"])
     phases: dict[str, list[tuple[str, int]]] = {}
     for tl in ET.parse(out).getroot().iter("tlLogic"):
-        phases[tl.get("id")] = [(ph.get("state"), int(float(ph.get("duration"))))
+        phases[cast(str, tl.get("id"))] = [(cast(str, ph.get("state")), int(float(cast(str, ph.get("duration")))))
                                 for ph in tl.iter("phase")]
     return phases
 

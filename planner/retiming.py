@@ -13,6 +13,7 @@ import xml.etree.ElementTree as ET
 from collections import Counter
 from collections.abc import Mapping
 from pathlib import Path
+from typing import cast
 
 from pipeline.district import SignalSettings
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
@@ -201,11 +202,11 @@ def webster_greens(net: Path, signals: dict[str, Signal], vehicles: Path, begin_
     result: dict[str, dict[str, int]] = {}
     for path in outputs:
         for tl in ET.parse(path).getroot().iter("tlLogic"):
-            sig = signals.get(tl.get("id"))
+            sig = signals.get(cast(str, tl.get("id")))
             if sig is None:
                 continue
-            green_phases = [round(float(ph.get("duration"))) for ph in tl.iter("phase")
-                            if is_green(ph.get("state"))]
+            green_phases = [round(float(cast(str, ph.get("duration")))) for ph in tl.iter("phase")
+                            if is_green(cast(str, ph.get("state")))]
             if len(green_phases) == len(sig.groups):
                 result[sig.id] = {g.name: d for g, d in zip(sig.groups, green_phases)}
     return result, failed
@@ -220,7 +221,8 @@ def coordinator_offsets(net: Path, programs: Path, vehicles: Path, out: Path) ->
         ET.indent(tree)
         tree.write(lined)
     run_tool("tlsCoordinator.py", ["-n", str(net), "-r", str(lined), "-a", str(programs), "-o", str(out)])
-    return {tl.get("id"): round(float(tl.get("offset", 0))) for tl in ET.parse(out).getroot().iter("tlLogic")}
+    return {cast(str, tl.get("id")): round(float(tl.get("offset", 0)))
+            for tl in ET.parse(out).getroot().iter("tlLogic")}
 
 
 def plan_of(programs: dict[str, list[PeriodProgram]], *, district: str, target_date: str, name: str,

@@ -20,7 +20,7 @@ import xml.etree.ElementTree as ET
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import pandas as pd
 
@@ -270,11 +270,11 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_si
     try:
         for _, el in ET.iterparse(routes):
             if el.tag == "route" and el.get("id") and el.get("edges"):
-                named[el.get("id")] = el.get("edges")
+                named[cast(str, el.get("id"))] = cast(str, el.get("edges"))   # both checked just above
             if el.tag not in ("vehicle", "flow"):
                 continue
             inner = el.find("route")
-            edges = (inner.get("edges") if inner is not None else named.get(el.get("route", ""), "")).split()
+            edges = (cast(str, inner.get("edges")) if inner is not None else named.get(el.get("route", ""), "")).split()
             departs = departures(el)
             for a, b2 in zip(edges, edges[1:]):
                 if (a, b2) in key:

@@ -13,6 +13,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import cast
 
 import pandas as pd
 
@@ -51,7 +52,7 @@ def _keep_unique_routes(src: Path, out: Path) -> None:
     seen: dict[str, None] = {}
     for _, el in ET.iterparse(src):
         if el.tag == "route" and el.get("edges"):
-            seen.setdefault(el.get("edges"), None)
+            seen.setdefault(cast(str, el.get("edges")), None)
         el.clear()
     root = ET.Element("routes")
     for k, edges in enumerate(seen):
@@ -130,7 +131,7 @@ def demand_fit(mismatch: Path) -> DemandFit:
     worst = 0.0
     for _, el in ET.iterparse(mismatch):
         if el.tag == "edgeRelation" and el.get("measuredCount") is not None:
-            measured, deficit = int(float(el.get("measuredCount"))), int(float(el.get("deficit", 0)))
+            measured, deficit = int(float(cast(str, el.get("measuredCount")))), int(float(el.get("deficit", 0)))
             geh = float(el.get("GEH", 0.0))
             counted += measured
             short, extra = short + max(deficit, 0), extra + max(-deficit, 0)

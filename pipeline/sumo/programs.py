@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import IO
+from typing import IO, cast
 
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
@@ -105,11 +105,11 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
         if iid is None:
             continue
         params = {p.get("key"): p.get("value") for p in tl.iter("param")}
-        start, end = params.get("period", "00:00-24:00").split("-")
+        start, end = cast(str, params.get("period", "00:00-24:00")).split("-")
         phases: list[PhaseTiming] = []
         for ph in tl.iter("phase"):
             name = ph.get("name") or ""
-            dur = int(float(ph.get("duration")))
+            dur = int(float(cast(str, ph.get("duration"))))
             base, _, part = name.partition(":")
             if not part:
                 phases.append(PhaseTiming(base, dur, 0, 0))

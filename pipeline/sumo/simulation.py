@@ -13,6 +13,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import cast
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 
@@ -154,8 +155,8 @@ class Simulation:
         if edgedata.is_file():
             for el in ET.parse(edgedata).getroot().iter("edge"):
                 tl, left = float(el.get("timeLoss", 0)), int(float(el.get("left", 0)))
-                a, b = loss.get(el.get("id"), (0.0, 0))
-                loss[el.get("id")] = (a + tl, b + left)  # edgeData timeLoss is summed over vehicles
+                a, b = loss.get(cast(str, el.get("id")), (0.0, 0))
+                loss[cast(str, el.get("id"))] = (a + tl, b + left)  # edgeData timeLoss is summed over vehicles
         out = []
         n = max(self._samples, 1)
         for inter in self.network.intersections.values():

@@ -11,6 +11,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import cast
 
 import sumolib
 
@@ -44,7 +45,7 @@ def read_sumocfg(path: Path) -> SumoConfig:
         el = root.find(f".//{tag}")
         if el is None or not el.get("value"):
             return []
-        files = [path.parent / v.strip() for v in el.get("value").split(",") if v.strip()]
+        files = [path.parent / v.strip() for v in cast(str, el.get("value")).split(",") if v.strip()]
         for f in files:
             if not f.is_file():
                 raise UserError(f"--config {path}: <{tag}> names {f.name}, which does not exist "
@@ -60,7 +61,7 @@ def read_sumocfg(path: Path) -> SumoConfig:
 
     def time(tag: str) -> int | None:
         el = root.find(f".//{tag}")
-        return int(float(el.get("value"))) if el is not None and el.get("value") else None
+        return int(float(cast(str, el.get("value")))) if el is not None and el.get("value") else None
 
     return SumoConfig(nets[0], tuple(routes), tuple(values("additional-files")), time("begin"), time("end"))
 
@@ -71,10 +72,10 @@ def check_edges(route_file: Path, net: sumolib.net.Net, net_name: str) -> bool:
     try:
         for _, el in ET.iterparse(route_file):
             if el.tag == "route" and el.get("id") and el.get("edges"):   # a named route of its own
-                _known(el.get("edges").split(), net, route_file, f"route {el.get('id')}", net_name)
+                _known(cast(str, el.get("edges")).split(), net, route_file, f"route {el.get('id')}", net_name)
             elif el.tag in _DEMAND_TAGS:
                 inner = el.find("route")
-                edges = [el.get(k) for k in ("from", "to") if el.get(k)] + (el.get("via") or "").split()
+                edges = [cast(str, el.get(k)) for k in ("from", "to") if el.get(k)] + (el.get("via") or "").split()
                 edges += (inner.get("edges") or "").split() if inner is not None else []
                 _known(edges, net, route_file, f"{el.tag} {el.get('id')}", net_name)
                 if inner is None and not el.get("route") and (el.get("from") or el.get("to")):
@@ -122,13 +123,13 @@ def departures(el: ET.Element) -> list[float]:
         return [float(dep)] if dep.replace(".", "", 1).isdigit() else [0.0]
     b, e = float(el.get("begin", 0)), float(el.get("end", 3600))
     if el.get("number"):
-        n = int(float(el.get("number")))
+        n = int(float(cast(str, el.get("number"))))
     elif el.get("vehsPerHour") or el.get("perHour"):
-        n = round((e - b) * float(el.get("vehsPerHour") or el.get("perHour")) / 3600)
+        n = round((e - b) * float(cast(str, el.get("vehsPerHour") or el.get("perHour"))) / 3600)
     elif el.get("period"):
-        n = int((e - b) // max(float(el.get("period").split("(")[-1].rstrip(")") or 1), 1e-6))
+        n = int((e - b) // max(float(cast(str, el.get("period")).split("(")[-1].rstrip(")") or 1), 1e-6))
     elif el.get("probability"):
-        n = round((e - b) * float(el.get("probability")))
+        n = round((e - b) * float(cast(str, el.get("probability"))))
     else:
         n = 0
     return [b + k * (e - b) / n for k in range(n)] if n else []

@@ -11,6 +11,7 @@ import math
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import cast
 
 from pipeline.sumo import run_binary
 
@@ -54,7 +55,7 @@ def build_grid_network(column_gaps_m: list[float], row_gaps_m: list[float], out_
         nodes = ET.parse(t / "plain.nod.xml")
         edges = ET.parse(t / "plain.edg.xml")
         pos: dict[str, tuple[float, float]] = {}
-        node_el = {n.get("id"): n for n in nodes.getroot().iter("node")}
+        node_el = {cast(str, n.get("id")): n for n in nodes.getroot().iter("node")}   # netgenerate names every node
         for i in range(nx):
             for j in range(ny):
                 pos[f"{_letters(i)}{j}"] = (xs[i], ys[j])
@@ -66,9 +67,9 @@ def build_grid_network(column_gaps_m: list[float], row_gaps_m: list[float], out_
             pos[f"bottom{i}"] = (xs[i], ys[0] - ATTACH_M)
             pos[f"top{i}"] = (xs[i], ys[-1] + ATTACH_M)
         # split nodes: TURN_LANE_M before the junction their short edge ends at
-        frm = {e.get("to"): e.get("from") for e in edges.getroot().iter("edge")}
-        nxt = {e.get("from"): e.get("to") for e in edges.getroot().iter("edge")
-               if e.get("from") in node_el and node_el[e.get("from")].get("type") == "priority"}
+        frm = {e.get("to"): cast(str, e.get("from")) for e in edges.getroot().iter("edge")}
+        nxt = {e.get("from"): cast(str, e.get("to")) for e in edges.getroot().iter("edge")
+               if e.get("from") in node_el and node_el[cast(str, e.get("from"))].get("type") == "priority"}
         for nid in node_el:
             if nid in pos:
                 continue
