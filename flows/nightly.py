@@ -43,7 +43,7 @@ REPAIRED_HISTORY = "history-repaired.parquet"   # the checked history the foreca
 TRANSIENT_RETRIES = 2
 RETRY_DELAY_S = 5
 RETRY: dict[str, Any] = {"retries": TRANSIENT_RETRIES, "retry_delay_seconds": RETRY_DELAY_S,
-         "retry_condition_fn": retry_unless_user_error}
+                         "retry_condition_fn": retry_unless_user_error}
 one_line_user_errors()   # here too: task runs log from the pool's worker processes
 
 
