@@ -110,8 +110,17 @@ def run(args: argparse.Namespace) -> int:
         return _report_any(network, district, demand, day, routes, out, args, t0)
     outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget)
     findings = [f"{tls}: kept its current program ({why})" for tls, why in sorted(network.skipped.items())]
-    plan = outcome.plans[outcome.chosen]
+    c = outcome.choice
+    screening = {"per_period": c.per_period, "reasons": c.reasons, "network": c.screening,
+                 "refinements": c.refinements}
+    return _write_outputs(out, network, outcome, findings, screening, t0, args.json)
+
+
+def _write_outputs(out: Path, network, outcome, findings: list[str], screening: dict, t0: float,
+                   as_json: bool) -> int:
+    """The plan, its SUMO export, validation, summary and screening files of either planning path."""
     from pipeline.sumo.programs import plan_to_additional
+    plan = outcome.plans[outcome.chosen]
     plan.write(out / "plan.json")
     plan_to_additional(plan, network, out / "plan.add.xml")
     summary = {"chosen": outcome.chosen, "plan_id": plan.plan_id, "verdict": outcome.verdict["verdict"],
@@ -122,11 +131,8 @@ def run(args: argparse.Namespace) -> int:
     (out / "validation.json").write_text(json.dumps({"network": outcome.network_rows,
                                                      "approaches": outcome.approach_rows}, indent=1))
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    c = outcome.choice
-    (out / "screening.json").write_text(json.dumps({"per_period": c.per_period, "reasons": c.reasons,
-                                                    "network": c.screening, "refinements": c.refinements},
-                                                   indent=1, default=str))
-    _print(summary, [*findings, *outcome.reasons], args.json)
+    (out / "screening.json").write_text(json.dumps(screening, indent=1, default=str))
+    _print(summary, [*findings, *outcome.reasons], as_json)
     return 0
 
 
@@ -166,24 +172,10 @@ def check_programs(net: Path) -> None:
 def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, out: Path,
                 args: argparse.Namespace, t0: float) -> int:
     """Plan a network on its incumbent's phases and write what the four-phase path writes."""
-    from pipeline.sumo.programs import plan_to_additional
     decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget)
-    plan = decision.plans[decision.chosen]
-    plan.write(out / "plan.json")
-    plan_to_additional(plan, network, out / "plan.add.xml")
     findings = [n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n]
-    summary = {"chosen": decision.chosen, "plan_id": plan.plan_id, "verdict": decision.verdict["verdict"],
-               "reasons": decision.verdict["reasons"], "notes": decision.verdict["notes"],
-               "selection": decision.reasons, "findings": findings,
-               "plan": str(out / "plan.json"), "sumo": str(out / "plan.add.xml"),
-               "wall_s": round(time.perf_counter() - t0, 1)}
-    (out / "validation.json").write_text(json.dumps({"network": decision.network_rows,
-                                                     "approaches": decision.approach_rows}, indent=1))
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    (out / "screening.json").write_text(json.dumps({"trials": decision.search.trials,
-                                                    "kept": decision.search.kept}, indent=1))
-    _print(summary, [*findings, *decision.reasons], args.json)
-    return 0
+    screening = {"trials": decision.search.trials, "kept": decision.search.kept}
+    return _write_outputs(out, network, decision, findings, screening, t0, args.json)
 
 
 def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,

@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -156,24 +157,20 @@ class Simulation:
                 tl, left = float(el.get("timeLoss", 0)), int(float(el.get("left", 0)))
                 a, b = loss.get(el.get("id"), (0.0, 0))
                 loss[el.get("id")] = (a + tl, b + left)  # edgeData timeLoss is summed over vehicles
-        out = []
         n = max(self._samples, 1)
-        for inter in self.network.intersections.values():
-            for app, chain in sorted(inter.approach_chains.items()):
-                total = sum(loss.get(e, (0.0, 0))[0] for e in chain)
-                vehicles = loss.get(chain[0], (0.0, 0))[1]
-                delay = total / vehicles if vehicles else 0.0
-                out.append(ApproachMetrics(inter.id, app, round(delay, 2), level_of_service(delay),
-                                           round(self._queue_sum.get((inter.id, app), 0.0) / n, 2),
-                                           self._queue_max.get((inter.id, app), 0.0), vehicles))
-        for sig in _beyond_four_phase(self.network):
-            for edge, chain in sorted(sig.incoming.items()):
-                total = sum(loss.get(e, (0.0, 0))[0] for e in chain)
-                vehicles = loss.get(chain[0], (0.0, 0))[1]
-                delay = total / vehicles if vehicles else 0.0
-                out.append(ApproachMetrics(sig.id, edge, round(delay, 2), level_of_service(delay),
-                                           round(self._queue_sum.get((sig.id, edge), 0.0) / n, 2),
-                                           self._queue_max.get((sig.id, edge), 0.0), vehicles))
+
+        def measured(signal_id: str, approach: str, chain: Sequence[str]) -> ApproachMetrics:
+            total = sum(loss.get(e, (0.0, 0))[0] for e in chain)
+            vehicles = loss.get(chain[0], (0.0, 0))[1]
+            delay = total / vehicles if vehicles else 0.0
+            return ApproachMetrics(signal_id, approach, round(delay, 2), level_of_service(delay),
+                                   round(self._queue_sum.get((signal_id, approach), 0.0) / n, 2),
+                                   self._queue_max.get((signal_id, approach), 0.0), vehicles)
+
+        out = [measured(inter.id, app, chain) for inter in self.network.intersections.values()
+               for app, chain in sorted(inter.approach_chains.items())]
+        out += [measured(sig.id, edge, chain) for sig in _beyond_four_phase(self.network)
+                for edge, chain in sorted(sig.incoming.items())]
         return out
 
 
