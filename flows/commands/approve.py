@@ -10,9 +10,12 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from pipeline.errors import UserError
-from reports import approval
+
+if TYPE_CHECKING:  # reports.approval reads networks (sumolib): loaded when a decision is made, not to parse
+    from reports import approval
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -44,6 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _expert(args: argparse.Namespace) -> approval.ExpertCorrection | None:
+    from reports import approval
     given = [n for n in ("period", "intersection", "action") if getattr(args, n)] + (["split"] if args.split else [])
     if not given:
         return None
@@ -56,6 +60,7 @@ def _expert(args: argparse.Namespace) -> approval.ExpertCorrection | None:
 
 def _decide(args: argparse.Namespace, decision: approval.Decision,
             expert: approval.ExpertCorrection | None) -> int:
+    from reports import approval
     run = approval.load_run_for_review(Path(args.run))
     override = bool(getattr(args, "override", False))
     approval.check_decision(run, decision, args.reviewer, args.note, override=override)

@@ -22,11 +22,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import pandas as pd
-
 from pipeline.errors import UserError
 
 if TYPE_CHECKING:
+    import pandas as pd
+
     from planner.choose import Choice
 
 INTERVAL_S = 900
@@ -249,6 +249,8 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_si
 
     With `by_signal` a movement is (signal, incoming edge, outgoing edge) of any signal, not a
     four-leg approach and turn."""
+    import pandas as pd
+
     from pipeline.sumo.user_demand import departures
     if by_signal:
         key = {(lk.from_edge, lk.to_edge): (sig.id, lk.from_edge, lk.to_edge)
@@ -283,6 +285,8 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_si
 
 def _dense(df: pd.DataFrame, keys: list[tuple]) -> pd.DataFrame:
     """Every movement in every interval of the span (zeros where nothing was counted)."""
+    import pandas as pd
+
     if df.empty:
         return df
     idx = pd.MultiIndex.from_product([keys, sorted(df["interval_start"].unique())], names=["key", "interval_start"])
@@ -294,6 +298,8 @@ def _dense(df: pd.DataFrame, keys: list[tuple]) -> pd.DataFrame:
 
 
 def _routes_from_counts(path: Path, network, district, out: Path) -> tuple[pd.DataFrame, dt.date, Path]:
+    import pandas as pd
+
     from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
     if not path.exists():
         raise UserError(f"--counts {path}: not found")
@@ -332,4 +338,6 @@ def _district(network, config: Path | None, out: Path):
 
 
 def _midnight(day: dt.date, timezone: str) -> pd.Timestamp:
+    import pandas as pd
+
     return pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
