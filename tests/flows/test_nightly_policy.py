@@ -15,10 +15,11 @@ def _configure(district, **settings) -> None:
 
 @pytest.mark.parametrize("settings, fragment", [
     ({"policy": "llm", "backend": "transformers", "model": "models/none"}, "models/none: model not found"),
-    ({"policy": "llm"}, "policy llm needs --backend ([planning] backend"),
-    ({"policy": "llm", "backend": "vllm"}, "backend vllm needs --model ([planning] model)"),
-    ({"policy": "genius"}, "unknown policy 'genius'"),
-    ({"policy": "llm", "backend": "openai", "rollout_minutes": 0}, "rollout_minutes must be at least 1"),
+    ({"policy": "llm"}, 'policy = "llm" needs backend, one of transformers, vllm, openai'),
+    ({"policy": "llm", "backend": "vllm"}, "backend = 'vllm' needs model"),
+    ({"policy": "genius"}, "policy = \"genius\": input should be 'max-pressure', 'fixed-time' or 'llm'"),
+    ({"policy": "llm", "backend": "openai", "rollout_minutes": 0},
+     "rollout_minutes = 0: input should be greater than or equal to 1"),
 ])
 def test_bad_policy_settings_stop_the_nightly_in_one_line(capsys, district_copy, tmp_path, settings, fragment):
     _configure(district_copy, **settings)
