@@ -22,11 +22,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
-import pandas as pd
-
 from pipeline.errors import UserError
 
 if TYPE_CHECKING:
+    import pandas as pd
+
     from planner.choose import Choice
 
 INTERVAL_S = 900
@@ -110,8 +110,18 @@ def run(args: argparse.Namespace) -> int:
         return _report_any(network, district, demand, day, routes, out, args, t0)
     outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget)
     findings = [f"{tls}: kept its current program ({why})" for tls, why in sorted(network.skipped.items())]
-    plan = outcome.plans[outcome.chosen]
+    c = outcome.choice
+    assert c is not None   # plan_network always records its choice
+    screening = {"per_period": c.per_period, "reasons": c.reasons, "network": c.screening,
+                 "refinements": c.refinements}
+    return _write_outputs(out, network, outcome, findings, screening, t0, args.json)
+
+
+def _write_outputs(out: Path, network, outcome, findings: list[str], screening: dict, t0: float,
+                   as_json: bool) -> int:
+    """The plan, its SUMO export, validation, summary and screening files of either planning path."""
     from pipeline.sumo.programs import plan_to_additional
+    plan = outcome.plans[outcome.chosen]
     plan.write(out / "plan.json")
     plan_to_additional(plan, network, out / "plan.add.xml")
     summary = {"chosen": outcome.chosen, "plan_id": plan.plan_id, "verdict": outcome.verdict["verdict"],
@@ -122,12 +132,8 @@ def run(args: argparse.Namespace) -> int:
     (out / "validation.json").write_text(json.dumps({"network": outcome.network_rows,
                                                      "approaches": outcome.approach_rows}, indent=1))
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    c = outcome.choice
-    assert c is not None   # plan_network always records its choice
-    (out / "screening.json").write_text(json.dumps({"per_period": c.per_period, "reasons": c.reasons,
-                                                    "network": c.screening, "refinements": c.refinements},
-                                                   indent=1, default=str))
-    _print(summary, [*findings, *outcome.reasons], args.json)
+    (out / "screening.json").write_text(json.dumps(screening, indent=1, default=str))
+    _print(summary, [*findings, *outcome.reasons], as_json)
     return 0
 
 
@@ -167,24 +173,10 @@ def check_programs(net: Path) -> None:
 def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, out: Path,
                 args: argparse.Namespace, t0: float) -> int:
     """Plan a network on its incumbent's phases and write what the four-phase path writes."""
-    from pipeline.sumo.programs import plan_to_additional
     decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget)
-    plan = decision.plans[decision.chosen]
-    plan.write(out / "plan.json")
-    plan_to_additional(plan, network, out / "plan.add.xml")
     findings = [n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n]
-    summary = {"chosen": decision.chosen, "plan_id": plan.plan_id, "verdict": decision.verdict["verdict"],
-               "reasons": decision.verdict["reasons"], "notes": decision.verdict["notes"],
-               "selection": decision.reasons, "findings": findings,
-               "plan": str(out / "plan.json"), "sumo": str(out / "plan.add.xml"),
-               "wall_s": round(time.perf_counter() - t0, 1)}
-    (out / "validation.json").write_text(json.dumps({"network": decision.network_rows,
-                                                     "approaches": decision.approach_rows}, indent=1))
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    (out / "screening.json").write_text(json.dumps({"trials": decision.search.trials,
-                                                    "kept": decision.search.kept}, indent=1))
-    _print(summary, [*findings, *decision.reasons], args.json)
-    return 0
+    screening = {"trials": decision.search.trials, "kept": decision.search.kept}
+    return _write_outputs(out, network, decision, findings, screening, t0, args.json)
 
 
 def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
@@ -258,6 +250,8 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_si
 
     With `by_signal` a movement is (signal, incoming edge, outgoing edge) of any signal, not a
     four-leg approach and turn."""
+    import pandas as pd
+
     from pipeline.sumo.user_demand import departures
     if by_signal:
         key = {(lk.from_edge, lk.to_edge): (sig.id, lk.from_edge, lk.to_edge)
@@ -292,6 +286,8 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_si
 
 def _dense(df: pd.DataFrame, keys: list[tuple]) -> pd.DataFrame:
     """Every movement in every interval of the span (zeros where nothing was counted)."""
+    import pandas as pd
+
     if df.empty:
         return df
     idx = pd.MultiIndex.from_product([keys, sorted(df["interval_start"].unique())], names=["key", "interval_start"])
@@ -303,6 +299,8 @@ def _dense(df: pd.DataFrame, keys: list[tuple]) -> pd.DataFrame:
 
 
 def _routes_from_counts(path: Path, network, district, out: Path) -> tuple[pd.DataFrame, dt.date, Path]:
+    import pandas as pd
+
     from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
     if not path.exists():
         raise UserError(f"--counts {path}: not found")
@@ -341,4 +339,6 @@ def _district(network, config: Path | None, out: Path):
 
 
 def _midnight(day: dt.date, timezone: str) -> pd.Timestamp:
+    import pandas as pd
+
     return pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
