@@ -11,6 +11,7 @@ from __future__ import annotations
 import datetime as dt
 import json
 import math
+import os
 import random
 import shutil
 from pathlib import Path
@@ -269,3 +270,13 @@ def run_folder(fixture_run_template: Path, tmp_path: Path) -> Path:
     inputs["history"] = str(tmp_path / "root" / "district" / "history")
     rf.write_json(run / rf.INPUTS, inputs)
     return run
+
+
+@pytest.fixture
+def dead_pid() -> int:
+    """The id of a process that has exited: a run state naming it reads as interrupted."""
+    pid = os.fork()
+    if pid == 0:
+        os._exit(0)
+    os.waitpid(pid, 0)
+    return pid

@@ -5,7 +5,6 @@ the unmodified plan is still approved."""
 from __future__ import annotations
 
 import json
-import os
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from pathlib import Path
@@ -168,25 +167,18 @@ def test_swapped_plan_files_were_never_validated(reviewed: Path, capsys) -> None
     (lambda run: (run / rf.VERDICT).unlink(), "no verdict.json, so plan"),
     (lambda run: (run / "state.json").unlink(), "no state.json"),
 ])
-def test_an_unfinished_run_is_refused(reviewed: Path, capsys, damage, message: str | None) -> None:
+def test_an_unfinished_run_is_refused(reviewed: Path, capsys, damage, message: str | None,
+                                      dead_pid: int) -> None:
     damage(reviewed)
     if message is None:   # a run killed during validation: its process is gone
         state = rf.read_json(reviewed / "state.json")
-        state["pid"] = _dead_pid()
+        state["pid"] = dead_pid
         rf.write_json(reviewed / "state.json", state)
         assert read_state(reviewed)["state"] == "interrupted"
         message = "the run is interrupted in stage validate"
     code, _, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A")
     assert code == 2 and err.count("\n") == 1 and message in err, err
     assert not _published(reviewed) and approval.read_log(reviewed.parents[1]) == []
-
-
-def _dead_pid() -> int:
-    pid = os.fork()
-    if pid == 0:
-        os._exit(0)
-    os.waitpid(pid, 0)
-    return pid
 
 
 def test_not_recommended_needs_an_override_with_a_note(reviewed: Path, capsys) -> None:

@@ -3,7 +3,6 @@ saying so, and an earlier run's later outputs set aside before a rerun writes.""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 from pipeline import runfolder as rf
@@ -11,19 +10,11 @@ from pipeline.runstate import PREVIOUS, read_state, set_aside_previous, write_st
 from reports.render import render_report
 
 
-def _dead_pid() -> int:
-    pid = os.fork()
-    if pid == 0:
-        os._exit(0)
-    os.waitpid(pid, 0)
-    return pid
-
-
-def test_state_of_a_live_and_a_killed_run(tmp_path: Path) -> None:
+def test_state_of_a_live_and_a_killed_run(tmp_path: Path, dead_pid: int) -> None:
     write_state(tmp_path, "running", stage="plan")
     assert read_state(tmp_path)["state"] == "running"          # this process is alive
     rec = rf.read_json(tmp_path / "state.json")
-    rf.write_json(tmp_path / "state.json", {**rec, "pid": _dead_pid()})
+    rf.write_json(tmp_path / "state.json", {**rec, "pid": dead_pid})
     state = read_state(tmp_path)
     assert state["state"] == "interrupted" and state["stage"] == "plan" and "ended without finishing" in state["detail"]
     write_state(tmp_path, "complete", stage="report")
@@ -31,10 +22,10 @@ def test_state_of_a_live_and_a_killed_run(tmp_path: Path) -> None:
     assert read_state(tmp_path / "nowhere") is None
 
 
-def test_report_of_a_killed_run_says_interrupted(run_folder: Path) -> None:
+def test_report_of_a_killed_run_says_interrupted(run_folder: Path, dead_pid: int) -> None:
     write_state(run_folder, "running", stage="validate")
     rec = rf.read_json(run_folder / "state.json")
-    rf.write_json(run_folder / "state.json", {**rec, "pid": _dead_pid()})
+    rf.write_json(run_folder / "state.json", {**rec, "pid": dead_pid})
     html = render_report(run_folder).read_text()
     assert "Run interrupted in stage validate: no verdict" in html
     assert '<div class="title">Recommended</div>' not in html
