@@ -259,6 +259,9 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
                               clock)
     except BaseException as exc:
         write_state(run, "interrupted", stage=_stage_of(run), detail=_one_line(exc))
+        if not isinstance(exc, Exception):   # a signal (Prefect's TerminationSignal) or an exit
+            from flows.reaper import stop_workers
+            stop_workers()
         raise
     # From a deployment the run now pauses until `signalplan approve|reject` resumes it; standalone
     # it ends here and the command line records the decision itself.

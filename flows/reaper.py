@@ -5,7 +5,8 @@ the ephemeral Prefect servers they start inherit it) and starts this small watch
 session of its own, holding the read end of a pipe. The main process writes `done` to the pipe
 when it finishes normally; if the pipe closes without it (SIGKILL, a crash, an unhandled
 signal), the watchdog sends the group SIGTERM, then SIGKILL to whatever is left. SIGTERM and
-SIGHUP to the main process become a normal Python exit, so the flow marks the run interrupted.
+SIGHUP to the main process stop its pool workers and become a normal Python exit, so the flow
+marks the run interrupted within seconds rather than after the running tasks finish.
 """
 
 from __future__ import annotations
@@ -76,8 +77,17 @@ class Guard:
         self._proc.wait(timeout=10)
 
 
+def stop_workers() -> None:
+    """Terminate this process's pool workers now: on the way out after a signal, the task runner's
+    shutdown would otherwise wait for their running tasks (a rollout can take minutes)."""
+    import multiprocessing
+    for child in multiprocessing.active_children():
+        child.terminate()
+
+
 def _exit_on_signal(signum: int, frame) -> None:
-    # Raised in the main thread: the flow's handler writes `interrupted`, Prefect marks the run crashed.
+    # Outside the flow (inside it, Prefect's own handler raises TerminationSignal instead).
+    stop_workers()
     raise SystemExit(128 + signum)
 
 

@@ -29,6 +29,22 @@ def prefect_harness():
         yield
 
 
+# Two periods, no refinement runs, half an hour validated at P50: the flow's machinery in minutes.
+QUICK_PLANNING = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
+                  'period_boundaries = ["12:00"]\n')
+
+
+def quick_district(dst: Path, ignore: tuple[str, ...] = ()) -> Path:
+    """A copy of the sample district for tests of kills, resumes and serving, where the plan's
+    quality is not what they check (the nightly and approval tests check that)."""
+    shutil.copytree(SAMPLE, dst, ignore=shutil.ignore_patterns(*ignore))
+    cfg = dst / "district.toml"
+    text = cfg.read_text().replace("[planning]\n", QUICK_PLANNING)
+    cfg.write_text(text.replace("refine_budget_runs = 18", "refine_budget_runs = 0"))
+    assert "refine_budget_runs = 0" in cfg.read_text()
+    return dst
+
+
 @pytest.fixture
 def district_copy(tmp_path) -> Path:
     """A writable copy of the bundled sample district."""

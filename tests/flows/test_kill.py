@@ -5,7 +5,6 @@ cached stages, and SIGTERM stops it the same way."""
 from __future__ import annotations
 
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -13,23 +12,13 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import quick_district
 
 from pipeline import runfolder as rf
-from pipeline.district import SAMPLE_DISTRICT
 from pipeline.runstate import read_state
 
 pytestmark = pytest.mark.slow
 BIN = Path(sys.executable).parent
-SHORT = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
-         'period_boundaries = ["12:00"]\n')
-
-
-def _district(dst: Path) -> Path:
-    shutil.copytree(SAMPLE_DISTRICT, dst, ignore=shutil.ignore_patterns("actual"))
-    cfg = dst / "district.toml"
-    cfg.write_text(cfg.read_text().replace("[planning]\n", SHORT).replace("refine_budget_runs = 18",
-                                                                          "refine_budget_runs = 0"))
-    return dst
 
 
 def _start(district: Path, out: Path, env: dict) -> subprocess.Popen:
@@ -62,7 +51,7 @@ def _group_gone_within(pgid: int, seconds: float) -> bool:
 
 @pytest.mark.parametrize("stage, whole_group", [("demand", False), ("forecast", True)])
 def test_kill_leaves_no_process_and_an_interrupted_run(tmp_path: Path, stage: str, whole_group: bool) -> None:
-    district = _district(tmp_path / "district")
+    district = quick_district(tmp_path / "district", ignore=("actual",))
     out = tmp_path / "runs"
     env = {**os.environ, "PREFECT_HOME": str(tmp_path / "prefect"), "PYTHONPATH": str(Path.cwd())}
     proc = _start(district, out, env)

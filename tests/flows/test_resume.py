@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import signal
 import subprocess
 import sys
@@ -18,15 +17,13 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import quick_district
 
 from pipeline import runfolder as rf
-from pipeline.district import SAMPLE_DISTRICT
 
 pytestmark = pytest.mark.slow
 
 BIN = Path(sys.executable).parent
-SHORT = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
-         'period_boundaries = ["12:00"]\n')
 
 
 def nightly_cmd(district: Path, out: Path) -> list[str]:
@@ -42,10 +39,7 @@ def env_for(home: Path) -> dict[str, str]:
 
 
 def test_killed_run_resumes_without_retraining(tmp_path):
-    district = tmp_path / "district"
-    shutil.copytree(SAMPLE_DISTRICT, district)
-    cfg = district / "district.toml"
-    cfg.write_text(cfg.read_text().replace("[planning]\n", SHORT))
+    district = quick_district(tmp_path / "district")
     out, home = tmp_path / "runs", tmp_path / "prefect-home"
     results = out / ".prefect-results"
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import shutil
 import signal
 import socket
 import subprocess
@@ -21,24 +20,11 @@ from pathlib import Path
 
 import httpx
 import pytest
-
-from pipeline.district import SAMPLE_DISTRICT
+from conftest import quick_district
 
 pytestmark = pytest.mark.slow
 
 BIN = Path(sys.executable).parent
-SHORT = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
-         'period_boundaries = ["12:00"]\n')
-
-
-def short_district(dst: Path) -> Path:
-    """A copy of the sample that validates half an hour at P50 with two periods: minutes, not hours."""
-    shutil.copytree(SAMPLE_DISTRICT, dst)
-    cfg = dst / "district.toml"
-    cfg.write_text(cfg.read_text().replace("[planning]\n", SHORT))
-    return dst
-
-
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -105,7 +91,7 @@ def wait_for(predicate, timeout_s: float, what: str, every_s: float = 2.0):
 
 def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_path):
     api, home = loopback_server
-    district = short_district(tmp_path / "district")
+    district = quick_district(tmp_path / "district")
     env = offline_env(home, api)
     serve_log = open(tmp_path / "serve.log", "w")
     served = subprocess.Popen([str(BIN / "signalplan"), "serve", "--district", str(district),

@@ -21,8 +21,10 @@ BIN = Path(sys.executable).parent
 
 
 def _kill_one_detector(district: Path) -> None:
-    """B1's north approach frozen at 9 vehicles per interval every day: a stuck detector, past the
-    share of bad data the load accepts."""
+    """B1's north approach frozen at 9 vehicles per interval every day: a stuck detector, and a
+    district that accepts only 1% of its volume on unusable detectors, so the load must stop."""
+    cfg = district / "district.toml"
+    cfg.write_text(cfg.read_text() + "\n[data]\nmax_unusable_volume_share = 0.01\n")
     for part in sorted((district / "history").glob("date=*/part-0.parquet")):
         t = pq.ParquetFile(part).read()
         dead = pc.and_(pc.equal(t["intersection_id"], "B1"), pc.equal(t["approach"], "N"))
@@ -37,10 +39,10 @@ def test_load_stage_error_is_one_line(district_copy: Path, tmp_path: Path) -> No
                            "--out", str(tmp_path / "runs")], capture_output=True, text=True, env=env, timeout=300)
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr, proc.stderr
-    assert "too much bad data" in proc.stderr and "B1 N" in proc.stderr
+    assert "unusable series carry" in proc.stderr and "B1 N" in proc.stderr
     [run] = (tmp_path / "runs" / "sample").glob("*/*")
     log = (run / rf.LOG).read_text()
-    assert "Traceback" not in log and "too much bad data" in log
+    assert "Traceback" not in log and "unusable series carry" in log
     state = read_state(run)
     assert state["state"] == "interrupted" and state["stage"] == "load" and "UserError" in state["detail"]
 
