@@ -39,9 +39,10 @@ $(VENV)/.llm: $(BIN)/signalplan
 
 install-test: install browser llm
 
-# One worker per core, a test file per worker at a time (module fixtures stay shared within a file).
+# One worker per core, a test file per worker at a time (module fixtures stay shared within a file);
+# the slowest tests are listed at the end, so a log shows where the time went.
 test: install-test
-	$(BIN)/python -m pytest -q -n auto --dist loadfile; rc=$$?; \
+	$(BIN)/python -m pytest -q -n auto --dist loadfile --durations=15; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; exit 1; fi; exit $$rc
 
 lint: install
