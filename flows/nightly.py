@@ -21,7 +21,7 @@ from prefect.cache_policies import NO_CACHE
 from prefect.task_runners import ProcessPoolTaskRunner
 
 from flows.caching import STAGE_CACHE
-from flows.runners import simulation_slot
+from flows.runners import one_api_server, simulation_slot
 from flows.runtime import one_line_user_errors, retry_unless_user_error
 from pipeline import runfolder as rf
 from pipeline.district import District, load_district
@@ -255,8 +255,9 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     write_state(run, "running", stage="start")
     clock.run = run
     try:
-        summary = _run_stages(district_dir, district, network, target, inputs, run, run_id, seeds, levels, out,
-                              clock)
+        with one_api_server():
+            summary = _run_stages(district_dir, district, network, target, inputs, run, run_id, seeds, levels,
+                                  out, clock)
     except BaseException as exc:
         write_state(run, "interrupted", stage=_stage_of(run), detail=_one_line(exc))
         if not isinstance(exc, Exception):   # a signal (Prefect's TerminationSignal) or an exit

@@ -15,7 +15,7 @@ from pathlib import Path
 from prefect import flow, task
 from prefect.cache_policies import NO_CACHE
 
-from flows.runners import simulation_slot
+from flows.runners import one_api_server, simulation_slot
 from pipeline.district import load_district
 from pipeline.history import read_counts
 from pipeline.network import load_network
@@ -57,10 +57,11 @@ def regional_simulation(district_dir: str, day: str, begin: str = "07:00", end: 
     regions = regions_of(district_dir, max_signals)
     root = Path(out).resolve()
     work = root / "regional" / day
-    futures = [region_task.submit(district_dir, r, dt.date.fromisoformat(day), minutes(begin) * 60,
-                                  minutes(end) * 60, seed, str(work), str(root / ".regions"))
-               for r in regions]
-    results = [f.result() for f in futures]
+    with one_api_server():
+        futures = [region_task.submit(district_dir, r, dt.date.fromisoformat(day), minutes(begin) * 60,
+                                      minutes(end) * 60, seed, str(work), str(root / ".regions"))
+                   for r in regions]
+        results = [f.result() for f in futures]
     return {"regions": len(regions), "signals": sum(len(r.intersection_ids) for r in regions),
             "network": merge_network_rows([r["network"] for r in results]),
             "approaches": [a for r in results for a in r["approaches"]],

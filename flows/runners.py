@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import os
 import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Literal
 
@@ -64,3 +66,23 @@ def configured(flow: Any, out: str | Path, kind: RunnerKind = "processes", worke
     store = results_dir(out)
     store.mkdir(parents=True, exist_ok=True)
     return flow.with_options(task_runner=make_task_runner(kind, workers, dask_address), result_storage=store)
+
+
+@contextmanager
+def one_api_server() -> Iterator[None]:
+    """Tasks in worker processes report to this process's ephemeral Prefect server.
+
+    Without a configured API, each pool or Dask worker would start an ephemeral server of its own
+    on its first task (seconds each, and a server process per worker for the rest of the run).
+    """
+    from prefect.settings import PREFECT_API_URL, get_current_settings, temporary_settings
+    if get_current_settings().api.url:   # a configured server: the workers already use it
+        yield
+        return
+    from prefect.server.api.server import SubprocessASGIServer
+    server = SubprocessASGIServer()
+    if not server.running:   # not in a flow run on an ephemeral server: nothing to share
+        yield
+        return
+    with temporary_settings({PREFECT_API_URL: server.api_url}):
+        yield

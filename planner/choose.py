@@ -23,7 +23,7 @@ from pipeline.plan import IntersectionPlan, Plan
 from planner.candidates import assert_safe, build_candidates, is_coordinated
 from planner.distill import design_hour
 from planner.refine import WARMUP_S, refine
-from planner.selection import MapFn, by_variant, evaluate, select_plan
+from planner.selection import MapFn, by_variant, evaluate_windows, select_plan
 
 CHOSEN = "candidate"
 
@@ -70,15 +70,14 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
     screened = {k: v for k, v in candidates.items() if is_coordinated(k)} or candidates
     variants = {"incumbent": district.incumbent_additional, **screened}
+    windows = {}
     for start, end in periods:
         b, e = design_hour(forecast, start, end, midnight)
-        rows, _ = evaluate(variants, network, {"p50": routes_p50}, [seed], max(0, b - WARMUP_S), e,
-                           work_dir / "screen", map_fn)
-        label = f"{start}-{end}"
-        for r in rows:
-            r["period"] = label
-        choice.screening += rows
-        winner, why = select_plan(by_variant(rows))
+        windows[f"{start}-{end}"] = (max(0, b - WARMUP_S), e)
+    rows, _ = evaluate_windows(variants, network, {"p50": routes_p50}, [seed], windows, work_dir / "screen", map_fn)
+    choice.screening = rows
+    for label in windows:
+        winner, why = select_plan(by_variant(r for r in rows if r["period"] == label))
         choice.per_period[label], choice.reasons[label] = winner, why
     composed = compose(screened, choice.per_period, periods)
     refined, evaluations = refine(composed, network, district, forecast, target_date, routes_p50,

@@ -64,17 +64,25 @@ def evaluate(variants: Mapping[str, Plan | Path | None], network: Network, route
     A variant is a Plan (written as a SUMO additional), an additional file, or None for the
     network's own programs.
     """
+    return evaluate_windows(variants, network, routes, seeds, {"": (begin_s, end_s)}, work_dir, map_fn)
+
+
+def evaluate_windows(variants: Mapping[str, Plan | Path | None], network: Network, routes: Mapping[str, Path],
+                     seeds: Sequence[int], windows: Mapping[str, tuple[int, int]], work_dir: Path,
+                     map_fn: MapFn | None = None) -> tuple[list[dict], list[dict]]:
+    """`evaluate` over several named windows (periods) in one parallel batch, so that no worker
+    waits for the slowest run of a window before the next window starts; rows carry `period`."""
     work_dir.mkdir(parents=True, exist_ok=True)
-    jobs = []
+    adds: dict[str, tuple[str, ...]] = {}
     for name, v in variants.items():
         if isinstance(v, Plan):
-            adds: tuple[str, ...] = (str(plan_to_additional(v, network, work_dir / f"{_slug(name)}.add.xml")),)
+            adds[name] = (str(plan_to_additional(v, network, work_dir / f"{_slug(name)}.add.xml")),)
         else:
-            adds = (str(v),) if v is not None else ()
-        for demand, r in routes.items():
-            for seed in seeds:
-                jobs.append(SimJob(str(network.path), str(r), adds, begin_s, end_s, seed,
-                                   {"variant": name, "demand": demand, "seed": seed}))
+            adds[name] = (str(v),) if v is not None else ()
+    jobs = [SimJob(str(network.path), str(r), adds[name], b, e, seed,
+                   {"variant": name, "demand": demand, "seed": seed, **({"period": label} if label else {})})
+            for label, (b, e) in windows.items() for name in variants
+            for demand, r in routes.items() for seed in seeds]
     net_rows, app_rows = [], []
     for n, a in parallel_map(simulate_job, jobs, map_fn):
         net_rows.append(n)

@@ -24,6 +24,7 @@ from pipeline.sumo import run_tool
 CANDIDATE_TRIPS_PER_HOUR = 20000
 RANDOM_ROUTING_FACTOR = 4.0
 GEH_OK = 5.0                # the usual acceptance threshold for modelled against counted flows
+CHUNK_S = 7200              # seconds of counts per routeSampler call (see sample_routes)
 
 
 def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
@@ -94,15 +95,63 @@ def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, opt
     forecast one by one, so their counts are not flow-consistent between neighbouring signals,
     and sampling alone (which never overshoots a count) left 5.3 % of the sample district's
     forecast movements unserved; the program halves that for about 8 % more time.
+
+    routeSampler solves each interval on its own but reads the whole count file again for every
+    interval, so a day goes through it in CHUNK_S pieces (168 CPU-s for the sample district's day
+    in one file, about 33 in two-hour files) and the pieces are joined in time order.
     """
-    args = ["-r", str(candidates), "-t", str(turn_counts), "-o", str(out), "--seed", str(seed),
-            "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
-    if optimize:
-        args += ["--optimize", "full"]
-    if mismatch is not None:
-        args += ["--mismatch-output", str(mismatch), "--geh-ok", str(GEH_OK)]
-    run_tool("routeSampler.py", args)
+    out = Path(out)
+    with tempfile.TemporaryDirectory(dir=out.parent, prefix=".sampling-") as tmp_dir:
+        tmp = Path(tmp_dir)
+        routes, deficits = [], []
+        for k, chunk in enumerate(_split_intervals(Path(turn_counts), tmp)):
+            args = ["-r", str(candidates), "-t", str(chunk), "-o", str(tmp / f"routes-{k}.rou.xml"),
+                    "--seed", str(seed), "--write-flows", "number",
+                    "--attributes", 'departLane="best" departSpeed="max"']
+            if optimize:
+                args += ["--optimize", "full"]
+            if mismatch is not None:
+                args += ["--mismatch-output", str(tmp / f"mismatch-{k}.xml"), "--geh-ok", str(GEH_OK)]
+                deficits.append(tmp / f"mismatch-{k}.xml")
+            run_tool("routeSampler.py", args)
+            routes.append(tmp / f"routes-{k}.rou.xml")
+        _join(routes, out)
+        if mismatch is not None:
+            _join(deficits, Path(mismatch))
     return out
+
+
+
+def _split_intervals(turn_counts: Path, work: Path) -> list[Path]:
+    """The count file's intervals in files of CHUNK_S each (by interval begin), in time order."""
+    root = ET.parse(turn_counts).getroot()
+    chunks: dict[int, ET.Element] = {}
+    for iv in root.findall("interval"):
+        key = int(float(iv.get("begin", 0)) // CHUNK_S)
+        chunks.setdefault(key, ET.Element(root.tag)).append(iv)
+    if not chunks:   # nothing counted: routeSampler still writes an empty route file
+        chunks[0] = root
+    paths = []
+    for key in sorted(chunks):
+        path = work / f"turns-{key}.xml"
+        ET.ElementTree(chunks[key]).write(path, encoding="unicode")
+        paths.append(path)
+    return paths
+
+
+def _join(parts: list[Path], out: Path) -> None:
+    """One file holding the children of every part's root, in order (route ids carry their interval)."""
+    root: ET.Element | None = None
+    for part in parts:
+        r = ET.parse(part).getroot()
+        if root is None:
+            root = ET.Element(r.tag)
+        root.extend(list(r))
+    assert root is not None, "no routeSampler output to join"
+    ET.indent(root)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text('<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n")
+    tmp.replace(out)
 
 
 @dataclass(frozen=True)

@@ -98,6 +98,7 @@ class Simulation:
             pipeline.sumo.binary("sumo"), "-n", str(self.network.path), "-r", str(self.routes),
             "-a", adds, "-b", str(self.begin_s), "-e", str(self.end_s), "--seed", str(self.seed),
             "--tripinfo-output", str(tmp / "tripinfo.xml"), "--tripinfo-output.write-unfinished",
+            "--statistic-output", str(tmp / "statistics.xml"),
             "--time-to-teleport", str(self.time_to_teleport_s), "--no-step-log", "--no-warnings",
             "--duration-log.disable", "--ignore-route-errors",
         ])
@@ -115,11 +116,15 @@ class Simulation:
         return libsumo.simulation.getTime()
 
     def step(self, until_s: float | None = None) -> None:
-        """Advance to `until_s` (or one step), sampling queues every QUEUE_SAMPLE_S seconds."""
+        """Advance to `until_s` (or one step), sampling queues every QUEUE_SAMPLE_S seconds.
+
+        SUMO steps itself between samples: a Python call per simulated second cost more than the
+        simulation of a quiet night.
+        """
         target = self.time_s + 1 if until_s is None else min(until_s, self.end_s)
         while self.time_s < target:
-            libsumo.simulationStep()
-            self.teleports += libsumo.simulation.getStartingTeleportNumber()
+            sample_at = (int(self.time_s) // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S
+            libsumo.simulationStep(min(target, sample_at))
             if int(self.time_s) % QUEUE_SAMPLE_S == 0:
                 self._sample_queues()
 
@@ -141,7 +146,7 @@ class Simulation:
         tmp = Path(self._tmp.name)
         try:
             net = _trip_metrics(tmp / "tripinfo.xml")
-            net.teleports = self.teleports
+            net.teleports = self.teleports = _teleports(tmp / "statistics.xml")
             approaches = self._approach_metrics(tmp / "edgedata.xml")
         finally:
             self._tmp.cleanup()
@@ -193,6 +198,12 @@ def _lanes_of(network: Network, edge_id: str) -> int:
         import sumolib
         _LANE_COUNTS[key] = {e.getID(): e.getLaneNumber() for e in sumolib.net.readNet(key).getEdges()}
     return _LANE_COUNTS[key].get(edge_id, 0)
+
+
+def _teleports(statistics: Path) -> int:
+    """Teleports of the whole run, from SUMO's statistic output."""
+    el = ET.parse(statistics).getroot().find("teleports")
+    return int(el.get("total", 0)) if el is not None else 0
 
 
 def _trip_metrics(tripinfo: Path) -> NetworkMetrics:

@@ -84,3 +84,24 @@ def test_candidate_routes_build_from_a_relative_cache_folder(network, tmp_path, 
     out = candidate_routes(network, Path("runs") / ".cache")
     assert out.is_absolute() and out.is_file()
     assert out.read_text().count("<route ") > 100
+
+
+def test_a_day_sampled_in_pieces_keeps_every_interval_in_time_order(network, tmp_path):
+    """routeSampler gets the day in CHUNK_S pieces; the joined routes and deficits cover every interval once."""
+    from pipeline.sumo.demand import CHUNK_S
+    hours = (1, 3, 6)   # three different pieces
+    assert len({h * 3600 // CHUNK_S for h in hours}) == 3
+    turns = write_turn_counts(_counts(network, {"T": 8, "L": 2, "R": 2}, hours=hours), network, DAY, TZ,
+                              tmp_path / "turns.xml")
+    routes = sample_routes(turns, candidate_routes(network, tmp_path / "cache"), tmp_path / "routes.rou.xml",
+                           seed=5, mismatch=tmp_path / "mismatch.xml")
+    flows = ET.parse(routes).getroot().findall("flow")
+    begins = [float(f.get("begin")) for f in flows]
+    assert begins == sorted(begins) and len({f.get("id") for f in flows}) == len(flows)
+    assert {int(b) // 3600 for b in begins} == set(hours)
+    intervals = [int(float(iv.get("begin"))) for iv in ET.parse(tmp_path / "mismatch.xml").getroot().iter("interval")]
+    assert intervals == sorted(int(iv.get("begin")) for iv in ET.parse(turns).getroot().iter("interval"))
+    fit = demand_fit(tmp_path / "mismatch.xml")
+    assert fit.counted == sum(int(e.get("count")) for e in ET.parse(turns).iter("edgeRelation"))
+    assert fit.short < 0.05 * fit.counted and fit.geh_ok_share > 0.9
+    assert not list(tmp_path.glob(".sampling-*")), "the pieces are cleaned up"

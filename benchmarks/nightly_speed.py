@@ -1,0 +1,140 @@
+"""Nightly speed benchmark: where a night's time goes, and each speed-up beside its baseline.
+
+    python benchmarks/nightly_speed.py [--day YYYY-MM-DD] [--hour HH:MM] [--nightly] [--seeds 1 2 3]
+
+On the bundled sample district, in one run on this machine:
+
+- demand: routeSampler over one day of counts as one file (the baseline) and as the product runs
+  it, in two-hour pieces; CPU seconds of the tool processes, and whether both meet the counts
+  equally (routeSampler's own deficit and GEH);
+- stepping: one design hour of the incumbent with a Python call per simulated second (the
+  baseline) and with SUMO stepping itself between queue samples, as the product does; CPU
+  seconds and equal metrics;
+- with `--nightly`: a whole nightly on a copy of the district with the given seeds, its wall
+  seconds per stage (the figure the 5-minute goal is about).
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
+
+# isort: split
+import libsumo
+
+from pipeline.district import load_district
+from pipeline.history import read_counts
+from pipeline.network import load_network
+from pipeline.plan import minutes
+from pipeline.sumo import run_tool
+from pipeline.sumo.demand import GEH_OK, candidate_routes, demand_fit, sample_routes, write_turn_counts
+from pipeline.sumo.simulation import QUEUE_SAMPLE_S, Simulation
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _child_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def bench_demand(work: Path, day: dt.date) -> None:
+    district = load_district()
+    network = load_network(district.network_file)
+    counts = read_counts(district.history_dir, network, start=day, end=day)
+    turns = write_turn_counts(counts, network, day, district.timezone, work / "turns.xml")
+    cands = candidate_routes(network, work / ".cache")
+    c0, t0 = _child_cpu(), time.perf_counter()
+    run_tool("routeSampler.py", ["-r", str(cands), "-t", str(turns), "-o", str(work / "whole.rou.xml"), "--seed", "1",
+                                 "--write-flows", "number", "--optimize", "full",
+                                 "--attributes", 'departLane="best" departSpeed="max"',
+                                 "--mismatch-output", str(work / "whole-mismatch.xml"), "--geh-ok", str(GEH_OK)])
+    base = (_child_cpu() - c0, time.perf_counter() - t0)
+    c0, t0 = _child_cpu(), time.perf_counter()
+    sample_routes(turns, cands, work / "pieces.rou.xml", 1, mismatch=work / "pieces-mismatch.xml")
+    new = (_child_cpu() - c0, time.perf_counter() - t0)
+    fb, fn = demand_fit(work / "whole-mismatch.xml"), demand_fit(work / "pieces-mismatch.xml")
+    print(f"demand ({day}, {fb.counted:,} counted movements)")
+    for name, (cpu, wall), fit in (("one file", base, fb), ("2-hour pieces", new, fn)):
+        print(f"  {name:13s}  {cpu:7.1f} CPU-s {wall:7.1f} s wall  short {fit.short:,}  GEH<5 {fit.geh_ok_share:.3f}")
+    print(f"  ratio          {new[0] / base[0]:.3f}x CPU  {new[1] / base[1]:.3f}x wall")
+
+
+def _per_second(sim: Simulation) -> None:
+    """The baseline: one Python call per simulated second, teleports counted per step."""
+    while sim.time_s < sim.end_s:
+        libsumo.simulationStep()
+        libsumo.simulation.getStartingTeleportNumber()
+        if int(sim.time_s) % QUEUE_SAMPLE_S == 0:
+            sim._sample_queues()
+
+
+def bench_stepping(work: Path, hour: str) -> None:
+    district = load_district()
+    network = load_network(district.network_file)
+    routes = work / "pieces.rou.xml"
+    begin = minutes(hour) * 60
+    out = {}
+    for name, drive in (("per second", _per_second), ("SUMO-side", lambda s: s.run_to_end())):
+        sim = Simulation(network, routes, [district.incumbent_file], begin, begin + 3600, 1)
+        c0, t0 = time.process_time(), time.perf_counter()
+        with sim:
+            drive(sim)
+            res = sim.result()
+        out[name] = (time.process_time() - c0, time.perf_counter() - t0, res.network)
+    print(f"stepping (incumbent, {hour} + 1 h, {out['SUMO-side'][2].vehicles_loaded:,} vehicles)")
+    for name, (cpu, wall, m) in out.items():
+        print(f"  {name:12s}  {cpu:7.1f} CPU-s {wall:7.1f} s wall  delay {m.mean_delay_s:.2f} s  "
+              f"queue max {m.queue_max_veh:.0f}")
+    (bc, bw, bm), (nc, nw, nm) = out["per second"], out["SUMO-side"]
+    equal = [(m.mean_delay_s, m.queue_max_veh, m.queue_mean_veh, m.vehicles_arrived) for m in (bm, nm)]
+    print(f"  ratio         {nc / bc:.3f}x CPU  {nw / bw:.3f}x wall  equal metrics: {equal[0] == equal[1]}")
+
+
+def bench_nightly(work: Path, seeds: list[int]) -> None:
+    district = work / "district"
+    shutil.copytree(REPO / "districts" / "sample", district)
+    cfg = district / "district.toml"
+    cfg.write_text(cfg.read_text().replace("seeds = [1]", f"seeds = {seeds}"))
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "flows.cli", "nightly", "--district", str(district),
+                           "--out", str(work / "runs"), "--json"], capture_output=True, text=True, cwd=REPO)
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        print(proc.stdout[-2000:], proc.stderr[-2000:])
+        raise SystemExit(f"nightly failed ({proc.returncode})")
+    summary = json.loads(proc.stdout.strip().splitlines()[-1])
+    stages = summary["stage_seconds"]
+    print(f"nightly (seeds {seeds}, levels p50 p90): {wall:.0f} s wall for the command, "
+          f"{sum(stages.values()):.0f} s in stages; goal 300 s")
+    print("  " + "  ".join(f"{k} {v:.0f}" for k, v in stages.items()) + f"   verdict: {summary['verdict']}")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--day", default="2026-10-12", help="a day of the sample history (default %(default)s)")
+    ap.add_argument("--hour", default="07:30", help="start of the stepping hour (default %(default)s)")
+    ap.add_argument("--nightly", action="store_true", help="also time a whole nightly")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory(prefix="signalplan-speed-") as tmp:
+        work = Path(tmp)
+        bench_demand(work, dt.date.fromisoformat(args.day))
+        bench_stepping(work, args.hour)
+        if args.nightly:
+            bench_nightly(work, args.seeds)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
