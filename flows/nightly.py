@@ -332,6 +332,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         b, e = design_hour(fc, start, end, midnight)
         spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
     args = [(district_dir, routes[("p50", seeds[0])], b, e, seeds[0], name, policy) for b, e, name in spans]
+    t_rollouts = time.perf_counter()
     if _in_flow_process(policy):
         try:
             rollouts = [rollout_task(*a) for a in args]
@@ -341,6 +342,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
                 close()
     else:
         rollouts = [f.result() for f in [rollout_task.submit(*a) for a in args]]
+    LOG.info("policy rollouts: %.1f s (%d periods)", time.perf_counter() - t_rollouts, len(rollouts))
     with open(run / rf.DECISIONS, "w") as f:
         for ro in rollouts:
             ro["n_decisions"] = len(ro["decisions"])

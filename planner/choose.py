@@ -12,6 +12,8 @@ screened variant costs one SUMO run per period.
 from __future__ import annotations
 
 import datetime as dt
+import logging
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,6 +28,7 @@ from planner.refine import WARMUP_S, refine
 from planner.selection import MapFn, by_variant, evaluate_windows, select_plan
 
 CHOSEN = "candidate"
+LOG = logging.getLogger("signalplan.plan")
 
 
 @dataclass
@@ -63,6 +66,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
                 policy: dict, work_dir: Path, map_fn: MapFn | None = None) -> Choice:
     """Candidates, per-period screening against the incumbent, composition, refinement."""
     work_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
     candidates = build_candidates(network, district, forecast, target_date, periods, routes_p50,
                                   green_by_period, inputs=inputs, policy=policy, work_dir=work_dir)
     midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
@@ -74,7 +78,9 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     for start, end in periods:
         b, e = design_hour(forecast, start, end, midnight)
         windows[f"{start}-{end}"] = (max(0, b - WARMUP_S), e)
+    t1 = time.perf_counter()
     rows, _ = evaluate_windows(variants, network, {"p50": routes_p50}, [seed], windows, work_dir / "screen", map_fn)
+    t2 = time.perf_counter()
     choice.screening = rows
     for label in windows:
         winner, why = select_plan(by_variant(r for r in rows if r["period"] == label))
@@ -84,6 +90,8 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
                                   coordinated=any(is_coordinated(v) for v in choice.per_period.values()),
                                   map_fn=map_fn, work_dir=work_dir / "refine", name=CHOSEN)
     choice.refinements = evaluations
+    LOG.info("plan choice: candidates %.1f s, screening %.1f s (%d runs), refinement %.1f s (%d runs)",
+             t1 - t0, t2 - t1, len(rows), time.perf_counter() - t2, len(evaluations))
     choice.plan = Plan(district=refined.district, target_date=refined.target_date, name=CHOSEN,
                        inputs=inputs, policy=policy, intersections=refined.intersections,
                        notes=composed.notes + (f"refined within {district.planning.refine_budget_runs} "
