@@ -24,6 +24,7 @@ from flows.caching import STAGE_CACHE
 from flows.runners import simulation_slot
 from flows.runtime import one_line_user_errors, retry_unless_user_error
 from pipeline import runfolder as rf
+from pipeline.detectors import district_detectors, movement_volumes
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
@@ -32,6 +33,7 @@ from pipeline.plan import minutes
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST
 from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
+from pipeline.sumo.edge_counts import write_edge_counts, write_turn_ratios
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 from planner.policies.base import Policy
@@ -82,8 +84,15 @@ def preflight(district_dir: str | None, target_date: str | None) -> dt.date:
         raise UserError(f"{district.incumbent_file}: incumbent plan not found ([district] incumbent)")
     check_policy_config(district)
     target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
-    history_window(district.history_dir, target, district.planning.history_days, network)
+    history_window(district.history_dir, target, district.planning.history_days, network,
+                   detectors=detector_ids(district, network))
     return target
+
+
+def detector_ids(district: District, network) -> set[str] | None:
+    """A detector district's detector ids (its history's series), checked against the network."""
+    counting = district_detectors(district, network)
+    return set(counting[0].detectors) if counting is not None else None
 
 
 def default_target_date(district: District) -> dt.date:
@@ -140,7 +149,7 @@ def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tupl
     district = load_district(district_dir)
     network = load_network(district.network_file)
     counts = history_window(district.history_dir, target, district.planning.history_days, network,
-                            district.data.off_grid)
+                            district.data.off_grid, detector_ids(district, network))
     repaired, findings = check_and_repair(counts, district, network,
                                           expected=series_keys(district.history_dir))
     rf.write_json(run / rf.FINDINGS, findings)
@@ -151,8 +160,10 @@ def load_and_check(district_dir: str | None, target: dt.date, run: Path) -> tupl
 
 
 @task(name="forecast", cache_policy=STAGE_CACHE)
-def forecast_task(district_dir: str | None, history: str, target: dt.date, run: Path) -> str:
-    """Train and forecast the target day; cached on the repaired history's content."""
+def forecast_task(district_dir: str | None, history: str, target: dt.date, run: Path) -> tuple[str, str]:
+    """Train and forecast the target day's series (movements or detectors), cached on the repaired
+    history's content; returns the forecast and the movement forecast the planner designs for
+    (the same file in a movement district)."""
     from forecasting.fallback import forecast_with_fallbacks
     district = load_district(district_dir)
     network = load_network(district.network_file)
@@ -160,28 +171,47 @@ def forecast_task(district_dir: str | None, history: str, target: dt.date, run: 
     fc = forecast_with_fallbacks(pd.read_parquet(history), findings, target, district, network)
     import pyarrow as pa
     import pyarrow.parquet as pq
-    out = run / rf.FORECAST
-    pq.write_table(pa.Table.from_pandas(fc[FORECAST.names], schema=FORECAST, preserve_index=False),
-                   out.with_suffix(".tmp"))
-    out.with_suffix(".tmp").replace(out)
-    return str(out)
+    paths = []
+    counting = district_detectors(district, network)
+    frames = [(fc, rf.FORECAST)]
+    if counting is not None:   # detectors' volumes as movements: the planner's periods and Webster need them
+        frames.append((movement_volumes(fc, counting[1], ["p10", "p50", "p90"]), rf.MOVEMENT_FORECAST))
+    for frame, name in frames:
+        out = run / name
+        pq.write_table(pa.Table.from_pandas(frame[FORECAST.names], schema=FORECAST, preserve_index=False),
+                       out.with_suffix(".tmp"))
+        out.with_suffix(".tmp").replace(out)
+        paths.append(str(out))
+    return paths[0], paths[-1]
 
 
 @task(name="demand", cache_policy=STAGE_CACHE, **RETRY)
 def demand_task(district_dir: str | None, forecast: str, target: dt.date, level: str,
                 seed: int, run: Path, cache: Path) -> str:
-    """Routes for the target day at one forecast level, via routeSampler, and how well they fit."""
+    """Routes for the target day at one forecast level, via routeSampler, and how well they fit: from
+    turn counts in a movement district, from edge counts and turning ratios in a detector district."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
     forecast = pd.read_parquet(forecast)
     cands = candidate_routes(network, cache)
-    (run / "demand").mkdir(exist_ok=True)
-    turns = write_turn_counts(forecast, network, target, district.timezone,
-                              run / "demand" / f"turns-{level}.xml", value=level)
-    mismatch = run / "demand" / f"mismatch-{level}-s{seed}.xml"
-    out = sample_routes(turns, cands, run / "demand" / f"routes-{level}-s{seed}.rou.xml", seed, mismatch=mismatch)
+    folder = run / "demand"
+    folder.mkdir(exist_ok=True)
+    mismatch = folder / f"mismatch-{level}-s{seed}.xml"
+    out = folder / f"routes-{level}-s{seed}.rou.xml"
+    counting = district_detectors(district, network)
+    if counting is None:
+        turns = write_turn_counts(forecast, network, target, district.timezone, folder / f"turns-{level}.xml",
+                                  value=level)
+        sample_routes(turns, cands, out, seed, mismatch=mismatch)
+    else:
+        dmap, shares = counting
+        edges = write_edge_counts(forecast, dmap, target, district.timezone, folder / f"edges-{level}.xml", level)
+        ratios = write_turn_ratios(forecast, shares, dmap, folder / f"ratios-{level}.xml", level)
+        sample_routes(None, cands, out, seed, optimize=False, mismatch=mismatch, edge_counts=edges,
+                      turn_ratios=ratios)
     rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed),
-                  {"level": level, "seed": seed, **demand_fit(mismatch).to_dict()})
+                  {"level": level, "seed": seed, "counts_kind": district.counts_kind,
+                   **demand_fit(mismatch).to_dict()})
     return str(out)
 
 
@@ -248,6 +278,9 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
               "incumbent": rf.sha256_file(district.incumbent_file),
               "history": rf.sha256_tree(district.history_dir),
               "config": rf.sha256_file(district.root / "district.toml")}
+    for name, f in (("detectors", district.detectors_file), ("turns", district.turns_file)):
+        if f is not None:   # a new detector map or survey is new input: a new run id
+            inputs[name] = rf.sha256_file(f)
     settings = {"target_date": target.isoformat(), "seeds": seeds, "levels": levels,
                 "validation_span": district.planning.validation_span}
     run_id = rf.run_id_for(inputs, settings)
@@ -298,6 +331,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         "run_id": run_id, "district": district.name, "target_date": target.isoformat(),
         "inputs": inputs, "versions": _versions(), "policy": configured, "seeds": seeds,
         "demand_levels": levels, "history": str(district.history_dir.resolve()),
+        "counts_kind": district.counts_kind,
         "district_dir": str(district.root.resolve()), "network_file": str(district.network_file.resolve()),
         "created_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "flow_run_id": _flow_run_id()})
@@ -307,8 +341,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.stop("load", f"({len(findings)} findings)")
 
     clock.start("forecast")
-    fc_path = forecast_task(district_dir, history, target, run)
-    fc = pd.read_parquet(fc_path)
+    fc_path, movement_fc_path = forecast_task(district_dir, history, target, run)
+    fc = pd.read_parquet(movement_fc_path)   # what the planner designs for
     clock.stop("forecast", f"({fc['p50'].sum():,.0f} movement-vehicles at P50)")
 
     clock.start("demand")

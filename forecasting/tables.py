@@ -17,9 +17,8 @@ import numpy as np
 import pandas as pd
 
 from pipeline.errors import UserError
-from pipeline.schema import KEYS
+from pipeline.schema import KEYS, NO_KEY
 
-NO_KEY = "-"
 _OFFSET = re.compile(r"(?:Z|[+-]\d{2}(?::?\d{2})?)$", re.IGNORECASE)
 MAX_NOTES = 5           # gap lines printed per table before "and N more"
 

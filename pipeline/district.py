@@ -80,6 +80,8 @@ class DistrictSection:
     history: str
     country: str = ""
     actual: str | None = None
+    detectors: str | None = None   # detectors.csv: the history is counted per detector, not per movement
+    turns: str | None = None       # turns.csv: a survey's turning ratios for a detector district
 
 
 @dataclass(frozen=True, config=_STRICT)
@@ -103,6 +105,13 @@ class District:
     planning: PlanningSettings = field(default_factory=PlanningSettings)
     schedule_cron: str = "30 1 * * *"
     data: DataSettings = field(default_factory=DataSettings)
+    detectors_file: Path | None = None
+    turns_file: Path | None = None
+
+    @property
+    def counts_kind(self) -> str:
+        """What the history counts: "detector" with a detector map, else "movement"."""
+        return "detector" if self.detectors_file is not None else "movement"
 
     @property
     def incumbent_additional(self) -> Path | None:
@@ -193,6 +202,12 @@ def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan
             raise UserError(f"{cfg}: [planning] backend = {plan.backend!r} needs model (a local model folder or file)")
     elif plan.backend or plan.model:
         raise UserError(f"{cfg}: [planning] backend and model apply to policy = \"llm\"; policy is {plan.policy!r}")
+    if d.turns and not d.detectors:
+        raise UserError(f"{cfg}: [district] turns = {_toml(d.turns)}: turning ratios divide detector counts; "
+                        "expected detectors = \"detectors.csv\" beside it")
+    for key, name in (("detectors", d.detectors), ("turns", d.turns)):
+        if name and not (cfg.parent / name).is_file():
+            raise UserError(f"{cfg}: [district] {key} = {_toml(name)}: file not found in {cfg.parent}")
     if plan.server is not None and not plan.server.startswith(("http://", "https://")):
         raise UserError(f"{cfg}: [planning] server {plan.server!r}: expected an http(s):// base URL, e.g. "
                         "http://127.0.0.1:8000/v1")
@@ -227,4 +242,5 @@ def load_district(root: Path | str | None = None) -> District:
         name=d.name, root=root, timezone=d.timezone, country=d.country,
         network_file=root / d.network, incumbent_file=root / d.incumbent,
         history_dir=root / d.history, actual_dir=(root / d.actual) if d.actual else None,
-        signal=signal, planning=planning, schedule_cron=schedule.cron, data=data)
+        signal=signal, planning=planning, schedule_cron=schedule.cron, data=data,
+        detectors_file=(root / d.detectors) if d.detectors else None, turns_file=(root / d.turns) if d.turns else None)

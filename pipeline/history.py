@@ -21,7 +21,7 @@ import pyarrow.parquet as pq
 
 from pipeline.errors import UserError
 from pipeline.network import APPROACHES, MOVEMENTS, Network
-from pipeline.schema import COUNTS, INTERVAL_S, QUALITY
+from pipeline.schema import COUNTS, INTERVAL_S, NO_KEY, QUALITY
 
 PART_FILE = "part-0.parquet"
 _PARTITION_RE = re.compile(r"^date=(\d{4}-\d{2}-\d{2})$")
@@ -82,10 +82,11 @@ def partition_dates(dataset_dir: Path | str) -> list[dt.date]:
 
 def read_counts(dataset_dir: Path | str, network: Network | None = None,
                 start: dt.date | str | None = None, end: dt.date | str | None = None,
-                off_grid: str = "refuse") -> pd.DataFrame:
+                off_grid: str = "refuse", detectors: set[str] | None = None) -> pd.DataFrame:
     """Read and validate the partitions of local dates `start`..`end` (both inclusive).
 
-    With a network, every (intersection, approach, movement) must be one of its movements.
+    With a network, every (intersection, approach, movement) must be one of its movements; with
+    `detectors` (a detector district's ids) every series must be one of those detectors instead.
     A count off the 15-minute grid is refused unless `off_grid` is "snap" (the data checks then
     move it, with a finding). Returns the Counts columns, `interval_start` as tz-aware UTC, in
     local-date order.
@@ -98,7 +99,8 @@ def read_counts(dataset_dir: Path | str, network: Network | None = None,
         span = f"{min(parts)} .. {max(parts)}"
         raise UserError(f"{dataset_dir}: no partitions between {lo or 'the start'} and "
                         f"{hi or 'the end'}; the history holds {span}")
-    keys = _network_keys(network) if network is not None else None
+    keys = (_detector_keys(detectors) if detectors is not None
+            else _network_keys(network) if network is not None else None)
     tables = [_read_partition(parts[d], d, keys, off_grid) for d in chosen]
     # partitions come in date order, each sorted by key and time when write_counts wrote it;
     # a global re-sort would cost more than the whole validation on a large district
@@ -115,8 +117,9 @@ def series_keys(dataset_dir: Path | str) -> pd.DataFrame:
 
 
 def history_window(dataset_dir: Path | str, target_date: dt.date | str, days: int,
-                   network: Network, off_grid: str = "refuse") -> pd.DataFrame:
-    """The `days` local days just before `target_date`, validated against the network."""
+                   network: Network, off_grid: str = "refuse", detectors: set[str] | None = None) -> pd.DataFrame:
+    """The `days` local days just before `target_date`, validated against the network (or, for a
+    detector district, against its detector ids)."""
     dataset_dir = Path(dataset_dir)
     target = _as_date(target_date, "target_date")
     if target is None:
@@ -135,7 +138,7 @@ def history_window(dataset_dir: Path | str, target_date: dt.date | str, days: in
                         f"{first} .. {last}; with a {days}-day window the dates that can be planned "
                         f"are {plannable_from} .. {plannable_to} (the day after the last day at most)")
     start = target - dt.timedelta(days=days)
-    return read_counts(dataset_dir, network, start, target - dt.timedelta(days=1), off_grid)
+    return read_counts(dataset_dir, network, start, target - dt.timedelta(days=1), off_grid, detectors)
 
 
 def _partitions(dataset_dir: Path) -> dict[dt.date, Path]:
@@ -184,8 +187,13 @@ def _read_partition(path: Path, day: dt.date, keys: set[tuple[str, str, str]] | 
     except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as exc:
         raise UserError(f"{path}: field 'interval_start' has times that are not whole seconds "
                         f"({exc}); expected interval starts on the second") from None
-    _check_values(path, table, "approach", APPROACHES)
-    _check_values(path, table, "movement", MOVEMENTS)
+    # without keys to check against, a series may be a movement or a detector
+    detector_keyed = keys is not None and all(k[1] == NO_KEY for k in keys)
+    movement_keyed = keys is not None and not detector_keyed
+    _check_values(path, table, "approach", (NO_KEY,) if detector_keyed else APPROACHES if movement_keyed
+                  else (*APPROACHES, NO_KEY))
+    _check_values(path, table, "movement", (NO_KEY,) if detector_keyed else MOVEMENTS if movement_keyed
+                  else (*MOVEMENTS, NO_KEY))
     _check_values(path, table, "quality", QUALITY)
     counts = table.column("count")
     if len(table) and pc.min(counts).as_py() < 0:
@@ -249,6 +257,13 @@ def _check_keys(path: Path, table: pa.Table, keys: set[tuple[str, str, str]]) ->
     """Every row's intersection must be in the network, and its movement one of that signal's."""
     ids = {k[0] for k in keys}
     names = ["intersection_id", "approach", "movement"]
+    if all(k[1] == NO_KEY for k in keys):   # a detector district: the id is the whole key
+        for i in pc.unique(table.column("intersection_id")).to_pylist():
+            if i not in ids:
+                row = _first(pc.equal(table.column("intersection_id"), i))
+                raise UserError(f"{path}: row {row}: detector {i!r} (field 'intersection_id') is not in the "
+                                f"district's detectors.csv; expected one of its {len(ids)} detectors")
+        return
     # few distinct keys per partition: check those, then find the row of a bad one
     for r in table.select(names).group_by(names).aggregate([]).to_pylist():
         i, a, m = (r[n] for n in names)
@@ -262,6 +277,10 @@ def _check_keys(path: Path, table: pa.Table, keys: set[tuple[str, str, str]]) ->
                           pc.equal(table.column("movement"), m))
             raise UserError(f"{path}: row {_first(hit)}: intersection {i} has no movement {m} on "
                             f"approach {a} in the network; expected one of its movements")
+
+
+def _detector_keys(detectors: set[str]) -> set[tuple[str, str, str]]:
+    return {(d, NO_KEY, NO_KEY) for d in detectors}
 
 
 def _network_keys(network: Network) -> set[tuple[str, str, str]]:

@@ -6,7 +6,10 @@ Files (each written by one stage, read by the later ones and by the report):
                      seeds and demand levels
 - `findings.json`    data-quality findings: list of {check, intersection_id, approach, movement,
                      day, rows, detail, action}
-- `forecast.parquet` the Forecast contract for the target day
+- `forecast.parquet` the Forecast contract for the target day, per series the district counts
+                     (movements, or detectors)
+- `forecast-movements.parquet`  a detector district's forecast as movement volumes (turns.csv
+                     ratios or the lanes' split), what the planner designs for
 - `plan.json`        the candidate plan (Plan contract); `plan.add.xml` the same as SUMO programs
 - `incumbent.json`   the plan on the street today, as a Plan
 - `rollouts.json`    green time the policy gave each phase, per period and intersection
@@ -14,8 +17,9 @@ Files (each written by one stage, read by the later ones and by the report):
                      fallback, reasoning, prompt_sha256, observation}
 - `validation.json`  {"network": [per (variant, demand, seed) metrics], "approaches": [per
                      (variant, demand, seed, intersection, approach) delay, queue, LOS]}
-- `demand/fit-<level>-s<seed>.json`  how closely routeSampler's routes meet the forecast turn
-                     counts: vehicles short and extra, share of turn counts within GEH 5
+- `demand/fit-<level>-s<seed>.json`  how closely routeSampler's routes meet the forecast counts
+                     (turn counts, or a detector district's edge counts and turning ratios):
+                     counts_kind, vehicles short and extra, share of counts within GEH 5
 - `monitor.json`     the conflict monitor on plan.add.xml when the plan was made: {plan_id,
                      sumo_sha256, faults: [...]}
 - `verdict.json`     {plan_id, plan_sha256, sumo_sha256, verdict: "recommended" | "not recommended",
@@ -36,6 +40,7 @@ from typing import Any
 INPUTS = "inputs.json"
 FINDINGS = "findings.json"
 FORECAST = "forecast.parquet"
+MOVEMENT_FORECAST = "forecast-movements.parquet"
 PLAN = "plan.json"
 PLAN_SUMO = "plan.add.xml"
 INCUMBENT = "incumbent.json"

@@ -1,8 +1,9 @@
 """A new district folder from a SUMO network and a counts export, and what it still lacks.
 
 `init_district` writes `district.toml` (every setting, commented), the network, the incumbent
-programs exported from the network's own tlLogic, the counts as the Counts parquet dataset and,
-when no detector map is given, a `detectors.csv` template with every lane of every signalised
+programs exported from the network's own tlLogic, the counts as the Counts parquet dataset (per
+movement, or per detector with a detector map and optional turning survey beside it) and, when
+no detector map is given, a `detectors.csv` template with every lane of every signalised
 approach. `check_district` lists what a nightly run still needs.
 """
 
@@ -14,18 +15,20 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import cast
 
-import numpy as np
 import pandas as pd
 
+from pipeline.detectors import DetectorMap, district_detectors, read_detectors
 from pipeline.district import DataSettings, PlanningSettings, SignalSettings, load_district
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network, load_network
-from pipeline.schema import KEYS
+from pipeline.schema import KEYS, NO_KEY
+from pipeline.turns import read_turns
 
 NETWORK = "network.net.xml"
 INCUMBENT = "incumbent.add.xml"
 HISTORY = "history"
 DETECTORS = "detectors.csv"
+TURNS = "turns.csv"
 DETECTOR_COLUMNS = ["detector_id", "lane", "intersection_id", "approach", "movement"]
 
 COMMENTS = {   # one line per setting: what it means to the engineer
@@ -73,14 +76,19 @@ def settings_defaults(cls) -> dict[str, object]:
             for f in dataclasses.fields(cls)}
 
 
-def district_toml(name: str, timezone: str, country: str) -> str:
+def district_toml(name: str, timezone: str, country: str, detectors: bool = False, turns: bool = False) -> str:
     """The config text: the [district] keys, then every setting at its default, commented."""
     lines = [f"# District {name}, written by `signalplan district init`. Paths are relative to this folder.",
              "", "[district]", f"name = {_toml_value(name)}",
              f"timezone = {_toml_value(timezone)}          # IANA zone: naive count times are local time here",
              f"country = {_toml_value(country)}                    # public-holiday calendar (ISO code)",
              f'network = "{NETWORK}"', f'incumbent = "{INCUMBENT}"   # the programs on the street today',
-             f'history = "{HISTORY}"                   # Counts parquet dataset, one partition per local date', ""]
+             f'history = "{HISTORY}"                   # Counts parquet dataset, one partition per local date']
+    if detectors:
+        lines.append(f'detectors = "{DETECTORS}"         # the history counts these detectors, not movements')
+    if turns:
+        lines.append(f'turns = "{TURNS}"                 # a survey\'s turning ratios per approach')
+    lines.append("")
     for section, cls in (("signal", SignalSettings), ("planning", PlanningSettings), ("data", DataSettings)):
         lines.append(f"[{section}]")
         for name, default in settings_defaults(cls).items():
@@ -153,89 +161,64 @@ def detector_template(network: Network, out: Path) -> Path:
     return out
 
 
-def movement_counts(counts: pd.DataFrame, detectors: pd.DataFrame, network: Network, where: str,
-                    notes: list[str]) -> pd.DataFrame:
-    """Detector counts as movement counts: a detector on a lane of one movement counts it; one
-    on a shared lane is split evenly over the movements it names (a survey's turning ratios
-    would do better); detectors of one movement add up."""
-    lane_moves: dict[str, tuple[str, str, set[str]]] = {}
-    for inter in network.intersections.values():
-        for lk in inter.links:
-            lane_moves.setdefault(lk.from_lane, (inter.id, lk.approach, set()))[2].add(lk.movement)
-    share_rows = []
-    seen: dict[str, int] = {}
-    for n, r in detectors.iterrows():
-        det = str(r.get("detector_id", "") or "").strip()
-        if not det or det == "nan":
-            continue
-        if det in seen:
-            raise UserError(f"{where}: row {n}: detector_id {det!r} is listed twice (also row {seen[det]}); "
-                            "expected each detector once")
-        seen[det] = n
-        lane = str(r.get("lane", "") or "").strip()
-        if lane and lane != "nan" and lane not in lane_moves:
-            raise UserError(f"{where}: row {n}: lane {lane!r} of detector {det!r} is not an incoming lane of "
-                            "a signalised junction in the network; expected a lane id from the template")
-        iid, app, lane_set = (lane_moves[lane] if lane and lane != "nan" else
-                              (str(r["intersection_id"]), str(r["approach"]), set()))
-        named = str(r.get("movement", "") or "").split()
-        moves = [m for m in "LTR" if m in (set(named) if named and named != ["nan"] else lane_set)]
-        if not moves:
-            raise UserError(f"{where}: row {n}: detector {det!r} has neither a lane nor a movement; "
-                            "expected a lane id or intersection_id, approach and movement")
-        if len(moves) > 1:
-            notes.append(f"{where}: detector {det} counts {'+'.join(moves)} on a shared lane: split evenly")
-        for m in moves:
-            share_rows.append({"detector": det, "intersection_id": iid, "approach": app, "movement": m,
-                               "share": 1.0 / len(moves)})
-    shares = pd.DataFrame(share_rows)
-    known = set(shares["detector"]) if len(shares) else set()
-    unmapped = sorted(set(counts["intersection_id"]) - known)
+def detector_series(counts: pd.DataFrame, dmap: DetectorMap, where: str, notes: list[str]) -> pd.DataFrame:
+    """Counts per detector as the history keeps them: only the detectors of the map, one series each."""
+    known = counts["intersection_id"].isin(list(dmap.detectors))
+    unmapped = sorted(set(counts.loc[~known, "intersection_id"]))
     if unmapped:
-        notes.append(f"{where}: {len(unmapped)} detector(s) of the counts are not in it and were left out: "
-                     f"{', '.join(unmapped[:5])}{' ...' if len(unmapped) > 5 else ''}")
-    if shares.empty:
-        raise UserError(f"{where}: maps none of the counts' detectors; expected their ids in detector_id")
-    m = counts.drop(columns=["approach", "movement"]).rename(columns={"intersection_id": "detector"}).merge(
-        shares, on="detector")
-    m["count"] = m["count"] * m["share"]
-    m["missing"] = (m["quality"] == "missing").astype(int)
-    out = m.groupby([*KEYS, "interval_start", "interval_s"], as_index=False).agg(count=("count", "sum"),
-                                                                                missing=("missing", "max"))
-    out["quality"] = np.where(out.pop("missing") > 0, "missing", "ok")
-    out["count"] = np.rint(out["count"]).astype(np.int32)
-    return out
+        notes.append(f"{where}: {len(unmapped)} detector(s) of the counts are not in {dmap.path.name} and were "
+                     f"left out: {', '.join(unmapped[:5])}{' ...' if len(unmapped) > 5 else ''}")
+    if not known.any():
+        raise UserError(f"{where}: none of its detectors is in {dmap.path}; expected their ids in detector_id")
+    silent = sorted(set(dmap.detectors) - set(counts["intersection_id"]))
+    if silent:
+        notes.append(f"{dmap.path}: {len(silent)} detector(s) have no counts: {', '.join(silent[:5])}"
+                     f"{' ...' if len(silent) > 5 else ''}")
+    return counts[known].reset_index(drop=True)
 
 
 def init_district(net: Path, out: Path, name: str | None = None, timezone: str = "UTC", country: str = "",
                   counts: pd.DataFrame | None = None, detectors: Path | None = None,
-                  counts_name: str = "counts") -> list[str]:
-    """Write a district folder; returns notes on what was assumed or converted."""
+                  counts_name: str = "counts", turns: Path | None = None) -> list[str]:
+    """Write a district folder; returns notes on what was assumed or converted. With `detectors`
+    the district is counted per detector: the map (and a survey's `turns`) are checked against the
+    network and copied, and the history keeps one series per detector."""
     from pipeline.history import write_counts
     net, out = Path(net), Path(out)
     if (out / "district.toml").exists():
         raise UserError(f"{out}: already holds a district.toml; expected a new or empty folder for --out")
+    if turns is not None and detectors is None:
+        raise UserError(f"--turns {turns}: turning ratios divide detector counts; give --detectors too")
     network = load_network(net)
+    dmap = read_detectors(detectors, network) if detectors is not None else None
+    if turns is not None:
+        read_turns(turns, network)
+    movement_keyed = counts is None or set(counts["approach"]) != {NO_KEY}
+    if counts is not None and movement_keyed and dmap is not None:
+        raise UserError(f"{counts_name}: counts per movement, but --detectors names a detector map; "
+                        "expected --key DETECTOR_COLUMN for counts per detector")
     out.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(net, out / NETWORK)
     network = load_network(out / NETWORK)
-    (out / "district.toml").write_text(district_toml(name or out.name, timezone, country))
+    (out / "district.toml").write_text(district_toml(name or out.name, timezone, country,
+                                                     detectors is not None, turns is not None))
     _, notes = export_incumbent(network, out / INCUMBENT)
-    if detectors is None:
+    if dmap is None:
         detector_template(network, out / DETECTORS)
         notes.append(f"{out / DETECTORS}: a template of every signalised lane; put each detector's id "
                      "beside its lane for detector-level counts")
     else:
-        shutil.copyfile(detectors, out / DETECTORS)
+        shutil.copyfile(dmap.path, out / DETECTORS)
+        notes += dmap.notes
+    if turns is not None:
+        shutil.copyfile(turns, out / TURNS)
     if counts is not None:
-        movement_keyed = set(counts["approach"]) != {"-"}
         if not movement_keyed:
-            if detectors is None:
+            if dmap is None:
                 notes.append(f"{counts_name}: counts per detector, and no --detectors map: the history was "
                              f"not written; fill in {out / DETECTORS} and run init again with --detectors")
                 return notes
-            counts = movement_counts(counts, pd.read_csv(out / DETECTORS, dtype=str), network,
-                                     str(detectors), notes)
+            counts = detector_series(counts, dmap, counts_name, notes)
         write_counts(counts, out / HISTORY, timezone)
     return notes
 
@@ -254,12 +237,18 @@ def check_district(root: Path) -> list[str]:
         missing.append(f"{district.history_dir}: no counts yet; write the Counts dataset (init --counts)")
         return missing
     days = partition_dates(district.history_dir)
-    counts = read_counts(district.history_dir, network, off_grid="snap")
+    counting = district_detectors(district, network)
+    counts = read_counts(district.history_dir, network, off_grid="snap",
+                         detectors=set(counting[0].detectors) if counting is not None else None)
     need = district.planning.history_days
     if len(days) < need:
         missing.append(f"{district.history_dir}: {len(days)} day(s) of counts ({days[0]} .. {days[-1]}); "
                        f"a nightly needs {need} ([planning] history_days)")
-    have = set(map(tuple, counts[KEYS].drop_duplicates().to_numpy()))
+    if counting is not None:   # a movement is counted when a counted detector feeds it
+        fed = counting[1][counting[1]["detector_id"].isin(set(counts["intersection_id"]))]
+        have = set(map(tuple, fed[KEYS].drop_duplicates().to_numpy()))
+    else:
+        have = set(map(tuple, counts[KEYS].drop_duplicates().to_numpy()))
     uncounted = [r for r in network.movement_table if (r["intersection_id"], r["approach"], r["movement"]) not in have]
     if uncounted:
         sample = ", ".join(f"{r['intersection_id']} {r['approach']} {r['movement']}" for r in uncounted[:5])

@@ -1,7 +1,9 @@
 """The table contracts between stages, declared once as pyarrow schemas.
 
-Counts: movement-level detector counts, one row per (intersection, approach, movement,
-interval). Forecast: the same keys for the target day with quantiles instead of a count.
+Counts: one row per (intersection, approach, movement, interval) for movement counts. A district
+counted per detector (`detectors.csv`) keeps the same table with the detector id in
+`intersection_id` and NO_KEY as approach and movement: the forecaster's series key either way.
+Forecast: the same keys for the target day with quantiles instead of a count.
 Timestamps are timezone-aware (UTC on disk; local time comes from the district's timezone).
 """
 
@@ -10,6 +12,7 @@ from __future__ import annotations
 import pyarrow as pa
 
 KEYS = ["intersection_id", "approach", "movement"]
+NO_KEY = "-"            # approach and movement of a series that is not a movement (a detector's)
 QUALITY = ("ok", "imputed", "missing")
 INTERVAL_S = 900
 

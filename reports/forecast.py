@@ -17,6 +17,7 @@ import pandas as pd
 import pyarrow as pa
 
 from pipeline import runfolder as rf
+from pipeline.schema import NO_KEY
 from reports import charts
 from reports.runview import RunView
 
@@ -45,17 +46,19 @@ def forecast_section(view: RunView, chartset: charts.ChartSet) -> dict[str, Any]
                 days[d] = part.groupby("clock", as_index=False)["count"].sum()
         return charts.forecast_figure(title, band, days, legend)
 
-    district_key = chartset.add("forecast-district", figure(f"District {view.district}: all movements",
+    detectors = bool((fc["approach"] == NO_KEY).all())   # a detector district forecasts its detectors
+    series, each = ("detectors", "Detector") if detectors else ("movements", "Intersection")
+    district_key = chartset.add("forecast-district", figure(f"District {view.district}: all {series}",
                                                              fc, hist))
     per = []
     for i, iid in enumerate(sorted(fc["intersection_id"].unique())):
         h = hist[hist["intersection_id"] == iid] if hist is not None else None
         per.append({"id": iid, "chart": chartset.add(f"forecast-{i}",
-                                                      figure(f"Intersection {iid}", fc[fc["intersection_id"] == iid], h,
+                                                      figure(f"{each} {iid}", fc[fc["intersection_id"] == iid], h,
                                                              legend=False))})
     weekdays = sorted(hist["day"].unique()) if hist is not None else []
     total = fc[["p10", "p50", "p90"]].sum()
-    return {"available": True, "district_chart": district_key, "per_intersection": per,
+    return {"available": True, "district_chart": district_key, "per_intersection": per, "series": series,
             "history_days": weekdays, "weekday": day.strftime("%A"),
             "history_why": None if hist is not None else view.missing.get("history", "no history"),
             "timezone": view.timezone_source,

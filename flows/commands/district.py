@@ -30,8 +30,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    "intersection_id approach movement)")
     i.add_argument("--time", metavar="COL", help="timestamp column of --counts (default interval_start)")
     i.add_argument("--value", metavar="COL", help="count column of --counts (default count)")
-    i.add_argument("--detectors", metavar="FILE", help="detectors.csv: detector_id, lane (or "
-                   "intersection_id, approach, movement); the template init writes shows the columns")
+    i.add_argument("--detectors", metavar="FILE", help="detectors.csv: detector_id, lane or edge, optional "
+                   "movement (the turns a turn-lane detector counts); the template init writes lists the lanes")
+    i.add_argument("--turns", metavar="FILE", help="turns.csv with --detectors: a survey's turning ratios, "
+                   "intersection_id, approach, movement, ratio (else each lane's count is split over its turns)")
     i.add_argument("--timezone", default="UTC", help="IANA zone the counts were taken in (default UTC)")
     i.add_argument("--country", default="", help="public-holiday calendar, ISO code e.g. AU")
     i.add_argument("--off-grid", choices=("refuse", "snap"), default="refuse",
@@ -55,11 +57,13 @@ def _init(args: argparse.Namespace) -> int:
     elif args.key or args.time or args.value:
         raise UserError("--key, --time and --value describe a --counts table; give --counts FILE")
     detectors = Path(args.detectors) if args.detectors else None
-    if detectors is not None and not detectors.is_file():
-        raise UserError(f"{detectors}: file not found")
+    turns = Path(args.turns) if args.turns else None
+    for f in (detectors, turns):
+        if f is not None and not f.is_file():
+            raise UserError(f"{f}: file not found")
     notes = [*(counts.attrs.get("notes", []) if counts is not None else [])]
     notes += init_district(Path(args.net), Path(args.out), args.name, args.timezone, args.country, counts,
-                           detectors, args.counts or "counts")
+                           detectors, args.counts or "counts", turns)
     for n in notes:
         print(f"note: {n}", file=sys.stderr)
     missing = check_district(Path(args.out))

@@ -1,7 +1,8 @@
-"""Demand for SUMO from movement counts, with SUMO's own tools.
+"""Demand for SUMO from counts, with SUMO's own tools.
 
-Counts (or a forecast quantile) become turn counts, `<edgeRelation from to count>` per interval,
-and `routeSampler.py` picks routes from a candidate set so that every interval's counts are met.
+Movement counts (or a forecast quantile) become turn counts, `<edgeRelation from to count>` per
+interval; detector counts become edge counts and turning ratios (`pipeline.sumo.edge_counts`);
+`routeSampler.py` picks routes from a candidate set so that every interval's counts are met.
 Candidates come from `randomTrips.py --fringe-factor max --validate`: trips that enter and leave
 at the district's edge, routed by duarouter.
 """
@@ -85,18 +86,24 @@ def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, time
     return out
 
 
-def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = True,
-                  mismatch: Path | None = None) -> Path:
-    """Routes with departure times whose turn counts match `turn_counts` (routeSampler.py); with
-    `mismatch`, routeSampler also writes what it could not match, per interval and turn.
+def sample_routes(turn_counts: Path | None, candidates: Path, out: Path, seed: int, optimize: bool = True,
+                  mismatch: Path | None = None, edge_counts: Path | None = None,
+                  turn_ratios: Path | None = None) -> Path:
+    """Routes with departure times whose counts match `turn_counts` and/or `edge_counts` (with
+    `turn_ratios` dividing each edge's vehicles between its turns), by routeSampler.py; with
+    `mismatch`, routeSampler also writes what it could not match, per interval and count.
 
-    `optimize` runs routeSampler's linear program after sampling: forecast movements are
+    `optimize` runs routeSampler's linear program after sampling (never with `turn_ratios`: the
+    program drops the edge counts then: 677 of 692 counted vehicles unserved on a test network): forecast movements are
     forecast one by one, so their counts are not flow-consistent between neighbouring signals,
     and sampling alone (which never overshoots a count) left 5.3 % of the sample district's
     forecast movements unserved; the program halves that for about 8 % more time.
     """
-    args = ["-r", str(candidates), "-t", str(turn_counts), "-o", str(out), "--seed", str(seed),
+    args = ["-r", str(candidates), "-o", str(out), "--seed", str(seed),
             "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
+    for flag, path in (("-t", turn_counts), ("-d", edge_counts), ("-T", turn_ratios)):
+        if path is not None:
+            args += [flag, str(path)]
     if optimize:
         args += ["--optimize", "full"]
     if mismatch is not None:
@@ -107,14 +114,16 @@ def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, opt
 
 @dataclass(frozen=True)
 class DemandFit:
-    """How closely sampled routes reproduce the turn counts they were sampled for."""
+    """How closely sampled routes reproduce the counts they were sampled for (turn or edge counts)."""
 
-    counted: int               # turning movements in the counts (a vehicle is counted at each signal)
-    short: int                 # counted movements no sampled vehicle makes (routeSampler's positive deficit)
-    extra: int                 # sampled movements beyond the counts (its negative deficit)
-    counts: int                # turn counts (one turn, one interval) with a positive count
+    counted: int               # vehicles in the counts (a vehicle is counted at each signal or edge)
+    short: int                 # counted vehicles no sampled route carries (routeSampler's positive deficit)
+    extra: int                 # sampled vehicles beyond the counts (its negative deficit)
+    counts: int                # counts (one turn or edge, one interval) with a positive count
     geh_ok: int                # of them, within GEH_OK on hourly flows
     geh_max: float
+    # |sampled - given| turning ratio, weighted by the vehicles each ratio divides; None without ratios
+    ratio_mismatch: float | None = None
 
     @property
     def geh_ok_share(self) -> float:
@@ -125,12 +134,17 @@ class DemandFit:
 
 
 def demand_fit(mismatch: Path) -> DemandFit:
-    """Summarise routeSampler's mismatch output: every `edgeRelation` with its measured count,
-    remaining deficit and GEH."""
+    """Summarise routeSampler's mismatch output: every `edgeRelation` or `edge` with its measured
+    count, remaining deficit and GEH (turning ratios have no count and are left out)."""
     counted = short = extra = n = ok = 0
     worst = 0.0
+    gap = divided = 0.0    # a night interval's two vehicles cannot meet a 0.1 ratio: weight by vehicles
     for _, el in ET.iterparse(mismatch):
-        if el.tag == "edgeRelation" and el.get("measuredCount") is not None:
+        if el.tag == "edgeRelation" and el.get("measuredProbability") is not None:
+            vehicles = float(el.get("totalAssignedFromCount", 0))
+            gap += vehicles * abs(float(el.get("deficit", 0.0)))
+            divided += vehicles
+        if el.tag in ("edgeRelation", "edge") and el.get("measuredCount") is not None:
             measured, deficit = int(float(cast(str, el.get("measuredCount")))), int(float(el.get("deficit", 0)))
             geh = float(el.get("GEH", 0.0))
             counted += measured
@@ -140,4 +154,4 @@ def demand_fit(mismatch: Path) -> DemandFit:
                 ok += geh < GEH_OK
                 worst = max(worst, geh)
         el.clear()
-    return DemandFit(counted, short, extra, n, ok, worst)
+    return DemandFit(counted, short, extra, n, ok, worst, gap / divided if divided else None)

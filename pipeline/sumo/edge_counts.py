@@ -1,0 +1,61 @@
+"""routeSampler's inputs from detector counts: edge counts per interval and the day's turning ratios.
+
+Detector counts (or their forecast) summed per edge become SUMO edgeData intervals
+(`<edge id entered>`, `--edgedata-files`) for every edge whose lanes are all counted; the turn
+shares (a survey's ratios, else the lanes' split) weighted by the day's volumes become one
+`edgeRelation probability` interval for the whole day (`--turn-ratio-files`): routeSampler
+applies a ratio interval to every count interval, so ratios cannot vary by the quarter hour.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.detectors import DetectorMap
+
+
+def _local_begin(series: pd.DataFrame, day: dt.date, timezone: str) -> pd.Series:
+    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
+    return ((series["interval_start"] - midnight).dt.total_seconds()).astype(int)
+
+
+def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
+                      value: str = "count") -> Path:
+    """Detector counts of one local day as edgeData intervals (seconds from midnight), one `edge`
+    per fully counted edge with the sum of its detectors."""
+    edge_of = {d.id: d.edge for d in dmap.detectors.values() if d.edge in dmap.full_edges}
+    df = series.assign(begin=_local_begin(series, day, timezone), edge=series["intersection_id"].map(edge_of))
+    df = df[(df["begin"] >= 0) & (df["begin"] < 86400) & df["edge"].notna()]
+    totals = df.groupby(["begin", "interval_s", "edge"], sort=True)[value].sum()
+    root = ET.Element("data")
+    iv = None
+    for (begin, interval_s, edge), n in totals.items():
+        if iv is None or iv.get("begin") != str(begin):
+            iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin), end=str(begin + interval_s))
+        ET.SubElement(iv, "edge", id=str(edge), entered=str(int(round(float(n)))))
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out
+
+
+def write_turn_ratios(series: pd.DataFrame, shares: pd.DataFrame, dmap: DetectorMap, out: Path,
+                      value: str = "count") -> Path:
+    """The day's share of each fully counted edge's vehicles that turn to each next edge."""
+    day_total = series.groupby("intersection_id")[value].sum().rename("volume")
+    turns = shares.merge(day_total, left_on="detector_id", right_index=True)
+    turns = turns[turns["from_edge"].isin(dmap.full_edges)]
+    flow = (turns["volume"] * turns["share"]).groupby([turns["from_edge"], turns["to_edge"]]).sum()
+    root = ET.Element("data")
+    iv = ET.SubElement(root, "interval", id="day", begin="0", end="86400")
+    for (from_edge, to_edge), v in flow.items():
+        total = float(flow.loc[from_edge].sum())
+        if total > 0:
+            ET.SubElement(iv, "edgeRelation", attrib={"from": str(from_edge), "to": str(to_edge),
+                                                      "probability": f"{v / total:.4f}"})
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out

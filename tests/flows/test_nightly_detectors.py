@@ -1,0 +1,128 @@
+"""A detector district end to end: a public SUMO network, detector counts its own routes produce at
+induction loops, `signalplan district init --detectors`, then a nightly whose demand is sampled
+from the forecast detector counts (edge counts and turning ratios), not from movement counts."""
+
+from __future__ import annotations
+
+import datetime as dt
+import os
+import re
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import sumolib
+
+from flows.cli import main
+from pipeline import runfolder as rf
+from pipeline.network import load_network
+from pipeline.sumo import run_binary
+
+REPO = Path(__file__).resolve().parents[2]
+SHARED = Path(os.environ.get("SIGNALPLAN_SHARED", REPO.parent / "shared"))
+HANGZHOU = SHARED / "data" / "networks" / "hangzhou_1x1_kn-hz_18041608_1h"
+ZONE = "Asia/Shanghai"
+FIRST_DAY, DAYS = dt.date(2026, 3, 2), 15
+PEAK_HOUR = 8                       # the scenario's routes are its 08:00 hour
+QUICK = {"history_days": "14", "refine_budget_runs": "0", "validation_span": '["07:45", "08:15"]',
+         "demand_levels": '["p50"]', "period_boundaries": '["12:00"]', "rollout_minutes": "15"}
+
+pytestmark = [pytest.mark.slow,
+              pytest.mark.skipif(not HANGZHOU.is_dir(), reason="shared networks absent beside the checkout")]
+
+
+def loop_counts(net: Path, routes: Path, lanes: list[str], work: Path) -> dict[str, int]:
+    """Vehicles each lane's stop-line induction loop counts in one SUMO run of the scenario's hour."""
+    snet = sumolib.net.readNet(str(net))
+    root = ET.Element("additional")
+    for n, lane in enumerate(lanes):
+        ET.SubElement(root, "inductionLoop", id=f"L{n}", lane=lane, file="loops.xml", period="3600",
+                      pos=f"{snet.getLane(lane).getLength() - 3:.1f}")
+    (work / "loops.add.xml").write_text(ET.tostring(root, encoding="unicode"))
+    run_binary("sumo", ["-n", str(net), "-r", str(routes), "-a", "loops.add.xml", "-e", "3600",
+                        "--no-step-log", "--no-warnings"], cwd=work)
+    seen = {el.get("id"): int(el.get("nVehContrib", 0)) for el in ET.parse(work / "loops.xml").getroot().iter("interval")
+            if el.get("begin") in ("0.00", "0")}
+    return {lane: seen[f"L{n}"] for n, lane in enumerate(lanes)}
+
+
+def detector_export(hourly: dict[str, int], ids: dict[str, str]) -> pd.DataFrame:
+    """A city's detector export: 15-minute counts per detector, the loops' peak hour spread over a day
+    by a two-peak profile, with Poisson noise."""
+    rng = np.random.default_rng(7)
+    ts = pd.date_range(pd.Timestamp(FIRST_DAY), periods=DAYS * 96, freq="15min")
+    h = ts.hour + ts.minute / 60
+    profile = 0.1 + np.exp(-0.5 * ((h - PEAK_HOUR) / 1.5) ** 2) + 0.7 * np.exp(-0.5 * ((h - 17.5) / 2) ** 2)
+    weekend = np.where(ts.day_of_week >= 5, 0.7, 1.0)
+    rows = [pd.DataFrame({"det": ids[lane], "time": ts.strftime("%Y-%m-%d %H:%M"),
+                          "veh": rng.poisson(n / 4 * profile * weekend / profile.max())})
+            for lane, n in hourly.items()]
+    return pd.concat(rows, ignore_index=True)
+
+
+def peak_movement_geh(run: Path, network, target: dt.date) -> dict[str, float]:
+    """GEH of each movement's peak-hour vehicles in the sampled routes against the movement forecast."""
+    movement = {(r["from_edge"], r["to_edge"]): f"{r['approach']}{r['movement']}" for r in network.movement_table}
+    fc = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
+    start = pd.Timestamp(dt.datetime.combine(target, dt.time(PEAK_HOUR)), tz=ZONE)
+    in_peak = (fc["interval_start"] >= start) & (fc["interval_start"] < start + pd.Timedelta(hours=1))
+    want = fc[in_peak].groupby(fc["approach"] + fc["movement"])["p50"].sum()
+    got = dict.fromkeys(want.index, 0)
+    begin = PEAK_HOUR * 3600
+    for flow in ET.parse(run / "demand" / "routes-p50-s1.rou.xml").getroot().iter("flow"):
+        if begin <= float(flow.get("begin", -1)) < begin + 3600:
+            edges = flow.find("route").get("edges").split()
+            for a, b in zip(edges, edges[1:]):
+                if (a, b) in movement:
+                    got[movement[(a, b)]] += int(flow.get("number", 1))
+    return {m: round(float(np.sqrt(2 * (got[m] - w) ** 2 / (got[m] + w))) if got[m] + w else 0.0, 2)
+            for m, w in want.items()}
+
+
+def test_nightly_on_detector_counts(prefect_harness, tmp_path, capsys):
+    net, routes = next(HANGZHOU.glob("*.net.xml")).resolve(), next(HANGZHOU.glob("*.rou.xml")).resolve()
+    network = load_network(net)
+    lanes = sorted({lk.from_lane for i in network.intersections.values() for lk in i.links})
+    ids = {lane: f"BARKERS_RD_{n}" for n, lane in enumerate(lanes)}
+    hourly = loop_counts(net, routes, lanes, tmp_path)
+    assert sum(hourly.values()) > 600                  # the scenario's ~740 vehicles, those that reached a loop
+    pd.DataFrame({"detector_id": list(ids.values()), "lane": list(ids)}).to_csv(tmp_path / "det.csv", index=False)
+    detector_export(hourly, ids).to_csv(tmp_path / "counts.csv", index=False)
+
+    out = tmp_path / "hz"
+    assert main(["district", "init", "--net", str(net), "--out", str(out), "--counts", str(tmp_path / "counts.csv"),
+                 "--key", "det", "--time", "time", "--value", "veh", "--detectors", str(tmp_path / "det.csv"),
+                 "--timezone", ZONE, "--country", "CN"]) == 0
+    printed = capsys.readouterr().out
+    cfg = out / "district.toml"
+    text = cfg.read_text()
+    for key, value in QUICK.items():   # a half-hour nightly around the peak: the demand path, not plan quality
+        text = re.sub(rf"^{key} = .*$", f"{key} = {value}", text, count=1, flags=re.M)
+    cfg.write_text(text)
+    assert 'detectors = "detectors.csv"' in text
+    # all it lacks is the 30 days of the default window; every movement is fed by a detector
+    assert "a nightly needs 30" in printed and "have no counts" not in printed, printed
+
+    from flows.nightly import nightly, preflight
+    target = preflight(str(out), None)
+    summary = nightly(district_dir=str(out), target_date=target.isoformat(), out=str(tmp_path / "runs"), echo=False)
+    run = Path(summary["run_dir"])
+    forecast = pd.read_parquet(run / rf.FORECAST)
+    assert set(forecast["intersection_id"]) == set(ids.values()) and set(forecast["approach"]) == {"-"}
+    movements = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
+    assert len(movements.groupby(["approach", "movement"])) == len(network.movement_table)
+    assert movements["p50"].sum() == pytest.approx(forecast["p50"].sum(), rel=1e-6)   # every lane feeds a movement
+    edges = ET.parse(run / "demand" / "edges-p50.xml").getroot()
+    peak = [iv for iv in edges.iter("interval") if iv.get("begin") == str(PEAK_HOUR * 3600)][0]
+    assert {e.get("id") for e in peak.iter("edge")} == set(network.intersections["intersection_1_1"].approach_edges.values())
+    fit = rf.read_json(run / rf.DEMAND_FIT.format(level="p50", seed=1))
+    assert fit["counts_kind"] == "detector" and fit["counts"] > 0
+    assert fit["geh_ok_share"] > 0.9 and fit["ratio_mismatch"] < 0.12, fit
+    geh = peak_movement_geh(run, network, target)     # the turns SUMO will drive, against the movement forecast
+    assert max(geh.values()) < 5, geh
+    html = (run / rf.REPORT).read_text()
+    assert "edge counts and turning ratios (detector counts)" in html and "edge counts within GEH 5" in html
+    print("detector district:", {k: fit[k] for k in ("counts", "geh_ok_share", "geh_max", "short", "counted",
+                                                        "ratio_mismatch")}, geh, summary["stage_seconds"])
