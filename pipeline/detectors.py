@@ -91,8 +91,8 @@ def read_detectors(path: Path | str, network: Network) -> DetectorMap:
                             f"{detectors[det].row}); expected each detector once")
         lane_id, edge_id = _cell(r, "lane"), _cell(r, "edge")
         if bool(lane_id) == bool(edge_id):
-            raise UserError(f"{path}: row {row}: detector {det!r} has {'both' if lane_id else 'neither'} "
-                            "a lane and an edge; expected one of them")
+            which = "both a lane and an edge" if lane_id else "neither a lane nor an edge"
+            raise UserError(f"{path}: row {row}: detector {det!r} has {which}; expected one of them")
         if lane_id:
             if not _has_lane(net, lane_id):
                 raise UserError(f"{path}: row {row}: lane {lane_id!r} of detector {det!r} is not a lane of "

@@ -43,8 +43,8 @@ def loop_counts(net: Path, routes: Path, lanes: list[str], work: Path) -> dict[s
     (work / "loops.add.xml").write_text(ET.tostring(root, encoding="unicode"))
     run_binary("sumo", ["-n", str(net), "-r", str(routes), "-a", "loops.add.xml", "-e", "3600",
                         "--no-step-log", "--no-warnings"], cwd=work)
-    seen = {el.get("id"): int(el.get("nVehContrib", 0)) for el in ET.parse(work / "loops.xml").getroot().iter("interval")
-            if el.get("begin") in ("0.00", "0")}
+    loops = ET.parse(work / "loops.xml").getroot().iter("interval")
+    seen = {el.get("id"): int(el.get("nVehContrib", 0)) for el in loops if float(el.get("begin", -1)) == 0}
     return {lane: seen[f"L{n}"] for n, lane in enumerate(lanes)}
 
 
@@ -116,7 +116,8 @@ def test_nightly_on_detector_counts(prefect_harness, tmp_path, capsys):
     assert movements["p50"].sum() == pytest.approx(forecast["p50"].sum(), rel=1e-6)   # every lane feeds a movement
     edges = ET.parse(run / "demand" / "edges-p50.xml").getroot()
     peak = [iv for iv in edges.iter("interval") if iv.get("begin") == str(PEAK_HOUR * 3600)][0]
-    assert {e.get("id") for e in peak.iter("edge")} == set(network.intersections["intersection_1_1"].approach_edges.values())
+    approaches = set(network.intersections["intersection_1_1"].approach_edges.values())
+    assert {e.get("id") for e in peak.iter("edge")} == approaches    # every approach's lanes are counted
     fit = rf.read_json(run / rf.DEMAND_FIT.format(level="p50", seed=1))
     assert fit["counts_kind"] == "detector" and fit["counts"] > 0
     assert fit["geh_ok_share"] > 0.9 and fit["ratio_mismatch"] < 0.12, fit

@@ -1,5 +1,6 @@
-"""`signalplan district init`: from a SUMO network and a counts export to a district folder a
-nightly can run on, with one-line errors for a bad detector map."""
+"""`signalplan district init`: from a SUMO network and a counts export (per movement, or per
+detector with a detector map) to a district folder a nightly can run on, with one-line errors
+for a bad detector map."""
 
 from __future__ import annotations
 
@@ -103,7 +104,7 @@ def test_detector_map_errors_are_one_line(tmp_path, capsys, sample_network):
     counts = _detector_counts(sample_network, lanes, {}, dt.date(2026, 9, 1), 2)
     counts.to_csv(tmp_path / "c.csv", index=False)
     for bad, expect in ((lanes.assign(lane=lambda d: d["lane"].where(d.index != 4, "nowhere_0")),
-                         "row 4: lane 'nowhere_0' of detector 'D004' is not an incoming lane"),
+                         "row 4: lane 'nowhere_0' of detector 'D004' is not a lane of network.net.xml"),
                         (lanes.assign(detector_id=lambda d: d["detector_id"].where(d.index != 6, "D002")),
                          "row 6: detector_id 'D002' is listed twice (also row 2)")):
         bad.to_csv(tmp_path / "det.csv", index=False)
@@ -113,8 +114,7 @@ def test_detector_map_errors_are_one_line(tmp_path, capsys, sample_network):
                      "volume", "--detectors", str(tmp_path / "det.csv")]) == 2
         err = capsys.readouterr().err.strip()
         assert expect in err and "det.csv" in err and len(err.splitlines()) == 1, err
-        import shutil
-        shutil.rmtree(tmp_path / "x")
+        assert not (tmp_path / "x").exists()     # checked before anything is written
 
 
 @pytest.mark.skipif(not HANGZHOU.is_dir(), reason="shared networks absent beside the checkout")
@@ -139,8 +139,9 @@ def test_init_on_a_real_network_with_detector_counts_from_its_routes(tmp_path, c
                  str(tmp_path / "detectors.csv"), "--timezone", ZONE, "--country", "CN"]) == 0
     printed = capsys.readouterr()
     assert f"ready: signalplan nightly --district {out}" in printed.out, printed
-    back = read_counts(out / "history", network)
-    assert abs(back["count"].sum() - counts["volume"].sum()) < 0.01 * counts["volume"].sum()
-    assert back.groupby(["intersection_id", "approach", "movement"]).ngroups == len(network.movement_table)
+    assert 'detectors = "detectors.csv"' in (out / "district.toml").read_text()
+    back = read_counts(out / "history", network, detectors=set(lanes["detector_id"]))
+    assert back["count"].sum() == counts["volume"].sum()                  # one series per detector, as counted
+    assert set(back["intersection_id"]) == set(lanes["detector_id"]) and set(back["movement"]) == {"-"}
     plan_from_additional(out / "incumbent.add.xml", network, district="hz", target_date="2026-04-02",
                          name="incumbent")

@@ -1,0 +1,150 @@
+"""The detector map and the turning survey: one-line errors naming file, row and field, and the
+movement volumes and routeSampler inputs that detector counts become."""
+
+from __future__ import annotations
+
+import datetime as dt
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from pipeline.detectors import movement_volumes, read_detectors, turn_shares
+from pipeline.errors import UserError
+from pipeline.history import read_counts, write_counts
+from pipeline.schema import NO_KEY
+from pipeline.sumo.edge_counts import write_edge_counts, write_turn_ratios
+from pipeline.turns import read_turns
+
+ZONE = "UTC"
+
+
+@pytest.fixture(scope="module")
+def junction(sample_network):
+    """The sample's first signal: its lanes per approach, by movement served."""
+    inter = sample_network.intersections[sorted(sample_network.intersections)[0]]
+    return inter
+
+
+def _lanes(inter) -> list[str]:
+    return sorted({lk.from_lane for lk in inter.links})
+
+
+def _write(tmp_path: Path, rows: list[dict], name: str = "detectors.csv") -> Path:
+    path = tmp_path / name
+    pd.DataFrame(rows).to_csv(path, index=False)
+    return path
+
+
+def _one_line(exc: pytest.ExceptionInfo) -> str:
+    text = str(exc.value)
+    assert len(text.splitlines()) == 1, text
+    return text
+
+
+@pytest.mark.parametrize("rows, expect", [
+    ([{"detector_id": "A", "lane": "nowhere_0"}], "row 0: lane 'nowhere_0' of detector 'A' is not a lane of"),
+    ([{"detector_id": "A", "edge": "nowhere"}], "row 0: edge 'nowhere' of detector 'A' is not an edge of"),
+    ([{"detector_id": "A", "lane": "{0}"}, {"detector_id": "A", "lane": "{1}"}],
+     "row 1: detector_id 'A' is listed twice (also row 0)"),
+    ([{"detector_id": "A", "lane": "{0}"}, {"detector_id": "B", "lane": "{0}"}],
+     "row 1: lane '{0}' of detector 'B' is already counted by detector 'A' (row 0)"),
+    ([{"detector_id": "A", "lane": "{0}", "edge": "{edge}"}], "row 0: detector 'A' has both a lane and an edge"),
+    ([{"detector_id": "A", "lane": "", "edge": ""}], "row 0: detector 'A' has neither a lane nor an edge"),
+    ([{"detector_id": "A", "lane": "{0}", "movement": "U"}], "row 0: field 'movement' of detector 'A' names U"),
+    ([{"id": "A", "lane": "{0}"}], "field 'detector_id' is missing"),
+])
+def test_a_bad_detector_map_is_one_line_naming_file_row_and_field(tmp_path, sample_network, junction, rows, expect):
+    lanes = _lanes(junction)
+    edge = lanes[0].rsplit("_", 1)[0]
+    fill = {"0": lanes[0], "1": lanes[1], "edge": edge}
+    rows = [{k: v.format(*lanes, **fill) for k, v in r.items()} for r in rows]
+    path = _write(tmp_path, rows)
+    with pytest.raises(UserError) as exc:
+        read_detectors(path, sample_network)
+    text = _one_line(exc)
+    assert str(path) in text and expect.format(*lanes, **fill) in text, text
+
+
+def test_an_edge_detector_and_a_lane_detector_on_it_count_the_lane_twice(tmp_path, sample_network, junction):
+    lane = _lanes(junction)[0]
+    path = _write(tmp_path, [{"detector_id": "E", "edge": lane.rsplit("_", 1)[0]}, {"detector_id": "L", "lane": lane}])
+    with pytest.raises(UserError, match=r"row 1: lane .* of detector 'L' is already counted by detector 'E' \(row 0\)"):
+        read_detectors(path, sample_network)
+
+
+def test_lane_detectors_split_over_their_turns_and_feed_movements(tmp_path, sample_network, junction):
+    lanes = _lanes(junction)
+    rows = [{"detector_id": f"D{n}", "lane": ln} for n, ln in enumerate(lanes)]
+    dmap = read_detectors(_write(tmp_path, rows[:-1]), sample_network)      # one lane without a detector
+    partial = lanes[-1].rsplit("_", 1)[0]
+    assert partial not in dmap.full_edges and any(partial in n for n in dmap.notes)
+    shares = turn_shares(dmap, sample_network)
+    assert shares.groupby("detector_id")["share"].sum().round(9).eq(1.0).all()
+    counts = _counts(list(dmap.detectors), value=40)
+    moves = movement_volumes(counts.rename(columns={"count": "p50"}), shares, ["p50"])
+    fed = shares[shares["intersection_id"] != NO_KEY]["detector_id"].nunique()
+    assert moves["p50"].sum() == pytest.approx(40 * fed * 2)                 # two intervals, nothing lost
+    assert set(moves["intersection_id"]) == {junction.id}
+
+
+def test_a_survey_divides_the_approach_total_instead_of_the_lanes(tmp_path, sample_network, junction):
+    lanes = [lk.from_lane for lk in junction.links if lk.approach == junction.links[0].approach]
+    app = junction.links[0].approach
+    dmap = read_detectors(_write(tmp_path, [{"detector_id": f"D{n}", "lane": ln}
+                                            for n, ln in enumerate(sorted(set(lanes)))]), sample_network)
+    served = sorted({lk.movement for lk in junction.links if lk.approach == app})
+    survey = [{"intersection_id": junction.id, "approach": app, "movement": m, "ratio": 0.0} for m in served]
+    survey[0]["ratio"] = 1.0
+    ratios = read_turns(_write(tmp_path, survey, "turns.csv"), sample_network)
+    shares = turn_shares(dmap, sample_network, ratios)
+    moves = movement_volumes(_counts(list(dmap.detectors), 10).rename(columns={"count": "p50"}), shares, ["p50"])
+    per = moves.groupby("movement")["p50"].sum()
+    assert per[served[0]] == pytest.approx(10 * len(dmap.detectors) * 2) and per.drop(served[0]).sum() == 0
+    out = write_turn_ratios(_counts(list(dmap.detectors), 10), shares, dmap, tmp_path / "ratios.xml")
+    probs = {r.get("to"): float(r.get("probability")) for r in ET.parse(out).getroot().iter("edgeRelation")}
+    assert max(probs.values()) == 1.0 and sum(probs.values()) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("row, expect", [
+    ({"approach": "Q"}, "row 0: intersection {iid} has no movement {mov} on approach Q"),
+    ({"ratio": "lots"}, "row 0: field 'ratio' is 'lots'; expected a share from 0 to 1"),
+    ({"ratio": "0.5"}, "field 'ratio' sums to"),
+])
+def test_a_bad_survey_is_one_line(tmp_path, sample_network, junction, row, expect):
+    lk = junction.links[0]
+    base = {"intersection_id": junction.id, "approach": lk.approach, "movement": lk.movement, "ratio": "1.0"}
+    path = _write(tmp_path, [{**base, **row}], "turns.csv")
+    with pytest.raises(UserError) as exc:
+        read_turns(path, sample_network)
+    assert expect.format(iid=junction.id, mov=lk.movement) in _one_line(exc) and str(path) in str(exc.value)
+
+
+def test_edge_counts_sum_a_fully_counted_edges_detectors(tmp_path, sample_network, junction):
+    lanes = _lanes(junction)
+    dmap = read_detectors(_write(tmp_path, [{"detector_id": f"D{n}", "lane": ln} for n, ln in enumerate(lanes)]),
+                          sample_network)
+    out = write_edge_counts(_counts(list(dmap.detectors), 7), dmap, dt.date(2026, 9, 1), ZONE, tmp_path / "e.xml")
+    intervals = ET.parse(out).getroot().findall("interval")
+    assert [iv.get("begin") for iv in intervals] == ["0", "900"]
+    per_edge = {e.get("id"): int(e.get("entered")) for e in intervals[0]}
+    assert set(per_edge) == set(dmap.full_edges)
+    assert all(n == 7 * len(dmap.on_edge(e)) for e, n in per_edge.items())
+
+
+def test_history_of_a_detector_district_names_an_unknown_detector(tmp_path, sample_network):
+    write_counts(_counts(["D0", "D1"], 3), tmp_path / "h")
+    assert len(read_counts(tmp_path / "h", sample_network, detectors={"D0", "D1"})) == 4
+    with pytest.raises(UserError, match=r"row 2: detector 'D1' \(field 'intersection_id'\) is not in the district's"):
+        read_counts(tmp_path / "h", sample_network, detectors={"D0"})
+    with pytest.raises(UserError, match="field 'approach' is '-'"):
+        read_counts(tmp_path / "h", sample_network)                      # a movement district's history
+
+
+def _counts(detectors: list[str], value: int) -> pd.DataFrame:
+    """Two 15-minute counts per detector at midnight UTC, detector-keyed."""
+    t0 = pd.Timestamp("2026-09-01", tz="UTC")
+    return pd.DataFrame([{"intersection_id": d, "approach": NO_KEY, "movement": NO_KEY,
+                          "interval_start": t0 + pd.Timedelta(minutes=15 * k), "interval_s": 900,
+                          "count": value, "quality": "ok"} for d in detectors for k in range(2)])
