@@ -1,6 +1,6 @@
 """A detector district end to end: a public SUMO network, detector counts its own routes produce at
-induction loops, `signalplan district init --detectors`, then a nightly whose demand is sampled
-from the forecast detector counts (edge counts and turning ratios), not from movement counts."""
+induction loops, `signalplan district init --detectors`, then the nightly's stages: the forecast
+of the detectors' series, and demand sampled from it as edge counts and turning ratios."""
 
 from __future__ import annotations
 
@@ -26,8 +26,7 @@ HANGZHOU = SHARED / "data" / "networks" / "hangzhou_1x1_kn-hz_18041608_1h"
 ZONE = "Asia/Shanghai"
 FIRST_DAY, DAYS = dt.date(2026, 3, 2), 15
 PEAK_HOUR = 8                       # the scenario's routes are its 08:00 hour
-QUICK = {"history_days": "14", "refine_budget_runs": "0", "validation_span": '["07:45", "08:15"]',
-         "demand_levels": '["p50"]', "period_boundaries": '["12:00"]', "rollout_minutes": "15"}
+QUICK = {"history_days": "14"}
 
 pytestmark = [pytest.mark.slow,
               pytest.mark.skipif(not HANGZHOU.is_dir(), reason="shared networks absent beside the checkout")]
@@ -81,7 +80,7 @@ def peak_movement_geh(run: Path, network, target: dt.date) -> dict[str, float]:
             for m, w in want.items()}
 
 
-def test_nightly_on_detector_counts(prefect_harness, tmp_path, capsys):
+def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     net, routes = next(HANGZHOU.glob("*.net.xml")).resolve(), next(HANGZHOU.glob("*.rou.xml")).resolve()
     network = load_network(net)
     lanes = sorted({lk.from_lane for i in network.intersections.values() for lk in i.links})
@@ -98,17 +97,22 @@ def test_nightly_on_detector_counts(prefect_harness, tmp_path, capsys):
     printed = capsys.readouterr().out
     cfg = out / "district.toml"
     text = cfg.read_text()
-    for key, value in QUICK.items():   # a half-hour nightly around the peak: the demand path, not plan quality
+    for key, value in QUICK.items():   # a short window: the demand path, not the forecast's accuracy
         text = re.sub(rf"^{key} = .*$", f"{key} = {value}", text, count=1, flags=re.M)
     cfg.write_text(text)
     assert 'detectors = "detectors.csv"' in text
     # all it lacks is the 30 days of the default window; every movement is fed by a detector
     assert "a nightly needs 30" in printed and "have no counts" not in printed, printed
 
-    from flows.nightly import nightly, preflight
+    # the nightly's stages as plain functions, in its order (the whole flow on Prefect passes too, in
+    # about two minutes here: over this suite's budget for one test)
+    from flows.nightly import demand_task, forecast_task, load_and_check, preflight
     target = preflight(str(out), None)
-    summary = nightly(district_dir=str(out), target_date=target.isoformat(), out=str(tmp_path / "runs"), echo=False)
-    run = Path(summary["run_dir"])
+    run = tmp_path / "run"
+    run.mkdir()
+    history, _ = load_and_check.fn(str(out), target, run)
+    forecast_task.fn(str(out), history, target, run)
+    demand_task.fn(str(out), str(run / rf.FORECAST), target, "p50", 1, run, tmp_path / "cache")
     forecast = pd.read_parquet(run / rf.FORECAST)
     assert set(forecast["intersection_id"]) == set(ids.values()) and set(forecast["approach"]) == {"-"}
     movements = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
@@ -123,7 +127,13 @@ def test_nightly_on_detector_counts(prefect_harness, tmp_path, capsys):
     assert fit["geh_ok_share"] > 0.9 and fit["ratio_mismatch"] < 0.12, fit
     geh = peak_movement_geh(run, network, target)     # the turns SUMO will drive, against the movement forecast
     assert max(geh.values()) < 5, geh
-    html = (run / rf.REPORT).read_text()
-    assert "edge counts and turning ratios (detector counts)" in html and "edge counts within GEH 5" in html
+    from planner.periods import periods_from_forecast
+    periods = periods_from_forecast(movements, timezone=ZONE)        # the planner reads movement volumes
+    assert periods[0][0] == "00:00" and periods[-1][1] == "24:00" and len(periods) > 1
+    from reports.demand_fit import demand_fit_section
+    from reports.runview import load_run
+    section = demand_fit_section(load_run(run))
+    assert section["against"] == "edge counts and turning ratios (detector counts)"
+    assert "edge counts within GEH 5" in section["lines"][0]["text"]
     print("detector district:", {k: fit[k] for k in ("counts", "geh_ok_share", "geh_max", "short", "counted",
-                                                        "ratio_mismatch")}, geh, summary["stage_seconds"])
+                                                        "ratio_mismatch")}, geh)
