@@ -32,8 +32,7 @@ from pipeline.network import load_network
 from pipeline.plan import minutes
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST
-from pipeline.sumo.demand import candidate_routes, demand_fit, sample_routes, write_turn_counts
-from pipeline.sumo.edge_counts import write_edge_counts, write_turn_ratios
+from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 from planner.policies.base import Policy
@@ -197,18 +196,8 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
     folder = run / "demand"
     folder.mkdir(exist_ok=True)
     mismatch = folder / f"mismatch-{level}-s{seed}.xml"
-    out = folder / f"routes-{level}-s{seed}.rou.xml"
-    counting = district_detectors(district, network)
-    if counting is None:
-        turns = write_turn_counts(forecast, network, target, district.timezone, folder / f"turns-{level}.xml",
-                                  value=level)
-        sample_routes(turns, cands, out, seed, mismatch=mismatch)
-    else:
-        dmap, shares = counting
-        edges = write_edge_counts(forecast, dmap, target, district.timezone, folder / f"edges-{level}.xml", level)
-        ratios = write_turn_ratios(forecast, shares, dmap, folder / f"ratios-{level}.xml", level)
-        sample_routes(None, cands, out, seed, optimize=False, mismatch=mismatch, edge_counts=edges,
-                      turn_ratios=ratios)
+    out = routes_from_counts(forecast, network, district_detectors(district, network), target, district.timezone,
+                             cands, folder / f"routes-{level}-s{seed}.rou.xml", seed, value=level, mismatch=mismatch)
     rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed),
                   {"level": level, "seed": seed, "counts_kind": district.counts_kind,
                    **demand_fit(mismatch).to_dict()})

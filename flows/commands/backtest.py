@@ -74,7 +74,10 @@ def _run(args: argparse.Namespace) -> int:
         if args.off_grid:
             district = dataclasses.replace(district, data=dataclasses.replace(district.data, off_grid=args.off_grid))
         network = load_network(district.network_file)
-        counts = read_counts(district.history_dir, network, off_grid=args.off_grid or district.data.off_grid)
+        from pipeline.detectors import district_detectors
+        counting = district_detectors(district, network)
+        counts = read_counts(district.history_dir, network, off_grid=args.off_grid or district.data.off_grid,
+                             detectors=set(counting[0].detectors) if counting is not None else None)
         history_days = args.history_days or district.planning.history_days
     result = backtest(counts, district, network, days=args.days, history_days=history_days,
                       max_unusable_share=args.max_unusable_share)

@@ -18,6 +18,7 @@ from typing import cast
 
 import pandas as pd
 
+from pipeline.detectors import DetectorMap
 from pipeline.network import Network
 from pipeline.runfolder import sha256_file
 from pipeline.sumo import run_tool
@@ -155,3 +156,21 @@ def demand_fit(mismatch: Path) -> DemandFit:
                 worst = max(worst, geh)
         el.clear()
     return DemandFit(counted, short, extra, n, ok, worst, gap / divided if divided else None)
+
+
+def routes_from_counts(counts: pd.DataFrame, network: Network, counting: tuple[DetectorMap, pd.DataFrame] | None,
+                       day: dt.date, timezone: str, candidates: Path, out: Path, seed: int, value: str = "count",
+                       mismatch: Path | None = None) -> Path:
+    """Routes for one local day from counts of either kind (or a forecast quantile `value`): turn
+    counts from movement counts; edge counts and turning ratios from detector counts, with
+    `counting` the district's detector map and turn shares. Inputs are written beside `out`."""
+    from pipeline.sumo.edge_counts import write_edge_counts, write_turn_ratios
+    stem = out.name.split(".")[0]
+    if counting is None:
+        turns = write_turn_counts(counts, network, day, timezone, out.with_name(f"{stem}.turns.xml"), value=value)
+        return sample_routes(turns, candidates, out, seed, mismatch=mismatch)
+    dmap, shares = counting
+    edges = write_edge_counts(counts, dmap, day, timezone, out.with_name(f"{stem}.edges.xml"), value)
+    ratios = write_turn_ratios(counts, shares, dmap, out.with_name(f"{stem}.ratios.xml"), value)
+    return sample_routes(None, candidates, out, seed, optimize=False, mismatch=mismatch, edge_counts=edges,
+                         turn_ratios=ratios)

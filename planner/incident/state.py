@@ -15,11 +15,12 @@ import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 import libsumo
 
 from pipeline import runfolder as rf
+from pipeline.detectors import district_detectors
 from pipeline.district import District
 from pipeline.errors import UserError
 from pipeline.history import partition_dates, read_counts
 from pipeline.network import PHASES, Network
-from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+from pipeline.sumo.demand import candidate_routes, routes_from_counts
 from pipeline.sumo.simulation import Simulation
 from planner.incident.decision import MAX_HOLD_S
 from planner.incident.text import hhmm
@@ -65,7 +66,9 @@ def incident_demand(runs_root: Path, district: District, network: Network, at_s:
     if nightly is not None:
         return nightly, f"forecast routes of run {nightly.parents[1].name} ({nightly.parents[2].name})"
     day = partition_dates(district.history_dir)[-1]
-    counts = read_counts(district.history_dir, network, day, day)
+    counting = district_detectors(district, network)
+    counts = read_counts(district.history_dir, network, day, day,
+                         detectors=set(counting[0].detectors) if counting is not None else None)
     midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
     begin = (counts["interval_start"] - midnight).dt.total_seconds()
     lo, hi = at_s - WARMUP_S, at_s + CHECK_S + MAX_HOLD_S
@@ -79,9 +82,8 @@ def incident_demand(runs_root: Path, district: District, network: Network, at_s:
         return out.resolve(), label
     out.parent.mkdir(parents=True, exist_ok=True)
     cands = candidate_routes(network, cache)
-    turns = write_turn_counts(window, network, day, district.timezone, out.with_suffix(".turns.xml"))
     tmp = out.with_name(f".{out.name}.tmp.xml")
-    sample_routes(turns, cands, tmp, seed)
+    routes_from_counts(window, network, counting, day, district.timezone, cands, tmp, seed)
     tmp.replace(out)
     return out.resolve(), label
 

@@ -118,7 +118,7 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     movements = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
     assert len(movements.groupby(["approach", "movement"])) == len(network.movement_table)
     assert movements["p50"].sum() == pytest.approx(forecast["p50"].sum(), rel=1e-6)   # every lane feeds a movement
-    edges = ET.parse(run / "demand" / "edges-p50.xml").getroot()
+    edges = ET.parse(run / "demand" / "routes-p50-s1.edges.xml").getroot()
     peak = [iv for iv in edges.iter("interval") if iv.get("begin") == str(PEAK_HOUR * 3600)][0]
     approaches = set(network.intersections["intersection_1_1"].approach_edges.values())
     assert {e.get("id") for e in peak.iter("edge")} == approaches    # every approach's lanes are counted
