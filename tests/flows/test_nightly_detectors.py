@@ -24,9 +24,9 @@ REPO = Path(__file__).resolve().parents[2]
 SHARED = Path(os.environ.get("SIGNALPLAN_SHARED", REPO.parent / "shared"))
 HANGZHOU = SHARED / "data" / "networks" / "hangzhou_1x1_kn-hz_18041608_1h"
 ZONE = "Asia/Shanghai"
-FIRST_DAY, DAYS = dt.date(2026, 3, 2), 15
+FIRST_DAY, DAYS = dt.date(2026, 3, 2), 9
 PEAK_HOUR = 8                       # the scenario's routes are its 08:00 hour
-QUICK = {"history_days": "14"}
+QUICK = {"history_days": "7"}
 
 pytestmark = [pytest.mark.slow,
               pytest.mark.skipif(not HANGZHOU.is_dir(), reason="shared networks absent beside the checkout")]

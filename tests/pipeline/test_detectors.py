@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from pipeline.detectors import movement_volumes, read_detectors, turn_shares
+from pipeline.district import load_district
 from pipeline.errors import UserError
 from pipeline.history import read_counts, write_counts
 from pipeline.schema import NO_KEY
@@ -148,3 +149,16 @@ def _counts(detectors: list[str], value: int) -> pd.DataFrame:
     return pd.DataFrame([{"intersection_id": d, "approach": NO_KEY, "movement": NO_KEY,
                           "interval_start": t0 + pd.Timedelta(minutes=15 * k), "interval_s": 900,
                           "count": value, "quality": "ok"} for d in detectors for k in range(2)])
+
+
+def test_district_config_names_its_detector_files(district_copy):
+    cfg = district_copy / "district.toml"
+    text = cfg.read_text()
+    cfg.write_text(text.replace("[district]\n", '[district]\nturns = "turns.csv"\n', 1))
+    with pytest.raises(UserError, match="turns = \"turns.csv\": turning ratios divide detector counts"):
+        load_district(district_copy)
+    cfg.write_text(text.replace("[district]\n", '[district]\ndetectors = "detectors.csv"\n', 1))
+    with pytest.raises(UserError, match="detectors = \"detectors.csv\": file not found"):
+        load_district(district_copy)
+    (district_copy / "detectors.csv").write_text("detector_id,lane\n")
+    assert load_district(district_copy).counts_kind == "detector"
