@@ -58,10 +58,6 @@ class DetectorMap:
     full_edges: tuple[str, ...]      # edges counted in full: their count is an edge count
     notes: tuple[str, ...]
 
-    def series_keys(self) -> set[tuple[str, str, str]]:
-        """The Counts keys of the detectors' series: the detector id, no approach or movement."""
-        return {(d, NO_KEY, NO_KEY) for d in self.detectors}
-
     def on_edge(self, edge: str) -> list[Detector]:
         return [d for d in self.detectors.values() if d.edge == edge]
 
@@ -81,8 +77,7 @@ def read_detectors(path: Path | str, network: Network) -> DetectorMap:
     net = sumolib.net.readNet(str(network.path))
     detectors: dict[str, Detector] = {}
     counted_by: dict[str, Detector] = {}          # lane -> the detector counting it
-    for n, r in table.iterrows():
-        row = int(str(n))
+    for row, r in enumerate(table.to_dict("records")):
         det = _cell(r, "detector_id")
         if not det:
             continue
@@ -103,6 +98,8 @@ def read_detectors(path: Path | str, network: Network) -> DetectorMap:
                 raise UserError(f"{path}: row {row}: edge {edge_id!r} of detector {det!r} is not an edge of "
                                 f"{network.path.name}")
             lanes = [ln for ln in net.getEdge(edge_id).getLanes() if ln.allows("passenger")]
+            if not lanes:
+                raise UserError(f"{path}: row {row}: edge {edge_id!r} of detector {det!r} has no lane for cars")
         for ln in lanes:
             other = counted_by.get(ln.getID())
             if other is not None:
@@ -124,7 +121,7 @@ def _has_lane(net, lane_id: str) -> bool:
     return net.hasEdge(edge) and index.isdigit() and int(index) < len(net.getEdge(edge).getLanes())
 
 
-def _cell(r: pd.Series, name: str) -> str:
+def _cell(r: dict, name: str) -> str:
     return str(r.get(name, "") or "").strip()
 
 

@@ -35,8 +35,7 @@ def read_turns(path: Path | str, network: Network) -> TurnRatios:
     movements = {(r["intersection_id"], r["approach"], r["movement"]) for r in network.movement_table}
     ratios: TurnRatios = {}
     rows: dict[tuple[str, str, str], int] = {}
-    for n, r in table.iterrows():
-        row = int(str(n))
+    for row, r in enumerate(table.to_dict("records")):
         key = (str(r["intersection_id"]).strip(), str(r["approach"]).strip(), str(r["movement"]).strip())
         if key not in movements:
             raise UserError(f"{path}: row {row}: intersection {key[0]} has no movement {key[2]} on approach "
