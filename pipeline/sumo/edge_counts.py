@@ -26,11 +26,17 @@ def _local_begin(series: pd.DataFrame, day: dt.date, timezone: str) -> pd.Series
 def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
                       value: str = "count") -> Path:
     """Detector counts of one local day as edgeData intervals (seconds from midnight), one `edge`
-    per fully counted edge with the sum of its detectors."""
+    per fully counted edge with the sum of its detectors, where all of them have a count."""
     edge_of = {d.id: d.edge for d in dmap.detectors.values() if d.edge in dmap.full_edges}
     df = series.assign(begin=_local_begin(series, day, timezone), edge=series["intersection_id"].map(edge_of))
     df = df[(df["begin"] >= 0) & (df["begin"] < 86400) & df["edge"].notna()]
-    totals = df.groupby(["begin", "interval_s", "edge"], sort=True)[value].sum()
+    grouped = df.groupby(["begin", "interval_s", "edge"], sort=True)
+    totals = grouped[value].sum()
+    # an edge with a detector missing from the interval (no forecast, not even a fallback's) would be
+    # undercounted: it is left to the turning ratios and the other edges' counts
+    lanes_in = grouped["intersection_id"].nunique()
+    needed = lanes_in.index.get_level_values("edge").map(lambda e: len(dmap.on_edge(e)))
+    totals = totals[(lanes_in.to_numpy() == needed.to_numpy())]
     root = ET.Element("data")
     iv = None
     for (begin, interval_s, edge), n in totals.items():

@@ -162,3 +162,23 @@ def test_district_config_names_its_detector_files(district_copy):
         load_district(district_copy)
     (district_copy / "detectors.csv").write_text("detector_id,lane\n")
     assert load_district(district_copy).counts_kind == "detector"
+
+
+def test_an_edge_with_a_detector_missing_is_no_edge_count(tmp_path, sample_network, junction):
+    lanes = _lanes(junction)
+    dmap = read_detectors(_write(tmp_path, [{"detector_id": f"D{n}", "lane": ln} for n, ln in enumerate(lanes)]),
+                          sample_network)
+    gone = dmap.detectors["D0"].edge                  # D0 has no forecast, not even a fallback's
+    counts = _counts([d for d in dmap.detectors if d != "D0"], 5)
+    out = write_edge_counts(counts, dmap, dt.date(2026, 9, 1), ZONE, tmp_path / "e.xml")
+    edges = {e.get("id") for e in ET.parse(out).getroot().iter("edge")}
+    assert gone not in edges and edges == set(dmap.full_edges) - {gone}
+
+
+def test_init_refuses_a_survey_without_a_detector_map(tmp_path, capsys):
+    from flows.cli import main
+    (tmp_path / "turns.csv").write_text("intersection_id,approach,movement,ratio\n")
+    assert main(["district", "init", "--net", str(tmp_path / "n.net.xml"), "--out", str(tmp_path / "d"),
+                 "--turns", str(tmp_path / "turns.csv")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "turning ratios divide detector counts; give --detectors too" in err and len(err.splitlines()) == 1
