@@ -17,6 +17,7 @@ from prefect.cache_policies import NO_CACHE
 
 from flows.runners import simulation_slot
 from pipeline.district import load_district
+from pipeline.errors import UserError
 from pipeline.history import read_counts
 from pipeline.network import load_network
 from pipeline.plan import minutes
@@ -47,6 +48,9 @@ def region_task(district_dir: str, region: Region, day: dt.date, begin_s: int, e
 
 def regions_of(district_dir: str, max_signals: int = DEFAULT_MAX_SIGNALS) -> list[Region]:
     district = load_district(district_dir)
+    if district.counts_kind != "movement":   # a region's demand is its signals' turn counts
+        raise UserError(f"{district.root}: the regional simulation runs on movement counts; this district "
+                        "counts detectors ([district] detectors), so plan it with the nightly")
     return split_regions(load_network(district.network_file), max_signals)
 
 
