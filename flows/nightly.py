@@ -168,20 +168,22 @@ def forecast_task(district_dir: str | None, history: str, target: dt.date, run: 
     network = load_network(district.network_file)
     findings = json.loads((run / rf.FINDINGS).read_text())   # which series the checks excluded
     fc = forecast_with_fallbacks(pd.read_parquet(history), findings, target, district, network)
+    out = _write_forecast(fc, run / rf.FORECAST)
+    counting = district_detectors(district, network)
+    if counting is None:
+        return out, out
+    # the detectors' volumes as movements: the planner's periods and Webster design for movements
+    return out, _write_forecast(movement_volumes(fc, counting[1], ["p10", "p50", "p90"]), run / rf.MOVEMENT_FORECAST)
+
+
+def _write_forecast(fc: pd.DataFrame, out: Path) -> str:
+    """A forecast as the Forecast contract's parquet file, replaced atomically."""
     import pyarrow as pa
     import pyarrow.parquet as pq
-    paths = []
-    counting = district_detectors(district, network)
-    frames = [(fc, rf.FORECAST)]
-    if counting is not None:   # detectors' volumes as movements: the planner's periods and Webster need them
-        frames.append((movement_volumes(fc, counting[1], ["p10", "p50", "p90"]), rf.MOVEMENT_FORECAST))
-    for frame, name in frames:
-        out = run / name
-        pq.write_table(pa.Table.from_pandas(frame[FORECAST.names], schema=FORECAST, preserve_index=False),
-                       out.with_suffix(".tmp"))
-        out.with_suffix(".tmp").replace(out)
-        paths.append(str(out))
-    return paths[0], paths[-1]
+    pq.write_table(pa.Table.from_pandas(fc[FORECAST.names], schema=FORECAST, preserve_index=False),
+                   out.with_suffix(".tmp"))
+    out.with_suffix(".tmp").replace(out)
+    return str(out)
 
 
 @task(name="demand", cache_policy=STAGE_CACHE, **RETRY)
