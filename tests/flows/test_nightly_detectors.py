@@ -1,6 +1,7 @@
 """A detector district end to end: a public SUMO network, detector counts its own routes produce at
-induction loops, `signalplan district init --detectors`, then the nightly's stages: the forecast
-of the detectors' series, and demand sampled from it as edge counts and turning ratios."""
+induction loops and a turning survey of two of its approaches, `signalplan district init
+--detectors --turns`, then the nightly's stages: the forecast of the detectors' series, and
+demand sampled from it as edge counts and turning ratios (surveyed, else by the lanes' split)."""
 
 from __future__ import annotations
 
@@ -61,6 +62,22 @@ def detector_export(hourly: dict[str, int], ids: dict[str, str]) -> pd.DataFrame
     return pd.concat(rows, ignore_index=True)
 
 
+def survey(routes: Path, network, approaches: tuple[str, ...]) -> pd.DataFrame:
+    """A turning survey of some approaches: the share of each approach's vehicles per movement in the
+    scenario's routes (the other approaches are left to their lanes' split)."""
+    movement = {(r["from_edge"], r["to_edge"]): (r["intersection_id"], r["approach"], r["movement"])
+                for r in network.movement_table}
+    made = []
+    for vehicle in ET.parse(routes).getroot().iter("vehicle"):
+        edges = vehicle.find("route").get("edges").split()
+        if tuple(edges[:2]) in movement:
+            made.append(movement[tuple(edges[:2])])
+    turns = pd.DataFrame(made, columns=["intersection_id", "approach", "movement"])
+    turns = turns[turns["approach"].isin(approaches)]
+    per = turns.value_counts().rename("n").reset_index()
+    return per.assign(ratio=per["n"] / per.groupby("approach")["n"].transform("sum")).drop(columns="n")
+
+
 def peak_movement_geh(run: Path, network, target: dt.date) -> dict[str, float]:
     """GEH of each movement's peak-hour vehicles in the sampled routes against the movement forecast."""
     movement = {(r["from_edge"], r["to_edge"]): f"{r['approach']}{r['movement']}" for r in network.movement_table}
@@ -89,18 +106,20 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     assert sum(hourly.values()) > 600                  # the scenario's ~740 vehicles, those that reached a loop
     pd.DataFrame({"detector_id": list(ids.values()), "lane": list(ids)}).to_csv(tmp_path / "det.csv", index=False)
     detector_export(hourly, ids).to_csv(tmp_path / "counts.csv", index=False)
+    surveyed = survey(routes, network, ("N", "S"))
+    surveyed.to_csv(tmp_path / "turns.csv", index=False)
 
     out = tmp_path / "hz"
     assert main(["district", "init", "--net", str(net), "--out", str(out), "--counts", str(tmp_path / "counts.csv"),
                  "--key", "det", "--time", "time", "--value", "veh", "--detectors", str(tmp_path / "det.csv"),
-                 "--timezone", ZONE, "--country", "CN"]) == 0
+                 "--turns", str(tmp_path / "turns.csv"), "--timezone", ZONE, "--country", "CN"]) == 0
     printed = capsys.readouterr().out
     cfg = out / "district.toml"
     text = cfg.read_text()
     for key, value in QUICK.items():   # a short window: the demand path, not the forecast's accuracy
         text = re.sub(rf"^{key} = .*$", f"{key} = {value}", text, count=1, flags=re.M)
     cfg.write_text(text)
-    assert 'detectors = "detectors.csv"' in text
+    assert 'detectors = "detectors.csv"' in text and 'turns = "turns.csv"' in text
     # all it lacks is the 30 days of the default window; every movement is fed by a detector
     assert "a nightly needs 30" in printed and "have no counts" not in printed, printed
 
@@ -122,6 +141,13 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     peak = [iv for iv in edges.iter("interval") if iv.get("begin") == str(PEAK_HOUR * 3600)][0]
     approaches = set(network.intersections["intersection_1_1"].approach_edges.values())
     assert {e.get("id") for e in peak.iter("edge")} == approaches    # every approach's lanes are counted
+    ratios = {(r.get("from"), r.get("to")): float(r.get("probability"))
+              for r in ET.parse(run / "demand" / "routes-p50-s1.ratios.xml").getroot().iter("edgeRelation")}
+    inter = network.intersections["intersection_1_1"]
+    for r in surveyed.itertuples():       # the survey's approaches turn as surveyed, the others by lanes
+        key = (inter.approach_edges[r.approach], inter.exit_edges[(r.approach, r.movement)])
+        assert ratios[key] == pytest.approx(r.ratio, abs=1e-4)
+    assert len(ratios) == len(network.movement_table)
     fit = rf.read_json(run / rf.DEMAND_FIT.format(level="p50", seed=1))
     assert fit["counts_kind"] == "detector" and fit["counts"] > 0
     assert fit["geh_ok_share"] > 0.9 and fit["ratio_mismatch"] < 0.12, fit
