@@ -182,3 +182,17 @@ def test_init_refuses_a_survey_without_a_detector_map(tmp_path, capsys):
                  "--turns", str(tmp_path / "turns.csv")]) == 2
     err = capsys.readouterr().err.strip()
     assert "turning ratios divide detector counts; give --detectors too" in err and len(err.splitlines()) == 1
+
+
+def test_a_detector_district_lists_the_movements_no_detector_feeds(tmp_path, sample_network, junction):
+    from pipeline.scaffold import check_district, init_district
+    lanes = _lanes(junction)
+    det = _write(tmp_path, [{"detector_id": f"D{n}", "lane": ln} for n, ln in enumerate(lanes)])
+    t0 = pd.Timestamp("2026-09-01", tz="UTC")
+    counts = pd.DataFrame([{"intersection_id": f"D{n}", "approach": NO_KEY, "movement": NO_KEY,
+                            "interval_start": t0 + pd.Timedelta(minutes=15 * k), "interval_s": 900, "count": 3,
+                            "quality": "ok"} for n in range(len(lanes)) for k in range(96)])
+    init_district(sample_network.path, tmp_path / "d", counts=counts, detectors=det)
+    missing = check_district(tmp_path / "d")
+    others = len(sample_network.movement_table) - len({(lk.approach, lk.movement) for lk in junction.links})
+    assert any(f"{others} of {len(sample_network.movement_table)} movements have no counts" in m for m in missing)
