@@ -5,6 +5,9 @@ Detector counts (or their forecast) summed per edge become SUMO edgeData interva
 shares (a survey's ratios, else the lanes' split) weighted by the day's volumes become one
 `edgeRelation probability` interval for the whole day (`--turn-ratio-files`): routeSampler
 applies a ratio interval to every count interval, so ratios cannot vary by the quarter hour.
+Candidate routes that turn back at a dead end of the network are left out of edge-count
+sampling: there one vehicle meets the counts of two approaches (on the Hangzhou 1x1 network 130
+of 1,169 vehicles of 07:00-09:00 did, loading it 9 % below the same day's movement-count demand).
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pandas as pd
+import sumolib
 
 from pipeline.detectors import DetectorMap
 
@@ -64,4 +68,27 @@ def write_turn_ratios(series: pd.DataFrame, shares: pd.DataFrame, dmap: Detector
                                                       "probability": f"{v / total:.4f}"})
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out
+
+
+def without_dead_end_turnarounds(candidates: Path, net_file: Path) -> Path:
+    """The candidate routes less those that turn back at a dead end (a node whose only neighbour is
+    the one they came from); written once beside the candidates."""
+    out = candidates.with_name(candidates.name.replace(".rou.xml", ".no-turnarounds.rou.xml"))
+    if out.is_file():
+        return out
+    net = sumolib.net.readNet(str(net_file))
+    dead_ends = {n.getID() for n in net.getNodes()
+                 if len({e.getFromNode().getID() for e in n.getIncoming()}
+                        | {e.getToNode().getID() for e in n.getOutgoing()}) == 1}
+    root = ET.Element("routes")
+    for route in ET.parse(candidates).getroot().iter("route"):
+        edges = [net.getEdge(e) for e in route.get("edges", "").split() if net.hasEdge(e)]
+        if not any(a.getToNode().getID() in dead_ends and b.getToNode() == a.getFromNode()
+                   for a, b in zip(edges, edges[1:])):
+            ET.SubElement(root, "route", id=route.get("id", ""), edges=route.get("edges", ""))
+    ET.indent(root)
+    tmp = out.with_suffix(".tmp")
+    tmp.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    tmp.replace(out)        # concurrent demand tasks never read half a file
     return out

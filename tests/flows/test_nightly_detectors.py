@@ -151,6 +151,9 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     fit = rf.read_json(run / rf.DEMAND_FIT.format(level="p50", seed=1))
     assert fit["counts_kind"] == "detector" and fit["counts"] > 0
     assert fit["geh_ok_share"] > 0.9 and fit["ratio_mismatch"] < 0.12, fit
+    sampled = sum(int(f.get("number", 1)) for f in
+                  ET.parse(run / "demand" / "routes-p50-s1.rou.xml").getroot().iter("flow"))
+    assert sampled == fit["counted"]          # one signal: no vehicle meets two counts by turning back
     geh = peak_movement_geh(run, network, target)     # the turns SUMO will drive, against the movement forecast
     assert max(geh.values()) < 5, geh
     from planner.periods import periods_from_forecast
