@@ -1,7 +1,8 @@
-"""Demand for SUMO from movement counts, with SUMO's own tools.
+"""Demand for SUMO from counts, with SUMO's own tools.
 
-Counts (or a forecast quantile) become turn counts, `<edgeRelation from to count>` per interval,
-and `routeSampler.py` picks routes from a candidate set so that every interval's counts are met.
+Movement counts (or a forecast quantile) become turn counts, `<edgeRelation from to count>` per
+interval; detector counts become edge counts and turning ratios (`pipeline.sumo.edge_counts`);
+`routeSampler.py` picks routes from a candidate set so that every interval's counts are met.
 Candidates come from `randomTrips.py --fringe-factor max --validate`: trips that enter and leave
 at the district's edge, routed by duarouter.
 """
@@ -17,6 +18,7 @@ from typing import cast
 
 import pandas as pd
 
+from pipeline.detectors import DetectorMap
 from pipeline.network import Network
 from pipeline.runfolder import sha256_file
 from pipeline.sumo import run_tool
@@ -86,13 +88,16 @@ def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, time
     return out
 
 
-def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, optimize: bool = True,
-                  mismatch: Path | None = None) -> Path:
-    """Routes with departure times whose turn counts match `turn_counts` (routeSampler.py); with
-    `mismatch`, routeSampler also writes what it could not match, per interval and turn.
+def sample_routes(turn_counts: Path | None, candidates: Path, out: Path, seed: int, optimize: bool = True,
+                  mismatch: Path | None = None, edge_counts: Path | None = None,
+                  turn_ratios: Path | None = None) -> Path:
+    """Routes with departure times whose counts match `turn_counts` and/or `edge_counts` (with
+    `turn_ratios` dividing each edge's vehicles between its turns), by routeSampler.py; with
+    `mismatch`, routeSampler also writes what it could not match, per interval and count.
 
-    `optimize` runs routeSampler's linear program after sampling: forecast movements are
-    forecast one by one, so their counts are not flow-consistent between neighbouring signals,
+    `optimize` runs routeSampler's linear program after sampling (never with `turn_ratios`: the
+    program drops the edge counts then: 677 of 692 counted vehicles unserved on a test network):
+    forecast movements are forecast one by one, so their counts are not flow-consistent between neighbouring signals,
     and sampling alone (which never overshoots a count) left 5.3 % of the sample district's
     forecast movements unserved; the program halves that for about 8 % more time.
 
@@ -103,11 +108,17 @@ def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, opt
     out = Path(out)
     with tempfile.TemporaryDirectory(dir=out.parent, prefix=".sampling-") as tmp_dir:
         tmp = Path(tmp_dir)
+        pieces = {flag: _split_intervals(Path(path), tmp, name) for flag, path, name in
+                  (("-t", turn_counts, "turns"), ("-d", edge_counts, "edges")) if path is not None}
         routes, deficits = [], []
-        for k, chunk in enumerate(_split_intervals(Path(turn_counts), tmp)):
-            args = ["-r", str(candidates), "-t", str(chunk), "-o", str(tmp / f"routes-{k}.rou.xml"),
-                    "--seed", str(seed), "--write-flows", "number",
-                    "--attributes", 'departLane="best" departSpeed="max"']
+        for k in sorted({key for by_key in pieces.values() for key in by_key}):
+            args = ["-r", str(candidates), "-o", str(tmp / f"routes-{k}.rou.xml"), "--seed", str(seed),
+                    "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
+            for flag, by_key in pieces.items():
+                if k in by_key:
+                    args += [flag, str(by_key[k])]
+            if turn_ratios is not None:   # one set of ratios for the whole day: every piece reads it
+                args += ["-T", str(turn_ratios)]
             if optimize:
                 args += ["--optimize", "full"]
             if mismatch is not None:
@@ -122,20 +133,19 @@ def sample_routes(turn_counts: Path, candidates: Path, out: Path, seed: int, opt
 
 
 
-def _split_intervals(turn_counts: Path, work: Path) -> list[Path]:
-    """The count file's intervals in files of CHUNK_S each (by interval begin), in time order."""
-    root = ET.parse(turn_counts).getroot()
+def _split_intervals(counts: Path, work: Path, name: str) -> dict[int, Path]:
+    """The count file's intervals in files of CHUNK_S each (by interval begin), keyed by piece."""
+    root = ET.parse(counts).getroot()
     chunks: dict[int, ET.Element] = {}
     for iv in root.findall("interval"):
         key = int(float(iv.get("begin", 0)) // CHUNK_S)
         chunks.setdefault(key, ET.Element(root.tag)).append(iv)
     if not chunks:   # nothing counted: routeSampler still writes an empty route file
         chunks[0] = root
-    paths = []
+    paths = {}
     for key in sorted(chunks):
-        path = work / f"turns-{key}.xml"
-        ET.ElementTree(chunks[key]).write(path, encoding="unicode")
-        paths.append(path)
+        paths[key] = work / f"{name}-{key}.xml"
+        ET.ElementTree(chunks[key]).write(paths[key], encoding="unicode")
     return paths
 
 
@@ -156,14 +166,16 @@ def _join(parts: list[Path], out: Path) -> None:
 
 @dataclass(frozen=True)
 class DemandFit:
-    """How closely sampled routes reproduce the turn counts they were sampled for."""
+    """How closely sampled routes reproduce the counts they were sampled for (turn or edge counts)."""
 
-    counted: int               # turning movements in the counts (a vehicle is counted at each signal)
-    short: int                 # counted movements no sampled vehicle makes (routeSampler's positive deficit)
-    extra: int                 # sampled movements beyond the counts (its negative deficit)
-    counts: int                # turn counts (one turn, one interval) with a positive count
+    counted: int               # vehicles in the counts (a vehicle is counted at each signal or edge)
+    short: int                 # counted vehicles no sampled route carries (routeSampler's positive deficit)
+    extra: int                 # sampled vehicles beyond the counts (its negative deficit)
+    counts: int                # counts (one turn or edge, one interval) with a positive count
     geh_ok: int                # of them, within GEH_OK on hourly flows
     geh_max: float
+    # |sampled - given| turning ratio, weighted by the vehicles each ratio divides; None without ratios
+    ratio_mismatch: float | None = None
 
     @property
     def geh_ok_share(self) -> float:
@@ -174,12 +186,17 @@ class DemandFit:
 
 
 def demand_fit(mismatch: Path) -> DemandFit:
-    """Summarise routeSampler's mismatch output: every `edgeRelation` with its measured count,
-    remaining deficit and GEH."""
+    """Summarise routeSampler's mismatch output: every `edgeRelation` or `edge` with its measured
+    count, remaining deficit and GEH (turning ratios have no count and are left out)."""
     counted = short = extra = n = ok = 0
     worst = 0.0
+    gap = divided = 0.0    # a night interval's two vehicles cannot meet a 0.1 ratio: weight by vehicles
     for _, el in ET.iterparse(mismatch):
-        if el.tag == "edgeRelation" and el.get("measuredCount") is not None:
+        if el.tag == "edgeRelation" and el.get("measuredProbability") is not None:
+            vehicles = float(el.get("totalAssignedFromCount", 0))
+            gap += vehicles * abs(float(el.get("deficit", 0.0)))
+            divided += vehicles
+        if el.tag in ("edgeRelation", "edge") and el.get("measuredCount") is not None:
             measured, deficit = int(float(cast(str, el.get("measuredCount")))), int(float(el.get("deficit", 0)))
             geh = float(el.get("GEH", 0.0))
             counted += measured
@@ -189,4 +206,22 @@ def demand_fit(mismatch: Path) -> DemandFit:
                 ok += geh < GEH_OK
                 worst = max(worst, geh)
         el.clear()
-    return DemandFit(counted, short, extra, n, ok, worst)
+    return DemandFit(counted, short, extra, n, ok, worst, gap / divided if divided else None)
+
+
+def routes_from_counts(counts: pd.DataFrame, network: Network, counting: tuple[DetectorMap, pd.DataFrame] | None,
+                       day: dt.date, timezone: str, candidates: Path, out: Path, seed: int, value: str = "count",
+                       mismatch: Path | None = None) -> Path:
+    """Routes for one local day from counts of either kind (or a forecast quantile `value`): turn
+    counts from movement counts; edge counts and turning ratios from detector counts, with
+    `counting` the district's detector map and turn shares. Inputs are written beside `out`."""
+    from pipeline.sumo.edge_counts import without_dead_end_turnarounds, write_edge_counts, write_turn_ratios
+    stem = out.name.split(".")[0]
+    if counting is None:
+        turns = write_turn_counts(counts, network, day, timezone, out.with_name(f"{stem}.turns.xml"), value=value)
+        return sample_routes(turns, candidates, out, seed, mismatch=mismatch)
+    dmap, shares = counting
+    edges = write_edge_counts(counts, dmap, day, timezone, out.with_name(f"{stem}.edges.xml"), value)
+    ratios = write_turn_ratios(counts, shares, dmap, out.with_name(f"{stem}.ratios.xml"), value)
+    return sample_routes(None, without_dead_end_turnarounds(candidates, network.path), out, seed, optimize=False,
+                         mismatch=mismatch, edge_counts=edges, turn_ratios=ratios)
