@@ -66,6 +66,12 @@ class DayContext:
         np.add.at(out, self.group, np.nan_to_num(plane))
         return out
 
+    def district_sum(self, plane: np.ndarray, like: np.ndarray | None = None) -> np.ndarray:
+        """Sum of a [S, T] plane over every series, on the cells where `like` (default: the plane
+        itself) is known too: two district totals compared this way cover the same detectors."""
+        known = ~np.isnan(plane) if like is None else ~np.isnan(plane) & ~np.isnan(like)
+        return np.where(known, plane, 0.0).sum(axis=0)
+
     def upstream_of(self, plane: np.ndarray) -> np.ndarray:
         """Each series gets its upstream intersection's total of a [S, T] plane (NaN if none)."""
         g = self.group_sum(plane)
@@ -169,6 +175,87 @@ def _midweek_median(c: DayContext) -> np.ndarray:
     return _smooth(_median_over(c, mask), _quarter_hour(c))
 
 
+def _usual_of(c: DayContext, back: int) -> np.ndarray:
+    """The usual slot of the day `back` days before the target: the mean of the other past days
+    of its weekday (holidays left out), so a day is never its own usual."""
+    day = c.past_days[-back]
+    mask = c.weekday_mask(day.weekday())
+    mask[-back] = False
+    return c.mean_over(mask)
+
+
+def _district_day_vs_usual(c: DayContext, back: int) -> np.ndarray:
+    """The whole district's total on the day `back` days before the target over its usual total
+    on the cells both know: the district's busy-or-slow factor. One count per day, pooled over
+    every series, so one detector's noise barely moves it; NaN when that day is a holiday."""
+    if c.past.shape[1] <= back or c.past_days[-back] in c.calendar.holidays:
+        return np.array([np.nan])
+    last, usual = c.past[:, -back], _usual_of(c, back)
+    return _ratio(np.array([c.district_sum(last, usual).sum()]), np.array([c.district_sum(usual, last).sum()]))
+
+
+def _district_lag_1d_vs_usual(c: DayContext) -> np.ndarray:
+    """The district's slot yesterday over its usual slot (15 minutes either side): a spell that
+    sits in one part of the day (a closure, a school run) across every series."""
+    if c.past.shape[1] < 2:
+        return np.full(c.past.shape[2], np.nan)
+    last, usual = c.past[:, -1], _usual_of(c, 1)
+    k = max(_quarter_hour(c), 1)
+    a, b = c.district_sum(last, usual)[None], c.district_sum(usual, last)[None]
+    return _ratio(_smooth(a, k), _smooth(b, k))[0]
+
+
+def _group_lag_1d_vs_usual(c: DayContext) -> np.ndarray:
+    """The series' intersection (every movement of it) yesterday over its usual, per slot: the
+    neighbours' yesterday, scale-free so one tree reads every intersection."""
+    if c.past.shape[1] < 2:
+        return np.full((c.past.shape[0], c.past.shape[2]), np.nan)
+    last, usual = c.past[:, -1], _usual_of(c, 1)
+    known = ~np.isnan(last) & ~np.isnan(usual)
+    k = max(_quarter_hour(c), 1)
+    a, b = c.group_sum(np.where(known, last, np.nan)), c.group_sum(np.where(known, usual, np.nan))
+    return _ratio(_smooth(a, k), _smooth(b, k))[c.group]
+
+
+def _last_k_weekdays(c: DayContext, k: int) -> np.ndarray:
+    """Mean of the slot over the last k past days of the target's type and weekday."""
+    mask = c.daytype_mask(same_weekday=True)
+    keep = np.flatnonzero(mask)[-k:]
+    last = np.zeros_like(mask)
+    last[keep] = True
+    return c.mean_over(last)
+
+
+def _district_profile(c: DayContext, same_weekday: bool = True) -> np.ndarray:
+    """Each series' own mean level times the district's pooled shape of the target's day type
+    (and weekday): every detector's days estimate one time-of-day curve, far less noisy than any
+    one series' few days where the series share a pattern (detectors of one road), a poor level
+    where they do not. The level is the series' own: its mean over the same days."""
+    own = c.mean_over(c.daytype_mask(same_weekday=same_weekday))
+    pooled = c.mean_over(c.daytype_mask())                            # every day of the type: the share
+    scale = np.nanmean(pooled, axis=1)                                # [S]
+    full = ~np.isnan(own).any(axis=1) & ~np.isnan(pooled).any(axis=1) & (scale > 0)
+    if not full.any():
+        return np.full(own.shape, np.nan)
+    shape = own[full].sum(axis=0) / scale[full].sum()                 # volume-weighted mean shape
+    return _smooth(scale[:, None] * shape[None], _quarter_hour(c))
+
+
+def _recent_vs_profile(c: DayContext, days: int = 7) -> np.ndarray:
+    """The series' total over its last `days` past days against what their weekdays' usual
+    slots expected, on the cells both know: a level that has drifted (roadworks, a season)."""
+    S = c.past.shape[0]
+    got, expected = np.zeros(S), np.zeros(S)
+    for back in range(1, min(days, c.past.shape[1] - 1) + 1):
+        if c.past_days[-back] in c.calendar.holidays:
+            continue
+        last, usual = c.past[:, -back], _usual_of(c, back)
+        known = ~np.isnan(last) & ~np.isnan(usual)
+        got += np.where(known, last, 0).sum(axis=1)
+        expected += np.where(known, usual, 0).sum(axis=1)
+    return _ratio(got, expected)
+
+
 def _recent(c: DayContext, days: int) -> np.ndarray:
     """Past days within the last `days` days."""
     return np.arange(c.past.shape[1]) >= c.past.shape[1] - days
@@ -218,6 +305,26 @@ TRANSFORMS: tuple[Transform, ...] = (
               "last week's slot against the profile the level is built from"),
     Transform("daytype_vs_profile", lambda c: _ratio(c.mean_over(c.daytype_mask()), _profile(c)),
               "the whole day type's slot mean against the same-weekday profile"),
+    Transform("weekday_last3", lambda c: _last_k_weekdays(c, 3),
+              "mean of the slot over the last three past days of the target's type and weekday"),
+    Transform("district_profile", _district_profile,
+              "the series' mean level times the district's pooled same-weekday shape"),
+    Transform("district_daytype_profile", lambda c: _district_profile(c, same_weekday=False),
+              "the series' mean level times the district's pooled shape of the whole day type"),
+    Transform("district_mix", lambda c: (_district_profile(c) + _district_profile(c, same_weekday=False)) / 2,
+              "mean of the district-shaped weekday and day-type levels: more days behind one curve"),
+    Transform("district_vs_profile", lambda c: _ratio(_district_profile(c), _profile(c)),
+              "the district-shaped level against the series' own profile: where its shape differs"),
+    Transform("recent_vs_profile", _recent_vs_profile,
+              "the series' last 7 days against their weekdays' usual: a drifted level", "series"),
+    Transform("district_yesterday_vs_usual", lambda c: _district_day_vs_usual(c, 1),
+              "the whole district's day before against its usual total", "day"),
+    Transform("district_lastweek_vs_usual", lambda c: _district_day_vs_usual(c, 7),
+              "the whole district's same weekday last week against its usual total", "day"),
+    Transform("district_lag_1d_vs_usual", _district_lag_1d_vs_usual,
+              "the district's slot the day before against its usual slot", "slot"),
+    Transform("group_lag_1d_vs_usual", _group_lag_1d_vs_usual,
+              "the series' intersection's slot the day before against its usual: the neighbours' yesterday"),
     Transform("slot", lambda c: np.arange(c.past.shape[2], dtype=float), "time of day (slot index)", "slot"),
     Transform("weekday", lambda c: np.array([c.target.weekday()], dtype=float), "day of week of the target", "day"),
     Transform("day_type", lambda c: np.array([float(c.calendar.day_type(c.target))]),

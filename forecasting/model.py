@@ -95,8 +95,10 @@ class History:
 LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d",
                   "lag_1d")
 LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype_smooth",
-                    "daytype_midweek_median", "median_mix")
+                    "daytype_midweek_median", "median_mix", "district_profile",
+                    "district_daytype_profile", "district_mix")
 PERSISTENCE = (0.0, 0.2, 0.4, 0.6)   # candidate exponents of yesterday's busy-or-slow factor
+FACTORS = ("yesterday_vs_usual", "district_yesterday_vs_usual")
 ANOMALY_CLIP = (0.75, 1.35)          # a day far off its usual (an outage, a storm) moves the level no further
 
 
@@ -107,6 +109,7 @@ class Level:
 
     base: str = LEVEL_FEATURES[0]
     persistence: float = 0.0
+    factor: str = "yesterday_vs_usual"   # the series' own factor, or the district's (less noisy)
 
 
 def level(x: pd.DataFrame, how: Level = Level()) -> np.ndarray:
@@ -122,7 +125,7 @@ def level(x: pd.DataFrame, how: Level = Level()) -> np.ndarray:
     for name in (how.base, *LEVEL_FEATURES):
         base = np.where(np.isnan(base), x[name].to_numpy(dtype=float), base)
     if how.persistence:
-        factor = np.clip(np.nan_to_num(x["yesterday_vs_usual"].to_numpy(dtype=float), nan=1.0), *ANOMALY_CLIP)
+        factor = np.clip(np.nan_to_num(x[how.factor].to_numpy(dtype=float), nan=1.0), *ANOMALY_CLIP)
         base = base * factor ** how.persistence
     return np.nan_to_num(base) + 1.0
 
@@ -133,7 +136,8 @@ def pick_level(x: pd.DataFrame, y: np.ndarray) -> Level:
     pooling more days; whether yesterday's deviation lasts) depends on the data, and every
     training row is built from the days before it only."""
     errors = {how: np.abs(level(x, how) - 1.0 - y).sum()
-              for how in (Level(b, p) for b in LEVEL_CANDIDATES for p in PERSISTENCE)}
+              for how in (Level(b, p, f) for b in LEVEL_CANDIDATES for p in PERSISTENCE for f in FACTORS
+                          if p or f == FACTORS[0])}
     return min(errors, key=lambda k: errors[k])
 
 
@@ -227,5 +231,6 @@ def forecast_day(history: pd.DataFrame, target_date: dt.date, district=None, net
     q = model.predict(hist.features(len(hist.cube.days)))
     S, T = len(hist.cube.keys), hist.cube.slots
     out = forecast_frame(hist, {k: v.reshape(S, T) for k, v in q.items()})
-    out.attrs.update(train_s=model.train_s, train_cpu_s=model.train_cpu_s, train_rows=model.n_rows)
+    out.attrs.update(train_s=model.train_s, train_cpu_s=model.train_cpu_s, train_rows=model.n_rows,
+                     level=model.base, blend=model.blend)
     return out

@@ -1,0 +1,93 @@
+"""Spatial and recent-level transforms: what they read, and that none reads the target day."""
+
+from __future__ import annotations
+
+import datetime as dt
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from forecasting.cube import PlainLocale
+from forecasting.model import History
+from forecasting.synthetic_counts import local_days, movement_keys, synthetic_counts
+
+LOC = PlainLocale("UTC", "")
+FIRST = dt.date(2024, 3, 4)          # a Monday
+TARGET_POS = 28                       # a Monday, four weeks in
+SPATIAL = ["district_yesterday_vs_usual", "district_lastweek_vs_usual", "district_lag_1d_vs_usual",
+           "group_lag_1d_vs_usual", "district_profile", "district_vs_profile", "recent_vs_profile",
+           "weekday_last3"]
+
+
+@pytest.fixture(scope="module")
+def counts() -> pd.DataFrame:
+    return synthetic_counts(movement_keys(2), FIRST, 30, LOC.timezone, seed=8)
+
+
+def _features(counts: pd.DataFrame, pos: int = TARGET_POS) -> pd.DataFrame:
+    return History.build(counts, FIRST + dt.timedelta(days=29), LOC).features(pos)
+
+
+def _scaled(counts: pd.DataFrame, day: dt.date, factor: float, where: np.ndarray | None = None) -> pd.DataFrame:
+    out = counts.copy()
+    on = (local_days(out, LOC.timezone) == day).to_numpy()
+    if where is not None:
+        on = on & where
+    out.loc[on, "count"] = np.round(out.loc[on, "count"] * factor).astype(np.int32)
+    return out
+
+
+def test_spatial_features_never_read_the_target_day_or_after(counts):
+    target = FIRST + dt.timedelta(days=TARGET_POS)
+    before = _features(counts)[SPATIAL]
+    louder = _scaled(_scaled(counts, target, 3.0), target + dt.timedelta(days=1), 3.0)
+    pd.testing.assert_frame_equal(before, _features(louder)[SPATIAL])
+    # the same change on the day before does move them: the check above is not vacuous
+    moved = _features(_scaled(counts, target - dt.timedelta(days=1), 3.0))
+    for name in ("district_yesterday_vs_usual", "district_lag_1d_vs_usual", "group_lag_1d_vs_usual",
+                 "recent_vs_profile"):
+        assert not np.allclose(before[name], moved[name], equal_nan=True), name
+
+
+def test_district_ratio_is_the_district_busy_or_slow_factor(counts):
+    target = FIRST + dt.timedelta(days=TARGET_POS)
+    base = _features(counts)["district_yesterday_vs_usual"].iloc[0]
+    busy = _features(_scaled(counts, target - dt.timedelta(days=1), 1.3))["district_yesterday_vs_usual"]
+    assert busy.nunique() == 1                                        # one value for the whole day
+    assert busy.iloc[0] == pytest.approx(1.3 * base, rel=0.01)
+    # one intersection busy moves the district's factor less than its own intersection's
+    first = (counts["intersection_id"] == "I0").to_numpy()
+    x = _features(_scaled(counts, target - dt.timedelta(days=1), 1.3, first))
+    i0 = (x["intersection_id"] == "I0").to_numpy()
+    assert 1.05 * base < x["district_yesterday_vs_usual"].iloc[0] < 1.25 * base
+    assert np.nanmedian(x.loc[i0, "group_lag_1d_vs_usual"]) > np.nanmedian(x.loc[~i0, "group_lag_1d_vs_usual"]) + 0.2
+
+
+def test_last_week_ratio_reads_the_same_weekday_a_week_back(counts):
+    target = FIRST + dt.timedelta(days=TARGET_POS)
+    base = _features(counts)["district_lastweek_vs_usual"].iloc[0]
+    assert _features(_scaled(counts, target - dt.timedelta(days=1), 1.5))["district_lastweek_vs_usual"].iloc[0] \
+        == pytest.approx(base)
+    assert _features(_scaled(counts, target - dt.timedelta(days=7), 1.5))["district_lastweek_vs_usual"].iloc[0] \
+        == pytest.approx(1.5 * base, rel=0.02)
+
+
+def test_district_profile_is_the_own_level_on_the_pooled_shape():
+    """Series of one shape and different volumes: the pooled profile keeps each one's volume."""
+    keys = movement_keys(1).head(4)
+    c = synthetic_counts(keys, FIRST, 30, LOC.timezone, seed=1)
+    x = _features(c)
+    s = x.groupby("movement", observed=True)
+    own, pooled = s["daytype_weekday_mean"].sum(), s["district_profile"].sum()
+    assert np.allclose(pooled / own, 1.0, atol=0.03)
+    assert np.isfinite(x["district_profile"]).all()
+
+
+def test_last_three_weekdays_forget_the_fourth(counts):
+    target = FIRST + dt.timedelta(days=TARGET_POS)
+    base = _features(counts)["weekday_last3"]
+    old = _scaled(counts, target - dt.timedelta(days=28), 5.0)        # the fourth Monday back
+    pd.testing.assert_series_equal(base, _features(old)["weekday_last3"])
+    recent = _scaled(counts, target - dt.timedelta(days=7), 5.0)
+    assert (_features(recent)["weekday_last3"] > base).mean() > 0.5
