@@ -13,7 +13,9 @@ months, 5-minute flow summed to 15 minutes): detector k counts each real vehicle
 probability (binomial thinning, so every detector is a real sub-stream with its own noise),
 and five carry the faults real estates have: one with two days of data in the month, one
 missing its last 10 days, one stuck for 6 hours on 3 days, one dead for a day, one missing 3
-days. Nothing was tuned on it: the model and the checks run with the settings they ship with.
+days. `pems_detectors_val` is the same district cut before the test month (its last 10 days,
+February 2016): the model's spatial features and level candidates were chosen on it, on the
+sample district and on I-94 before the reported year, never on `pems_detectors`' March days.
 """
 
 from __future__ import annotations
@@ -65,6 +67,17 @@ def pems():
     return (read_table(path, [], "5 Minutes", "Lane 1 Flow (Veh/5 Minutes)"), PlainLocale("UTC", "US"), None), None
 
 
+def pems_detectors_val():
+    """The twelve detectors up to the end of February: origins inside the training months."""
+    import pandas as pd
+    loaded, why = pems_detectors()
+    if loaded is None:
+        return None, why
+    c, locale, network = loaded
+    return (c[c["interval_start"] < pd.Timestamp("2016-03-01", tz="UTC")].reset_index(drop=True), locale,
+            network), None
+
+
 def pems_detectors():
     """Twelve detectors thinned from the real PeMS lane, five of them with realistic faults."""
     import numpy as np
@@ -99,10 +112,10 @@ def pems_detectors():
 
 
 DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i94_hourly_year": i94,
-            "pems_detectors": pems_detectors}
+            "pems_detectors": pems_detectors, "pems_detectors_val": pems_detectors_val}
 # One week is 168 hours of I-94: a single weekend event moves its ratio by a few points. The
 # last year, each day forecast from its own 30 days, says what the model is worth there.
-BACKTEST_DAYS = {"i94_hourly_year": 365}
+BACKTEST_DAYS = {"i94_hourly_year": 365, "pems_detectors_val": 10}
 
 
 def peak_mib() -> float:

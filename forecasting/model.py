@@ -150,9 +150,21 @@ def _subsample(n: int, cap: int) -> np.ndarray:
     return np.sort(np.random.default_rng(7).choice(n, cap, replace=False))
 
 
+# counts the trees also read relative to the row's level: the target is count / level, so "last
+# week ran 10 % over the level" is one split for every movement instead of one per volume
+RELATIVE = ("lag_1d", "lag_7d", "lag_14d", "weekday_last3", "weekday_median", "daytype_weekday_smooth",
+            "daytype_smooth", "district_profile", "district_daytype_profile")
+
+
+def _inputs(x: pd.DataFrame, scale: np.ndarray) -> pd.DataFrame:
+    """The model's input table: the declared features and the RELATIVE ones over the level."""
+    rel = {f"{n}_vs_level": x[n].to_numpy(dtype=float) / scale for n in RELATIVE}
+    return pd.concat([x[FEATURES], pd.DataFrame(rel, index=x.index)], axis=1)
+
+
 def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: Level) -> dict[str, lgb.Booster]:
     scale = level(x, base)
-    data = lgb.Dataset(x[FEATURES], y / scale, weight=scale, init_score=np.ones(len(y)),
+    data = lgb.Dataset(_inputs(x, scale), y / scale, weight=scale, init_score=np.ones(len(y)),
                        categorical_feature=KEYS, free_raw_data=False, params={"max_bin": 127, "verbose": -1})
     return {name: lgb.train(lgb_params(alpha, len(y)), data, num_boost_round=ROUNDS)   # one binned dataset
             for name, alpha in quantiles.items()}
@@ -161,7 +173,7 @@ def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: Le
 def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame, base: Level) -> dict[str, np.ndarray]:
     scale = level(x, base)
     # Booster.predict on a frame gives an array (its annotation also allows sparse-matrix lists)
-    return {n: (1.0 + cast(np.ndarray, b.predict(x[FEATURES], num_threads=NUM_THREADS))) * scale
+    return {n: (1.0 + cast(np.ndarray, b.predict(_inputs(x, scale), num_threads=NUM_THREADS))) * scale
             for n, b in boosters.items()}
 
 

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from forecasting.cube import PlainLocale
-from forecasting.model import History
+from forecasting.model import History, pick_level
 from forecasting.synthetic_counts import local_days, movement_keys, synthetic_counts
 
 LOC = PlainLocale("UTC", "")
@@ -91,3 +91,22 @@ def test_last_three_weekdays_forget_the_fourth(counts):
     pd.testing.assert_series_equal(base, _features(old)["weekday_last3"])
     recent = _scaled(counts, target - dt.timedelta(days=7), 5.0)
     assert (_features(recent)["weekday_last3"] > base).mean() > 0.5
+
+
+def test_detectors_of_one_stream_get_the_district_pooled_level():
+    """Six detectors each counting a share of one stream: the pooled shape is the better level
+    on the training days, and the level picked follows it."""
+    rng = np.random.default_rng(3)
+    stream = synthetic_counts(movement_keys(1).head(1), FIRST, 30, LOC.timezone, seed=5)
+    frames = []
+    for k, p in enumerate(rng.uniform(0.3, 0.9, 6)):
+        frames.append(stream.assign(intersection_id=f"D{k}", approach="-", movement="-",
+                                    count=rng.binomial(stream["count"].to_numpy() * 4, p).astype(np.int32)))
+    many = pd.concat(frames, ignore_index=True)
+    hist = History.build(many, FIRST + dt.timedelta(days=30), LOC)
+    x, y, _ = hist.training_rows()
+    assert pick_level(x, y).base.startswith("district_")
+    own = x["daytype_weekday_mean"].to_numpy(float)
+    pooled = x["district_profile"].to_numpy(float)
+    known = ~np.isnan(own) & ~np.isnan(pooled)
+    assert np.abs(pooled - y)[known].sum() < 0.99 * np.abs(own - y)[known].sum()
