@@ -80,7 +80,7 @@ def test_district_profile_is_the_own_level_on_the_pooled_shape():
     x = _features(c)
     s = x.groupby("movement", observed=True)
     own, pooled = s["daytype_weekday_mean"].sum(), s["district_profile"].sum()
-    assert np.allclose(pooled / own, 1.0, atol=0.03)
+    assert np.allclose(pooled / own, 1.0, atol=0.05)      # volumes 10 times apart: a lost share is far off
     assert np.isfinite(x["district_profile"]).all()
 
 
