@@ -16,6 +16,11 @@ missing its last 10 days, one stuck for 6 hours on 3 days, one dead for a day, o
 days. `pems_detectors_val` is the same district cut before the test month (its last 10 days,
 February 2016): the model's spatial features and level candidates were chosen on it, on the
 sample district and on I-94 before the reported year, never on `pems_detectors`' March days.
+What limits it there: if the lane's vehicles arrive as a Poisson stream, a forecast that knew
+each detector's rate exactly (its share of the lane's measured 15-minute count) would still
+score WAPE about 0.069 on the test days, against the same-weekday mean's 0.097; and the 12
+detectors share one lane, so pooling them removes the noise of their thinning only, not the
+lane's own day-to-day variation.
 """
 
 from __future__ import annotations
