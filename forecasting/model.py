@@ -95,8 +95,10 @@ class History:
 LEVEL_FEATURES = ("daytype_weekday_smooth", "daytype_weekday_mean", "weekday_mean", "daytype_mean", "slot_mean_7d",
                   "lag_1d")
 LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype_smooth",
-                    "daytype_midweek_median", "median_mix")
+                    "daytype_midweek_median", "median_mix", "district_profile",
+                    "district_daytype_profile", "district_mix")
 PERSISTENCE = (0.0, 0.2, 0.4, 0.6)   # candidate exponents of yesterday's busy-or-slow factor
+FACTORS = ("yesterday_vs_usual", "district_yesterday_vs_usual")
 ANOMALY_CLIP = (0.75, 1.35)          # a day far off its usual (an outage, a storm) moves the level no further
 
 
@@ -107,6 +109,7 @@ class Level:
 
     base: str = LEVEL_FEATURES[0]
     persistence: float = 0.0
+    factor: str = "yesterday_vs_usual"   # the series' own factor, or the district's (less noisy)
 
 
 def level(x: pd.DataFrame, how: Level = Level()) -> np.ndarray:
@@ -122,7 +125,7 @@ def level(x: pd.DataFrame, how: Level = Level()) -> np.ndarray:
     for name in (how.base, *LEVEL_FEATURES):
         base = np.where(np.isnan(base), x[name].to_numpy(dtype=float), base)
     if how.persistence:
-        factor = np.clip(np.nan_to_num(x["yesterday_vs_usual"].to_numpy(dtype=float), nan=1.0), *ANOMALY_CLIP)
+        factor = np.clip(np.nan_to_num(x[how.factor].to_numpy(dtype=float), nan=1.0), *ANOMALY_CLIP)
         base = base * factor ** how.persistence
     return np.nan_to_num(base) + 1.0
 
@@ -133,7 +136,8 @@ def pick_level(x: pd.DataFrame, y: np.ndarray) -> Level:
     pooling more days; whether yesterday's deviation lasts) depends on the data, and every
     training row is built from the days before it only."""
     errors = {how: np.abs(level(x, how) - 1.0 - y).sum()
-              for how in (Level(b, p) for b in LEVEL_CANDIDATES for p in PERSISTENCE)}
+              for how in (Level(b, p, f) for b in LEVEL_CANDIDATES for p in PERSISTENCE for f in FACTORS
+                          if p or f == FACTORS[0])}
     return min(errors, key=lambda k: errors[k])
 
 
@@ -146,9 +150,21 @@ def _subsample(n: int, cap: int) -> np.ndarray:
     return np.sort(np.random.default_rng(7).choice(n, cap, replace=False))
 
 
+# counts the trees also read relative to the row's level: the target is count / level, so "last
+# week ran 10 % over the level" is one split for every movement instead of one per volume
+RELATIVE = ("lag_1d", "lag_7d", "lag_14d", "weekday_last3", "weekday_median", "daytype_weekday_smooth",
+            "daytype_smooth", "district_profile", "district_daytype_profile")
+
+
+def _inputs(x: pd.DataFrame, scale: np.ndarray) -> pd.DataFrame:
+    """The model's input table: the declared features and the RELATIVE ones over the level."""
+    rel = {f"{n}_vs_level": x[n].to_numpy(dtype=float) / scale for n in RELATIVE}
+    return pd.concat([x[FEATURES], pd.DataFrame(rel, index=x.index)], axis=1)
+
+
 def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: Level) -> dict[str, lgb.Booster]:
     scale = level(x, base)
-    data = lgb.Dataset(x[FEATURES], y / scale, weight=scale, init_score=np.ones(len(y)),
+    data = lgb.Dataset(_inputs(x, scale), y / scale, weight=scale, init_score=np.ones(len(y)),
                        categorical_feature=KEYS, free_raw_data=False, params={"max_bin": 127, "verbose": -1})
     return {name: lgb.train(lgb_params(alpha, len(y)), data, num_boost_round=ROUNDS)   # one binned dataset
             for name, alpha in quantiles.items()}
@@ -157,7 +173,7 @@ def _boost(x: pd.DataFrame, y: np.ndarray, quantiles: dict[str, float], base: Le
 def _raw_quantiles(boosters: dict[str, lgb.Booster], x: pd.DataFrame, base: Level) -> dict[str, np.ndarray]:
     scale = level(x, base)
     # Booster.predict on a frame gives an array (its annotation also allows sparse-matrix lists)
-    return {n: (1.0 + cast(np.ndarray, b.predict(x[FEATURES], num_threads=NUM_THREADS))) * scale
+    return {n: (1.0 + cast(np.ndarray, b.predict(_inputs(x, scale), num_threads=NUM_THREADS))) * scale
             for n, b in boosters.items()}
 
 
@@ -227,5 +243,6 @@ def forecast_day(history: pd.DataFrame, target_date: dt.date, district=None, net
     q = model.predict(hist.features(len(hist.cube.days)))
     S, T = len(hist.cube.keys), hist.cube.slots
     out = forecast_frame(hist, {k: v.reshape(S, T) for k, v in q.items()})
-    out.attrs.update(train_s=model.train_s, train_cpu_s=model.train_cpu_s, train_rows=model.n_rows)
+    out.attrs.update(train_s=model.train_s, train_cpu_s=model.train_cpu_s, train_rows=model.n_rows,
+                     level=model.base, blend=model.blend)
     return out
