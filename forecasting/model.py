@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import datetime as dt
 import time
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from typing import cast
 
 import lightgbm as lgb
@@ -244,5 +244,5 @@ def forecast_day(history: pd.DataFrame, target_date: dt.date, district=None, net
     S, T = len(hist.cube.keys), hist.cube.slots
     out = forecast_frame(hist, {k: v.reshape(S, T) for k, v in q.items()})
     out.attrs.update(train_s=model.train_s, train_cpu_s=model.train_cpu_s, train_rows=model.n_rows,
-                     level=model.base, blend=model.blend)
+                     level=asdict(model.base), blend=model.blend)   # plain values: parquet keeps attrs as JSON
     return out
