@@ -22,7 +22,7 @@ from pipeline.district import District
 from pipeline.errors import UserError
 from pipeline.network import Network
 from pipeline.schema import KEYS, NO_KEY
-from pipeline.turns import TurnRatios
+from pipeline.turns import TurnRatios, read_text_table
 
 _DIRECTION = {"s": "T", "l": "L", "L": "L", "r": "R", "R": "R", "t": "U"}
 COLUMNS = "detector_id, lane or edge, and optionally movement"
@@ -65,11 +65,7 @@ class DetectorMap:
 def read_detectors(path: Path | str, network: Network) -> DetectorMap:
     """Read and check `detectors.csv` against the network; a bad row is one UserError line."""
     path = Path(path)
-    try:
-        table = pd.read_csv(path, dtype=str, keep_default_na=False, encoding="utf-8-sig")
-    except (OSError, ValueError, UnicodeDecodeError) as exc:
-        raise UserError(f"{path}: not a readable CSV file ({exc})") from None
-    table.columns = [str(c).strip() for c in table.columns]
+    table = read_text_table(path)
     if "detector_id" not in table.columns:
         raise UserError(f"{path}: field 'detector_id' is missing; expected columns {COLUMNS}")
     if "lane" not in table.columns and "edge" not in table.columns:

@@ -21,14 +21,20 @@ RATIO_TOLERANCE = 0.05
 TurnRatios = dict[tuple[str, str], dict[str, float]]   # (intersection, approach) -> movement -> ratio
 
 
-def read_turns(path: Path | str, network: Network) -> TurnRatios:
-    """Read and check `turns.csv` against the network's movements; a bad row is one UserError line."""
-    path = Path(path)
+def read_text_table(path: Path) -> pd.DataFrame:
+    """A small CSV of the district (detector map, turning survey) as text cells with trimmed headers."""
     try:
         table = pd.read_csv(path, dtype=str, keep_default_na=False, encoding="utf-8-sig")
     except (OSError, ValueError, UnicodeDecodeError) as exc:
         raise UserError(f"{path}: not a readable CSV file ({exc})") from None
     table.columns = [str(c).strip() for c in table.columns]
+    return table
+
+
+def read_turns(path: Path | str, network: Network) -> TurnRatios:
+    """Read and check `turns.csv` against the network's movements; a bad row is one UserError line."""
+    path = Path(path)
+    table = read_text_table(path)
     for c in COLUMNS:
         if c not in table.columns:
             raise UserError(f"{path}: field {c!r} is missing; expected columns {', '.join(COLUMNS)}")
