@@ -15,6 +15,7 @@ from pathlib import Path
 
 import sumolib
 
+from pipeline.conflicts import link_conflicts
 from pipeline.errors import UserError
 
 APPROACHES = ("N", "E", "S", "W")
@@ -53,6 +54,7 @@ class Intersection:
     exit_edges: dict[tuple[str, str], str] = field(default_factory=dict)  # (approach, movement) -> edge
     approach_chains: dict[str, list[str]] = field(default_factory=dict)  # approach -> edges back to the last junction
     crossing_m: dict[str, float] = field(default_factory=dict)  # approach -> crosswalk length over that leg
+    yields: frozenset[tuple[int, int]] = frozenset()  # (i, j): link i gives way to its foe j (pipeline.conflicts)
 
     @property
     def n_links(self) -> int:
@@ -64,7 +66,12 @@ class Intersection:
 
     def green_state(self, phase: str) -> str:
         """Signal state for a phase's green: protected G for its movements, right turns on
-        green where their approach has its through green, else right-turn-on-red ('s')."""
+        green where their approach has its through green, else right-turn-on-red ('s').
+
+        Where the junction's geometry makes two of the phase's movements foes (opposing lefts
+        whose paths cross), the one SUMO's right of way makes give way is a permissive `g`, as
+        netconvert's own programs have it: two foes at `G` would both drive without yielding.
+        """
         approaches, movement = PHASE_MOVEMENTS[phase]
         chars = []
         for lk in self.links:
@@ -74,6 +81,11 @@ class Intersection:
                 chars.append("G")
             else:
                 chars.append("r")
+        protected = {i for i, c in enumerate(chars) if c == "G"}
+        for i, j in self.yields:
+            # of two links that yield to each other, the later one gives way, so one stays protected
+            if i in protected and j in protected and ((j, i) not in self.yields or i > j):
+                chars[i] = "g"
         return "".join(chars)
 
     def yellow_state(self, phase: str) -> str:
@@ -216,9 +228,10 @@ def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:
     x, y = node.getCoord()
     chains = {app: _chain_back(net.getEdge(e)) for app, e in approach_edges.items()}
     crossing = {app: _leg_width(net.getEdge(e), node) for app, e in approach_edges.items()}
+    _, _, yields = link_conflicts(tls)
     return Intersection(id=node.getID(), tls_id=tls.getID(), x=x, y=y, approach_edges=approach_edges,
                         links=links, exit_edges=exit_edges, approach_chains=chains,
-                        crossing_m=crossing), ""
+                        crossing_m=crossing, yields=yields), ""
 
 
 def _leg_width(in_edge, node) -> float:

@@ -1,11 +1,16 @@
-"""The conflict monitor's program checks on a two-link junction whose links conflict."""
+"""The conflict monitor: its program checks on a two-link junction, and the planner's greens on real junctions."""
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import pytest
 
+from pipeline.conflicts import network_conflicts
 from pipeline.district import SignalSettings
-from planner.monitor import SignalConflicts, Step, check_program
+from pipeline.network import PHASES, load_network
+from planner.monitor import SignalConflicts, Step, check_program, concurrent_conflicts
 
 SIG = SignalSettings(min_cycle_s=40, max_cycle_s=120, min_green_s=7, yellow_s=3, all_red_s=2)
 FOES = SignalConflicts("J", 2, frozenset({(0, 1)}), frozenset({(1, 0)}), ("N T", "E L"))
@@ -57,3 +62,33 @@ def test_unknown_phase_names_are_a_fault_not_a_crash() -> None:
     prog = PeriodProgram("00:00", "24:00", 60, 0, (PhaseTiming("P2", 55, 3, 2),))
     faults = violations(prog, _Inter(), SIG)
     assert any("P2: not a phase of the plan" in f for f in faults), faults
+
+
+REPO = Path(__file__).resolve().parents[2]
+SAMPLE = REPO / "districts" / "sample"
+SHARED = Path(os.environ.get("SIGNALPLAN_SHARED", REPO.parent / "shared"))
+HANGZHOU = sorted((SHARED / "data" / "networks").glob("hangzhou_*/*.net.xml"))
+
+
+@pytest.mark.parametrize("net_file", [SAMPLE / "network.net.xml", *HANGZHOU], ids=lambda p: p.parent.name)
+def test_the_four_phase_greens_pass_the_monitor_on_real_junctions(net_file) -> None:
+    """Hangzhou's opposing left turns cross: one of them must be a permissive green that yields."""
+    network = load_network(net_file)
+    conflicts = network_conflicts(str(net_file))
+    assert network.intersections
+    for inter in network.intersections.values():
+        for phase in PHASES:
+            state = inter.green_state(phase)
+            assert concurrent_conflicts(state, conflicts[inter.tls_id]) == [], (inter.id, phase, state)
+            assert state.count("G") + state.count("g") >= 2, (inter.id, phase, state)
+
+
+def test_crossing_left_turns_keep_one_protected_and_one_permissive() -> None:
+    if not HANGZHOU:
+        pytest.skip("the public Hangzhou junctions are not in ../shared/data/networks")
+    inter = next(iter(load_network(HANGZHOU[0]).intersections.values()))
+    state = inter.green_state("ELWL")
+    lefts = [lk.index for lk in inter.links if lk.movement == "L" and lk.approach in "EW"]
+    assert {state[i] for i in lefts} == {"G", "g"}
+    # a left that gives way to nothing green in its phase stays protected
+    assert all(state[i] == "G" for i in lefts if not any(a == i and b in lefts for a, b in inter.yields))
