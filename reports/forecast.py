@@ -65,6 +65,14 @@ def forecast_section(view: RunView, chartset: charts.ChartSet) -> dict[str, Any]
             "totals": {k: f"{total[k]:,.0f}" for k in ("p10", "p50", "p90")}}
 
 
+def _detector_series(view: RunView) -> bool:
+    """Whether the run's series are detectors (their approach and movement are the `-` placeholder)."""
+    for table in (view.forecast, view.history):
+        if table is not None and table.num_rows and "approach" in table.column_names:
+            return all(a == NO_KEY for a in table.column("approach").unique().to_pylist())
+    return False
+
+
 def _local_frame(table: pa.Table, view: RunView) -> pd.DataFrame:
     """A table as pandas with its UTC interval starts in the district's local time."""
     frame = table.to_pandas()
@@ -92,7 +100,7 @@ def quality_section(view: RunView) -> dict[str, Any]:
                                   if total else "—")})
     actions = Counter(str(f.get("action") or "none") for f in findings or [] if isinstance(f, dict))
     excluded = [f for f in findings or [] if isinstance(f, dict) and f.get("check") == "unusable_series"]
-    return {"available": findings is not None,
+    return {"available": findings is not None, "detectors": _detector_series(view),
             "why": view.missing.get(rf.FINDINGS, ""),
             "findings": [f for f in findings or [] if isinstance(f, dict)],
             "actions": sorted(actions.items()),

@@ -105,7 +105,9 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     hourly = loop_counts(net, routes, lanes, tmp_path)
     assert sum(hourly.values()) > 600                  # the scenario's ~740 vehicles, those that reached a loop
     pd.DataFrame({"detector_id": list(ids.values()), "lane": list(ids)}).to_csv(tmp_path / "det.csv", index=False)
-    detector_export(hourly, ids).to_csv(tmp_path / "counts.csv", index=False)
+    export = detector_export(hourly, ids)
+    gap = (export["det"] == ids[lanes[0]]) & export["time"].between("2026-03-04 10:00", "2026-03-04 11:45")
+    export[~gap].to_csv(tmp_path / "counts.csv", index=False)     # a detector down for two hours
     surveyed = survey(routes, network, ("N", "S"))
     surveyed.to_csv(tmp_path / "turns.csv", index=False)
 
@@ -166,3 +168,9 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     assert "edge counts within GEH 5" in section["lines"][0]["text"]
     print("detector district:", {k: fit[k] for k in ("counts", "geh_ok_share", "geh_max", "short", "counted",
                                                         "ratio_mismatch")}, geh)
+    # the report names the series as detectors, not as intersection, approach and movement
+    from reports.render import render_report
+    html = render_report(run).read_text()
+    quality = html[html.index('<section id="quality">'):].split("</section>")[0]
+    assert f"<td>{ids[lanes[0]]}</td>" in quality, quality[:3000]      # its gap is a finding, named by detector
+    assert "<th>Detector</th>" in quality and "<th>Movement</th>" not in quality, quality[:3000]

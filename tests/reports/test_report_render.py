@@ -27,6 +27,8 @@ def test_complete_run_has_every_section(run_folder: Path) -> None:
                  "max-pressure fallback", "signalplan approve", "signalplan reject"):
         assert text in html, text
     assert "Not available" not in html
+    quality = html[html.index('<section id="quality">'):].split("</section>")[0]
+    assert "<th>Approach</th><th>Movement</th>" in quality and "<th>Detector</th>" not in quality
     # plotly.js is inlined exactly once; every chart after the first reuses it
     assert html.count("window.PlotlyConfig") == 1
     assert html.count("Plotly.newPlot") >= 21
