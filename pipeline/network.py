@@ -55,6 +55,7 @@ class Intersection:
     approach_chains: dict[str, list[str]] = field(default_factory=dict)  # approach -> edges back to the last junction
     crossing_m: dict[str, float] = field(default_factory=dict)  # approach -> crosswalk length over that leg
     yields: frozenset[tuple[int, int]] = frozenset()  # (i, j): link i gives way to its foe j (pipeline.conflicts)
+    approach_travel_s: dict[str, float] = field(default_factory=dict)  # approach -> free-flow time along its chain
 
     @property
     def n_links(self) -> int:
@@ -228,10 +229,12 @@ def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:
     x, y = node.getCoord()
     chains = {app: _chain_back(net.getEdge(e)) for app, e in approach_edges.items()}
     crossing = {app: _leg_width(net.getEdge(e), node) for app, e in approach_edges.items()}
+    travel = {app: round(sum(net.getEdge(e).getLength() / net.getEdge(e).getSpeed() for e in chain), 1)
+              for app, chain in chains.items()}
     _, _, yields = link_conflicts(tls)
     return Intersection(id=node.getID(), tls_id=tls.getID(), x=x, y=y, approach_edges=approach_edges,
                         links=links, exit_edges=exit_edges, approach_chains=chains,
-                        crossing_m=crossing, yields=yields), ""
+                        crossing_m=crossing, yields=yields, approach_travel_s=travel), ""
 
 
 def _leg_width(in_edge, node) -> float:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
-from pipeline.network import PHASES, Network
+from pipeline.network import PHASE_MOVEMENTS, PHASES, Network
 from planner.incident.rules import IncidentReading, rule_decision
 from planner.incident.text import hhmm
 from planner.messaging import MAX_MESSAGE_CHARS, Message, MessageBoard
@@ -17,6 +17,7 @@ from planner.rollout import GREEN_S
 SATURATION_HEADWAY_S = 2.0       # 1,800 veh/h per lane: time for one queued vehicle to clear
 START_UP_LOST_S = 4.0
 MAX_HOLD_S = 90                  # never starve the cross street longer than this
+PATH_CATEGORIES = ("emergency vehicle", "procession")   # a vehicle or a column on its way in, on a named road
 
 
 @dataclass
@@ -57,6 +58,18 @@ def hold_seconds(obs: Observation, phase: str) -> int:
     return int(min(MAX_HOLD_S, units * GREEN_S))
 
 
+def path_hold_seconds(obs: Observation, phase: str, travel_s: float) -> int:
+    """Green to hold for a vehicle on its way in (an emergency vehicle, a procession's head): the phase's
+    queue discharges and the vehicle covers its approach, `travel_s` at free flow, before the hold ends.
+
+    Sized on the queue alone, the hold could end before the vehicle arrives and stop it at red.
+    """
+    queue = max(c.early_queued + c.segment_1 for c in obs.phases[phase].counts)
+    need = START_UP_LOST_S + SATURATION_HEADWAY_S * queue + travel_s
+    units = max(1, -(-int(need) // GREEN_S))
+    return int(min(MAX_HOLD_S, units * GREEN_S))
+
+
 def _legal(d: Decision, obs: Observation) -> Decision:
     """A phase outside the four never reaches a signal, whatever the text or the model said."""
     if d.phase in PHASES:
@@ -65,8 +78,10 @@ def _legal(d: Decision, obs: Observation) -> Decision:
                     output_tokens=d.output_tokens, fallback_reason="illegal phase from policy")
 
 
-def _agent(obs: Observation, d: Decision, half: int, inbox: Sequence[Message], out: Sequence[Message]) -> AgentDecision:
-    return AgentDecision(obs.intersection_id, half, d.phase, hold_seconds(obs, d.phase), d.reasoning, d.fallback,
+def _agent(obs: Observation, d: Decision, half: int, inbox: Sequence[Message], out: Sequence[Message],
+           hold_s: int | None = None) -> AgentDecision:
+    hold = hold_seconds(obs, d.phase) if hold_s is None else hold_s
+    return AgentDecision(obs.intersection_id, half, d.phase, hold, d.reasoning, d.fallback,
                          d.fallback_reason, d.prompt_sha256, d.output_tokens,
                          [{"from": m.sender, "text": m.text} for m in inbox],
                          [{"to": m.recipient, "text": m.text} for m in out], obs.to_dict())
@@ -90,11 +105,11 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
     recipients = board.recipients[intersection_id]
     obs = replace(observations[intersection_id], incident=text, neighbours=recipients)
     d = _legal(policy.decide([obs], [[]])[0], obs)
-    hold = hold_seconds(obs, d.phase)
     rule, reading = rule_decision(obs)
+    hold = _action_hold(network, obs, d.phase, reading)
     sent = relay_messages(intersection_id, recipients, reading, d.phase, hold, obs.time_s)
     board.post(sent)
-    action = _agent(obs, d, 1, [], sent)
+    action = _agent(obs, d, 1, [], sent, hold)
     ids = [n for n in recipients if n in observations]
     neigh_obs = [replace(observations[n], incident="", neighbours=board.recipients[n]) for n in ids]
     inboxes = [board.read(n) for n in ids]
@@ -108,3 +123,15 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
     return IncidentDecision(action, neighbours, [n for n in recipients if n not in observations],
                             policy.identity(), rule_view,
                             [{"to": m.recipient, "text": m.text} for m in d.messages_out])
+
+
+def _action_hold(network: Network, obs: Observation, phase: str, reading: IncidentReading) -> int:
+    """The reported intersection's hold: up to the vehicle's arrival where the phase serves the path an
+    emergency vehicle or a procession comes in on, else the queue's discharge."""
+    inter = network.intersections[obs.intersection_id]
+    served = PHASE_MOVEMENTS[phase][0]
+    if reading.category in PATH_CATEGORIES:
+        travel = [inter.approach_travel_s.get(a, 0.0) for a in reading.approaches if a in served]
+        if travel:
+            return path_hold_seconds(obs, phase, max(travel))
+    return hold_seconds(obs, phase)

@@ -115,6 +115,19 @@ def test_hold_clears_the_queue_in_decision_units():
     assert hold_seconds(observation_from_entry("B0", entry(e=(200, 1)), 0.0, "B0"), "ETWT") == MAX_HOLD_S
 
 
+def test_an_emergency_vehicles_hold_lasts_until_it_has_come_down_its_approach():
+    from planner.incident.rules import IncidentRulePolicy
+    network = load_network(NET)
+    travel = network.intersections["B0"].approach_travel_s["W"]
+    assert 20 < travel < 120                                        # a block of the sample's grid
+    obs = {"B0": observation_from_entry("B0", entry(e=(2, 0), w=(2, 0)), 60.0, "B0")}
+    ambulance = decide_incident(IncidentRulePolicy(), network, obs, "B0", "Ambulance approaching from the west.")
+    assert ambulance.action.phase == "ETWT"
+    assert hold_seconds(obs["B0"], "ETWT") == 15                    # its queue alone clears in one unit
+    assert ambulance.action.hold_s >= min(MAX_HOLD_S, 4 + 3 * 2 + travel)
+    assert f"holds ETWT for {ambulance.action.hold_s} s" in ambulance.action.messages_out[0]["text"]
+
+
 @pytest.mark.parametrize("name, n", [("paper_examples", 10), ("district_set", 30)])
 def test_shipped_sets_load_and_score_with_max_pressure(name, n):
     examples = load_examples(ROOT / "data" / "incidents" / f"{name}.jsonl")
