@@ -71,9 +71,10 @@ def grid_shape(signals: int) -> tuple[int, int]:
 
 
 def build_large_district(signals: int, out: Path, seed: int = 7, days: int = 35,
-                         history: bool = True) -> Path:
-    """Write district.toml, network, incumbent and (optionally) `days` days of history to `out`."""
-    cols, rows = grid_shape(signals)
+                         history: bool = True, shape: tuple[int, int] | None = None) -> Path:
+    """Write district.toml, network, incumbent and (optionally) `days` days of history to `out`;
+    `shape` (columns, rows) overrides the grid drawn from `signals`."""
+    cols, rows = shape or grid_shape(signals)
     rng = np.random.default_rng(seed)
     col_gaps = [round(float(g)) for g in rng.uniform(*BLOCK_M, size=cols - 1)]
     row_gaps = [round(float(g)) for g in rng.uniform(*BLOCK_M, size=rows - 1)]
@@ -98,8 +99,12 @@ def main() -> None:
     ap.add_argument("--out", type=Path, required=True, help="district folder to write")
     ap.add_argument("--days", type=int, default=35, help="days of count history (default 35)")
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--shape", metavar="COLSxROWS", help="grid shape instead of one drawn from --signals, e.g. 14x14")
     args = ap.parse_args()
-    out = build_large_district(args.signals, args.out, args.seed, args.days)
+    shape = tuple(int(v) for v in args.shape.lower().split("x")) if args.shape else None
+    if shape is not None and (len(shape) != 2 or min(shape) < 1):
+        ap.error(f"--shape {args.shape}: expected COLSxROWS, e.g. 14x14")
+    out = build_large_district(args.signals, args.out, args.seed, args.days, shape=shape)  # type: ignore[arg-type]
     n = len(load_network(out / "network.net.xml").intersections)
     print(f"{out}: {n} signals, {args.days} days of history from {START}")
 
