@@ -69,11 +69,12 @@ def main() -> int:
     webster = args.run / "candidates" / "webster+offsets.json"
     if webster.is_file():
         variants["webster+offsets"] = plan_to_additional(Plan.read(webster), network,
-                                                         work / "webster+offsets.add.xml")
+                                                         work / "webster+offsets.add.xml", timezone=district.timezone)
     if args.all:
         for path in sorted((args.run / "candidates").glob("*.json")):
             if path.stem not in variants and path.name != "screening.json":
-                variants[path.stem] = plan_to_additional(Plan.read(path), network, work / f"{path.stem}.add.xml")
+                variants[path.stem] = plan_to_additional(Plan.read(path), network, work / f"{path.stem}.add.xml",
+                                                     timezone=district.timezone)
     jobs = [SimJob(str(network.path), str(routes), (str(add),), 0, 86400, args.seed, {"variant": v})
             for v, add in variants.items()]
     t0 = time.perf_counter()

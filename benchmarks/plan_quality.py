@@ -82,7 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     plans = {k: v for k, v in outcome.plans.items() if not k.startswith("flow-ratio")}
     window = (begin, min(end + CLEARANCE_S, 86400 + CLEARANCE_S))
     act_rows, _ = evaluate({"incumbent": district.incumbent_file, **plans}, network,
-                           {"actual": routes["actual"]}, [1], *window, work / "eval-actual")
+                           {"actual": routes["actual"]}, [1], *window, work / "eval-actual",
+                           timezone=district.timezone)
     mp = parallel_map(_rollout, [(str(network.path), str(routes[d]), *window, d) for d in ("forecast", "actual")])
 
     table = {d: {v: rows[0] for v, rows in by_variant(rows_, d).items()}

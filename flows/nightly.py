@@ -380,7 +380,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
                          policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map)
     plan = choice.plan
     plan.write(run / rf.PLAN)
-    plan_to_additional(plan, network, run / rf.PLAN_SUMO)
+    plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=district.timezone)
     from planner.monitor import check_file
     faults = check_file(run / rf.PLAN_SUMO, district.network_file, district.signal, network=network)
     rf.write_json(run / rf.MONITOR, {"plan_id": plan.plan_id, "sumo_sha256": rf.sha256_file(run / rf.PLAN_SUMO),
@@ -404,7 +404,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     variants = {"incumbent": str(district.incumbent_file), "candidate": str(run / rf.PLAN_SUMO)}
     jobs = [(v, add, lvl, s) for v, add in variants.items() for lvl in levels for s in seeds]
     if webster is not None:  # the textbook reference beside the plan, at P50
-        add = plan_to_additional(webster, network, run / "candidates" / "webster+offsets.add.xml")
+        add = plan_to_additional(webster, network, run / "candidates" / "webster+offsets.add.xml",
+                                 timezone=district.timezone)
         jobs += [("webster+offsets", str(add), "p50", s) for s in seeds]
     sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s) for v, add, lvl, s in jobs]
     net_rows, app_rows = [], []

@@ -55,6 +55,16 @@ class LocalDay:
         """A local "HH:MM".."HH:MM" span as [begin, end) elapsed seconds of this day."""
         return self.seconds(start), self.seconds(end)
 
+    def clock(self, elapsed_s: int) -> str:
+        """The local clock's "HH:MM" `elapsed_s` seconds after midnight ("24:00" at the day's end);
+        inside the repeated hour of a fall-back day the clock reads the same twice."""
+        if elapsed_s == self.length_s:
+            return "24:00"
+        if not 0 <= elapsed_s < self.length_s:
+            raise ValueError(f"{elapsed_s} s is outside the {self.length_s} s of {self.date} in {self.timezone}")
+        t = (self.midnight + pd.Timedelta(seconds=elapsed_s)).tz_convert(self.timezone)
+        return f"{t.hour:02d}:{t.minute:02d}"
+
 
 def wall_seconds(hhmm: str) -> int:
     """Seconds after 00:00 on the clock face of "HH:MM" ("24:00" allowed); UserError otherwise."""

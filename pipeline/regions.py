@@ -181,6 +181,6 @@ def simulate_region(network_file: Path, region: Region, counts: pd.DataFrame, da
     routes = sample_routes(turns, candidate_routes(sub, cache), work / f"routes-s{seed}.rou.xml", seed)
     plan: Plan = plan_from_additional(Path(programs_file), sub, district=region.name, target_date=day.isoformat(),
                                       name="programs")
-    programs = plan_to_additional(plan, sub, work / "programs.add.xml")
+    programs = plan_to_additional(plan, sub, work / "programs.add.xml", timezone=timezone)
     res = run_fixed_time(sub, routes, [programs], begin_s, end_s, seed)
     return res.to_rows(region=region.name, signals=len(region.intersection_ids))

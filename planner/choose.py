@@ -79,7 +79,8 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
         b, e = design_hour(forecast, start, end, midnight)
         windows[f"{start}-{end}"] = (max(0, b - WARMUP_S), e)
     t1 = time.perf_counter()
-    rows, _ = evaluate_windows(variants, network, {"p50": routes_p50}, [seed], windows, work_dir / "screen", map_fn)
+    rows, _ = evaluate_windows(variants, network, {"p50": routes_p50}, [seed], windows, work_dir / "screen", map_fn,
+                                 timezone=district.timezone)
     t2 = time.perf_counter()
     choice.screening = rows
     for label in windows:

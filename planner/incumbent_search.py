@@ -66,8 +66,9 @@ class _Probe:
     """Runs one period's trial programs on its design hour: (mean delay, max queue) per trial."""
 
     def __init__(self, network: Network, routes: Path, window: tuple[int, int], seed: int, work: Path,
-                 map_fn: MapFn | None, log: list[dict], label: str):
+                 map_fn: MapFn | None, log: list[dict], label: str, timezone: str):
         self.network, self.routes, self.window, self.seed = network, routes, window, seed
+        self.timezone = timezone
         self.work, self.map_fn, self.log, self.label = work, map_fn, log, label
         self.runs = 0
 
@@ -78,7 +79,7 @@ class _Probe:
             if progs is not None:
                 plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
                 add_file = self.work / f"{self.label}-{self.runs + k}.add.xml"
-                adds = (str(plan_to_additional(plan, self.network, add_file)),)
+                adds = (str(plan_to_additional(plan, self.network, add_file, timezone=self.timezone)),)
             jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, self.seed, {}))
         self.runs += len(jobs)
         rows = [n for n, _ in parallel_map(simulate_job, jobs, self.map_fn)]
@@ -112,13 +113,14 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         b, e = design_hour(demand, start, end, midnight)
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
-        probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label)
+        probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label,
+                       district.timezone)
         tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
         for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
             out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
         web = {s: _whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
                                      settings)) for s, sig in signals.items()}
-        coord = _coordinate(network, web, veh, work / f"coord-{label}")
+        coord = _coordinate(network, web, veh, work / f"coord-{label}", district.timezone)
         best, kept = _search_period(network, district, signals, web, coord, veh, probe, per_period_budget, work, label)
         for s in frozen:
             for programs in chosen.values():
@@ -145,12 +147,12 @@ def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
     return PeriodProgram(start, end, prog.cycle_s, prog.offset_s, prog.phases)
 
 
-def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path) -> Programs:
+def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path, timezone: str) -> Programs:
     """The programs with tlsCoordinator.py offsets (unchanged on a network of one signal)."""
     if len(progs) < 2:
         return dict(progs)
     plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
-    add = plan_to_additional(plan, network, stem.with_suffix(".programs.add.xml"))
+    add = plan_to_additional(plan, network, stem.with_suffix(".programs.add.xml"), timezone=timezone)
     offsets = coordinator_offsets(network.path, add, vehicles, stem.with_suffix(".offsets.add.xml"))
     return {s: PeriodProgram(p.start, p.end, p.cycle_s, offsets.get(s, p.offset_s) % p.cycle_s, p.phases)
             for s, p in progs.items()}
@@ -168,7 +170,8 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         """Programs from per-signal greens: a group without a green in `splits` is left out."""
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
-        return _coordinate(network, progs, vehicles, work / f"coord-{label}-{next(n)}") if several else progs
+        return (_coordinate(network, progs, vehicles, work / f"coord-{label}-{next(n)}", district.timezone)
+                if several else progs)
 
     base_cycles = {s: p.cycle_s for s, p in web.items()}
     base_splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in web.items()}

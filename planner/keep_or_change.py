@@ -68,7 +68,8 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
         if broken:
             raise AssertionError(f"plan {name} breaks its limits: " + "; ".join(broken[:5]))
     net_rows, app_rows = evaluate({INCUMBENT: None, **plans}, network, {"p50": routes},
-                                  list(district.planning.seeds), *window, work / "eval", map_fn)
+                                  list(district.planning.seeds), *window, work / "eval", map_fn,
+                                  timezone=district.timezone)
     chosen, reasons = select_plan(by_variant(net_rows), exclude=())
     delay = {v: mean(r["mean_delay_s"] for r in rows) for v, rows in by_variant(net_rows).items()}
     base = delay[INCUMBENT]

@@ -123,7 +123,8 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
         for k, knobs in trials:
             progs = apply_knobs(period_programs[k], knobs, network, district, design[k], coordinated)
             trial = _with_period(plan, k, progs, name)
-            add = plan_to_additional(trial, network, work / f"trial-{next(counter)}.add.xml")
+            add = plan_to_additional(trial, network, work / f"trial-{next(counter)}.add.xml",
+                                     timezone=district.timezone)
             for seed in seeds:
                 jobs.append(SimJob(str(network.path), str(routes_p50), (str(add),), *windows[k], seed, {}))
         rows = [n for n, _ in parallel_map(simulate_job, jobs, map_fn)]

@@ -58,25 +58,27 @@ def parallel_map(fn: Callable, items: Sequence, map_fn: MapFn | None = None) -> 
 
 def evaluate(variants: Mapping[str, Plan | Path | None], network: Network, routes: Mapping[str, Path],
              seeds: Sequence[int], begin_s: int, end_s: int, work_dir: Path,
-             map_fn: MapFn | None = None) -> tuple[list[dict], list[dict]]:
+             map_fn: MapFn | None = None, *, timezone: str) -> tuple[list[dict], list[dict]]:
     """Every variant on every demand and seed: (network rows, approach rows).
 
-    A variant is a Plan (written as a SUMO additional), an additional file, or None for the
-    network's own programs.
+    A variant is a Plan (written as a SUMO additional switching at local times in `timezone`),
+    an additional file, or None for the network's own programs.
     """
-    return evaluate_windows(variants, network, routes, seeds, {"": (begin_s, end_s)}, work_dir, map_fn)
+    return evaluate_windows(variants, network, routes, seeds, {"": (begin_s, end_s)}, work_dir, map_fn,
+                            timezone=timezone)
 
 
 def evaluate_windows(variants: Mapping[str, Plan | Path | None], network: Network, routes: Mapping[str, Path],
                      seeds: Sequence[int], windows: Mapping[str, tuple[int, int]], work_dir: Path,
-                     map_fn: MapFn | None = None) -> tuple[list[dict], list[dict]]:
+                     map_fn: MapFn | None = None, *, timezone: str) -> tuple[list[dict], list[dict]]:
     """`evaluate` over several named windows (periods) in one parallel batch, so that no worker
     waits for the slowest run of a window before the next window starts; rows carry `period`."""
     work_dir.mkdir(parents=True, exist_ok=True)
     adds: dict[str, tuple[str, ...]] = {}
     for name, v in variants.items():
         if isinstance(v, Plan):
-            adds[name] = (str(plan_to_additional(v, network, work_dir / f"{_slug(name)}.add.xml")),)
+            adds[name] = (str(plan_to_additional(v, network, work_dir / f"{_slug(name)}.add.xml",
+                                                    timezone=timezone)),)
         else:
             adds[name] = (str(v),) if v is not None else ()
     jobs = [SimJob(str(network.path), str(r), adds[name], b, e, seed,

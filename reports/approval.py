@@ -231,7 +231,8 @@ def programs_to_publish(run: RunUnderReview) -> bytes:
         more = f" (and {len(faults) - 1} more)" if len(faults) > 1 else ""
         raise UserError(f"{path}: conflict monitor: {faults[0]}{more}")
     with tempfile.TemporaryDirectory(prefix="approve-") as tmp:
-        regenerated = plan_to_additional(run.plan, network, Path(tmp) / rf.PLAN_SUMO).read_bytes()
+        regenerated = plan_to_additional(run.plan, network, Path(tmp) / rf.PLAN_SUMO,
+                                         timezone=district.timezone).read_bytes()
     if regenerated != data:
         ours, theirs = regenerated.decode().splitlines(), data.decode(errors="replace").splitlines()
         line = next((k for k, (a, b) in enumerate(zip(ours, theirs)) if a != b), min(len(ours), len(theirs)))

@@ -83,7 +83,7 @@ def build_large_district(signals: int, out: Path, seed: int = 7, days: int = 35,
     network = load_network(net_file)
     name = f"grid{len(network.intersections)}"
     plan = incumbent_plan(sorted(network.intersections))
-    plan_to_additional(plan, network, out / "incumbent.add.xml")
+    plan_to_additional(plan, network, out / "incumbent.add.xml", timezone=SAMPLE_TIMEZONE)
     (out / "district.toml").write_text(DISTRICT_TOML.format(
         cols=cols, rows=rows, n=len(network.intersections), name=name, tz=SAMPLE_TIMEZONE,
         country=SAMPLE_COUNTRY))

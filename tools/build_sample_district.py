@@ -15,6 +15,7 @@ from pathlib import Path
 from pipeline.network import load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo.programs import plan_to_additional
+from pipeline.synthetic.demand import SAMPLE_TIMEZONE, write_sample_history
 from pipeline.synthetic.network import build_grid_network
 
 COLUMN_GAPS_M = [650, 780, 700, 620]   # along the arterials
@@ -43,13 +44,9 @@ def main() -> None:
     args = ap.parse_args()
     net_file = build_grid_network(COLUMN_GAPS_M, ROW_GAPS_M, args.out / "network.net.xml")
     network = load_network(net_file)
-    plan_to_additional(incumbent_plan(sorted(network.intersections)), network, args.out / "incumbent.add.xml")
+    plan_to_additional(incumbent_plan(sorted(network.intersections)), network, args.out / "incumbent.add.xml",
+                       timezone=SAMPLE_TIMEZONE)
     if args.network_only:
-        return
-    try:
-        from pipeline.synthetic.demand import write_sample_history
-    except ImportError:
-        print("demand model not available yet; network and incumbent written")
         return
     write_sample_history(network, args.out, seed=args.seed)
 

@@ -27,6 +27,7 @@ from pipeline.errors import UserError
 if TYPE_CHECKING:
     import pandas as pd
 
+    from pipeline.daytime import LocalDay
     from planner.choose import Choice
 
 INTERVAL_S = 900
@@ -114,16 +115,16 @@ def run(args: argparse.Namespace) -> int:
     assert c is not None   # plan_network always records its choice
     screening = {"per_period": c.per_period, "reasons": c.reasons, "network": c.screening,
                  "refinements": c.refinements}
-    return _write_outputs(out, network, outcome, findings, screening, t0, args.json)
+    return _write_outputs(out, network, district.timezone, outcome, findings, screening, t0, args.json)
 
 
-def _write_outputs(out: Path, network, outcome, findings: list[str], screening: dict, t0: float,
-                   as_json: bool) -> int:
+def _write_outputs(out: Path, network, timezone: str, outcome, findings: list[str], screening: dict,
+                   t0: float, as_json: bool) -> int:
     """The plan, its SUMO export, validation, summary and screening files of either planning path."""
     from pipeline.sumo.programs import plan_to_additional
     plan = outcome.plans[outcome.chosen]
     plan.write(out / "plan.json")
-    plan_to_additional(plan, network, out / "plan.add.xml")
+    plan_to_additional(plan, network, out / "plan.add.xml", timezone=timezone)
     summary = {"chosen": outcome.chosen, "plan_id": plan.plan_id, "verdict": outcome.verdict["verdict"],
                "reasons": outcome.verdict["reasons"], "notes": outcome.verdict["notes"],
                "selection": outcome.reasons, "findings": findings,
@@ -176,7 +177,7 @@ def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: P
     decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget)
     findings = [n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n]
     screening = {"trials": decision.search.trials, "kept": decision.search.kept}
-    return _write_outputs(out, network, decision, findings, screening, t0, args.json)
+    return _write_outputs(out, network, district.timezone, decision, findings, screening, t0, args.json)
 
 
 def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
@@ -193,7 +194,7 @@ def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, rout
         if conflicts:
             frozen[sid] = f"its current program has a conflict: {conflicts[0]}"
     budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
-    window = (begin, min(end + CLEARANCE_S, 86400 + CLEARANCE_S))
+    window = (begin, min(end, _local_day(day, district.timezone).length_s) + CLEARANCE_S)
     return decide(network, district, demand, day, periods, routes, window, work, budget_runs=budget,
                   frozen=frozen, map_fn=map_fn)
 
@@ -218,9 +219,10 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
     choice = choose_plan(network, district, demand, day, periods, routes, green_by_period or {},
                          inputs={}, policy=policy, work_dir=work, map_fn=map_fn)
     plans = {**choice.candidates, CHOSEN: choice.plan}
-    window = (begin, min(end + CLEARANCE_S, 86400 + CLEARANCE_S))
+    window = (begin, min(end, _local_day(day, district.timezone).length_s) + CLEARANCE_S)
     net_rows, app_rows = evaluate({"incumbent": district.incumbent_additional, **plans}, network,
-                                  {"p50": routes}, list(district.planning.seeds), *window, work / "eval", map_fn)
+                                  {"p50": routes}, list(district.planning.seeds), *window, work / "eval", map_fn,
+                                  timezone=district.timezone)
     chosen, reasons = select_plan(by_variant(net_rows))
     verdict = judge(plans[chosen], network, district, net_rows, app_rows, candidate=chosen)
     return Outcome(plans, net_rows, app_rows, chosen, reasons, verdict, time.perf_counter() - t0, choice)
@@ -234,13 +236,20 @@ def demand_span(demand: pd.DataFrame, day: dt.date, timezone: str) -> tuple[int,
 
 def span_periods(demand: pd.DataFrame, day: dt.date, timezone: str, begin_s: int, end_s: int
                  ) -> list[tuple[str, str]]:
-    """Periods segmented over the span's intervals, the first and last stretched to the whole day."""
+    """Periods segmented over the span's intervals, the first and last stretched to the whole day.
+
+    A cut is the local clock time of its interval (on a clock-change day too); one inside the
+    repeated hour of a fall-back day, which no clock time names, is dropped."""
     from planner.periods import segment, volume_matrix
-    t = (demand["interval_start"] - _midnight(day, timezone)).dt.total_seconds()
+    local = _local_day(day, timezone)
+    t = (demand["interval_start"] - local.midnight).dt.total_seconds()
     part = demand[(t >= begin_s) & (t < end_s)]
-    cuts = [begin_s + a * INTERVAL_S for a, _ in segment(volume_matrix(part))][1:]
-    edges = [0, *cuts, 86400]
-    hhmm = [f"{s // 3600:02d}:{s % 3600 // 60:02d}" for s in edges]
+    cuts = [local.clock(begin_s + a * INTERVAL_S) for a, _ in segment(volume_matrix(part))][1:]
+    hhmm = ["00:00"]
+    for cut in cuts:
+        if cut > hhmm[-1]:
+            hhmm.append(cut)
+    hhmm.append("24:00")
     return list(zip(hhmm[:-1], hhmm[1:]))
 
 
@@ -278,9 +287,10 @@ def counts_from_routes(routes: Path, network, day: dt.date, timezone: str, by_si
     except ET.ParseError as exc:
         raise UserError(f"{routes}: not a readable SUMO route file ({exc})") from exc
     mid = _midnight(day, timezone)
+    n_intervals = _local_day(day, timezone).length_s // INTERVAL_S   # 92 or 100 on a clock-change day
     rows = [{"intersection_id": i, "approach": a, "movement": m, "interval_s": INTERVAL_S,
              "interval_start": mid + pd.Timedelta(seconds=k * INTERVAL_S), "count": c, "p50": c}
-            for (i, a, m, k), c in counts.items() if 0 <= k < 96]
+            for (i, a, m, k), c in counts.items() if 0 <= k < n_intervals]
     return _dense(pd.DataFrame(rows), sorted(set(key.values())))
 
 
@@ -339,6 +349,10 @@ def _district(network, config: Path | None, out: Path):
 
 
 def _midnight(day: dt.date, timezone: str) -> pd.Timestamp:
-    import pandas as pd
+    return _local_day(day, timezone).midnight
 
-    return pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
+
+def _local_day(day: dt.date, timezone: str) -> LocalDay:
+    # pandas is loaded only when a command plans
+    from pipeline.daytime import LocalDay
+    return LocalDay(day, timezone)

@@ -1,7 +1,10 @@
 """Plan <-> SUMO additional file: one static `tlLogic` per (intersection, period), `WAUT` switching.
 
 Phase names carry the plan's phase and its part (`NTST`, `NTST:y`, `NTST:r`), so the file converts
-back to the same plan without loss. Simulation time 0 is local midnight of the plan's day.
+back to the same plan without loss. Simulation time 0 is local midnight of the plan's day: each
+`wautSwitch` is its period's local start as seconds elapsed since then (`pipeline.daytime`), so on
+a clock-change day 07:00 switches at 6 h or 8 h; the periods themselves are read back from each
+program's `period` parameter, local wall-clock time as in the plan.
 """
 
 from __future__ import annotations
@@ -10,6 +13,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import IO, cast
 
+from pipeline.daytime import local_day
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
@@ -20,8 +24,9 @@ def program_id(plan_name: str, period: PeriodProgram) -> str:
     return f"{plan_name}@{period.start}"
 
 
-def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
-    """Write the plan as a SUMO additional file that `sumo -a` loads."""
+def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str) -> Path:
+    """Write the plan as a SUMO additional file that `sumo -a` loads, its periods switching at their
+    local start on the plan's day in `timezone` (the district's zone)."""
     root = ET.Element("additional")
     root.set("plan_id", plan.plan_id)
     for ip in plan.intersections:
@@ -33,7 +38,7 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
                                 f"signal of {network.path.name}")
             for period in ip.periods:
                 _write_on_groups(root, sig, period, program_id(plan.name, period))
-            _write_waut(root, plan, ip, sig.id)
+            _write_waut(root, plan, ip, sig.id, timezone)
             continue
         for period in ip.periods:
             tl = ET.SubElement(root, "tlLogic", id=inter.tls_id, type="static",
@@ -50,7 +55,7 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
                     ET.SubElement(tl, "phase", duration=str(ph.all_red_s), state=inter.red_state(),
                                   name=f"{ph.name}:r")
             ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
-        _write_waut(root, plan, ip, inter.tls_id)
+        _write_waut(root, plan, ip, inter.tls_id, timezone)
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return out
@@ -61,13 +66,15 @@ def _four_phase(ip: IntersectionPlan) -> bool:
     return all(ph.name in (*PHASES, "PED") for period in ip.periods for ph in period.phases)
 
 
-def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str) -> None:
+def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str, timezone: str) -> None:
     if len(ip.periods) > 1:
+        day = local_day(plan.target_date, timezone)
         waut = ET.SubElement(root, "WAUT", id=f"waut_{tls_id}", refTime="0",
                              startProg=program_id(plan.name, ip.periods[0]))
         for period in ip.periods:
-            ET.SubElement(waut, "wautSwitch", time=str(minutes(period.start) * 60),
-                          to=program_id(plan.name, period))
+            begin, end = day.span_s(period.start, period.end)
+            if begin < end:   # a period inside the hour a spring-forward skips never runs
+                ET.SubElement(waut, "wautSwitch", time=str(begin), to=program_id(plan.name, period))
         ET.SubElement(root, "wautJunction", wautID=f"waut_{tls_id}", junctionID=tls_id)
 
 

@@ -76,3 +76,14 @@ def test_bad_clock_time_is_one_user_error(bad):
 def test_bad_date_is_one_user_error():
     with pytest.raises(UserError, match="expected YYYY-MM-DD"):
         local_day("2026-13-01", NEW_YORK)
+
+
+def test_clock_reads_local_time_of_elapsed_seconds():
+    spring, fall = LocalDay(dt.date(2026, 3, 8), NEW_YORK), LocalDay(dt.date(2026, 11, 1), NEW_YORK)
+    assert [spring.clock(s) for s in (0, 2 * H, 6 * H, 23 * H)] == ["00:00", "03:00", "07:00", "24:00"]
+    assert [fall.clock(s) for s in (H + 30 * 60, 2 * H + 30 * 60, 8 * H, 25 * H)] == \
+        ["01:30", "01:30", "07:00", "24:00"]
+    for day in (spring, fall):   # clock and seconds are inverse wherever the clock is unambiguous
+        assert all(day.seconds(day.clock(s)) == s for s in range(3 * H, day.length_s, 900))
+    with pytest.raises(ValueError, match="outside"):
+        spring.clock(23 * H + 1)

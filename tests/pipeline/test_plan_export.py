@@ -29,7 +29,7 @@ def _plan(network) -> Plan:
 def test_plan_round_trips_through_sumo_file(tmp_path):
     network = load_network(SAMPLE / "network.net.xml")
     plan = _plan(network)
-    add = plan_to_additional(plan, network, tmp_path / "plan.add.xml")
+    add = plan_to_additional(plan, network, tmp_path / "plan.add.xml", timezone="Asia/Shanghai")
     back = plan_from_additional(add, network, district=plan.district, target_date=plan.target_date,
                                 name=plan.name, inputs=plan.inputs, policy=plan.policy)
     assert back.plan_id == plan.plan_id
@@ -52,7 +52,7 @@ def test_sumo_loads_the_programs_and_switches_by_time(tmp_path):
 
     import pipeline.sumo  # noqa: F401
     network = load_network(SAMPLE / "network.net.xml")
-    add = plan_to_additional(_plan(network), network, tmp_path / "plan.add.xml")
+    add = plan_to_additional(_plan(network), network, tmp_path / "plan.add.xml", timezone="Asia/Shanghai")
     libsumo.start([pipeline.sumo.binary("sumo"), "-n", str(network.path), "-a", str(add),
                    "-b", str(7 * 3600 - 60), "-e", str(7 * 3600 + 60), "--no-step-log", "--no-warnings"])
     try:

@@ -60,7 +60,7 @@ def test_plan_on_the_incumbent_phases_keeps_states_and_sumo_runs_it(real_net, tm
         programs[sid] = (prog,)
     plan = Plan(district="real", target_date="2000-01-01", name="retimed", inputs={}, policy={},
                 intersections=tuple(IntersectionPlan(s, ps) for s, ps in sorted(programs.items())))
-    add = plan_to_additional(plan, network, tmp_path / "plan.add.xml")
+    add = plan_to_additional(plan, network, tmp_path / "plan.add.xml", timezone="UTC")
     back = additional_to_periods(add, network)
     assert {s: tuple(ps) for s, ps in back.items()} == programs
     text = add.read_text()

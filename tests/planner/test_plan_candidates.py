@@ -121,7 +121,7 @@ def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     assert len(set(knobs)) == len(knobs)
     assert_safe(refined, network, district)
     b, e = design_hour(demand, "00:00", "24:00", pd.Timestamp("2000-01-01", tz="UTC"))
-    add = plan_to_additional(refined, network, tmp_path / "refined.add.xml")
+    add = plan_to_additional(refined, network, tmp_path / "refined.add.xml", timezone="UTC")
     measured, _ = simulate_job(SimJob(str(net), str(routes), (str(add),), max(0, b - WARMUP_S), e, 1, {}))
     base = history[0]     # the starting plan; 9 runs leave room for one round of moves after it
     gains = [h["mean_delay_s"] for h in history[1:] if h["mean_delay_s"] < base["mean_delay_s"] * (1 - MIN_GAIN)

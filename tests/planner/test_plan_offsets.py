@@ -73,7 +73,7 @@ def test_sumo_starts_the_program_at_its_offset(network, tmp_path):
     inter = network.intersections["B0"]
     prog = program_from_greens(inter, "00:00", "24:00", {"ETWT": 30, "NTST": 30}, SIG, cycle_s=90, offset_s=37)
     plan = Plan("sample", "2026-10-19", "wave", {}, {}, (IntersectionPlan("B0", (prog,)),))
-    add = plan_to_additional(plan, network, tmp_path / "wave.add.xml")
+    add = plan_to_additional(plan, network, tmp_path / "wave.add.xml", timezone="Asia/Shanghai")
     libsumo.start([pipeline.sumo.binary("sumo"), "-n", str(network.path), "-a", str(add), "--no-step-log",
                    "--no-warnings"])
     try:

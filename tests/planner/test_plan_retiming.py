@@ -22,6 +22,6 @@ def test_tls_coordinator_sees_every_vehicle_of_the_design_hour(tmp_path):
     veh = design_vehicles(routes, 0, 600, tmp_path / "veh.rou.xml")
     plan = plan_of({s: [incumbent_program(sig, "00:00", "24:00")] for s, sig in network.signals.items()},
                    district="row", target_date="", name="inc")
-    add = plan_to_additional(plan, network, tmp_path / "p.add.xml")
+    add = plan_to_additional(plan, network, tmp_path / "p.add.xml", timezone="UTC")
     offsets = coordinator_offsets(net, add, veh, tmp_path / "o.add.xml")
     assert {"A0", "B0", "C0", "D0"} <= set(offsets)   # every junction of the row is coordinated

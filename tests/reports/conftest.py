@@ -208,7 +208,7 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
                     for i, iid in enumerate(ids)),
                 notes=tuple(n for n in (plan_note,) if n))
     plan.write(run / rf.PLAN)
-    plan_to_additional(plan, network, run / rf.PLAN_SUMO)
+    plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=load_district(SAMPLE_DISTRICT).timezone)
 
     rf.write_json(run / rf.INPUTS, {
         "run_id": run_id, "district": DISTRICT, "target_date": TARGET_DATE.isoformat(),

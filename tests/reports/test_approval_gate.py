@@ -145,7 +145,8 @@ def _replan(run: Path, note: str, *, seal: bool) -> Plan:
     plan = Plan(district=old.district, target_date=old.target_date, name=old.name, inputs=old.inputs,
                 policy=old.policy, intersections=old.intersections, notes=(note,))
     plan.write(run / rf.PLAN)
-    plan_to_additional(plan, load_network(SAMPLE_DISTRICT / "network.net.xml"), run / rf.PLAN_SUMO)
+    plan_to_additional(plan, load_network(SAMPLE_DISTRICT / "network.net.xml"), run / rf.PLAN_SUMO,
+                       timezone=load_district(SAMPLE_DISTRICT).timezone)
     if seal:
         for name in (rf.VALIDATION, rf.VERDICT):
             rf.write_json(run / name, {**rf.read_json(run / name), **rf.plan_seal(run, plan.plan_id)})
