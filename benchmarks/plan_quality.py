@@ -19,7 +19,6 @@ from pathlib import Path
 from pipeline.district import load_district
 from pipeline.history import history_window, read_counts
 from pipeline.network import load_network
-from pipeline.plan import minutes
 from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
 
 REFERENCE = "max-pressure"
@@ -53,7 +52,7 @@ def main(argv: list[str] | None = None) -> int:
     district = load_district()
     network = load_network(district.network_file)
     day = dt.date(2026, 10, 19)
-    begin, end = (minutes(t) * 60 for t in args.span.split("-"))
+    begin, end = district.local_day(day).span_s(*args.span.split("-"))
     t0 = time.perf_counter()
     from forecasting.model import forecast_day
     history = history_window(district.history_dir, day, district.planning.history_days, network)
@@ -71,16 +70,16 @@ def main(argv: list[str] | None = None) -> int:
     print(f"forecast and demand: {time.perf_counter() - t0:.0f} s")
 
     t1 = time.perf_counter()
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
+    local = district.local_day(day)
     periods = span_periods(fc, day, district.timezone, begin, end)
-    jobs = [(str(network.path), str(routes["forecast"]), *design_hour(fc, s, e, midnight), f"{s}-{e}")
+    jobs = [(str(network.path), str(routes["forecast"]), *design_hour(fc, s, e, local), f"{s}-{e}")
             for s, e in periods]
     greens = {r["label"]: r["green_s"] for r in parallel_map(_rollout, jobs)}
     outcome = plan_network(network, district, fc, day, routes["forecast"], work / "plan",
                            green_by_period=greens, budget_runs=args.budget, span_s=(begin, end))
     stage_s = time.perf_counter() - t1
     plans = {k: v for k, v in outcome.plans.items() if not k.startswith("flow-ratio")}
-    window = (begin, min(end + CLEARANCE_S, 86400 + CLEARANCE_S))
+    window = (begin, min(end, local.length_s) + CLEARANCE_S)
     act_rows, _ = evaluate({"incumbent": district.incumbent_file, **plans}, network,
                            {"actual": routes["actual"]}, [1], *window, work / "eval-actual",
                            timezone=district.timezone)

@@ -29,11 +29,10 @@ from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import load_network
-from pipeline.plan import minutes
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST
 from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
-from pipeline.sumo.programs import plan_from_additional, plan_to_additional
+from pipeline.sumo.programs import on_day, plan_from_additional, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 from planner.policies.base import Policy
 
@@ -223,11 +222,12 @@ def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int
 
 @task(name="simulate-plan", cache_policy=STAGE_CACHE, **RETRY)
 def simulate_task(district_dir: str | None, variant: str, additional: str, routes: str, demand: str,
-                  seed: int) -> tuple[dict, list[dict]]:
-    """One fixed-time simulation of a plan variant over the district's validation span."""
+                  seed: int, target: dt.date) -> tuple[dict, list[dict]]:
+    """One fixed-time simulation of a plan variant over the district's validation span, local time
+    on the target day (00:00-24:00 is 23 or 25 hours on a clock-change day)."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    begin, end = (minutes(t) * 60 for t in district.planning.validation_span)
+    begin, end = district.local_day(target).span_s(*district.planning.validation_span)
     with simulation_slot():
         res = run_fixed_time(network, Path(routes), [Path(additional)], begin, end, seed)
     return res.to_rows(variant=variant, demand=demand, seed=seed)
@@ -348,13 +348,13 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.start("plan")
     from planner.distill import design_hour
     from planner.periods import periods_from_forecast
-    midnight = pd.Timestamp(dt.datetime.combine(target, dt.time(0)), tz=district.timezone)
+    day = district.local_day(target)
     periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
     policy = _policy(district)
     rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})
     spans = []
     for start, end in periods:
-        b, e = design_hour(fc, start, end, midnight)
+        b, e = design_hour(fc, start, end, day)
         spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
     args = [(district_dir, routes[("p50", seeds[0])], b, e, seeds[0], name, policy) for b, e, name in spans]
     t_rollouts = time.perf_counter()
@@ -401,13 +401,15 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
 
     clock.start("validate")
     webster = choice.candidates.get("webster+offsets")
-    variants = {"incumbent": str(district.incumbent_file), "candidate": str(run / rf.PLAN_SUMO)}
+    # the street's WAUT switches at this day's local hours (a file of its own only on a 23- or 25-hour day)
+    street = on_day(district.incumbent_file, district.local_day(target), run / "candidates" / "incumbent.add.xml")
+    variants = {"incumbent": str(street), "candidate": str(run / rf.PLAN_SUMO)}
     jobs = [(v, add, lvl, s) for v, add in variants.items() for lvl in levels for s in seeds]
     if webster is not None:  # the textbook reference beside the plan, at P50
         add = plan_to_additional(webster, network, run / "candidates" / "webster+offsets.add.xml",
                                  timezone=district.timezone)
         jobs += [("webster+offsets", str(add), "p50", s) for s in seeds]
-    sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s) for v, add, lvl, s in jobs]
+    sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s, target) for v, add, lvl, s in jobs]
     net_rows, app_rows = [], []
     for fut in sims:
         n, a = fut.result()

@@ -20,7 +20,6 @@ from pipeline.district import load_district
 from pipeline.errors import UserError
 from pipeline.history import read_counts
 from pipeline.network import load_network
-from pipeline.plan import minutes
 from pipeline.regions import DEFAULT_MAX_SIGNALS, Region, merge_network_rows, simulate_region, split_regions
 
 
@@ -59,11 +58,12 @@ def regional_simulation(district_dir: str, day: str, begin: str = "07:00", end: 
                         max_signals: int = DEFAULT_MAX_SIGNALS, out: str = "runs") -> dict:
     """Simulate the incumbent programs on one day's counts, region by region, in parallel."""
     regions = regions_of(district_dir, max_signals)
+    begin_s, end_s = load_district(district_dir).local_day(dt.date.fromisoformat(day)).span_s(begin, end)
     root = Path(out).resolve()
     work = root / "regional" / day
     with one_api_server():
-        futures = [region_task.submit(district_dir, r, dt.date.fromisoformat(day), minutes(begin) * 60,
-                                      minutes(end) * 60, seed, str(work), str(root / ".regions"))
+        futures = [region_task.submit(district_dir, r, dt.date.fromisoformat(day), begin_s, end_s, seed,
+                                      str(work), str(root / ".regions"))
                    for r in regions]
         results = [f.result() for f in futures]
     return {"regions": len(regions), "signals": sum(len(r.intersection_ids) for r in regions),

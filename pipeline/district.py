@@ -8,12 +8,15 @@ import difflib
 import tomllib
 from dataclasses import field
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import ConfigDict, Field, ValidationError
 from pydantic.dataclasses import dataclass
 
 from pipeline.errors import UserError
+
+if TYPE_CHECKING:
+    from pipeline.daytime import LocalDay
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SAMPLE_DISTRICT = REPO_ROOT / "districts" / "sample"
@@ -119,6 +122,11 @@ class District:
         programs (a network planned without a district folder)."""
         f = self.incumbent_file
         return None if f.name.endswith(".net.xml") or f == self.network_file else f
+
+    def local_day(self, day: dt.date) -> LocalDay:
+        """`day` in the district's zone: its local clock times as simulation seconds."""
+        from pipeline.daytime import LocalDay
+        return LocalDay(day, self.timezone)
 
     def local_midnight(self, day: dt.date) -> dt.datetime:
         from zoneinfo import ZoneInfo

@@ -20,7 +20,7 @@ import pandas as pd
 
 from pipeline.district import District
 from pipeline.network import PHASES, Intersection, Network
-from pipeline.plan import IntersectionPlan, PeriodProgram, Plan, minutes
+from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo import run_tool
 from planner.constraints import violations
 from planner.distill import design_hour, distill_plan
@@ -114,11 +114,11 @@ def webster_plan(network: Network, district: District, forecast: pd.DataFrame, t
                  periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
                  policy: dict[str, str], work_dir: Path | None = None) -> Plan:
     """The Webster baseline: tlsCycleAdaptation on each period's design hour, made constraint-safe."""
-    midnight = _midnight(district, target_date)
+    day = district.local_day(target_date)
     programs: dict[str, list[PeriodProgram]] = {i: [] for i in network.intersections}
     with tempfile.TemporaryDirectory(prefix="signalplan-webster-", dir=work_dir) as tmp:
         for start, end in periods:
-            begin, finish = design_hour(forecast, start, end, midnight)
+            begin, finish = design_hour(forecast, start, end, day)
             veh = design_vehicles(routes_p50, begin, finish, Path(tmp) / f"veh-{begin}.rou.xml")
             tool = run_cycle_adaptation(network, district, veh, begin, Path(tmp) / f"webster-{begin}.add.xml")
             for iid, inter in network.intersections.items():
@@ -133,12 +133,12 @@ def webster_plan(network: Network, district: District, forecast: pd.DataFrame, t
 def _per_period(plan: Plan, district: District, forecast: pd.DataFrame, target_date: dt.date,
                 coordinate) -> dict[str, list[PeriodProgram]]:
     """Every period's programs passed through `coordinate(programs, design flows per intersection)`."""
-    midnight = _midnight(district, target_date)
+    day = district.local_day(target_date)
     by_iid = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
     for k in range(len(next(iter(by_iid.values())))):
         period = {i: ps[k] for i, ps in by_iid.items()}
         start, end = next(iter(period.values())).start, next(iter(period.values())).end
-        design = {i: design_flows(forecast, i, minutes(start) * 60, minutes(end) * 60, midnight) for i in period}
+        design = {i: design_flows(forecast, i, *day.span_s(start, end), day.midnight) for i in period}
         for iid, prog in coordinate(period, design).items():
             by_iid[iid][k] = prog
     return by_iid
@@ -193,10 +193,6 @@ def assert_safe(plan: Plan, network: Network, district: District) -> None:
               for v in violations(prog, network.intersections[ip.intersection_id], district.signal)]
     if broken:
         raise AssertionError(f"plan {plan.name} breaks constraints: " + "; ".join(broken[:5]))
-
-
-def _midnight(district: District, day: dt.date) -> pd.Timestamp:
-    return pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
 
 
 def _plan(district: District, target_date: dt.date, name: str, programs: dict[str, list[PeriodProgram]],

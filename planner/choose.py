@@ -22,6 +22,7 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, Plan
+from pipeline.sumo.programs import on_day
 from planner.candidates import assert_safe, build_candidates, is_coordinated
 from planner.distill import design_hour
 from planner.refine import WARMUP_S, refine
@@ -69,14 +70,17 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     t0 = time.perf_counter()
     candidates = build_candidates(network, district, forecast, target_date, periods, routes_p50,
                                   green_by_period, inputs=inputs, policy=policy, work_dir=work_dir)
-    midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
+    day = district.local_day(target_date)
     seed = district.planning.seeds[0]
     choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
     screened = {k: v for k, v in candidates.items() if is_coordinated(k)} or candidates
-    variants = {"incumbent": district.incumbent_additional, **screened}
+    incumbent = district.incumbent_additional
+    if incumbent is not None:   # the street's switch times at this day's local hours
+        incumbent = on_day(incumbent, day, work_dir / "incumbent-on-day.add.xml")
+    variants = {"incumbent": incumbent, **screened}
     windows = {}
     for start, end in periods:
-        b, e = design_hour(forecast, start, end, midnight)
+        b, e = design_hour(forecast, start, end, day)
         windows[f"{start}-{end}"] = (max(0, b - WARMUP_S), e)
     t1 = time.perf_counter()
     rows, _ = evaluate_windows(variants, network, {"p50": routes_p50}, [seed], windows, work_dir / "screen", map_fn,

@@ -6,17 +6,18 @@ import datetime as dt
 
 import pandas as pd
 
+from pipeline.daytime import LocalDay
 from pipeline.district import District
 from pipeline.network import Network
-from pipeline.plan import IntersectionPlan, Plan, minutes
+from pipeline.plan import IntersectionPlan, Plan
 from planner.constraints import violations
 from planner.synthesis import design_flows, synthesize_program
 
 
-def design_hour(forecast: pd.DataFrame, start: str, end: str, midnight: pd.Timestamp) -> tuple[int, int]:
-    """The period's busiest district-wide hour, [begin, end) in seconds after midnight."""
-    s, e = minutes(start) * 60, minutes(end) * 60
-    t = (forecast["interval_start"] - midnight).dt.total_seconds()
+def design_hour(forecast: pd.DataFrame, start: str, end: str, day: LocalDay) -> tuple[int, int]:
+    """The local period's busiest district-wide hour, [begin, end) in seconds after `day`'s midnight."""
+    s, e = day.span_s(start, end)
+    t = (forecast["interval_start"] - day.midnight).dt.total_seconds()
     total = forecast.assign(t=t).query("@s <= t < @e").groupby("t")["p50"].sum().sort_index()
     window = max(1, min(len(total), 4))
     if total.empty:
@@ -30,13 +31,13 @@ def distill_plan(network: Network, district: District, forecast: pd.DataFrame, t
                  periods: list[tuple[str, str]], green_by_period: dict[str, dict[str, dict[str, float]]],
                  *, inputs: dict[str, str], policy: dict[str, str], name: str = "policy-distilled") -> Plan:
     """One program per (intersection, period) from design-hour flows and the policy's green per phase."""
-    midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
+    day = district.local_day(target_date)
     inters = []
     for iid in sorted(network.intersections):
         inter = network.intersections[iid]
         programs = []
         for start, end in periods:
-            flows = design_flows(forecast, iid, minutes(start) * 60, minutes(end) * 60, midnight)
+            flows = design_flows(forecast, iid, *day.span_s(start, end), day.midnight)
             green = green_by_period.get(f"{start}-{end}", {}).get(iid)
             prog = synthesize_program(inter, start, end, flows, green, district.signal)
             broken = violations(prog, inter, district.signal)

@@ -103,14 +103,14 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     work.mkdir(parents=True, exist_ok=True)
     signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
     settings = district.signal
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
+    local = district.local_day(day)
     seed = district.planning.seeds[0]
     chosen: dict[str, dict[str, list[PeriodProgram]]] = {n: {s: [] for s in signals}
                                                          for n in (WEBSTER, COORDINATED, CANDIDATE)}
     out = Search(plans={})
     per_period_budget = max(0, budget_runs // max(1, len(periods)))
     for start, end in periods:
-        b, e = design_hour(demand, start, end, midnight)
+        b, e = design_hour(demand, start, end, local)
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
         probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label,

@@ -21,7 +21,7 @@ import pandas as pd
 
 from pipeline.district import District
 from pipeline.network import Network
-from pipeline.plan import IntersectionPlan, PeriodProgram, Plan, minutes
+from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo.programs import plan_to_additional
 from planner.distill import design_hour
 from planner.offsets import align_arterials, arterials, coordinate_period
@@ -102,19 +102,19 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
     seeds = tuple(seeds or district.planning.seeds[:1])
     work = Path(work_dir) if work_dir else scratch_dir("signalplan-refine-")
     work.mkdir(parents=True, exist_ok=True)
-    midnight = pd.Timestamp(dt.datetime.combine(target_date, dt.time(0)), tz=district.timezone)
+    day = district.local_day(target_date)
     base = {ip.intersection_id: list(ip.periods) for ip in plan.intersections}
     n_periods = len(next(iter(base.values())))
     period_programs = [{i: ps[k] for i, ps in base.items()} for k in range(n_periods)]
     windows, design, volumes = [], [], []
-    t = (forecast["interval_start"] - midnight).dt.total_seconds()
+    t = (forecast["interval_start"] - day.midnight).dt.total_seconds()
     for progs in period_programs:
         p0 = next(iter(progs.values()))
-        b, e = design_hour(forecast, p0.start, p0.end, midnight)
-        volumes.append(float(forecast["p50"][(t >= minutes(p0.start) * 60) & (t < minutes(p0.end) * 60)].sum()))
+        b, e = design_hour(forecast, p0.start, p0.end, day)
+        s0, e0 = day.span_s(p0.start, p0.end)
+        volumes.append(float(forecast["p50"][(t >= s0) & (t < e0)].sum()))
         windows.append((max(0, b - WARMUP_S), e))
-        design.append({iid: design_flows(forecast, iid, minutes(p0.start) * 60, minutes(p0.end) * 60, midnight)
-                       for iid in progs})
+        design.append({iid: design_flows(forecast, iid, s0, e0, day.midnight) for iid in progs})
     history: list[dict] = []
     counter = iter(range(10 ** 9))
 

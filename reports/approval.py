@@ -434,12 +434,14 @@ def expert_sample(run: RunUnderReview, correction: ExpertCorrection, reviewer: s
                 decisions.append(json.loads(line))
             except json.JSONDecodeError:
                 continue
-    start_s, end_s = (minutes(t) * 60 for t in period.split("-"))
     mine = [d for d in decisions if isinstance(d, dict) and d.get("intersection_id") == iid]
     # The period label names the planning period; a correction may also name a narrower window,
     # so decisions whose time falls inside it count as well.
-    matching = [d for d in mine if _decision_period(d) == period] or \
-               [d for d in mine if isinstance(d.get("time_s"), (int, float)) and start_s <= d["time_s"] < end_s]
+    matching = [d for d in mine if _decision_period(d) == period]
+    if not matching:
+        # a decision's time is simulation seconds after local midnight: 23 or 25 h on a clock-change day
+        start_s, end_s = run_district(run).local_day(dt.date.fromisoformat(run.target_date)).span_s(*period.split("-"))
+        matching = [d for d in mine if isinstance(d.get("time_s"), (int, float)) and start_s <= d["time_s"] < end_s]
     if not matching:
         seen = sorted({_decision_period(d) or str(d.get("period")) for d in mine})
         raise UserError(f"no policy decision for {iid} in {period} in {rf.DECISIONS}; "

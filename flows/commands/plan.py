@@ -206,6 +206,7 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
     and the composed plan validated over the whole span against the incumbent."""
     from dataclasses import replace
 
+    from pipeline.sumo.programs import on_day
     from planner.choose import CHOSEN, choose_plan
     from planner.selection import by_variant, evaluate, select_plan
     from planner.verdict import judge
@@ -220,7 +221,10 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
                          inputs={}, policy=policy, work_dir=work, map_fn=map_fn)
     plans = {**choice.candidates, CHOSEN: choice.plan}
     window = (begin, min(end, _local_day(day, district.timezone).length_s) + CLEARANCE_S)
-    net_rows, app_rows = evaluate({"incumbent": district.incumbent_additional, **plans}, network,
+    incumbent = district.incumbent_additional
+    if incumbent is not None:   # the street's switch times at this day's local hours
+        incumbent = on_day(incumbent, _local_day(day, district.timezone), work / "incumbent-on-day.add.xml")
+    net_rows, app_rows = evaluate({"incumbent": incumbent, **plans}, network,
                                   {"p50": routes}, list(district.planning.seeds), *window, work / "eval", map_fn,
                                   timezone=district.timezone)
     chosen, reasons = select_plan(by_variant(net_rows))

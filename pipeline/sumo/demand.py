@@ -18,6 +18,7 @@ from typing import cast
 
 import pandas as pd
 
+from pipeline.daytime import LocalDay
 from pipeline.detectors import DetectorMap
 from pipeline.network import Network
 from pipeline.runfolder import sha256_file
@@ -66,13 +67,14 @@ def _keep_unique_routes(src: Path, out: Path) -> None:
 
 def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, timezone: str,
                       out: Path, value: str = "count", scale: float = 1.0) -> Path:
-    """Turn counts of one local day as routeSampler's edgeRelation intervals (seconds from midnight)."""
+    """Turn counts of one local day as routeSampler's edgeRelation intervals (seconds from midnight:
+    a clock-change day's 23 or 25 hours, every interval once)."""
     edges = {(r["intersection_id"], r["approach"], r["movement"]): (r["from_edge"], r["to_edge"])
              for r in network.movement_table}
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
+    local = LocalDay(day, timezone)
     df = counts.copy()
-    df["begin"] = ((df["interval_start"] - midnight).dt.total_seconds()).astype(int)
-    df = df[(df["begin"] >= 0) & (df["begin"] < 86400)]
+    df["begin"] = ((df["interval_start"] - local.midnight).dt.total_seconds()).astype(int)
+    df = df[(df["begin"] >= 0) & (df["begin"] < local.length_s)]
     root = ET.Element("data")
     for begin, grp in df.groupby("begin", sort=True):
         iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin),

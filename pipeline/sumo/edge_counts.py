@@ -19,12 +19,12 @@ from pathlib import Path
 import pandas as pd
 import sumolib
 
+from pipeline.daytime import LocalDay
 from pipeline.detectors import DetectorMap
 
 
 def _local_begin(series: pd.DataFrame, day: dt.date, timezone: str) -> pd.Series:
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
-    return ((series["interval_start"] - midnight).dt.total_seconds()).astype(int)
+    return ((series["interval_start"] - LocalDay(day, timezone).midnight).dt.total_seconds()).astype(int)
 
 
 def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
@@ -33,7 +33,7 @@ def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, tim
     per fully counted edge with the sum of its detectors, where all of them have a count."""
     edge_of = {d.id: d.edge for d in dmap.detectors.values() if d.edge in dmap.full_edges}
     df = series.assign(begin=_local_begin(series, day, timezone), edge=series["intersection_id"].map(edge_of))
-    df = df[(df["begin"] >= 0) & (df["begin"] < 86400) & df["edge"].notna()]
+    df = df[(df["begin"] >= 0) & (df["begin"] < LocalDay(day, timezone).length_s) & df["edge"].notna()]
     grouped = df.groupby(["begin", "interval_s", "edge"], sort=True)
     totals = grouped[value].sum()
     # an edge with a detector missing from the interval (no forecast, not even a fallback's) would be

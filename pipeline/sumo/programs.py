@@ -13,7 +13,9 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import IO, cast
 
-from pipeline.daytime import local_day
+from sumolib.miscutils import parseTime
+
+from pipeline.daytime import WALL_DAY_S, LocalDay, local_day
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
@@ -144,3 +146,28 @@ def plan_from_additional(path: Path, network: Network, *, district: str, target_
     return Plan(district=district, target_date=target_date, name=name, inputs=inputs or {},
                 policy=policy or {}, intersections=tuple(
                     IntersectionPlan(iid, tuple(ps)) for iid, ps in sorted(periods.items())))
+
+
+def on_day(additional: Path, day: LocalDay, out: Path) -> Path:
+    """An incumbent's programs for `day`: its WAUT switch times, wall-clock seconds of a 24-hour day,
+    moved to the seconds they fall at on a 23- or 25-hour day (`out`); the file itself otherwise."""
+    try:
+        root = ET.parse(additional).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise UserError(f"{additional}: not a readable SUMO additional file ({exc})") from exc
+    switches = list(root.iter("wautSwitch"))
+    if day.length_s == WALL_DAY_S or not switches:
+        return Path(additional)
+    for sw in switches:
+        try:
+            wall = int(parseTime(cast(str, sw.get("time"))))
+        except (TypeError, ValueError):
+            raise UserError(f"{additional}: wautSwitch to {sw.get('to')!r} has time {sw.get('time')!r}; "
+                            "expected seconds after local midnight") from None
+        if not 0 <= wall <= WALL_DAY_S:
+            raise UserError(f"{additional}: wautSwitch time {wall} s to {sw.get('to')!r} is outside the day "
+                            "(0-86400 s after local midnight)")
+        sw.set("time", str(day.wall_to_elapsed(wall)))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    ET.ElementTree(root).write(out, encoding="unicode")
+    return out

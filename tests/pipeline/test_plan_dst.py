@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import datetime as dt
 import xml.etree.ElementTree as ET
 from dataclasses import replace
 
@@ -81,3 +82,21 @@ def test_one_period_plans_need_no_day(network, tmp_path):
     plan = replace(_plan(network, "2026-03-08", bounds=()), target_date="")
     add = plan_to_additional(plan, network, tmp_path / "plan.add.xml", timezone=NEW_YORK)
     assert not list(ET.parse(add).getroot().iter("WAUT"))
+
+
+def test_incumbent_switch_times_move_to_the_local_hours_of_a_clock_change_day(network, tmp_path):
+    from pipeline.daytime import LocalDay
+    from pipeline.errors import UserError
+    from pipeline.sumo.programs import on_day
+    # a street's file as districts have it: switch times in seconds of an ordinary day
+    street = plan_to_additional(_plan(network, "2026-06-15"), network, tmp_path / "street.add.xml", timezone=NEW_YORK)
+    fall = on_day(street, LocalDay(dt.date(2026, 11, 1), NEW_YORK), tmp_path / "fall.add.xml")
+    assert _switches(fall) == {"candidate@00:00": 0, "candidate@07:00": 8 * H, "candidate@09:00": 10 * H}
+    assert on_day(street, LocalDay(dt.date(2026, 6, 15), NEW_YORK), tmp_path / "same.add.xml") == street
+    assert not (tmp_path / "same.add.xml").exists()
+    assert on_day(SAMPLE / "incumbent.add.xml", LocalDay(dt.date(2026, 3, 8), NEW_YORK),
+                  tmp_path / "one.add.xml") == SAMPLE / "incumbent.add.xml"   # one program all day
+    bad = tmp_path / "bad.add.xml"
+    bad.write_text(street.read_text().replace('time="25200"', 'time="soon"'))
+    with pytest.raises(UserError, match="has time 'soon'; expected seconds"):
+        on_day(bad, LocalDay(dt.date(2026, 11, 1), NEW_YORK), tmp_path / "x.add.xml")

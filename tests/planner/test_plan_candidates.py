@@ -102,9 +102,8 @@ def test_select_plan_least_delay_within_the_queue_guard():
 
 def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     """Each evaluated move is distinct, the budget holds, and the plan returned is the best one measured."""
-    import pandas as pd
-
     from flows.commands.plan import counts_from_routes
+    from pipeline.daytime import LocalDay
     from pipeline.sumo.programs import plan_to_additional
     from planner.distill import design_hour
     from planner.refine import MIN_GAIN, QUEUE_SLACK, WARMUP_S, refine
@@ -120,7 +119,7 @@ def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     knobs = [tuple(sorted(h["knobs"].items())) for h in history]
     assert len(set(knobs)) == len(knobs)
     assert_safe(refined, network, district)
-    b, e = design_hour(demand, "00:00", "24:00", pd.Timestamp("2000-01-01", tz="UTC"))
+    b, e = design_hour(demand, "00:00", "24:00", LocalDay(DAY, "UTC"))
     add = plan_to_additional(refined, network, tmp_path / "refined.add.xml", timezone="UTC")
     measured, _ = simulate_job(SimJob(str(net), str(routes), (str(add),), max(0, b - WARMUP_S), e, 1, {}))
     base = history[0]     # the starting plan; 9 runs leave room for one round of moves after it
