@@ -8,11 +8,15 @@ is sound.
 
 from __future__ import annotations
 
+import datetime as dt
 import json
 from collections import Counter, defaultdict
 from typing import Any
 
+import pandas as pd
+
 from pipeline import runfolder as rf
+from pipeline.daytime import LocalDay
 from reports.runview import RunView
 
 REPRESENTATIVE_DECISIONS = 8
@@ -61,7 +65,7 @@ def reasoning_section(view: RunView) -> dict[str, Any]:
             "cache_share": f"{100 * hits / len(asked):.1f} %" if asked else "",
             "fallback_by_intersection": sorted(fb_by_int.items()), "periods": periods,
             "torn": view.missing.get(rf.DECISIONS + ":torn"),
-            "examples": [{"period": d.get("period"), "time": _clock(d.get("time_s")),
+            "examples": [{"period": d.get("period"), "time": _clock(d.get("time_s"), view),
                           "intersection": d.get("intersection_id"), "phase": d.get("phase"),
                           "fallback": bool(d.get("fallback")), "reasoning": str(d.get("reasoning") or ""),
                           "prompt_sha256": d.get("prompt_sha256"), "observation": _pretty(d.get("observation"))}
@@ -73,8 +77,15 @@ def _pretty(obj: Any) -> str:
     return text if len(text) <= OBSERVATION_CHARS else text[:OBSERVATION_CHARS] + "\n… (cut)"
 
 
-def _clock(seconds: Any) -> str:
+def _clock(seconds: Any, view: RunView) -> str:
+    """A decision's simulation time as the local clock read it: an hour apart from the elapsed
+    time after a clock change."""
     if not isinstance(seconds, (int, float)):
         return "—"
     s = int(seconds)
-    return f"{s // 3600:02d}:{s % 3600 // 60:02d}:{s % 60:02d}"
+    try:
+        day = dt.date.fromisoformat(view.target_date)
+    except ValueError:   # the page says elsewhere that the run has no date; show elapsed time
+        return f"{s // 3600:02d}:{s % 3600 // 60:02d}:{s % 60:02d}"
+    t = (LocalDay(day, view.timezone).midnight + pd.Timedelta(seconds=s)).tz_convert(view.timezone)
+    return f"{t.hour:02d}:{t.minute:02d}:{t.second:02d}"
