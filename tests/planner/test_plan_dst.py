@@ -123,3 +123,19 @@ def test_plan_command_on_a_spring_forward_day_switches_at_local_seven(network, t
     switches = {s.get("to"): int(s.get("time")) for s in root.iter("wautSwitch")}
     assert switches and {t for p, t in switches.items() if p.endswith("@07:00")} == {6 * H}
     assert {t for p, t in switches.items() if p.endswith("@00:00")} == {0}
+
+
+def test_span_periods_cut_at_local_clock_times_of_a_fall_back_day(network):
+    """Demand steps at 1 h, 2 h and 3 h after midnight on New York's 25-hour day: local 01:00
+    (EDT), 01:00 again (EST, a cut no clock time names: dropped) and 02:00."""
+    from flows.commands.plan import span_periods
+    day = dt.date(2026, 11, 1)
+    starts = day_intervals(day, NEW_YORK, 900)[:16]
+    level = np.repeat([5.0, 20.0, 60.0, 10.0], 4)
+    rows = [pd.DataFrame({"intersection_id": r["intersection_id"], "approach": r["approach"],
+                          "movement": r["movement"], "interval_start": starts, "interval_s": 900,
+                          "p50": level, "count": level})
+            for r in network.movement_table[:4]]
+    demand = pd.concat(rows, ignore_index=True)
+    assert span_periods(demand, day, NEW_YORK, 0, 4 * H) == [("00:00", "01:00"), ("01:00", "02:00"),
+                                                              ("02:00", "24:00")]
