@@ -1,7 +1,10 @@
 """Plan <-> SUMO additional file: one static `tlLogic` per (intersection, period), `WAUT` switching.
 
 Phase names carry the plan's phase and its part (`NTST`, `NTST:y`, `NTST:r`), so the file converts
-back to the same plan without loss. Simulation time 0 is local midnight of the plan's day.
+back to the same plan without loss. Simulation time 0 is local midnight of the plan's day: each
+`wautSwitch` is its period's local start as seconds elapsed since then (`pipeline.daytime`), so on
+a clock-change day 07:00 switches at 6 h or 8 h; the periods themselves are read back from each
+program's `period` parameter, local wall-clock time as in the plan.
 """
 
 from __future__ import annotations
@@ -10,6 +13,9 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import IO, cast
 
+from sumolib.miscutils import parseTime
+
+from pipeline.daytime import WALL_DAY_S, LocalDay, local_day
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
@@ -20,8 +26,9 @@ def program_id(plan_name: str, period: PeriodProgram) -> str:
     return f"{plan_name}@{period.start}"
 
 
-def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
-    """Write the plan as a SUMO additional file that `sumo -a` loads."""
+def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str) -> Path:
+    """Write the plan as a SUMO additional file that `sumo -a` loads, its periods switching at their
+    local start on the plan's day in `timezone` (the district's zone)."""
     root = ET.Element("additional")
     root.set("plan_id", plan.plan_id)
     for ip in plan.intersections:
@@ -33,7 +40,7 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
                                 f"signal of {network.path.name}")
             for period in ip.periods:
                 _write_on_groups(root, sig, period, program_id(plan.name, period))
-            _write_waut(root, plan, ip, sig.id)
+            _write_waut(root, plan, ip, sig.id, timezone)
             continue
         for period in ip.periods:
             tl = ET.SubElement(root, "tlLogic", id=inter.tls_id, type="static",
@@ -50,7 +57,7 @@ def plan_to_additional(plan: Plan, network: Network, out: Path) -> Path:
                     ET.SubElement(tl, "phase", duration=str(ph.all_red_s), state=inter.red_state(),
                                   name=f"{ph.name}:r")
             ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
-        _write_waut(root, plan, ip, inter.tls_id)
+        _write_waut(root, plan, ip, inter.tls_id, timezone)
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return out
@@ -61,13 +68,15 @@ def _four_phase(ip: IntersectionPlan) -> bool:
     return all(ph.name in (*PHASES, "PED") for period in ip.periods for ph in period.phases)
 
 
-def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str) -> None:
+def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str, timezone: str) -> None:
     if len(ip.periods) > 1:
+        day = local_day(plan.target_date, timezone)
         waut = ET.SubElement(root, "WAUT", id=f"waut_{tls_id}", refTime="0",
                              startProg=program_id(plan.name, ip.periods[0]))
         for period in ip.periods:
-            ET.SubElement(waut, "wautSwitch", time=str(minutes(period.start) * 60),
-                          to=program_id(plan.name, period))
+            begin, end = day.span_s(period.start, period.end)
+            if begin < end:   # a period inside the hour a spring-forward skips never runs
+                ET.SubElement(waut, "wautSwitch", time=str(begin), to=program_id(plan.name, period))
         ET.SubElement(root, "wautJunction", wautID=f"waut_{tls_id}", junctionID=tls_id)
 
 
@@ -137,3 +146,28 @@ def plan_from_additional(path: Path, network: Network, *, district: str, target_
     return Plan(district=district, target_date=target_date, name=name, inputs=inputs or {},
                 policy=policy or {}, intersections=tuple(
                     IntersectionPlan(iid, tuple(ps)) for iid, ps in sorted(periods.items())))
+
+
+def on_day(additional: Path, day: LocalDay, out: Path) -> Path:
+    """An incumbent's programs for `day`: its WAUT switch times, wall-clock seconds of a 24-hour day,
+    moved to the seconds they fall at on a 23- or 25-hour day (`out`); the file itself otherwise."""
+    try:
+        root = ET.parse(additional).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise UserError(f"{additional}: not a readable SUMO additional file ({exc})") from exc
+    switches = list(root.iter("wautSwitch"))
+    if day.length_s == WALL_DAY_S or not switches:
+        return Path(additional)
+    for sw in switches:
+        try:
+            wall = int(parseTime(cast(str, sw.get("time"))))
+        except (TypeError, ValueError):
+            raise UserError(f"{additional}: wautSwitch to {sw.get('to')!r} has time {sw.get('time')!r}; "
+                            "expected seconds after local midnight") from None
+        if not 0 <= wall <= WALL_DAY_S:
+            raise UserError(f"{additional}: wautSwitch time {wall} s to {sw.get('to')!r} is outside the day "
+                            "(0-86400 s after local midnight)")
+        sw.set("time", str(day.wall_to_elapsed(wall)))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    ET.ElementTree(root).write(out, encoding="unicode")
+    return out
