@@ -20,6 +20,7 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
+from filelock import FileLock
 
 from pipeline import runfolder as rf
 from pipeline.district import SAMPLE_DISTRICT, load_district
@@ -256,8 +257,17 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
 
 @pytest.fixture(scope="session")
 def fixture_run_template(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """Built once per session: building it loads the network and writes 30 parquet partitions."""
-    return build_run(tmp_path_factory.mktemp("template"))
+    """Built once per test run, for every xdist worker (building it loads the network and writes 30
+    parquet partitions): the first worker to ask builds it under the run's shared temporary folder,
+    the others wait on the lock and read it. Tests only copy it (`run_folder`), never change it."""
+    if not os.environ.get("PYTEST_XDIST_WORKER"):
+        return build_run(tmp_path_factory.mktemp("template"))
+    root = tmp_path_factory.getbasetemp().parent / "run-template"
+    built = root.with_name("run-template.built")     # names the run folder once it is whole
+    with FileLock(str(root) + ".lock"):
+        if not built.is_file():
+            built.write_text(str(build_run(root)))
+    return Path(built.read_text())
 
 
 @pytest.fixture
