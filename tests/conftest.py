@@ -30,19 +30,25 @@ def prefect_harness():
         yield
 
 
-# Two periods, no refinement runs, half an hour validated at P50: the flow's machinery in minutes.
+# What each cheap setting saves, in CPU seconds of one nightly on these 2 cores: a week of history
+# instead of 30 days (forecast 40 -> 20, load 5 -> 1.5), ten minutes of each period's design hour
+# driven by the policy instead of sixty (rollouts ~200 -> ~35 for three periods), no refinement,
+# half an hour validated at P50 only. Every stage still runs its production code.
 QUICK_PLANNING = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
-                  'period_boundaries = ["12:00"]\n')
+                  'rollout_minutes = 10\n')
 
 
-def quick_district(dst: Path, ignore: tuple[str, ...] = ()) -> Path:
+def quick_district(dst: Path, ignore: tuple[str, ...] = (), boundaries: tuple[str, ...] = ("12:00",)) -> Path:
     """A copy of the sample district for tests of kills, resumes and serving, where the plan's
-    quality is not what they check (the nightly and approval tests check that)."""
+    quality is not what they check (the approval tests check plans on a fixed run folder);
+    `boundaries` are the engineer's period boundaries (("00:00",): the day is one period)."""
     shutil.copytree(SAMPLE, dst, ignore=shutil.ignore_patterns(*ignore))
     cfg = dst / "district.toml"
-    text = cfg.read_text().replace("[planning]\n", QUICK_PLANNING)
-    cfg.write_text(text.replace("refine_budget_runs = 18", "refine_budget_runs = 0"))
-    assert "refine_budget_runs = 0" in cfg.read_text()
+    periods = ", ".join(f'"{b}"' for b in boundaries)
+    text = cfg.read_text().replace("[planning]\n", f"{QUICK_PLANNING}period_boundaries = [{periods}]\n")
+    text = text.replace("refine_budget_runs = 18", "refine_budget_runs = 0")
+    cfg.write_text(text.replace("history_days = 30", "history_days = 7"))
+    assert "refine_budget_runs = 0" in cfg.read_text() and "history_days = 7" in cfg.read_text()
     return dst
 
 

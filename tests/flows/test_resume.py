@@ -3,7 +3,9 @@
 The flow runs as `signalplan nightly` in a subprocess (ephemeral Prefect, its own PREFECT_HOME).
 It is killed once the forecast task's result is in the result storage under the runs root; the
 rerun lands in the same run folder, reports the load and forecast tasks Cached, leaves
-forecast.parquet untouched and completes the plan.
+forecast.parquet untouched and completes the plan. The completed folder is then checked file by
+file (the nightly's whole chain: LightGBM, routeSampler, libsumo, the report) and its plan approved:
+one nightly proves both, at the cost of one.
 """
 
 from __future__ import annotations
@@ -17,9 +19,12 @@ import time
 from pathlib import Path
 
 import pytest
+from complete_run import assert_complete_run
 from conftest import quick_district
 
 from pipeline import runfolder as rf
+from pipeline.runstate import read_state
+from reports import approval
 
 pytestmark = pytest.mark.slow
 
@@ -38,7 +43,7 @@ def env_for(home: Path) -> dict[str, str]:
     return env
 
 
-def test_killed_run_resumes_without_retraining(tmp_path):
+def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_path):
     district = quick_district(tmp_path / "district")
     out, home = tmp_path / "runs", tmp_path / "prefect-home"
     results = out / ".prefect-results"
@@ -77,4 +82,9 @@ def test_killed_run_resumes_without_retraining(tmp_path):
     assert [p.name for p in out.glob("sample/*/*")] == [run.name]
     summary = rf.read_json(run / rf.SUMMARY)
     assert summary["plan_id"] == rf.read_json(run / rf.PLAN)["plan_id"]
-    assert (run / rf.REPORT).is_file()
+    assert run.parent.name == "2026-10-19"            # the day after the history's last day
+    verdict = assert_complete_run(run, {"00:00-12:00", "12:00-24:00"})
+    # the gate approves the real plan (or refuses it only for its verdict, never for its programs)
+    assert read_state(run)["state"] == "complete"
+    rec = approval.approve(run, "tester", "nightly test", override=verdict["verdict"] != "recommended")
+    assert rec["sumo_sha256"] == rf.plan_seal(run, summary["plan_id"])["sumo_sha256"]

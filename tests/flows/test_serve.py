@@ -20,6 +20,7 @@ from pathlib import Path
 
 import httpx
 import pytest
+from complete_run import assert_complete_run
 from conftest import quick_district
 
 pytestmark = pytest.mark.slow
@@ -91,7 +92,7 @@ def wait_for(predicate, timeout_s: float, what: str, every_s: float = 2.0):
 
 def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_path):
     api, home = loopback_server
-    district = quick_district(tmp_path / "district")
+    district = quick_district(tmp_path / "district", boundaries=("00:00",))   # one period: serving is checked
     env = offline_env(home, api)
     serve_log = open(tmp_path / "serve.log", "w")
     served = subprocess.Popen([str(BIN / "signalplan"), "serve", "--district", str(district),
@@ -142,6 +143,7 @@ def test_served_nightly_runs_when_triggered_from_the_cli(loopback_server, tmp_pa
         assert "ecommended" in by_key["sample-verdict"]["data"]
         runs = list((tmp_path / "runs" / "sample" / "2026-10-19").iterdir())
         assert len(runs) == 1 and (runs[0] / "report.html").is_file()
+        assert_complete_run(runs[0], {"00:00-24:00"})     # the served run writes what a CLI run writes
 
         # the command line resumes the paused run with the decision, and the flow records it
         out = subprocess.run([str(BIN / "signalplan"), "approve", str(runs[0]), "--reviewer", "R. Engineer"],

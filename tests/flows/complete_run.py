@@ -1,0 +1,47 @@
+"""What a complete nightly run folder holds, checked on the run a test finished (no test of its own)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pyarrow.parquet as pq
+
+from pipeline import runfolder as rf
+from pipeline.plan import Plan
+from pipeline.schema import FORECAST
+
+
+def assert_complete_run(run: Path, periods: set[str]) -> dict:
+    """Every file of the run, each to its contract: the forecast's schema and size, a plan that covers
+    the day in the engineer's `periods`, validation of the three variants, a verdict with its reasons,
+    the policy's decisions, the stage times, a clean conflict monitor and one seal; returns the verdict."""
+    for name in (rf.INPUTS, rf.FINDINGS, rf.FORECAST, rf.PLAN, rf.PLAN_SUMO, rf.INCUMBENT,
+                 rf.ROLLOUTS, rf.DECISIONS, rf.VALIDATION, rf.VERDICT, rf.SUMMARY, rf.REPORT):
+        assert (run / name).is_file(), name
+    summary = rf.read_json(run / rf.SUMMARY)
+    forecast = pq.read_table(run / rf.FORECAST)
+    assert forecast.schema.names == FORECAST.names
+    forecast = forecast.cast(FORECAST)  # parquet keeps timestamps in ms; the contract's values cast back
+    assert forecast.num_rows == 10 * 12 * 96
+    plan = Plan.read(run / rf.PLAN)
+    assert plan.plan_id == summary["plan_id"] and len(plan.intersections) == 10
+    assert all(p.periods[0].start == "00:00" and p.periods[-1].end == "24:00" for p in plan.intersections)
+    validation = rf.read_json(run / rf.VALIDATION)
+    assert {r["variant"] for r in validation["network"]} == {"incumbent", "candidate", "webster+offsets"}
+    screening = rf.read_json(run / rf.SCREENING)
+    assert set(screening["per_period"]) == periods
+    assert "periods:" in " ".join(plan.notes)
+    for row in validation["network"]:
+        assert row["vehicles_loaded"] > 0 and row["mean_delay_s"] > 0
+    verdict = rf.read_json(run / rf.VERDICT)
+    assert verdict["verdict"] in ("recommended", "not recommended")
+    assert verdict["verdict"] == "recommended" or verdict["reasons"]
+    decisions = [json.loads(line) for line in (run / rf.DECISIONS).read_text().splitlines()]
+    assert decisions and all(d["phase"] in ("NTST", "NLSL", "ETWT", "ELWL") for d in decisions)
+    assert set(summary["stage_seconds"]) == {"load", "forecast", "demand", "plan", "validate", "report"}
+    # The planner's real plan passes the conflict monitor and is sealed into what validation wrote.
+    assert rf.read_json(run / rf.MONITOR)["faults"] == [] and verdict["monitor"] == []
+    seal = rf.plan_seal(run, plan.plan_id)
+    assert {k: validation[k] for k in seal} == seal == {k: verdict[k] for k in seal}
+    return verdict
