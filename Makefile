@@ -39,10 +39,12 @@ $(VENV)/.llm: $(BIN)/signalplan
 
 install-test: install browser llm
 
-# One worker per core, a test file per worker at a time (module fixtures stay shared within a file);
-# the slowest tests are listed at the end, so a log shows where the time went.
+# One worker per core, a test file per worker at a time (module fixtures stay shared within a file),
+# files in the order tests/conftest.py sets (slowest first; xdist would otherwise hand out the files
+# with most tests first and leave the single-test nightlies for last); the slowest tests are listed
+# at the end, so a log shows where the time went.
 test: install-test
-	$(BIN)/python -m pytest -q -n auto --dist loadfile --durations=15; rc=$$?; \
+	$(BIN)/python -m pytest -q -n auto --dist loadfile --no-loadscope-reorder --durations=15; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "pytest collected no tests"; exit 1; fi; exit $$rc
 
 lint: install

@@ -60,6 +60,33 @@ def district_copy(tmp_path) -> Path:
     return dst
 
 
+# The files that run whole nightlies, SUMO days or a model, slowest first: with
+# `--no-loadscope-reorder` (the Makefile's) xdist hands out files in collection order, so these
+# start at once and the two workers finish together instead of one running the last nightly alone.
+# The files that load torch into their worker go last: a forecast trained in a process that holds
+# torch's OpenMP runtime took over 20 min instead of ~1 (see flows/nightly.py).
+FIRST = ("flows/test_resume.py", "flows/test_serve.py", "flows/test_kill.py", "flows/test_one_server.py",
+         "flows/test_nightly_detectors.py", "flows/test_incident_flow.py", "flows/test_user_errors_in_flow.py",
+         "flows/test_dask_runner.py", "planner/test_incident_scenario.py", "reports/test_report_browser.py",
+         "planner/test_plan_cli.py")
+LAST = ("flows/test_nightly_llm.py", "planner/test_policy_llm.py", "planner/test_rollout_llm.py",
+        "flows/test_incident.py")
+
+
+def _schedule_rank(item: pytest.Item) -> tuple[int, int]:
+    rel = item.path.relative_to(REPO / "tests").as_posix()
+    if rel in FIRST:
+        return 0, FIRST.index(rel)
+    if rel in LAST:
+        return 2, LAST.index(rel)
+    return 1, 0
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The slow files first, torch's last; a stable sort keeps each file's tests in their order."""
+    items.sort(key=_schedule_rank)
+
+
 def pytest_sessionfinish(session, exitstatus):
     shutil.rmtree(_PREFECT_HOME, ignore_errors=True)
 
