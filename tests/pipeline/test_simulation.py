@@ -49,6 +49,7 @@ def test_network_model_of_the_sample_district(network):
     assert min(gaps) >= 600 and max(gaps) <= 800 and len(gaps) > 2
 
 
+@pytest.mark.slow
 def test_routes_from_counts_meet_the_counts_and_simulate(network, tmp_path):
     counts = _counts(network, {"T": 30, "L": 6, "R": 6})
     turns = write_turn_counts(counts, network, DAY, TZ, tmp_path / "turns.xml")
@@ -86,6 +87,7 @@ def test_candidate_routes_build_from_a_relative_cache_folder(network, tmp_path, 
     assert out.read_text().count("<route ") > 100
 
 
+@pytest.mark.slow
 def test_a_day_sampled_in_pieces_keeps_every_interval_in_time_order(network, tmp_path):
     """routeSampler gets the day in CHUNK_S pieces; the joined routes and deficits cover every interval once."""
     from pipeline.sumo.demand import CHUNK_S

@@ -56,6 +56,7 @@ def test_foreign_phases_are_named_by_their_protected_links(grid):
     assert name_greens(inter, own) == {"NTST": 33, "NLSL": 6, "ETWT": 30, "ELWL": 8}
 
 
+@pytest.mark.slow
 def test_cycle_adaptation_becomes_a_safe_named_plan(grid, tmp_path):
     net, routes = grid
     network = load_network(net)
@@ -100,6 +101,7 @@ def test_select_plan_least_delay_within_the_queue_guard():
         select_plan({"incumbent": rows["incumbent"]})
 
 
+@pytest.mark.slow
 def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     """Each evaluated move is distinct, the budget holds, and the plan returned is the best one measured."""
     import pandas as pd
