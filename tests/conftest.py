@@ -69,7 +69,9 @@ FIRST = ("flows/test_resume.py", "flows/test_serve.py", "flows/test_kill.py", "p
          "flows/test_one_server.py", "pipeline/test_simulation.py", "planner/test_plan_candidates.py",
          "flows/test_user_errors_in_flow.py", "flows/test_nightly_detectors.py", "flows/test_dask_runner.py",
          "flows/test_incident_flow.py", "reports/test_report_browser.py", "planner/test_incident_scenario.py")
-LAST = ("flows/test_nightly_llm.py", "planner/test_policy_llm.py", "planner/test_rollout_llm.py",
+# A worker takes its next file while its current one still runs, so the LLM nightly's worker also
+# gets the file after it: the short SmolLM2 rollout, not the vLLM tests.
+LAST = ("flows/test_nightly_llm.py", "planner/test_rollout_llm.py", "planner/test_policy_llm.py",
         "flows/test_incident.py")
 
 
