@@ -33,10 +33,13 @@ pytestmark = [
 def llm_district(district_copy):
     cfg = district_copy / "district.toml"
     text = cfg.read_text().replace('policy = "max-pressure"', 'policy = "llm"')
-    text = text.replace("[planning]\n", '[planning]\nvalidation_span = ["07:00", "08:00"]\n'
+    # half an hour validated and a week of history: the decisions are checked here, not the plan
+    text = text.replace("[planning]\n", '[planning]\nvalidation_span = ["07:00", "07:30"]\n'
                         'demand_levels = ["p50"]\nperiod_boundaries = ["00:00"]\n'
                         f'backend = "transformers"\nmodel = "{HF}"\nmax_new_tokens = 24\nrollout_minutes = 1\n')
-    text = text.replace("refine_budget_runs = 18", "refine_budget_runs = 0")
+    text = text.replace("refine_budget_runs = 18", "refine_budget_runs = 0").replace("history_days = 30",
+                                                                                     "history_days = 7")
+    assert "history_days = 7" in text
     cfg.write_text(text)
     return district_copy
 
