@@ -30,19 +30,25 @@ def prefect_harness():
         yield
 
 
-# Two periods, no refinement runs, half an hour validated at P50: the flow's machinery in minutes.
+# What each cheap setting saves, in CPU seconds of one nightly on these 2 cores: a week of history
+# instead of 30 days (forecast 40 -> 20, load 5 -> 1.5), ten minutes of each period's design hour
+# driven by the policy instead of sixty (rollouts ~200 -> ~35 for three periods), no refinement,
+# half an hour validated at P50 only. Every stage still runs its production code.
 QUICK_PLANNING = ('[planning]\nvalidation_span = ["07:00", "07:30"]\ndemand_levels = ["p50"]\n'
-                  'period_boundaries = ["12:00"]\n')
+                  'rollout_minutes = 10\n')
 
 
-def quick_district(dst: Path, ignore: tuple[str, ...] = ()) -> Path:
+def quick_district(dst: Path, ignore: tuple[str, ...] = (), boundaries: tuple[str, ...] = ("12:00",)) -> Path:
     """A copy of the sample district for tests of kills, resumes and serving, where the plan's
-    quality is not what they check (the nightly and approval tests check that)."""
+    quality is not what they check (the approval tests check plans on a fixed run folder);
+    `boundaries` are the engineer's period boundaries (("00:00",): the day is one period)."""
     shutil.copytree(SAMPLE, dst, ignore=shutil.ignore_patterns(*ignore))
     cfg = dst / "district.toml"
-    text = cfg.read_text().replace("[planning]\n", QUICK_PLANNING)
-    cfg.write_text(text.replace("refine_budget_runs = 18", "refine_budget_runs = 0"))
-    assert "refine_budget_runs = 0" in cfg.read_text()
+    periods = ", ".join(f'"{b}"' for b in boundaries)
+    text = cfg.read_text().replace("[planning]\n", f"{QUICK_PLANNING}period_boundaries = [{periods}]\n")
+    text = text.replace("refine_budget_runs = 18", "refine_budget_runs = 0")
+    cfg.write_text(text.replace("history_days = 30", "history_days = 7"))
+    assert "refine_budget_runs = 0" in cfg.read_text() and "history_days = 7" in cfg.read_text()
     return dst
 
 
@@ -52,6 +58,35 @@ def district_copy(tmp_path) -> Path:
     dst = tmp_path / "district"
     shutil.copytree(SAMPLE, dst)
     return dst
+
+
+# The files that run whole nightlies, SUMO days or a model, slowest first: with
+# `--no-loadscope-reorder` (the Makefile's) xdist hands out files in collection order, so these
+# start at once and the two workers finish together instead of one running the last nightly alone.
+# The files that load torch into their worker go last: a forecast trained in a process that holds
+# torch's OpenMP runtime took over 20 min instead of ~1 (see flows/nightly.py).
+FIRST = ("flows/test_resume.py", "flows/test_serve.py", "flows/test_kill.py", "planner/test_plan_cli.py",
+         "flows/test_one_server.py", "pipeline/test_simulation.py", "planner/test_plan_candidates.py",
+         "flows/test_user_errors_in_flow.py", "flows/test_nightly_detectors.py", "flows/test_dask_runner.py",
+         "flows/test_incident_flow.py", "reports/test_report_browser.py", "planner/test_incident_scenario.py")
+# A worker takes its next file while its current one still runs, so the LLM nightly's worker also
+# gets the file after it: the short SmolLM2 rollout, not the vLLM tests.
+LAST = ("flows/test_nightly_llm.py", "planner/test_rollout_llm.py", "planner/test_policy_llm.py",
+        "flows/test_incident.py")
+
+
+def _schedule_rank(item: pytest.Item) -> tuple[int, int]:
+    rel = item.path.relative_to(REPO / "tests").as_posix()
+    if rel in FIRST:
+        return 0, FIRST.index(rel)
+    if rel in LAST:
+        return 2, LAST.index(rel)
+    return 1, 0
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The slow files first, torch's last; a stable sort keeps each file's tests in their order."""
+    items.sort(key=_schedule_rank)
 
 
 def pytest_sessionfinish(session, exitstatus):
