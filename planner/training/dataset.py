@@ -35,6 +35,7 @@ class DatasetSize:
     """How much data stage 1 collects; small by default so a district trains in minutes on a CPU."""
 
     rollout_s: int = 900              # simulated seconds of each design hour driven by the teacher
+    warmup_s: int = 300               # simulated seconds before it, the network filling up (no labels)
     label_every_s: float = 120.0      # simulated seconds between labelled decision times
     max_periods: int = 0              # design hours used, the busiest periods' (0: every period of the day)
     incidents: int = 60               # templated incident prompts
@@ -92,8 +93,10 @@ def rollout_samples(network: Network, hours: Sequence[DesignHour], size: Dataset
     samples, states = [], []
     use = list(hours)
     for k, hour in enumerate(use, 1):
-        teacher = LookaheadTeacher(network, label_every_s=size.label_every_s, period=hour.period)
-        end = min(hour.end_s, hour.begin_s + size.rollout_s)
+        start = hour.begin_s + size.warmup_s
+        teacher = LookaheadTeacher(network, label_every_s=size.label_every_s, label_from_s=start,
+                                   period=hour.period)
+        end = min(hour.end_s, start + size.rollout_s)
         result = run_rollout(network, hour.routes, hour.begin_s, end, teacher, size.seed, hour.period)
         for label in teacher.labels:
             states.append(label.observation)
@@ -102,7 +105,8 @@ def rollout_samples(network: Network, hours: Sequence[DesignHour], size: Dataset
                                   meta={"period": hour.period, "intersection_id": label.observation.intersection_id,
                                         "time_s": label.observation.time_s}))
         progress(f"rollouts: design hour {k}/{len(use)} ({hour.period}): {len(teacher.labels)} labelled "
-                 f"decisions, mean queue {result.metrics.network.queue_mean_veh:.1f} veh")
+                 f"decisions ({teacher.ties} with every phase alike left out), mean queue "
+                 f"{result.metrics.network.queue_mean_veh:.1f} veh")
     return samples, states
 
 

@@ -44,14 +44,18 @@ class Label:
 
 @dataclass
 class LookaheadTeacher:
-    """A Policy that labels decisions by SUMO lookahead; `label_every_s` spaces the labelled decision
-    times (max-pressure decides in between, so the rollout's cost stays bounded)."""
+    """A Policy that labels decisions by SUMO lookahead; `label_every_s` spaces a signal's labelled
+    decisions and none is labelled before `label_from_s` (the network filling up); max-pressure decides
+    in between, so the rollout's cost stays bounded. A state where every phase leaves the same queue
+    (an empty approach) teaches nothing and is not kept."""
 
     network: Network
     horizon_s: int = HORIZON_S
     label_every_s: float = 0.0
+    label_from_s: float = 0.0
     period: str = ""
     labels: list[Label] = field(default_factory=list)
+    ties: int = 0
     name: str = "lookahead"
     _next_label_s: dict[str, float] = field(default_factory=dict, init=False)   # per intersection
     _lanes: dict[str, list[str]] = field(default_factory=dict, init=False)
@@ -65,12 +69,15 @@ class LookaheadTeacher:
                messages: Sequence[Sequence[Message]] = ()) -> list[Decision]:
         out = []
         for obs in observations:
-            if obs.time_s < self._next_label_s.get(obs.intersection_id, float("-inf")):
+            if obs.time_s < max(self.label_from_s, self._next_label_s.get(obs.intersection_id, float("-inf"))):
                 out.append(Decision(max_pressure_phase(obs), reasoning="max pressure (between labelled decisions)"))
                 continue
             self._next_label_s[obs.intersection_id] = obs.time_s + self.label_every_s
             label = self.label(obs)
-            self.labels.append(label)
+            if len(set(label.queue_veh_s.values())) > 1:
+                self.labels.append(label)
+            else:
+                self.ties += 1
             out.append(Decision(label.phase, reasoning=f"lookahead: {label.phase} leaves "
                                                        f"{label.queue_veh_s[label.phase]:.0f} veh-s of queue"))
         return out
