@@ -9,6 +9,7 @@ from planner.policies.base import Policy
 from planner.policies.fixed_time import FixedTimePolicy
 from planner.policies.llm import DEFAULT_SAMPLING, LLMPolicy, Sampling
 from planner.policies.max_pressure import MaxPressurePolicy
+from planner.training.card import check_usable
 
 POLICIES = ("fixed-time", "max-pressure", "llm")
 BACKENDS = ("transformers", "vllm", "openai")
@@ -31,6 +32,7 @@ def check_policy(name: str, backend: str | None = None, model: str | None = None
                         "transformers, a .gguf file")
     if not Path(model).exists():
         raise UserError(f"{model}: model not found")
+    check_usable(Path(model))     # a district-trained model whose held-out answers mostly fell back
 
 
 def make_policy(name: str, backend: str | None = None, model: str | None = None,
