@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from pathlib import Path
@@ -73,7 +74,11 @@ def run(args: argparse.Namespace) -> int:
     check_request(req)
     log = (lambda m: print(f"signalplan train: {m}", file=sys.stderr)) if args.json else \
         (lambda m: print(f"signalplan train: {m}", flush=True))
-    card = train(req, log)
+    if args.json:      # the trainers print their logs on stdout; --json keeps stdout for the card alone
+        with contextlib.redirect_stdout(sys.stderr):
+            card = train(req, log)
+    else:
+        card = train(req, log)
     if args.json:
         json.dump(card, sys.stdout, indent=2, default=str)
         print()
