@@ -53,8 +53,7 @@ def design_hours(district: District, network: Network, runs_root: Path, work_dir
                          detectors=set(counting[0].detectors) if counting is not None else None)
     cache = Path(runs_root) / ".cache"
     cands = candidate_routes(network, cache)
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
-    begin = (counts["interval_start"] - midnight).dt.total_seconds()
+    begin = (counts["interval_start"] - district.local_day(day).midnight).dt.total_seconds()
     hours = []
     for name, b, e in _spans(district, counts.assign(p50=counts["count"]), day, limit):
         key = hashlib.sha256(f"{rf.sha256_tree(district.history_dir)}|{day}|{b}|{e}|{seed}".encode()).hexdigest()[:12]
@@ -70,12 +69,13 @@ def design_hours(district: District, network: Network, runs_root: Path, work_dir
 
 
 def _spans(district: District, fc: pd.DataFrame, day: dt.date, limit: int) -> list[tuple[str, int, int]]:
-    """(period, begin_s, end_s) of each period's design hour, as the nightly plans them; busiest first when
-    only `limit` are kept."""
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
+    """(period, begin_s, end_s) of each period's design hour, as the nightly plans them (seconds after local
+    midnight, right on 23- and 25-hour days); busiest first when only `limit` are kept."""
+    local = district.local_day(day)
+    midnight = local.midnight
     out = []
     for start, end in periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone):
-        b, e = design_hour(fc, start, end, midnight)
+        b, e = design_hour(fc, start, end, local)
         out.append((f"{start}-{end}", int(b), int(e)))
     if limit:
         t = (fc["interval_start"] - midnight).dt.total_seconds()
