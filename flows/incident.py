@@ -12,6 +12,7 @@ Nothing is applied: the record waits for `signalplan confirm` or `signalplan dis
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,8 +29,8 @@ from planner.incident.record import decision_record
 from planner.incident.rules import read_incident
 from planner.incident.scenario import scenario_for
 from planner.incident.snapshot import load_snapshot
-from planner.incident.state import WARMUP_S, active_plan_file, incident_demand, simulated_state
-from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, parse_at
+from planner.incident.state import WARMUP_S, active_plan_file, incident_day, incident_demand, simulated_state
+from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, hhmm, parse_at
 from reports import incident_card
 from reports.approval import utc_now
 
@@ -75,19 +76,33 @@ def _context(req: IncidentRequest) -> tuple[District, Network]:
     return district, load_network(district.network_file)
 
 
+def _clock(req: IncidentRequest) -> Callable[[int], str]:
+    """HH:MM on the local clock of the simulated day for seconds after its midnight (past its end: the next day's)."""
+    district, _ = _context(req)
+    day = incident_day(Path(req.out), district)
+    return lambda s: day.clock(int(s)) if s < day.length_s else hhmm(int(s) - day.length_s)
+
+
 def current_state(req: IncidentRequest) -> tuple[dict[str, Any], dict[str, str], int, str, str]:
-    """Observations at the incident time, their source, the time, and the routes and programs for the check."""
+    """Observations at the incident time, their source, the time (seconds after the simulated day's local
+    midnight), and the routes and programs for the check."""
     district, network = _context(req)
     plan_file, plan_label = active_plan_file(Path(req.out), district)
-    routes, demand_label = incident_demand(Path(req.out), district, network, req.at_s, req.seed)
+    day = incident_day(Path(req.out), district)
+    snapshot = None
+    wall_s = req.at_s                # a snapshot's own "time" wins over --at
     if req.observation:
-        obs, at_s = load_snapshot(Path(req.observation), network, req.intersection_id, req.at_s)
+        snapshot, wall_s = load_snapshot(Path(req.observation), network, req.intersection_id, req.at_s)
         source = f"observation file {Path(req.observation).name}"
+    at_s = day.wall_to_elapsed(wall_s)
+    routes, demand_label = incident_demand(Path(req.out), district, network, at_s, req.seed)
+    if snapshot is not None:
+        obs = snapshot
     else:
-        obs, at_s = simulated_state(network, routes, plan_file, req.at_s, req.seed), req.at_s
+        obs = simulated_state(network, routes, plan_file, at_s, req.seed)
         source = f"SUMO under the {plan_label}, {WARMUP_S // 60} min on {demand_label}"
     state = {"source": source, "plan": plan_label, "plan_file": str(plan_file), "demand": demand_label,
-             "routes": str(routes)}
+             "routes": str(routes), "day": day.date.isoformat()}
     return obs, state, at_s, str(routes), str(plan_file)
 
 
@@ -116,7 +131,7 @@ def check(req: IncidentRequest, routes: str, plan_file: str, at_s: int, decision
     scenario = scenario_for(network.intersections[req.intersection_id], reading)
     result = check_action(network, Path(routes), Path(plan_file), at_s, req.intersection_id,
                           decision.action.phase, decision.action.hold_s, affected_approaches(req.text), req.seed,
-                          scenario)
+                          scenario, clock=_clock(req))
     if req.observation:
         result["note"] = ("The decision used the observation file; the check starts from the simulated state "
                           "at the same time.")
@@ -130,8 +145,8 @@ def record(req: IncidentRequest, at_s: int, state: dict, decision: IncidentDecis
     """Write the decision record and its card atomically; return the folder and the record."""
     district, _ = _context(req)
     rec = decision_record(district=district.name, intersection_id=req.intersection_id, text=req.text,
-                          at_s=at_s, state=state, decision=decision, check=result, created_utc=created_utc,
-                          seconds=seconds)
+                          at_s=at_s, at=_clock(req)(at_s), state=state, decision=decision, check=result,
+                          created_utc=created_utc, seconds=seconds)
     rec.update(incident_card.confirm_window(utc_now(), district.planning.incident_confirm_within_min))
     return incident_card.write_record(Path(req.out), district.name, rec), rec
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -115,9 +115,10 @@ def _phase_names(tls: str, program: str) -> list[str]:
 
 def check_action(network: Network, routes: Path, plan_file: Path, at_s: int, intersection_id: str, phase: str,
                  hold_s: int, affected: Sequence[str], seed: int = 1,
-                 scenario: Scenario = _NO_SCENARIO) -> dict[str, Any]:
+                 scenario: Scenario = _NO_SCENARIO, clock: Callable[[int], str] = hhmm) -> dict[str, Any]:
     """The proposed action held against keeping the active plan, both under the incident's scenario:
-    queue and delay over CHECK_S side by side, and the emergency vehicle's travel and waiting time."""
+    queue and delay over CHECK_S side by side, and the emergency vehicle's travel and waiting time
+    (`clock` names seconds after midnight as the day's local HH:MM)."""
     keep = _branch(network, routes, plan_file, at_s, seed, intersection_id, None, 0, scenario)
     act = _branch(network, routes, plan_file, at_s, seed, intersection_id, phase, hold_s, scenario)
     inc_keep, inc_act = keep.pop("incident"), act.pop("incident")
@@ -131,7 +132,7 @@ def check_action(network: Network, routes: Path, plan_file: Path, at_s: int, int
                      "plan": keep[group], "action": act[group],
                      "delay_change_veh_s": round(act[group]["delay_veh_s"] - keep[group]["delay_veh_s"], 1)})
     net = next(r for r in rows if r["scope"] == "network")
-    return {"horizon_s": CHECK_S, "seed": seed, "from": hhmm(at_s), "to": hhmm(at_s + CHECK_S),
+    return {"horizon_s": CHECK_S, "seed": seed, "from": clock(at_s), "to": clock(at_s + CHECK_S),
             "rows": rows, "network_delay_change_veh_s": net["delay_change_veh_s"],
             "action_better_network": net["action"]["delay_veh_s"] <= net["plan"]["delay_veh_s"],
             "scenario": {**scenario.to_dict(), "closed_lanes": inc_keep["closed_lanes"]},

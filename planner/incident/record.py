@@ -8,7 +8,7 @@ import re
 from typing import Any
 
 from planner.incident.decision import IncidentDecision
-from planner.incident.text import _BOUND_OF, affected_approaches, hhmm
+from planner.incident.text import _BOUND_OF, affected_approaches
 
 PHASE_LABELS = {"ETWT": "east-west through", "NTST": "north-south through", "ELWL": "east-west left turns",
                 "NLSL": "north-south left turns"}
@@ -21,7 +21,7 @@ def incident_id(intersection_id: str, text: str, created_utc: str) -> str:
     return f"{stamp}-{re.sub(r'[^A-Za-z0-9_.-]', '_', intersection_id)[:40]}-{h[:6]}"
 
 
-def decision_record(*, district: str, intersection_id: str, text: str, at_s: int, state: dict[str, str],
+def decision_record(*, district: str, intersection_id: str, text: str, at_s: int, at: str, state: dict[str, str],
                     decision: IncidentDecision, check: dict[str, Any], created_utc: str,
                     seconds: dict[str, float]) -> dict[str, Any]:
     """The JSON record an operator confirms or dismisses: request, state source, action, neighbours, check."""
@@ -29,7 +29,7 @@ def decision_record(*, district: str, intersection_id: str, text: str, at_s: int
     action = asdict(decision.action)
     action["phase_label"] = PHASE_LABELS[action["phase"]]
     return {"schema": 1, "incident_id": incident_id(intersection_id, text, created_utc), "district": district,
-            "intersection_id": intersection_id, "text": text, "at": hhmm(at_s), "at_s": at_s,
+            "intersection_id": intersection_id, "text": text, "at": at, "at_s": at_s,
             "created_utc": created_utc, "affected_approaches": affected_approaches(text),
             "affected_labels": [f"{a} approach ({_BOUND_OF[a]} traffic)" for a in affected_approaches(text)],
             "state": state,

@@ -7,14 +7,13 @@ import hashlib
 import json
 from pathlib import Path
 
-import pandas as pd
-
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 
 # isort: split
 import libsumo
 
 from pipeline import runfolder as rf
+from pipeline.daytime import LocalDay
 from pipeline.detectors import district_detectors
 from pipeline.district import District
 from pipeline.errors import UserError
@@ -23,7 +22,6 @@ from pipeline.network import PHASES, Network
 from pipeline.sumo.demand import candidate_routes, routes_from_counts
 from pipeline.sumo.simulation import Simulation
 from planner.incident.decision import MAX_HOLD_S
-from planner.incident.text import hhmm
 from planner.observation import Observation, observer_for
 
 # The simulated window around the incident: the state and the check both start WARMUP_S before it,
@@ -59,25 +57,35 @@ def latest_nightly_routes(runs_root: Path, district: District) -> Path | None:
     return found[-1].resolve() if found else None
 
 
+def incident_day(runs_root: Path, district: District) -> LocalDay:
+    """The day the incident is simulated on: the newest nightly run's target day, else the last history day.
+    An operator's HH:MM is a clock time on this day (seconds after its midnight differ on 23- and 25-hour days)."""
+    nightly = latest_nightly_routes(runs_root, district)
+    day = dt.date.fromisoformat(nightly.parents[2].name) if nightly is not None \
+        else partition_dates(district.history_dir)[-1]
+    return district.local_day(day)
+
+
 def incident_demand(runs_root: Path, district: District, network: Network, at_s: int,
                     seed: int = 1) -> tuple[Path, str]:
-    """Routes for the minutes around the incident: the nightly forecast routes, else the last history day."""
+    """Routes for the minutes around the incident (`at_s`: seconds after midnight of `incident_day`): the
+    nightly forecast routes, else the last history day."""
     nightly = latest_nightly_routes(runs_root, district)
     if nightly is not None:
         return nightly, f"forecast routes of run {nightly.parents[1].name} ({nightly.parents[2].name})"
-    day = partition_dates(district.history_dir)[-1]
+    local = incident_day(runs_root, district)
+    day = local.date
     counting = district_detectors(district, network)
     counts = read_counts(district.history_dir, network, day, day,
                          detectors=set(counting[0].detectors) if counting is not None else None)
-    midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=district.timezone)
-    begin = (counts["interval_start"] - midnight).dt.total_seconds()
-    lo, hi = at_s - WARMUP_S, at_s + CHECK_S + MAX_HOLD_S
+    begin = (counts["interval_start"] - local.midnight).dt.total_seconds()
+    lo, hi = at_s - WARMUP_S, min(at_s + CHECK_S + MAX_HOLD_S, local.length_s)
     # whole 15-minute intervals overlapping the simulated window, so routeSampler sees full counts
     window = counts[(begin + counts["interval_s"] > lo) & (begin < hi)]
     key = hashlib.sha256(f"{rf.sha256_tree(district.history_dir)}|{day}|{lo}|{hi}|{seed}".encode()).hexdigest()[:12]
     cache = Path(runs_root) / ".cache"
     out = cache / "incident-demand" / f"routes-{day}-{key}.rou.xml"
-    label = f"history of {day} (routeSampler, {hhmm(max(lo, 0))}-{hhmm(hi)})"
+    label = f"history of {day} (routeSampler, {local.clock(max(lo, 0))}-{local.clock(hi)})"
     if out.is_file():
         return out.resolve(), label
     out.parent.mkdir(parents=True, exist_ok=True)

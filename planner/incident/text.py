@@ -75,7 +75,8 @@ def affected_approaches(text: str) -> list[str]:
 
 
 def parse_at(at: str | None, timezone: str) -> int:
-    """--at HH:MM as seconds after local midnight; now (in the district's zone) when not given."""
+    """--at HH:MM as seconds on the clock face (wall-clock, 0..86 340); now (in the district's zone) when not
+    given. `incident_day(...).wall_to_elapsed` turns it into simulation time on 23- and 25-hour days."""
     if not at:
         from zoneinfo import ZoneInfo
         now = dt.datetime.now(ZoneInfo(timezone))
