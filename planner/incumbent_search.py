@@ -5,8 +5,11 @@ Per period, on its design hour: Webster (`tlsCycleAdaptation.py`) and Webster wi
 and of Webster's greens on a range of cycles and on the fewest of the incumbent's phases that
 serve every movement, then a pattern search in SUMO moves the cycle (network-wide and per
 signal) and green between each signal's phases, and leaves phases out or brings them back, with
-the coordinator's offsets recomputed for every trial on a network of several signals. Finally each signal is tried
-on its incumbent program: where the street's own program measures better, it is kept, and why.
+the coordinator's offsets recomputed for every trial on a network of several signals. Runs the
+walk does not need (it stops where no step of the smallest size helps) go to optuna's TPE sampler
+over the whole allowed cycle range, from where the walk ended (`planner/tpe_search.py`).
+Finally each signal is tried on its incumbent program: where the street's own program measures
+better, it is kept, and why.
 """
 
 from __future__ import annotations
@@ -40,6 +43,7 @@ from planner.retiming import (
     webster_greens,
 )
 from planner.selection import MapFn, SimJob, parallel_map, simulate_job
+from planner.tpe_search import Cycles, Splits, tpe_search
 
 WEBSTER = "webster"
 COORDINATED = "webster+tlsCoordinator"
@@ -247,6 +251,21 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             cycle_step, green_step = max(2, cycle_step // 2), max(1, green_step // 2)
         else:
             break
+    # Runs the walk did not need go to the sampler. A fixed third of them for it made the plan worse on
+    # 4 of the 6 shared networks at a budget of 24 (benchmarks/plan_quality_networks.py): the walk's
+    # small steps are worth more than a few samples of the whole range.
+    if left > 0:
+        tried: dict[str, Programs] = {}
+
+        def evaluate(trials: Sequence[tuple[str, Cycles, Splits]]) -> list[tuple[float, float]]:
+            for name, cyc, spl in trials:
+                tried[name] = build(cyc, spl)
+            return probe([(name, tried[name]) for name, _, _ in trials])
+
+        found = tpe_search(signals, cycles, splits, (delay, queue), evaluate, settings, budget=left,
+                           seed=district.planning.seeds[0], batch=2)
+        if found.name is not None:
+            (delay, queue), best = found.score, tried[found.name]
     kept = _keep_where_better(signals, best, (delay, queue), incumbent_score, probe)
     for s in kept:
         best[s] = _whole_day(incumbent_program(signals[s], "00:00", "24:00"))
