@@ -70,9 +70,9 @@ FIRST = ("flows/test_resume.py", "flows/test_serve.py", "flows/test_kill.py", "p
          "flows/test_user_errors_in_flow.py", "flows/test_nightly_detectors.py", "flows/test_dask_runner.py",
          "flows/test_incident_flow.py", "reports/test_report_browser.py", "planner/test_incident_scenario.py")
 # A worker takes its next file while its current one still runs, so the LLM nightly's worker also
-# gets the file after it: the short SmolLM2 rollout, not the vLLM tests; the other worker trains.
-LAST = ("flows/test_nightly_llm.py", "planner/test_rollout_llm.py", "planner/test_train_model.py",
-        "planner/test_policy_llm.py", "flows/test_incident.py")
+# gets the file after it: the short SmolLM2 rollout, not the vLLM tests.
+LAST = ("flows/test_nightly_llm.py", "planner/test_rollout_llm.py", "planner/test_policy_llm.py",
+        "flows/test_incident.py")
 
 
 def _schedule_rank(item: pytest.Item) -> tuple[int, int]:
