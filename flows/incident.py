@@ -78,7 +78,7 @@ def _context(req: IncidentRequest) -> tuple[District, Network]:
 
 def _clock(req: IncidentRequest) -> Callable[[int], str]:
     """HH:MM on the local clock of the simulated day for seconds after its midnight (past its end: the next day's)."""
-    district, _ = _context(req)
+    district = load_district(req.district_dir)     # the network is not needed for a clock
     day = incident_day(Path(req.out), district)
     return lambda s: day.clock(int(s)) if s < day.length_s else hhmm(int(s) - day.length_s)
 
