@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -96,8 +96,8 @@ def current_state(req: IncidentRequest) -> tuple[dict[str, Any], dict[str, str],
         source = f"observation file {Path(req.observation).name}"
     at_s = day.wall_to_elapsed(wall_s)
     routes, demand_label = incident_demand(Path(req.out), district, network, at_s, req.seed)
-    if snapshot is not None:
-        obs = snapshot
+    if snapshot is not None:   # a snapshot is read at its wall-clock time; the simulated day runs in elapsed time
+        obs = {i: replace(o, time_s=float(at_s)) for i, o in snapshot.items()}
     else:
         obs = simulated_state(network, routes, plan_file, at_s, req.seed)
         source = f"SUMO under the {plan_label}, {WARMUP_S // 60} min on {demand_label}"
@@ -117,7 +117,7 @@ def decide(req: IncidentRequest, observations: dict[str, Any], policy: Any = Non
     _, network = _context(req)
     policy = policy if policy is not None else policy_for(req)
     try:
-        return decide_incident(policy, network, observations, req.intersection_id, req.text)
+        return decide_incident(policy, network, observations, req.intersection_id, req.text, _clock(req))
     finally:
         close = getattr(getattr(policy, "generator", None), "close", None)
         if close:

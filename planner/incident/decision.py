@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Network
@@ -88,18 +88,19 @@ def _agent(obs: Observation, d: Decision, half: int, inbox: Sequence[Message], o
 
 
 def relay_messages(sender: str, recipients: Sequence[str], reading: IncidentReading, phase: str, hold_s: int,
-                   time_s: float) -> list[Message]:
+                   time_s: float, clock: Callable[[int], str] = hhmm) -> list[Message]:
     """What the reported intersection tells its neighbours, built from structured fields only (category,
-    approaches, phase, hold): the operator's text is never forwarded, so nothing in it reaches another prompt."""
+    approaches, phase, hold): the operator's text is never forwarded, so nothing in it reaches another prompt.
+    `clock` writes the hold's start as the local clock (on a clock-change day it is not elapsed time)."""
     where = f" on the {'/'.join(reading.approaches)} approach" + ("es" if len(reading.approaches) > 1 else "") \
         if reading.approaches else ""
     what = reading.category or "incident"
-    body = f"Incident at {sender}: {what}{where}. {sender} holds {phase} for {hold_s} s from {hhmm(time_s)}."
+    body = f"Incident at {sender}: {what}{where}. {sender} holds {phase} for {hold_s} s from {clock(int(time_s))}."
     return [Message(sender, r, body[:MAX_MESSAGE_CHARS], time_s) for r in recipients]
 
 
 def decide_incident(policy: Policy, network: Network, observations: dict[str, Observation],
-                    intersection_id: str, text: str) -> IncidentDecision:
+                    intersection_id: str, text: str, clock: Callable[[int], str] = hhmm) -> IncidentDecision:
     """Half-step 1: the reported intersection decides with the incident; half-step 2: its neighbours."""
     board = MessageBoard(network)
     recipients = board.recipients[intersection_id]
@@ -107,7 +108,7 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
     d = _legal(policy.decide([obs], [[]])[0], obs)
     rule, reading = rule_decision(obs)
     hold = _action_hold(network, obs, d.phase, reading)
-    sent = relay_messages(intersection_id, recipients, reading, d.phase, hold, obs.time_s)
+    sent = relay_messages(intersection_id, recipients, reading, d.phase, hold, obs.time_s, clock)
     board.post(sent)
     action = _agent(obs, d, 1, [], sent, hold)
     ids = [n for n in recipients if n in observations]

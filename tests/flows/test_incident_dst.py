@@ -7,8 +7,9 @@ import json
 
 import pytest
 
-from flows.incident import _clock, current_state, prepare
+from flows.incident import _clock, current_state, decide, prepare
 from planner.incident.examples import DEFAULT_EVAL_OBSERVATION
+from planner.incident.rules import IncidentRulePolicy
 
 NEW_YORK = "America/New_York"
 
@@ -44,3 +45,6 @@ def test_incident_time_is_the_local_clock_of_the_simulated_day(day, at, snapshot
     obs, state, at_s, routes, _ = current_state(req)
     assert at_s == elapsed_s and state["day"] == day and routes.endswith("routes-p50-s1.rou.xml")
     assert _clock(req)(at_s) == (snapshot_time or at)
+    # the neighbours are told the hold's start on the same clock, not the elapsed time read as one
+    sent = decide(req, obs, IncidentRulePolicy()).action.messages_out
+    assert sent and all(m["text"].endswith(f"from {snapshot_time or at}.") for m in sent)
