@@ -30,6 +30,7 @@ from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
 from pipeline.sumo.programs import plan_to_additional
 from planner.candidates import design_vehicles
+from planner.corridors import Corridor, common_cycles, coordinate, corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
 from planner.retiming import (
     can_skip,
@@ -48,6 +49,8 @@ from planner.tpe_search import Cycles, Splits, tpe_search
 WEBSTER = "webster"
 COORDINATED = "webster+tlsCoordinator"
 CANDIDATE = "candidate"
+BY_TOOL = "tlsCoordinator.py offsets"
+BY_CORRIDOR = "a common cycle and green waves on each corridor"
 CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screened beside Webster's own
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
@@ -112,6 +115,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     chosen: dict[str, dict[str, list[PeriodProgram]]] = {n: {s: [] for s in signals}
                                                          for n in (WEBSTER, COORDINATED, CANDIDATE)}
     out = Search(plans={})
+    how_by_period = []
     per_period_budget = max(0, budget_runs // max(1, len(periods)))
     for start, end in periods:
         b, e = design_hour(demand, start, end, local)
@@ -125,7 +129,12 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         web = {s: _whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
                                      settings)) for s, sig in signals.items()}
         coord = _coordinate(network, web, veh, work / f"coord-{label}", district.timezone)
-        best, kept = _search_period(network, district, signals, web, coord, veh, probe, per_period_budget, work, label)
+        corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
+                     if len(signals) > 1 else [])
+        best, kept, how = _search_period(network, district, signals, web, coord, corridors, veh, probe,
+                                         per_period_budget, work, label)
+        how_by_period.append(f"{start}-{end}: {how}" + (
+            f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
         for s in frozen:
             for programs in chosen.values():
                 programs.setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
@@ -143,7 +152,8 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
             "Webster's programs with SUMO tlsCoordinator.py offsets",), **args),
         CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
             ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
-             f"tlsCoordinator ({len(out.trials)} design-hour runs)"),), **args)}
+             f"tlsCoordinator ({len(out.trials)} design-hour runs)"),
+            *(f"coordination {h}" for h in how_by_period if len(signals) > 1)), **args)}
     return out
 
 
@@ -163,25 +173,35 @@ def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path, t
 
 
 def _search_period(network: Network, district: District, signals: dict[str, Signal], web: Programs,
-                   coord: Programs, vehicles: Path, probe: _Probe, budget: int, work: Path, label: str
-                   ) -> tuple[Programs, dict[str, str]]:
-    """The period's best programs found within `budget` design-hour runs, and the signals kept."""
+                   coord: Programs, corridors: list[Corridor], vehicles: Path, probe: _Probe, budget: int,
+                   work: Path, label: str) -> tuple[Programs, dict[str, str], str]:
+    """The period's best programs found within `budget` design-hour runs, the signals kept, and how
+    the offsets were set: by `tlsCoordinator.py`, or per corridor where the screen measured that better."""
     settings = district.signal
     several = len(signals) > 1
     n = iter(range(10 ** 6))
+    how = BY_TOOL
 
-    def build(cycles: dict[str, int], splits: dict[str, dict[str, float]]) -> Programs:
+    def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None) -> Programs:
         """Programs from per-signal greens: a group without a green in `splits` is left out."""
+        by = by or how
+        if by == BY_CORRIDOR:
+            cycles = common_cycles(corridors, cycles)
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
-        return (_coordinate(network, progs, vehicles, work / f"coord-{label}-{next(n)}", district.timezone)
-                if several else progs)
+        if not several:
+            return progs
+        if by == BY_CORRIDOR:
+            return coordinate(corridors, signals, progs)
+        return _coordinate(network, progs, vehicles, work / f"coord-{label}-{next(n)}", district.timezone)
 
     base_cycles = {s: p.cycle_s for s, p in web.items()}
     base_splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in web.items()}
     screen: list[tuple[str, Programs | None]] = [("incumbent", None), (WEBSTER, web)]
     if several:
         screen.append((COORDINATED, coord))
+    if corridors:
+        screen.append(("corridors", build(base_cycles, base_splits, BY_CORRIDOR)))
     for f in CYCLE_FACTORS:
         cyc = {s: round(c * f) for s, c in base_cycles.items()}
         screen.append((f"cycle x{f}", build(cyc, base_splits)))
@@ -203,7 +223,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     street = {s: _whole_day(incumbent_program(sig, "00:00", "24:00")) for s, sig in signals.items()}
     if not any(violations(p, signals[s], settings) for s, p in street.items()):
         starts.append((incumbent_score, "incumbent", street))   # a well-tuned street is searched around too
-    (delay, queue), _, best = min(starts, key=lambda x: x[0][0])
+    (delay, queue), start_name, best = min(starts, key=lambda x: x[0][0])
+    if start_name == "corridors":   # the walk and the sampler go on from the corridors' coordination
+        how = BY_CORRIDOR
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
     cycle_step, green_step = 10, 4
@@ -269,7 +291,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     kept = _keep_where_better(signals, best, (delay, queue), incumbent_score, probe)
     for s in kept:
         best[s] = _whole_day(incumbent_program(signals[s], "00:00", "24:00"))
-    return best, kept
+    return best, kept, how
 
 
 def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[float, float],

@@ -57,6 +57,9 @@ def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, caps
     for r in rows:
         delay.setdefault(r["variant"], []).append(r["mean_delay_s"])
     assert {"incumbent", "webster", "webster+tlsCoordinator", "candidate"} <= set(delay)
+    # offsets per corridor found from the network are screened beside tlsCoordinator's
+    screened = {t["trial"] for t in json.loads((out / "screening.json").read_text())["trials"]}
+    assert {"webster+tlsCoordinator", "corridors"} <= screened
     mean = {v: sum(x) / len(x) for v, x in delay.items()}
     # never worse than the street or the tools on the same demand and seeds (within the queue guard)
     assert summary["verdict"] in ("recommended", "keep the current plan") and summary["reasons"]
