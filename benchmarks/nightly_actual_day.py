@@ -25,17 +25,17 @@ from pipeline.history import read_counts
 from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
-from pipeline.sumo.programs import plan_to_additional
+from pipeline.sumo.programs import on_day, plan_to_additional
 from planner.selection import SimJob, simulate_job
 
 
-def _adaptive(net: str, routes: str, seed: int) -> dict:
+def _adaptive(net: str, routes: str, seed: int, end_s: int) -> dict:
     """The whole day under adaptive max-pressure control, in the network metrics' shape."""
     from dataclasses import asdict
 
     from planner.policies.max_pressure import MaxPressurePolicy
     from planner.rollout import run_rollout
-    res = run_rollout(load_network(Path(net)), Path(routes), 0, 86400, MaxPressurePolicy(), seed, period="day")
+    res = run_rollout(load_network(Path(net)), Path(routes), 0, end_s, MaxPressurePolicy(), seed, period="day")
     return {"variant": "max-pressure (adaptive)", **asdict(res.metrics.network)}
 
 
@@ -65,7 +65,10 @@ def main() -> int:
     routes = sample_routes(turns, candidate_routes(network, args.run.parents[2] / ".cache"),
                            work / "routes.rou.xml", args.seed)
     demand_s = time.perf_counter() - t0
-    variants = {"incumbent": district.incumbent_file, "candidate": args.run / rf.PLAN_SUMO}
+    local = district.local_day(day)   # 23 or 25 hours on a clock-change day; the street switches at local times
+    incumbent = district.incumbent_additional
+    incumbent = on_day(incumbent, local, work / "incumbent-on-day.add.xml") if incumbent else district.incumbent_file
+    variants = {"incumbent": incumbent, "candidate": args.run / rf.PLAN_SUMO}
     webster = args.run / "candidates" / "webster+offsets.json"
     if webster.is_file():
         variants["webster+offsets"] = plan_to_additional(Plan.read(webster), network,
@@ -75,11 +78,12 @@ def main() -> int:
             if path.stem not in variants and path.name != "screening.json":
                 variants[path.stem] = plan_to_additional(Plan.read(path), network, work / f"{path.stem}.add.xml",
                                                      timezone=district.timezone)
-    jobs = [SimJob(str(network.path), str(routes), (str(add),), 0, 86400, args.seed, {"variant": v})
+    jobs = [SimJob(str(network.path), str(routes), (str(add),), 0, local.length_s, args.seed, {"variant": v})
             for v, add in variants.items()]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=2) as pool:
-        adaptive = pool.submit(_adaptive, str(network.path), str(routes), args.seed) if args.adaptive else None
+        adaptive = (pool.submit(_adaptive, str(network.path), str(routes), args.seed, local.length_s)
+                    if args.adaptive else None)
         rows = {n["variant"]: n for n, _ in pool.map(simulate_job, jobs)}
         if adaptive is not None:
             rows["max-pressure (adaptive)"] = adaptive.result()

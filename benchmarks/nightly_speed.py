@@ -79,11 +79,11 @@ def _per_second(sim: Simulation) -> None:
             sim._sample_queues()
 
 
-def bench_stepping(work: Path, hour: str) -> None:
+def bench_stepping(work: Path, day: dt.date, hour: str) -> None:
     district = load_district()
     network = load_network(district.network_file)
     routes = work / "pieces.rou.xml"
-    begin = minutes(hour) * 60
+    begin = district.local_day(day).wall_to_elapsed(minutes(hour) * 60)   # the clock time on that day
     out = {}
     for name, drive in (("per second", _per_second), ("SUMO-side", lambda s: s.run_to_end())):
         sim = Simulation(network, routes, [district.incumbent_file], begin, begin + 3600, 1)
@@ -130,7 +130,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="signalplan-speed-") as tmp:
         work = Path(tmp)
         bench_demand(work, dt.date.fromisoformat(args.day))
-        bench_stepping(work, args.hour)
+        bench_stepping(work, dt.date.fromisoformat(args.day), args.hour)
         if args.nightly:
             bench_nightly(work, args.seeds)
     return 0

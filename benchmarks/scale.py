@@ -25,6 +25,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tools"))
@@ -58,12 +59,12 @@ def bench_size(district_dir: Path, day: dt.date, begin: str, end: str, max_signa
 
     from flows.regional import region_run, regional_simulation, regions_of
     from flows.runners import make_task_runner
-    from pipeline.plan import minutes
+    from pipeline.district import load_district
     regions = regions_of(str(district_dir), max_signals)
     signals = sum(len(r.intersection_ids) for r in regions)
     cache = out / ".regions"
     warm_s = _warm(district_dir, max_signals, cache)
-    b, e = minutes(begin) * 60, minutes(end) * 60
+    b, e = load_district(district_dir).local_day(day).span_s(begin, end)   # as the regional flow cuts it
     row = {"signals": signals, "regions": len(regions), "warm_s": round(warm_s, 1)}
 
     t0 = time.perf_counter()
@@ -71,8 +72,8 @@ def bench_size(district_dir: Path, day: dt.date, begin: str, end: str, max_signa
         region_run(str(district_dir), r, day, b, e, 1, str(out / "plain"), str(cache))
     row["plain_s"] = time.perf_counter() - t0
 
-    args = dict(district_dir=str(district_dir), day=day.isoformat(), begin=begin, end=end,
-                max_signals=max_signals, out=str(out))
+    args: dict[str, Any] = dict(district_dir=str(district_dir), day=day.isoformat(), begin=begin, end=end,
+                                max_signals=max_signals, out=str(out))
     runs = {"flow1": ThreadPoolTaskRunner(max_workers=1),
             "dask1": make_task_runner("dask", dask_address=clusters[1].scheduler_address),
             "dask2": make_task_runner("dask", dask_address=clusters[2].scheduler_address)}

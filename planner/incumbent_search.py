@@ -223,7 +223,15 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     street = {s: _whole_day(incumbent_program(sig, "00:00", "24:00")) for s, sig in signals.items()}
     if not any(violations(p, signals[s], settings) for s, p in street.items()):
         starts.append((incumbent_score, "incumbent", street))   # a well-tuned street is searched around too
-    (delay, queue), start_name, best = min(starts, key=lambda x: x[0][0])
+    # The verdict refuses a plan whose worst queue is over the incumbent's by more than the slack, so
+    # the search keeps to that guard first and cuts delay second (on atlanta_1x5 Webster's -17 % came
+    # with one approach's queue at 62 veh against the street's 38, and the plan was refused).
+    guard = incumbent_score[1] * (1 + QUEUE_SLACK)
+
+    def key(score: tuple[float, float]) -> tuple[float, float]:
+        return (max(0.0, score[1] - guard), score[0])
+
+    (delay, queue), start_name, best = min(starts, key=lambda x: key(x[0]))
     if start_name == "corridors":   # the walk and the sampler go on from the corridors' coordination
         how = BY_CORRIDOR
     cycles = {s: p.cycle_s for s, p in best.items()}
@@ -263,10 +271,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             break
         results = probe([(name, progs) for name, progs, _, _ in built])
         left -= len(built)
-        good = [(r, b) for r, b in zip(results, built)
-                if r[0] < delay * (1 - MIN_GAIN) and r[1] <= queue * (1 + QUEUE_SLACK)]
+        good = [(r, b) for r, b in zip(results, built) if _better(r, (delay, queue), guard)]
         if good:
-            (delay, queue), (_, best, cycles, splits) = min(good, key=lambda x: x[0][0])
+            (delay, queue), (_, best, cycles, splits) = min(good, key=lambda x: key(x[0]))
             cycles = {s: p.cycle_s for s, p in best.items()}
             splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
         elif cycle_step > 2 or green_step > 1:
@@ -292,6 +299,16 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     for s in kept:
         best[s] = _whole_day(incumbent_program(signals[s], "00:00", "24:00"))
     return best, kept, how
+
+
+def _better(trial: tuple[float, float], current: tuple[float, float], guard: float) -> bool:
+    """Over the guard, a move is kept when it brings the worst queue down at no more than the slack
+    in added delay, or cuts delay by `MIN_GAIN` without raising the queue. Within the guard, when it
+    cuts delay by `MIN_GAIN` and lets the worst queue grow by no more than the slack, never over the guard."""
+    (delay, queue), (d0, q0) = trial, current
+    if q0 > guard:
+        return (queue < q0 - 0.5 and delay <= d0 * (1 + QUEUE_SLACK)) or (queue <= q0 and delay < d0 * (1 - MIN_GAIN))
+    return delay < d0 * (1 - MIN_GAIN) and queue <= min(q0 * (1 + QUEUE_SLACK), guard)
 
 
 def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
