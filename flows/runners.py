@@ -51,6 +51,8 @@ def make_task_runner(kind: RunnerKind = "processes", workers: int | None = None,
         return ProcessPoolTaskRunner(max_workers=n)
     if kind == "dask":
         os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "warning")
+        # non-daemonic workers may start the child each simulation after their first runs in (pipeline.sumo.fresh)
+        os.environ.setdefault("DASK_DISTRIBUTED__WORKER__DAEMON", "False")
         from prefect_dask import DaskTaskRunner
         if dask_address:
             return DaskTaskRunner(address=dask_address)

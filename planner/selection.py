@@ -16,6 +16,7 @@ from statistics import mean
 
 from pipeline.network import Network, load_network
 from pipeline.plan import Plan
+from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
 
@@ -38,7 +39,12 @@ class SimJob:
 
 
 def simulate_job(job: SimJob) -> tuple[dict, list[dict]]:
-    """Run one job in this process; validation rows tagged with the job's labels."""
+    """Run one job as the first simulation of a process (`pipeline.sumo.fresh`); validation rows
+    tagged with the job's labels."""
+    return first_in_process(_run_job, job)
+
+
+def _run_job(job: SimJob) -> tuple[dict, list[dict]]:
     network = load_network(Path(job.net))
     res = run_fixed_time(network, Path(job.routes), [Path(a) for a in job.additional],
                          job.begin_s, job.end_s, job.seed)

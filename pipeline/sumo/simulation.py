@@ -23,6 +23,7 @@ import libsumo
 
 from pipeline.los import level_of_service
 from pipeline.network import Network
+from pipeline.sumo.fresh import mark_started
 
 QUEUE_SAMPLE_S = 30
 
@@ -94,6 +95,7 @@ class Simulation:
             f'<additional><edgeData id="delay" file="{tmp / "edgedata.xml"}" begin="{self.begin_s}" '
             f'end="{self.end_s}" excludeEmpty="true"/></additional>\n')
         adds = ",".join(str(a) for a in [*self.additional, edge_add])
+        mark_started()
         libsumo.start([
             pipeline.sumo.binary("sumo"), "-n", str(self.network.path), "-r", str(self.routes),
             "-a", adds, "-b", str(self.begin_s), "-e", str(self.end_s), "--seed", str(self.seed),

@@ -1,0 +1,33 @@
+"""Every fixed-time simulation runs as the first libsumo simulation of its process: a process that
+has simulated hands the next job to a child of a clean fork server, and the figures do not change."""
+
+from __future__ import annotations
+
+import os
+
+from pipeline.sumo import fresh
+from planner.selection import SimJob, simulate_job
+
+
+def pid_of(_: object) -> int:
+    """The process a call ran in (module level, so a child process can import it)."""
+    return os.getpid()
+
+
+def test_a_process_that_has_simulated_hands_the_next_run_to_a_fresh_child(monkeypatch):
+    monkeypatch.setattr(fresh, "_started", False)
+    assert fresh.first_in_process(pid_of, None) == os.getpid()
+    monkeypatch.setattr(fresh, "_started", True)
+    child = fresh.first_in_process(pid_of, None)
+    assert child != os.getpid()
+    assert fresh.first_in_process(pid_of, None) not in (child, os.getpid())   # one task per child
+
+
+def test_repeated_simulations_in_one_process_give_the_same_figures(sample_network, tmp_path):
+    from conftest import random_routes
+    routes = random_routes(tmp_path, 300, 1.0, seed=4)
+    job = SimJob(str(sample_network.path), str(routes), (), 0, 450, 1)
+    first, *again = (simulate_job(job)[0] for _ in range(3))
+    assert fresh.has_simulated()
+    assert first["vehicles_loaded"] > 100
+    assert all(r == first for r in again)
