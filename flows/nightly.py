@@ -32,8 +32,9 @@ from pipeline.network import load_network
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST
 from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
+from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import on_day, plan_from_additional, plan_to_additional
-from pipeline.sumo.simulation import cpu_workers, run_fixed_time
+from pipeline.sumo.simulation import cpu_workers
 from planner.policies.base import Policy
 
 LOG = logging.getLogger("signalplan.nightly")
@@ -209,11 +210,15 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
 def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
                  period: str, policy: Policy) -> dict:
     """Closed-loop policy run of one period's design hour: green seconds per phase and decisions."""
-    from planner.rollout import run_rollout
+    from planner.policies.fixed_time import FixedTimePolicy
+    from planner.policies.max_pressure import MaxPressurePolicy
+    from planner.rollout import RolloutJob, rollout_job
     district = load_district(district_dir)
-    network = load_network(district.network_file)
+    job = RolloutJob(str(district.network_file), routes, begin_s, end_s, policy, seed, period)
     with simulation_slot():
-        res = run_rollout(network, Path(routes), begin_s, end_s, policy, seed, period=period)
+        # a rule policy travels to a fresh process like a fixed-time run; a model stays where it is loaded
+        rule = isinstance(policy, (MaxPressurePolicy, FixedTimePolicy))
+        res = first_in_process(rollout_job, job) if rule else rollout_job(job)
     return {"period": period, "begin_s": begin_s, "end_s": end_s, "green_s": res.green_s,
             "decisions": res.decisions, "fallbacks": res.fallbacks, "cache_hits": res.cache_hits,
             "fallback_reasons": res.fallback_reasons, "policy": res.policy_identity,
@@ -225,12 +230,13 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
                   seed: int, target: dt.date) -> tuple[dict, list[dict]]:
     """One fixed-time simulation of a plan variant over the district's validation span, local time
     on the target day (00:00-24:00 is 23 or 25 hours on a clock-change day)."""
+    from planner.selection import SimJob, simulate_job
     district = load_district(district_dir)
-    network = load_network(district.network_file)
     begin, end = district.local_day(target).span_s(*district.planning.validation_span)
+    job = SimJob(str(district.network_file), routes, (additional,), begin, end, seed,
+                 {"variant": variant, "demand": demand, "seed": seed})
     with simulation_slot():
-        res = run_fixed_time(network, Path(routes), [Path(additional)], begin, end, seed)
-    return res.to_rows(variant=variant, demand=demand, seed=seed)
+        return simulate_job(job)   # as its process's first simulation, like every fixed-time run
 
 
 # Not cached: screening files are rewritten in place, so a path is no key for their content.

@@ -19,7 +19,7 @@ import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 # isort: split
 import libsumo
 
-from pipeline.network import PHASES, Intersection, Network
+from pipeline.network import PHASES, Intersection, Network, load_network
 from pipeline.sumo.simulation import Simulation, SimulationResult
 from planner.messaging import MessageBoard
 from planner.observation import Observer
@@ -80,6 +80,24 @@ class _SignalController:
         while self._pending and self._pending[0][0] <= now:
             _, state = self._pending.pop(0)
             libsumo.trafficlight.setRedYellowGreenState(self.inter.tls_id, state)
+
+
+@dataclass(frozen=True)
+class RolloutJob:
+    """A rollout as a picklable description: what `rollout_job` runs, here or in a fresh process."""
+
+    net: str
+    routes: str
+    begin_s: int
+    end_s: int
+    policy: Policy
+    seed: int
+    period: str = ""
+
+
+def rollout_job(job: RolloutJob) -> RolloutResult:
+    return run_rollout(load_network(Path(job.net)), Path(job.routes), job.begin_s, job.end_s, job.policy,
+                       job.seed, period=job.period)
 
 
 def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy: Policy, seed: int,

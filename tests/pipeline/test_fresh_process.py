@@ -31,3 +31,16 @@ def test_repeated_simulations_in_one_process_give_the_same_figures(sample_networ
     assert fresh.has_simulated()
     assert first["vehicles_loaded"] > 100
     assert all(r == first for r in again)
+
+
+def test_a_rule_policy_rollout_runs_in_a_fresh_child_with_the_same_result(sample_network, tmp_path, monkeypatch):
+    from conftest import random_routes
+
+    from planner.policies.max_pressure import MaxPressurePolicy
+    from planner.rollout import RolloutJob, rollout_job
+    routes = random_routes(tmp_path, 240, 1.0, seed=5)
+    job = RolloutJob(str(sample_network.path), str(routes), 0, 300, MaxPressurePolicy(), 1, "test")
+    monkeypatch.setattr(fresh, "_started", True)
+    child = fresh.first_in_process(rollout_job, job)
+    here = rollout_job(job)
+    assert child.decisions and child.green_s == here.green_s and child.att_s == here.att_s
