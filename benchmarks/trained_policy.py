@@ -99,6 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--minutes", type=float, default=5.0, help="simulated minutes per scenario (default 5)")
     ap.add_argument("--networks", default=DEFAULT_NETWORKS, help="comma-separated folders of ../shared/data/networks")
     ap.add_argument("--no-sample", action="store_true", help="leave out the sample district")
+    ap.add_argument("--sets", default=",".join(SETS), help="incident sets of data/incidents to score ('' for none)")
     args = ap.parse_args(argv)
     from planner.training.card import read_card
     card = read_card(args.trained)
@@ -106,6 +107,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"trained model {args.trained}: "
           + (json.dumps({k: card[k] for k in shown if k in card}, default=str)[:1500] if card else "no model card"))
     models = {"base model": args.base, "trained model": args.trained}
+    if card is not None and card.get("usable") is False:   # the backends refuse it: say so, score the rest
+        print(f"trained model not usable ({card.get('usable_because')}): its rows are left out")
+        del models["trained model"]
     with tempfile.TemporaryDirectory(prefix="signalplan-trained-") as tmp:
         work = Path(tmp)
         scenarios = [] if args.no_sample else [sample_scenario(work)]
@@ -120,8 +124,10 @@ def main(argv: list[str] | None = None) -> int:
                 rate = r["fallbacks"] / r["decisions"] if r["decisions"] else 0.0
                 print(f"{r['label']:<15}{r['delay_s']:>9.1f}{r['att_s']:>8.1f}{r['delay_s'] / ref:>9.3f}"
                       f"{r['decisions']:>10}{r['fallbacks']:>10}{rate:>7.1%}{r['decisions'] / r['wall_s']:>7.2f}")
-    print("\nincident EAA (signalplan incidents-eval)")
-    for name in SETS:
+    sets = [n for n in args.sets.split(",") if n]
+    if sets:
+        print("\nincident EAA (signalplan incidents-eval)")
+    for name in sets:
         line = [f"{name:<16}"]
         for label, extra in (("rules", ["--backend", "rules"]),
                              *((k, ["--backend", args.backend, "--model", str(m)]) for k, m in models.items())):
