@@ -123,7 +123,7 @@ def main(argv: list[str] | None = None) -> int:
             for r in rows:
                 rate = r["fallbacks"] / r["decisions"] if r["decisions"] else 0.0
                 print(f"{r['label']:<15}{r['delay_s']:>9.1f}{r['att_s']:>8.1f}{r['delay_s'] / ref:>9.3f}"
-                      f"{r['decisions']:>10}{r['fallbacks']:>10}{rate:>7.1%}{r['decisions'] / r['wall_s']:>7.2f}")
+                      f"{r['decisions']:>10}{r['fallbacks']:>10}{rate:>7.1%}{r['decisions'] / r['wall_s']:>7.3f}")
     sets = [n for n in args.sets.split(",") if n]
     if sets:
         print("\nincident EAA (signalplan incidents-eval)")
