@@ -16,8 +16,10 @@ from __future__ import annotations
 
 import logging
 import multiprocessing as mp
+import os
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import forkserver
 from typing import TypeVar
 
 LOG = logging.getLogger(__name__)
@@ -29,6 +31,18 @@ _started = False
 _warned = False
 T = TypeVar("T")
 R = TypeVar("R")
+
+
+def _forget_the_parents_fork_server() -> None:
+    """A forked child inherits its parent's handle on the fork server, a process it cannot wait on:
+    Python 3.11's `ensure_running` then fails with ChildProcessError. The child starts its own server
+    when it needs one (the inherited descriptor only keeps the parent's server alive a little longer)."""
+    server = forkserver._forkserver
+    for handle in ("_forkserver_pid", "_forkserver_address", "_forkserver_alive_fd"):
+        setattr(server, handle, None)
+
+
+os.register_at_fork(after_in_child=_forget_the_parents_fork_server)
 
 
 def mark_started() -> None:

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import os
 
+from conftest import random_routes
+
 from pipeline.sumo import fresh
 from planner.selection import SimJob, simulate_job
 
@@ -24,7 +26,6 @@ def test_a_process_that_has_simulated_hands_the_next_run_to_a_fresh_child(monkey
 
 
 def test_repeated_simulations_in_one_process_give_the_same_figures(sample_network, tmp_path):
-    from conftest import random_routes
     routes = random_routes(tmp_path, 300, 1.0, seed=4)
     job = SimJob(str(sample_network.path), str(routes), (), 0, 450, 1)
     first, *again = (simulate_job(job)[0] for _ in range(3))
@@ -34,7 +35,6 @@ def test_repeated_simulations_in_one_process_give_the_same_figures(sample_networ
 
 
 def test_a_rule_policy_rollout_runs_in_a_fresh_child_with_the_same_result(sample_network, tmp_path, monkeypatch):
-    from conftest import random_routes
 
     from planner.policies.max_pressure import MaxPressurePolicy
     from planner.rollout import RolloutJob, rollout_job
@@ -44,3 +44,13 @@ def test_a_rule_policy_rollout_runs_in_a_fresh_child_with_the_same_result(sample
     child = fresh.first_in_process(rollout_job, job)
     here = rollout_job(job)
     assert child.decisions and child.green_s == here.green_s and child.att_s == here.att_s
+
+
+def test_forked_workers_of_a_process_that_has_simulated_start_their_own_fork_server(sample_network, tmp_path):
+    from planner.selection import parallel_map
+    routes = random_routes(tmp_path, 120, 1.0, seed=6)
+    job = SimJob(str(sample_network.path), str(routes), (), 0, 180, 1)
+    here = [simulate_job(job)[0] for _ in range(2)]   # the second one starts this process's fork server
+    # fork-pool workers inherit the handle on that server, which they cannot wait on
+    forked = [n for n, _ in parallel_map(simulate_job, [job, job])]
+    assert here[0] == here[1] == forked[0] == forked[1]
