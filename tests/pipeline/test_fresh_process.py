@@ -3,26 +3,32 @@ has simulated hands the next job to a child of a clean fork server, and the figu
 
 from __future__ import annotations
 
+import operator
 import os
+from pathlib import Path
 
-from conftest import random_routes
-
-from pipeline.sumo import fresh
+from pipeline.sumo import fresh, run_tool
 from planner.selection import SimJob, simulate_job
 
 
-def pid_of(_: object) -> int:
-    """The process a call ran in (module level, so a child process can import it)."""
-    return os.getpid()
+def random_routes(out_dir: Path, end_s: int, period_s: float, seed: int) -> Path:
+    """A small random demand over the bundled district (randomTrips.py with a fixed seed)."""
+    from pipeline.district import SAMPLE_DISTRICT
+    out = out_dir / "demand.rou.xml"
+    run_tool("randomTrips.py", ["-n", str(SAMPLE_DISTRICT / "network.net.xml"), "-r", str(out),
+                                "-o", str(out_dir / "trips.xml"), "-b", "0", "-e", str(end_s),
+                                "-p", str(period_s), "--fringe-factor", "max", "--validate", "--seed", str(seed)])
+    return out
 
 
 def test_a_process_that_has_simulated_hands_the_next_run_to_a_fresh_child(monkeypatch):
+    # os.getpid called in the process that runs it (builtins: the child needs no test module)
     monkeypatch.setattr(fresh, "_started", False)
-    assert fresh.first_in_process(pid_of, None) == os.getpid()
+    assert fresh.first_in_process(operator.call, os.getpid) == os.getpid()
     monkeypatch.setattr(fresh, "_started", True)
-    child = fresh.first_in_process(pid_of, None)
+    child = fresh.first_in_process(operator.call, os.getpid)
     assert child != os.getpid()
-    assert fresh.first_in_process(pid_of, None) not in (child, os.getpid())   # one task per child
+    assert fresh.first_in_process(operator.call, os.getpid) not in (child, os.getpid())   # one task per child
 
 
 def test_repeated_simulations_in_one_process_give_the_same_figures(sample_network, tmp_path):
