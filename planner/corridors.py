@@ -27,9 +27,9 @@ import sumolib
 
 from pipeline.plan import PeriodProgram
 from pipeline.signals import Signal
+from planner.offsets import START_UP_S
 
 MAX_LINK_M = 1500.0      # farther apart, a platoon has dispersed before it arrives
-START_UP_S = 2.0         # a platoon's head needs this long to get going after the green starts
 
 
 @dataclass(frozen=True)
@@ -54,10 +54,6 @@ class Corridor:
 
     signals: tuple[str, ...]
     pairs: tuple[Pair, ...]    # (signals[k] -> signals[k + 1], signals[k + 1] -> signals[k])
-
-    @property
-    def vehicles(self) -> int:
-        return sum(lk.vehicles for pair in self.pairs for lk in pair if lk)
 
 
 @lru_cache(maxsize=4)
@@ -97,13 +93,10 @@ def corridor_links(net_path: Path, signals: dict[str, Signal]) -> list[CorridorL
 def count_vehicles(links: list[CorridorLink], vehicles: Path) -> list[CorridorLink]:
     """The links with the number of design-hour vehicles whose route drives each one end to end."""
     counts: Counter[tuple[str, ...]] = Counter()
-    wanted = {lk.edges for lk in links}
     for _, el in ET.iterparse(vehicles):
         if el.tag == "route" and el.get("edges"):
             route = (el.get("edges") or "").split()
-            for lk in links:
-                if lk.edges in wanted and _drives(route, lk.edges):
-                    counts[lk.edges] += 1
+            counts.update(lk.edges for lk in links if _drives(route, lk.edges))
         if el.tag == "vehicle":
             el.clear()
     return [replace(lk, vehicles=counts[lk.edges]) for lk in links]

@@ -63,9 +63,9 @@ def first_in_process(fn: Callable[[T], R], arg: T) -> R:
     if mp.current_process().daemon:   # a daemonic worker (Dask's default) may not have children
         if not _warned:
             _warned = True
-            LOG.warning("this worker is a daemonic process, so its simulations after the first run in it and "
-                        "may differ slightly from a fresh process's (start Dask workers with "
-                        "distributed.worker.daemon = false)")
+            LOG.warning("this worker is a daemonic process and may not start children, so it runs every "
+                        "simulation itself; those after its first may differ slightly from a fresh process's "
+                        "(start Dask workers with distributed.worker.daemon = false)")
         return fn(arg)
     ctx = mp.get_context("forkserver")
     ctx.set_forkserver_preload(PRELOAD)
