@@ -3,7 +3,7 @@ one at a time and batched, the small model's fallback rate, the cost of one obse
 decision cache (the same observations asked again: hit rate and decisions per second).
 
     python benchmarks/policy_throughput.py
-        [--backends max-pressure,fixed-time,transformers,transformers-gguf,vllm,openai]
+        [--backends max-pressure,fixed-time,transformers,transformers-bf16,transformers-gguf,vllm,openai]
                                            [--server URL] [--max-new-tokens 128] [--batch 10] [--rounds 1]
 
 Observations come from a real libsumo run of the bundled district. LLM figures are for the small
@@ -68,9 +68,11 @@ def make(backend: str, args):
     if backend == "fixed-time":
         return FixedTimePolicy()
     # generation itself is measured with the decision cache off; `cached_pass` measures the cache
-    if backend in ("transformers", "transformers-gguf"):
+    if backend in ("transformers", "transformers-bf16", "transformers-gguf"):
         from planner.policies.transformers_backend import TransformersGenerator
-        return LLMPolicy(TransformersGenerator(GGUF if backend.endswith("gguf") else HF, s, batch_size=args.batch),
+        # transformers-bf16: the folder forced to bfloat16, beside the dtype the backend picks for this CPU
+        return LLMPolicy(TransformersGenerator(GGUF if backend.endswith("gguf") else HF, s, batch_size=args.batch,
+                                               dtype="bfloat16" if backend.endswith("bf16") else None),
                          cache=False)
     if backend == "vllm":
         from planner.policies.vllm_backend import VllmGenerator
@@ -111,7 +113,8 @@ def cached_pass(policy, obs: list, batch: int) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--backends", default="max-pressure,fixed-time,transformers,transformers-gguf,vllm")
+    ap.add_argument("--backends", default="max-pressure,fixed-time,transformers,transformers-bf16,transformers-gguf,"
+                                          "vllm")
     ap.add_argument("--server", default="http://127.0.0.1:8000/v1")
     ap.add_argument("--max-new-tokens", type=int, default=128)
     ap.add_argument("--batch", type=int, default=10)
@@ -143,7 +146,8 @@ def main() -> int:
                   f"{c['tokens_per_decision']:>9.1f}{c['fallback_rate']:>10.0%}   decision cache: hit rate "
                   f"{c['hit_rate']:.0%} over two passes (first pass {c['first_decisions_per_s']:.2f} dec/s)")
         if ident.get("model"):
-            print(f"  {backend}: model {ident['model']} (not Traffic-R1), load {load_s:.1f} s, "
+            print(f"  {backend}: model {ident['model']} (not Traffic-R1), dtype {ident.get('dtype', '-')}, "
+                  f"load {load_s:.1f} s, "
                   f"max_new_tokens {args.max_new_tokens}")
         close = getattr(getattr(policy, "generator", None), "close", None)
         if close:

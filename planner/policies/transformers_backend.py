@@ -10,6 +10,7 @@ from typing import Any, cast
 
 from pipeline.errors import UserError
 from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, model_identity, offline_hub
+from planner.policies.precision import cpu_dtype
 from planner.prompt import Prompt
 
 
@@ -33,8 +34,8 @@ class TransformersGenerator:
             folder, gguf_file = model.parent, model.name
         else:
             folder = model
-        # GGUF weights stay packed and compute in float32; a plain folder runs fastest in bfloat16.
-        dtype = dtype or ("float32" if gguf_file else "bfloat16")
+        # GGUF weights dequantise to float32; a plain folder in the CPU's fastest type (planner.policies.precision)
+        dtype = dtype or ("float32" if gguf_file else cpu_dtype())
         torch.set_num_threads(threads or cpu_threads())
         kw = {"gguf_file": gguf_file} if gguf_file else {}
         self.path, self.sampling, self.batch_size = model, sampling, batch_size

@@ -4,8 +4,8 @@ vLLM lives in its own virtualenv (`.venv-vllm`) because its pins would change pa
 pipeline's Prefect needs. The `vllm` backend then starts this file with that interpreter:
 
     .venv-vllm/bin/python planner/policies/vllm_worker.py
-    <- {"model": ..., "max_model_len": ..., "seed": ...}      one line of engine settings
-    -> {"ready": true, "vllm": "0.32.0"}
+    <- {"model": ..., "max_model_len": ..., "seed": ..., "cpu_dtype": ...}   one line of engine settings
+    -> {"ready": true, "vllm": "0.32.0", "dtype": "float32"}
     <- {"requests": [{"messages": [...], "regex": "...", "max_tokens": n, "temperature": t, "top_p": p, "seed": s}]}
     -> {"outputs": [{"text": ..., "tokens": n, "finish_reason": ...}]}
 
@@ -22,7 +22,9 @@ import sys
 class VllmEngine:
     """`vllm.LLM` with regex-constrained chat generation."""
 
-    def __init__(self, model: str, max_model_len: int = 4096, seed: int = 0, dtype: str = "bfloat16"):
+    def __init__(self, model: str, max_model_len: int = 4096, seed: int = 0, cpu_dtype: str = "bfloat16"):
+        """`cpu_dtype` is what the model computes in on a CPU platform (the parent reads the CPU's
+        flags); an accelerator always runs bfloat16."""
         os.environ.setdefault("VLLM_CPU_KVCACHE_SPACE", "1")   # GiB; a 135M model needs little
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
         os.environ.setdefault("VLLM_NO_USAGE_STATS", "1")
@@ -30,8 +32,10 @@ class VllmEngine:
         # The answer regex (bounded think text) takes seconds to compile on a busy CPU; once per engine.
         os.environ.setdefault("VLLM_REGEX_COMPILATION_TIMEOUT_S", "300")
         import vllm
+        from vllm.platforms import current_platform
         self.version = vllm.__version__
-        self.llm = vllm.LLM(model=model, dtype=dtype, max_model_len=max_model_len, seed=seed,
+        self.dtype = cpu_dtype if current_platform.is_cpu() else "bfloat16"
+        self.llm = vllm.LLM(model=model, dtype=self.dtype, max_model_len=max_model_len, seed=seed,
                             enforce_eager=True)
 
     def generate(self, requests: list[dict]) -> list[dict]:
@@ -57,7 +61,7 @@ def main() -> int:
     except Exception as exc:  # reported to the parent as one line, not a hung pipe
         proto.write(json.dumps({"ready": False, "error": f"{type(exc).__name__}: {exc}"}) + "\n")
         return 1
-    proto.write(json.dumps({"ready": True, "vllm": engine.version}) + "\n")
+    proto.write(json.dumps({"ready": True, "vllm": engine.version, "dtype": engine.dtype}) + "\n")
     for line in sys.stdin:
         req = json.loads(line)
         try:

@@ -22,6 +22,7 @@ from pipeline.errors import UserError
 from pipeline.network import PHASES
 from planner.observation import DirectionCounts, Observation, PhaseObservation
 from planner.policies.llm import LLMPolicy, Sampling, weights_sha256
+from planner.policies.precision import cpu_dtype
 from planner.policies.vllm_backend import vllm_python
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -81,6 +82,7 @@ def test_transformers_from_the_converted_folder_is_deterministic():
     gen = TransformersGenerator(HF, Sampling(max_new_tokens=16))
     p = LLMPolicy(gen).prompts(observations(1))
     assert gen.generate(p)[0].text == gen.generate(p)[0].text     # greedy decoding
+    assert gen.identity()["dtype"] == cpu_dtype() == str(gen.model.dtype).removeprefix("torch.")
 
 
 @pytest.mark.llm
@@ -95,6 +97,7 @@ def test_vllm_engine_constrained_answers_always_parse():
         check_decisions(decisions, 3)
         assert not any(d.fallback for d in decisions), [d.fallback_reason for d in decisions]
         assert gen.identity()["backend"] == "vllm" and gen.identity()["structured"]
+        assert gen.identity()["dtype"] == cpu_dtype()      # the worker runs the CPU platform here
     finally:
         gen.close()
 
