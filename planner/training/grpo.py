@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from planner.training.checkpoints import KEEP, last_checkpoint
-from planner.training.sft import TrainSettings
+from planner.training.sft import TrainSettings, mixed_bf16
 
 
 @dataclass(frozen=True)
@@ -43,7 +43,8 @@ def train_grpo(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoint
         temperature=group.temperature, learning_rate=settings.learning_rate / 10, beta=0.0,
         logging_steps=max(1, min(10, settings.steps // 10)), save_steps=max(1, settings.save_every),
         save_total_limit=KEEP, report_to="none", use_cpu=True, seed=settings.seed, data_seed=settings.seed,
-        dataloader_num_workers=0, log_completions=False)
+        dataloader_num_workers=0, log_completions=False, bf16=mixed_bf16(),
+        gradient_checkpointing=False)   # TRL's default recomputes every forward; 135M fits without it
     trainer = GRPOTrainer(model=model, reward_funcs=list(REWARDS), args=args, train_dataset=data,
                           processing_class=tokenizer)
     resume = last_checkpoint(checkpoints)

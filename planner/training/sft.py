@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from planner.policies.precision import cpu_dtype
 from planner.training.checkpoints import KEEP, last_checkpoint
 
 
@@ -22,6 +23,12 @@ class TrainSettings:
     seed: int = 1
     max_length: int = 1024
     train_layers: int = 6             # top decoder layers that learn (0: all); see model_io.load_for_training
+
+
+def mixed_bf16() -> bool:
+    """bfloat16 autocast only where the CPU has it natively. TRL's configs turn it on by default, and
+    emulated it made a step 7x slower here (one 776-token example: 37 s against 5.5 s in float32)."""
+    return cpu_dtype() == "bfloat16"
 
 
 def train_sft(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoints: Path,
@@ -43,7 +50,7 @@ def train_sft(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoints
         logging_steps=max(1, min(10, settings.steps // 10)), save_steps=max(1, settings.save_every),
         save_total_limit=KEEP, report_to="none", use_cpu=True, seed=settings.seed, data_seed=settings.seed,
         max_length=settings.max_length, dataloader_num_workers=0, completion_only_loss=True,
-        gradient_checkpointing=False)
+        gradient_checkpointing=False, bf16=mixed_bf16())
     trainer = SFTTrainer(model=model, args=args, train_dataset=data, processing_class=tokenizer)
     resume = last_checkpoint(checkpoints)
     trainer.train(resume_from_checkpoint=str(resume) if resume else None)
