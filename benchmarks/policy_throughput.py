@@ -3,7 +3,7 @@ one at a time and batched, the small model's fallback rate, the cost of one obse
 decision cache (the same observations asked again: hit rate and decisions per second).
 
     python benchmarks/policy_throughput.py
-        [--backends max-pressure,fixed-time,transformers,transformers-bf16,transformers-gguf,vllm,openai]
+        [--backends max-pressure,fixed-time,transformers,transformers-bf16,transformers-gguf,vllm,vllm-bf16,openai]
                                            [--server URL] [--max-new-tokens 128] [--batch 10] [--rounds 1]
 
 Observations come from a real libsumo run of the bundled district. LLM figures are for the small
@@ -74,9 +74,11 @@ def make(backend: str, args):
         return LLMPolicy(TransformersGenerator(GGUF if backend.endswith("gguf") else HF, s, batch_size=args.batch,
                                                dtype="bfloat16" if backend.endswith("bf16") else None),
                          cache=False)
-    if backend == "vllm":
+    if backend in ("vllm", "vllm-bf16"):
         from planner.policies.vllm_backend import VllmGenerator
-        return LLMPolicy(VllmGenerator(HF, s, max_model_len=2048), cache=False)
+        return LLMPolicy(VllmGenerator(HF, s, max_model_len=2048,
+                                       cpu_dtype_override="bfloat16" if backend.endswith("bf16") else None),
+                         cache=False)
     if backend == "openai":
         from planner.policies.openai_backend import OpenAIGenerator
         return LLMPolicy(OpenAIGenerator(args.server, sampling=s, timeout_s=600), cache=False)
@@ -114,7 +116,7 @@ def cached_pass(policy, obs: list, batch: int) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--backends", default="max-pressure,fixed-time,transformers,transformers-bf16,transformers-gguf,"
-                                          "vllm")
+                                          "vllm,vllm-bf16")
     ap.add_argument("--server", default="http://127.0.0.1:8000/v1")
     ap.add_argument("--max-new-tokens", type=int, default=128)
     ap.add_argument("--batch", type=int, default=10)
@@ -124,6 +126,7 @@ def main() -> int:
         obs, ms = district_observations(Path(tmp))
     print(f"observation: {ms:.3f} ms per intersection (10 signals, libsumo, {os.cpu_count()} cores, "
           f"load {os.getloadavg()[0]:.1f})")
+    measured: dict[str, float] = {}
     print(f"{'backend':<18}{'mode':<10}{'decisions':>10}{'s':>9}{'dec/s':>12}{'tok/dec':>9}{'fallback':>10}")
     for backend in [b.strip() for b in args.backends.split(",") if b.strip()]:
         try:
@@ -136,6 +139,7 @@ def main() -> int:
         rounds = args.rounds if backend not in ("max-pressure", "fixed-time") else 200
         single = measure(policy, obs[:3] if rounds == args.rounds else obs, 1, rounds)
         batched = measure(policy, obs, args.batch, rounds)
+        measured[backend] = batched["decisions_per_s"]
         for mode, r in (("single", single), (f"batch{args.batch}", batched)):
             print(f"{backend:<18}{mode:<10}{r['decisions']:>10}{r['seconds']:>9.2f}{r['decisions_per_s']:>12.2f}"
                   f"{r['tokens_per_decision']:>9.1f}{r['fallback_rate']:>10.0%}")
@@ -152,6 +156,10 @@ def main() -> int:
         close = getattr(getattr(policy, "generator", None), "close", None)
         if close:
             close()
+    for name in ("transformers", "vllm"):
+        if name in measured and f"{name}-bf16" in measured:
+            print(f"{name} in the dtype picked for this CPU vs forced bfloat16: "
+                  f"{measured[name] / measured[f'{name}-bf16']:.2f}x decisions/s (batch{args.batch})")
     return 0
 
 

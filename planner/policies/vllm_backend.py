@@ -57,10 +57,13 @@ SERVE_ENV = {"VLLM_CPU_KVCACHE_SPACE": "1", "HF_HUB_OFFLINE": "1", "VLLM_NO_USAG
 
 
 class VllmGenerator:
-    """Batched constrained generation with vLLM; `model` is a local HF folder (vLLM does not load GGUF)."""
+    """Batched constrained generation with vLLM; `model` is a local HF folder (vLLM does not load GGUF).
+
+    On a CPU platform the engine computes in `cpu_dtype_override` or this CPU's fastest type.
+    """
 
     def __init__(self, model: Path, sampling: Sampling = DEFAULT_SAMPLING, max_model_len: int = 4096,
-                 structured: bool = True, start_timeout_s: float = 600.0):
+                 structured: bool = True, start_timeout_s: float = 600.0, cpu_dtype_override: str | None = None):
         model = Path(model)
         if not model.exists():
             raise UserError(f"{model}: model not found (vLLM needs a local HF folder; tools/fetch_smollm2.py "
@@ -72,7 +75,8 @@ class VllmGenerator:
             raise UserError("the vllm backend needs vLLM: install it in .venv-vllm (see pyproject's 'llm' "
                             "notes) or set SIGNALPLAN_VLLM_PYTHON")
         self.path, self.sampling, self.structured = model, sampling, structured
-        cfg = {"model": str(model), "max_model_len": max_model_len, "seed": sampling.seed, "cpu_dtype": cpu_dtype()}
+        cfg = {"model": str(model), "max_model_len": max_model_len, "seed": sampling.seed,
+               "cpu_dtype": cpu_dtype_override or cpu_dtype()}
         self._engine = None
         self._proc: subprocess.Popen | None = None
         if python == sys.executable:

@@ -53,7 +53,7 @@ def train_grpo(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoint
     logs = [e for e in trainer.state.log_history if "reward" in e]
     last = logs[-1] if logs else {}
     return {"steps": trainer.state.global_step, "prompts": len(rows), "generations": group.generations,
-            "resumed_from": str(resume) if resume else None,
+            "resumed_from": str(resume) if resume else None, "bf16_autocast": bool(args.bf16),
             "first_reward": round(float(logs[0]["reward"]), 4) if logs else None,
             "final_reward": round(float(last["reward"]), 4) if last else None,
             # a reward that applied to no prompt of the last logged steps has no mean (None)

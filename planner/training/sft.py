@@ -57,5 +57,6 @@ def train_sft(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoints
     save_model(trainer.model, tokenizer, out)
     losses = [e["loss"] for e in trainer.state.log_history if "loss" in e]
     return {"steps": trainer.state.global_step, "examples": len(rows), "resumed_from": str(resume) if resume else None,
+            "bf16_autocast": bool(args.bf16),
             "first_loss": round(losses[0], 4) if losses else None,
             "final_loss": round(losses[-1], 4) if losses else None}

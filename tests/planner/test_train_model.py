@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from flows.cli import main
+from planner.policies.precision import cpu_dtype
 
 REPO = Path(__file__).resolve().parents[2]
 BASE = REPO / ".cache" / "models" / "SmolLM2-135M-Instruct"
@@ -50,6 +51,8 @@ def test_train_both_stages_resume_and_load(tmp_path, capsys) -> None:
     assert card["stages"]["sft"]["steps"] == 2 and card["stages"]["sft"]["resumed_from"].endswith("checkpoint-1")
     assert card["stages"]["rl"]["steps"] == 2 and card["stages"]["rl"]["final_reward"] is not None
     assert card["stages"]["sft"]["final_loss"] > 0
+    native = cpu_dtype() == "bfloat16"     # emulated bfloat16 autocast made every step several times slower
+    assert card["stages"]["sft"]["bf16_autocast"] is native and card["stages"]["rl"]["bf16_autocast"] is native
     assert card["data"]["train_sizes"]["rollout"] > 0 and card["data"]["train_sizes"]["incident"] > 0
     assert card["base_model"] == str(BASE) and card["is_traffic_r1"] is False
     held = card["heldout"]
