@@ -2,8 +2,8 @@
 
 Without native bfloat16 (AVX512-BF16 or AMX on x86, the `bf16` feature on Arm) torch and vLLM
 emulate it, and generation is several times slower than in float32: on a 2-core AVX2 EPYC,
-SmolLM2-135M answered 5.8x faster in float32 through transformers and 3.6x faster through vLLM
-(`benchmarks/policy_throughput.py` runs both dtypes side by side).
+SmolLM2-135M answered 3 to 6 times faster in float32 through transformers and 3.6 times faster
+through vLLM (`benchmarks/policy_throughput.py` runs each backend beside its `-bf16` form).
 """
 
 from __future__ import annotations
