@@ -1,8 +1,11 @@
 """The model card (`model_card.json` in the model folder): what the model was trained from and on, how it
 did on what it was not trained on, and whether it may drive a district.
 
-A model whose held-out fallback rate is over MAX_FALLBACK_RATE is written with `"usable": false` unless
-the run was forced; the policy registry refuses such a folder (`check_usable`).
+A model is written with `"usable": false` unless the run was forced when its held-out fallback rate is
+over MAX_FALLBACK_RATE, or when on the held-out rollout prompts its phases leave more queue than
+max-pressure's would, by the stage-2 reward's score or by vehicle-seconds (answering in a legal form is
+not controlling well); the policy registry refuses
+such a folder (`check_usable`).
 """
 
 from __future__ import annotations
@@ -20,15 +23,29 @@ MAX_FALLBACK_RATE = 0.10
 def usability(heldout: dict[str, Any], force: bool) -> tuple[bool, str]:
     """Whether the model may drive a district, and why (a missing fallback rate is not usable either)."""
     rate = heldout.get("fallback_rate")
+    control = heldout.get("control") or {}
+    score, mp = control.get("model_score"), control.get("max_pressure_score")
     if rate is None:
         why = "no held-out prompts were answered, so its fallback rate is unknown"
     elif rate > MAX_FALLBACK_RATE:
         why = f"held-out fallback rate {rate:.0%} is over {MAX_FALLBACK_RATE:.0%}"
+    elif score is None or mp is None:
+        why = "no held-out rollout prompt, so its control is not compared with max-pressure's"
+    elif score < mp or control["model_regret_veh_s"] > control["max_pressure_regret_veh_s"]:
+        why = (f"on {control['n']} held-out rollout prompts its phases leave more queue than max-pressure's "
+               f"({_versus(control)})")
     else:
-        return True, f"held-out fallback rate {rate:.0%} is within {MAX_FALLBACK_RATE:.0%}"
+        return True, (f"held-out fallback rate {rate:.0%} is within {MAX_FALLBACK_RATE:.0%}; on {control['n']} "
+                      f"rollout prompts its phases leave no more queue than max-pressure's ({_versus(control)})")
     if force:
         return True, f"{why}; written as usable with --force"
     return False, why
+
+
+def _versus(control: dict[str, Any]) -> str:
+    return (f"lookahead score {control['model_score']:.2f} against {control['max_pressure_score']:.2f}, "
+            f"{control['model_regret_veh_s']:.1f} against {control['max_pressure_regret_veh_s']:.1f} veh-s "
+            "of queue above the best phase's")
 
 
 def write_card(model_dir: Path, card: dict[str, Any]) -> Path:

@@ -21,6 +21,7 @@ from typing import Any, cast
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
 from planner.observation import PROMPT_PHASES, DirectionCounts, Observation, PhaseObservation
+from planner.policies.max_pressure import max_pressure_phase
 from planner.prompt import Prompt, build_prompt
 from planner.rollout import run_rollout
 from planner.training.design_hours import DesignHour
@@ -72,19 +73,21 @@ class Sample:
                 "prompt_sha256": self.prompt.sha256, **self.meta}
 
 
-def phase_numbers(obs: Observation, phase: str) -> str:
-    """"ETWT has 7 queued and 3 in segment 1 (pressure 5)": the observation's numbers for one phase."""
-    po = obs.phases[phase]
-    return (f"{phase} has {po.total('early_queued')} queued and {po.total('segment_1')} in segment 1 "
-            f"(pressure {po.pressure})")
+def queue_summary(obs: Observation) -> str:
+    """"Queued: ETWT 7, ELWL 0, NTST 2, NLSL 1; in segment 1: ...": every phase's numbers from the prompt.
+
+    The answer lists them before it names a phase, so the phase is chosen after the numbers are read
+    (a think that opens with the chosen phase makes the first token the whole decision), and cites only
+    what the prompt shows (pressure is not in it).
+    """
+    def row(what: str) -> str:
+        return ", ".join(f"{p} {obs.phases[p].total(what)}" for p in PROMPT_PHASES)
+    return f"Queued: {row('early_queued')}; in segment 1: {row('segment_1')}"
 
 
 def teacher_think(label: Label) -> str:
-    """The reason for the teacher's phase, in the observation's terms, against the next best phase."""
-    ranked = sorted(PROMPT_PHASES, key=lambda p: label.queue_veh_s[p])
-    second = next(p for p in ranked if p != label.phase)
-    return (f"{phase_numbers(label.observation, label.phase)}; {phase_numbers(label.observation, second)}. "
-            f"Serving {label.phase} for the next phase leaves the least queue.")
+    """The observation's numbers, then the teacher's phase and why."""
+    return f"{queue_summary(label.observation)}. Serving {label.phase} next leaves the least queue."
 
 
 def rollout_samples(network: Network, hours: Sequence[DesignHour], size: DatasetSize,
@@ -103,7 +106,8 @@ def rollout_samples(network: Network, hours: Sequence[DesignHour], size: Dataset
             samples.append(Sample("rollout", build_prompt(label.observation), label.phase, teacher_think(label),
                                   outcomes=dict(label.queue_veh_s),
                                   meta={"period": hour.period, "intersection_id": label.observation.intersection_id,
-                                        "time_s": label.observation.time_s}))
+                                        "time_s": label.observation.time_s,
+                                        "max_pressure": max_pressure_phase(label.observation)}))
         progress(f"rollouts: design hour {k}/{len(use)} ({hour.period}): {len(teacher.labels)} labelled "
                  f"decisions ({teacher.ties} with every phase alike left out), mean queue "
                  f"{result.metrics.network.queue_mean_veh:.1f} veh")
@@ -149,7 +153,7 @@ def expert_samples(path: Path) -> tuple[list[Sample], int]:
         if action not in PHASES:
             raise UserError(f"{path}:{n}: expert.action {action!r}; expected one of {', '.join(PHASES)}")
         obs = observation_from_dict(raw.get("observation"), f"{path}:{n}")
-        think = f"{phase_numbers(obs, action)}; a traffic engineer chose {action} in this state."
+        think = f"{queue_summary(obs)}. A traffic engineer chose {action} in this state."
         out.append(Sample("expert", build_prompt(obs), action, think, accepted=(action,),
                           meta={"period": raw.get("period", ""), "intersection_id": obs.intersection_id,
                                 "time_s": obs.time_s}))

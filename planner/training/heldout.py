@@ -1,8 +1,10 @@
 """The trained model judged on what it was not trained on: held-out prompts (fallback rate, agreement with
-the teacher's or the rules' phase) and the evaluation incident sets (EAA), through the transformers backend."""
+the teacher's or the rules' phase, and on rollout prompts how much queue its phase leaves against
+max-pressure's) and the evaluation incident sets (EAA), through the transformers backend."""
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -12,6 +14,7 @@ from planner.incident.examples import evaluate_set, load_examples
 from planner.policies.llm import LLMPolicy, Sampling
 from planner.prompt import Prompt
 from planner.training.incident_prompts import EVAL_SETS
+from planner.training.rewards import outcome_score
 
 EVAL_MAX_NEW_TOKENS = 160        # the trained answers are ~60 tokens; an answer that runs on is a fallback
 
@@ -35,8 +38,34 @@ def heldout_metrics(model: Path, rows: Sequence[dict[str, Any]],
     n = len(rows)
     return {"n": n, "fallback_rate": round(sum(p is None for p in phases) / n, 3),
             "teacher_agreement": round(sum(p == r["phase"] for r, p in zip(rows, phases)) / n, 3),
-            "by_source": by_source,
+            "by_source": by_source, "control": control_against_max_pressure(rows, phases),
             "mean_output_tokens": round(sum(o.output_tokens for o in outs) / n, 1)}
+
+
+def control_against_max_pressure(rows: Sequence[dict[str, Any]], phases: Sequence[str | None]) -> dict[str, Any]:
+    """On the held-out rollout prompts, the lookahead outcome of the model's phase against max-pressure's.
+
+    The score is the reward's (1: the phase that leaves the least queue over the next step, 0: the
+    most); a fallback scores max-pressure's phase, since that is what the product then runs. The
+    teacher scores 1 by construction. Regret is the vehicle-seconds of queue above the best phase's.
+    """
+    model_score = mp_score = model_regret = mp_regret = 0.0
+    n = 0
+    for r, p in zip(rows, phases):
+        if not r.get("outcomes") or not r.get("max_pressure"):
+            continue
+        outcomes = json.loads(r["outcomes"])
+        chosen, mp = p or r["max_pressure"], r["max_pressure"]
+        best = min(outcomes.values())
+        n += 1
+        model_score += outcome_score(outcomes, chosen)
+        mp_score += outcome_score(outcomes, mp)
+        model_regret += outcomes.get(chosen, max(outcomes.values())) - best
+        mp_regret += outcomes[mp] - best
+    if not n:
+        return {"n": 0, "model_score": None, "max_pressure_score": None}
+    return {"n": n, "model_score": round(model_score / n, 3), "max_pressure_score": round(mp_score / n, 3),
+            "model_regret_veh_s": round(model_regret / n, 1), "max_pressure_regret_veh_s": round(mp_regret / n, 1)}
 
 
 def eaa_on_sets(model: Path, sets: Sequence[Path] = (), max_new_tokens: int = EVAL_MAX_NEW_TOKENS) -> dict[str, Any]:

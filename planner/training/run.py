@@ -65,9 +65,12 @@ def check_request(req: TrainRequest) -> str:
     return arch
 
 
+DATASET_FORMAT = "2"             # rollout rows carry the max-pressure phase (the card compares against it)
+
+
 def _dataset_key(req: TrainRequest) -> str:
     expert = expert_file(req)
-    parts = [json.dumps(asdict(req.size), sort_keys=True), str(req.district.root.resolve()),
+    parts = [DATASET_FORMAT, json.dumps(asdict(req.size), sort_keys=True), str(req.district.root.resolve()),
              hashlib.sha256(expert.read_bytes()).hexdigest() if expert.is_file() else "no experts"]
     return hashlib.sha256("|".join(parts).encode()).hexdigest()[:16]
 

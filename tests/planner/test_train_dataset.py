@@ -55,7 +55,8 @@ def test_teacher_picks_the_phase_that_clears_the_queue(tmp_path, sample_network)
     assert label.phase == "ETWT", q
     assert q["ETWT"] < min(q[p] for p in PROMPT_PHASES if p != "ETWT")
     think = ds.teacher_think(label)
-    assert think.startswith(f"ETWT has {obs.phases['ETWT'].total('early_queued')} queued")
+    assert think.startswith(f"Queued: ETWT {obs.phases['ETWT'].total('early_queued')}, ELWL ")
+    assert think.index("ETWT next") > think.index("NLSL")   # the numbers come before the choice
     sample = ds.Sample("rollout", build_prompt(obs), label.phase, think, outcomes=q)
     assert parse_answer(sample.completion).phase == "ETWT"
 
@@ -119,3 +120,27 @@ def test_rewards() -> None:
     assert traffic_outcome([good, bad, good], outcomes=[json.dumps(outcomes), json.dumps(outcomes), ""]) == \
         [1.0, 0.0, None]
     assert accepted_action([good, good], accepted=[["NTST"], []]) == [0.0, None]
+
+
+def test_card_calls_a_model_that_controls_worse_than_max_pressure_not_usable() -> None:
+    from planner.training.card import usability
+    from planner.training.heldout import control_against_max_pressure
+    outcomes = json.dumps({"ETWT": 10.0, "ELWL": 40.0, "NTST": 30.0, "NLSL": 50.0})
+    rows = [{"outcomes": outcomes, "max_pressure": "NTST"}, {"outcomes": outcomes, "max_pressure": "ETWT"},
+            {"outcomes": "", "accepted": ["ETWT"]}]             # an incident prompt: no outcome to compare
+    worse = control_against_max_pressure(rows, ["NLSL", "ELWL", "ETWT"])
+    assert worse["n"] == 2 and worse["model_score"] == pytest.approx((0.0 + 0.25) / 2)
+    assert worse["max_pressure_score"] == pytest.approx(0.75) and worse["max_pressure_regret_veh_s"] == 10.0
+    ok, why = usability({"fallback_rate": 0.0, "control": worse}, force=False)
+    assert not ok and "leave more queue than max-pressure's" in why
+    assert usability({"fallback_rate": 0.0, "control": worse}, force=True)[0]
+    # worse by either measure is worse: a better mean score with more vehicle-seconds of queue is refused
+    mixed = {**worse, "model_score": 0.9, "model_regret_veh_s": 12.0}
+    assert not usability({"fallback_rate": 0.0, "control": mixed}, force=False)[0]
+    # a fallback runs max-pressure's phase, so it scores as max-pressure does
+    better = control_against_max_pressure(rows, ["ETWT", None, "ETWT"])
+    assert better["model_score"] == 1.0
+    assert usability({"fallback_rate": 0.05, "control": better}, force=False)[0]
+    # no rollout prompt held out (or a dataset without the max-pressure phase): not shown to control well
+    assert control_against_max_pressure(rows[2:], ["ETWT"])["n"] == 0
+    assert not usability({"fallback_rate": 0.0, "control": {"n": 0, "model_score": None}}, force=False)[0]

@@ -41,6 +41,7 @@ def test_train_both_stages_resume_and_load(tmp_path, capsys) -> None:
     rows = [json.loads(x) for x in (out / "dataset.jsonl").read_text().splitlines()]
     assert {r["source"] for r in rows} >= {"rollout", "incident"}
     assert all(r["prompt"][0]["content"] == "You are a helpful traffic control agent." for r in rows)
+    assert all(r["max_pressure"] in ("ETWT", "ELWL", "NTST", "NLSL") for r in rows if r["source"] == "rollout")
 
     # more steps: stage 1 goes on from its checkpoint, then stage 2 runs; the dataset is reused
     code, stdout, err = _cli(capsys, *TINY, "--base", str(BASE), "--out", str(out), "--runs", str(runs),
@@ -57,6 +58,7 @@ def test_train_both_stages_resume_and_load(tmp_path, capsys) -> None:
     assert card["base_model"] == str(BASE) and card["is_traffic_r1"] is False
     held = card["heldout"]
     assert held["n"] >= 1 and 0 <= held["fallback_rate"] <= 1 and 0 <= held["teacher_agreement"] <= 1
+    assert "control" in held and (held["control"]["n"] == 0 or 0 <= held["control"]["model_score"] <= 1)
     assert card["wall_seconds"] > 0 and isinstance(card["usable"], bool)
     model = Path(card["path"])
     assert json.loads((model / "model_card.json").read_text())["stages"] == card["stages"]
