@@ -1,4 +1,5 @@
-"""`signalplan evaluate`: FixedTime / MaxPressure / LLM policies compared in SUMO on any network and demand."""
+"""`signalplan evaluate`: FixedTime / MaxPressure / LLM policies, and the training's lookahead teacher,
+compared in SUMO on any network and demand."""
 
 from __future__ import annotations
 
@@ -6,9 +7,14 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pipeline.errors import UserError
+
+if TYPE_CHECKING:
+    from planner.policies.base import Policy
+
+LOOKAHEAD = "lookahead"
 
 
 def register(subparsers) -> None:
@@ -19,7 +25,9 @@ def register(subparsers) -> None:
     p.add_argument("--net", required=True, type=Path, help="SUMO .net.xml")
     p.add_argument("--routes", required=True, type=Path, help="SUMO route file (demand)")
     p.add_argument("--policy", default="fixed-time,max-pressure",
-                   help="comma-separated: fixed-time, max-pressure, llm (default: fixed-time,max-pressure)")
+                   help="comma-separated: fixed-time, max-pressure, llm, lookahead (the training teacher: each "
+                        "decision tries every phase for 20 s in SUMO and keeps the least queue) "
+                        "(default: fixed-time,max-pressure)")
     p.add_argument("--backend", choices=("transformers", "vllm", "openai"), help="backend of the llm policy")
     p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
     p.add_argument("--server", default="http://127.0.0.1:8000/v1", help="OpenAI-compatible server (openai backend)")
@@ -41,9 +49,10 @@ def run(args: argparse.Namespace) -> int:
     from planner.rollout import run_rollout
 
     names = [n.strip() for n in args.policy.split(",") if n.strip()]
+    known = (*POLICIES, LOOKAHEAD)
     for n in names:
-        if n not in POLICIES:
-            raise UserError(f"unknown policy {n!r}; expected one of {', '.join(POLICIES)}")
+        if n not in known:
+            raise UserError(f"unknown policy {n!r}; expected one of {', '.join(known)}")
     if not args.routes.is_file():
         raise UserError(f"{args.routes}: route file not found")
     if args.end <= args.begin:
@@ -60,7 +69,11 @@ def run(args: argparse.Namespace) -> int:
         log = open(args.decisions, "w")
     try:
         for name in names:
-            policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout)
+            if name == LOOKAHEAD:      # needs the running simulation, so it is made here, not by name
+                from planner.training.teacher import LookaheadTeacher
+                policy: Policy = LookaheadTeacher(network)
+            else:
+                policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout)
             r = run_rollout(network, args.routes, args.begin, args.end, policy, args.seed)
             if log:
                 for d in r.decisions:

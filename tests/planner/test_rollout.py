@@ -71,6 +71,20 @@ def test_evaluate_command_compares_policies(routes, capsys):
     assert all(r["att_s"] > 0 and r["fallbacks"] == 0 for r in out["results"])
 
 
+@pytest.mark.slow
+def test_evaluate_command_drives_with_the_lookahead_teacher(routes, capsys):
+    import json
+
+    from flows.cli import main
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "max-pressure,lookahead",
+                 "--end", "300", "--json"]) == 0
+    mp, teacher = json.loads(capsys.readouterr().out)["results"]
+    assert teacher["policy"] == "lookahead" and teacher["identity"]["backend"] == "sumo-lookahead"
+    assert teacher["decisions"] > 0 and teacher["att_s"] > 0
+    # the teacher is only worth learning from where it controls better than the policy it is to beat
+    assert teacher["delay_s"] < mp["delay_s"], (mp["delay_s"], teacher["delay_s"])
+
+
 def test_evaluate_command_clear_errors(routes, capsys, tmp_path):
     from flows.cli import main
     assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "llm",
