@@ -42,6 +42,15 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
+def _card_usable(policy: str, backend: str | None, model: str | None) -> bool | None:
+    """What the model card of a district-trained model says (None: no card, or not a local model)."""
+    if policy != "llm" or backend == "openai" or not model:
+        return None
+    from planner.training.card import read_card
+    card = read_card(Path(model))
+    return None if card is None else bool(card.get("usable"))
+
+
 def run(args: argparse.Namespace) -> int:
     from pipeline.network import load_network
     from planner.policies.llm import Sampling
@@ -73,7 +82,9 @@ def run(args: argparse.Namespace) -> int:
                 from planner.training.teacher import LookaheadTeacher
                 policy: Policy = LookaheadTeacher(network)
             else:
-                policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout)
+                # measuring a model its card calls not usable is what evaluation is for; the row says so
+                policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout,
+                                     require_usable=False)
             r = run_rollout(network, args.routes, args.begin, args.end, policy, args.seed)
             if log:
                 for d in r.decisions:
@@ -84,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
                          "att_s": r.att_s, "awt_s": r.awt_s, "delay_s": m.mean_delay_s,
                          "throughput": m.throughput_veh, "unfinished": m.unfinished, "teleports": m.teleports,
                          "decisions": len(r.decisions), "fallbacks": r.fallbacks, "cache_hits": r.cache_hits,
-                         "identity": ident})
+                         "identity": ident, "card_usable": _card_usable(name, args.backend, args.model)})
             close = getattr(getattr(policy, "generator", None), "close", None)
             if close:
                 close()
@@ -105,4 +116,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"{row['policy']:<14}{model:<24}{row['att_s']:>8.1f}{row['awt_s']:>8.1f}{row['delay_s']:>9.1f}"
               f"{row['throughput']:>9}{row['unfinished']:>7}{row['decisions']:>10}{row['fallbacks']:>10}"
               f"{row['cache_hits']:>8}")
+        if row["card_usable"] is False:
+            print(f"  {row['model']}: its model card marks it not usable; measured here, refused for planning")
     return 0

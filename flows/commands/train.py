@@ -34,6 +34,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="simulated minutes of each design hour driven by the teacher (default: 15)")
     p.add_argument("--label-every", type=float, default=120.0, metavar="SECONDS",
                    help="simulated seconds between labelled decisions of a signal (default: 120)")
+    p.add_argument("--explore", type=float, default=0.0, metavar="SHARE",
+                   help="share of the unlabelled decisions between labels given a random phase, so the "
+                        "rollouts reach states with long queues (default: 0)")
     p.add_argument("--periods", type=int, default=0, help="design hours used (default: 0, every period)")
     p.add_argument("--incidents", type=int, default=60, help="templated incident prompts (default: 60)")
     p.add_argument("--heldout", type=int, default=40, help="held-out prompts answered for the card (default: 40)")
@@ -63,9 +66,12 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"--{name.replace('_', '-')} {getattr(args, name)}: at least 1 is needed")
     if args.rollout_minutes <= 0 or args.label_every <= 0 or args.incidents < 0 or args.heldout < 0:
         raise UserError("--rollout-minutes and --label-every must be positive; --incidents and --heldout at least 0")
+    if not 0 <= args.explore <= 1:
+        raise UserError(f"--explore {args.explore}: a share from 0 to 1 is expected")
     req = TrainRequest(
         district=load_district(args.district), base=args.base, out=args.out, stage=args.stage, runs_root=args.runs,
         size=DatasetSize(rollout_s=int(args.rollout_minutes * 60), label_every_s=args.label_every,
+                         explore=args.explore,
                          max_periods=args.periods, incidents=args.incidents, seed=args.seed),
         settings=TrainSettings(steps=args.steps, batch_size=args.batch_size, learning_rate=args.learning_rate,
                                save_every=args.save_every, seed=args.seed, train_layers=args.train_layers),

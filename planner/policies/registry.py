@@ -16,8 +16,11 @@ BACKENDS = ("transformers", "vllm", "openai")
 DEFAULT_SERVER = "http://127.0.0.1:8000/v1"
 
 
-def check_policy(name: str, backend: str | None = None, model: str | None = None) -> None:
-    """The policy settings a run needs, checked without loading a model (UserError naming what is wrong)."""
+def check_policy(name: str, backend: str | None = None, model: str | None = None,
+                 require_usable: bool = True) -> None:
+    """The policy settings a run needs, checked without loading a model (UserError naming what is wrong).
+
+    `require_usable=False` is for measuring a model (`signalplan evaluate`), never for planning with it."""
     if name not in POLICIES:
         raise UserError(f"unknown policy {name!r}; expected one of {', '.join(POLICIES)}")
     if name != "llm":
@@ -32,14 +35,15 @@ def check_policy(name: str, backend: str | None = None, model: str | None = None
                         "transformers, a .gguf file")
     if not Path(model).exists():
         raise UserError(f"{model}: model not found")
-    check_usable(Path(model))     # a district-trained model whose held-out answers mostly fell back
+    if require_usable:
+        check_usable(Path(model))     # a district-trained model whose card says it does not control well
 
 
 def make_policy(name: str, backend: str | None = None, model: str | None = None,
                 sampling: Sampling = DEFAULT_SAMPLING, server: str = DEFAULT_SERVER, timeout_s: float = 120.0,
-                allow_messages: bool = True) -> Policy:
+                allow_messages: bool = True, require_usable: bool = True) -> Policy:
     """A policy from its name; `llm` needs a backend and (except for `openai`) a local model path."""
-    check_policy(name, backend, model)
+    check_policy(name, backend, model, require_usable)
     if name == "fixed-time":
         return FixedTimePolicy()
     if name == "max-pressure":

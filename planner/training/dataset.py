@@ -38,6 +38,7 @@ class DatasetSize:
     rollout_s: int = 900              # simulated seconds of each design hour driven by the teacher
     warmup_s: int = 300               # simulated seconds before it, the network filling up (no labels)
     label_every_s: float = 120.0      # simulated seconds between labelled decision times
+    explore: float = 0.0              # share of the unlabelled decisions in between given a random phase
     max_periods: int = 0              # design hours used, the busiest periods' (0: every period of the day)
     incidents: int = 60               # templated incident prompts
     heldout_percent: int = 10         # of rollout and incident prompts, kept out of training
@@ -98,7 +99,7 @@ def rollout_samples(network: Network, hours: Sequence[DesignHour], size: Dataset
     for k, hour in enumerate(use, 1):
         start = hour.begin_s + size.warmup_s
         teacher = LookaheadTeacher(network, label_every_s=size.label_every_s, label_from_s=start,
-                                   period=hour.period)
+                                   period=hour.period, explore=size.explore, seed=size.seed + k)
         end = min(hour.end_s, start + size.rollout_s)
         result = run_rollout(network, hour.routes, hour.begin_s, end, teacher, size.seed, hour.period)
         for label in teacher.labels:

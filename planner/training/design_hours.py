@@ -1,8 +1,9 @@
 """The demand the training rollouts run on: each period's design hour of the district's own day.
 
 The newest nightly run's forecast and its P50 routes when the district has one (the demand the
-policy will plan on); otherwise the last day of the history, its periods cut as the nightly cuts a
-forecast's, and routes sampled by routeSampler for each design hour only.
+policy will plan on); otherwise the busiest day of the history's last week (a policy has to learn
+the peak's queues, and a quiet Sunday has few), its periods cut as the nightly cuts a forecast's, and
+routes sampled by routeSampler for each design hour only.
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from pipeline.sumo.demand import candidate_routes, routes_from_counts
 from planner.distill import design_hour
 from planner.incident.state import latest_nightly_routes
 from planner.periods import periods_from_forecast
+
+BUSIEST_OF_DAYS = 7
 
 
 @dataclass(frozen=True)
@@ -47,10 +50,8 @@ def design_hours(district: District, network: Network, runs_root: Path, work_dir
         day = dt.date.fromisoformat(str(rf.read_json(run / rf.INPUTS)["target_date"]))
         hours = [DesignHour(name, b, e, routes) for name, b, e in _spans(district, fc, day, limit)]
         return hours, f"forecast of nightly run {run.name} ({day})"
-    day = partition_dates(district.history_dir)[-1]
     counting = district_detectors(district, network)
-    counts = read_counts(district.history_dir, network, day, day,
-                         detectors=set(counting[0].detectors) if counting is not None else None)
+    day, counts = busiest_recent_day(district, network, set(counting[0].detectors) if counting is not None else None)
     cache = Path(runs_root) / ".cache"
     cands = candidate_routes(network, cache)
     begin = (counts["interval_start"] - district.local_day(day).midnight).dt.total_seconds()
@@ -66,6 +67,17 @@ def design_hours(district: District, network: Network, runs_root: Path, work_dir
             tmp.replace(out)
         hours.append(DesignHour(name, b, e, out.resolve()))
     return hours, f"history of {day} (routeSampler per design hour)"
+
+
+def busiest_recent_day(district: District, network: Network,
+                       detectors: set[str] | None = None) -> tuple[dt.date, pd.DataFrame]:
+    """The day of the history's last BUSIEST_OF_DAYS with the most counted vehicles (the later on a tie),
+    and its counts."""
+    last_week = partition_dates(district.history_dir)[-BUSIEST_OF_DAYS:]
+    week = read_counts(district.history_dir, network, last_week[0], last_week[-1], detectors=detectors)
+    local_date = week["interval_start"].dt.tz_convert(district.timezone).dt.date
+    day = max(last_week, key=lambda d: (float(week.loc[local_date == d, "count"].sum()), d))
+    return day, week[local_date == day]
 
 
 def _spans(district: District, fc: pd.DataFrame, day: dt.date, limit: int) -> list[tuple[str, int, int]]:

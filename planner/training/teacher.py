@@ -12,6 +12,7 @@ each label, so the stage-2 reward needs no SUMO run.
 
 from __future__ import annotations
 
+import random
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -46,21 +47,30 @@ class Label:
 class LookaheadTeacher:
     """A Policy that labels decisions by SUMO lookahead; `label_every_s` spaces a signal's labelled
     decisions and none is labelled before `label_from_s` (the network filling up); max-pressure decides
-    in between, so the rollout's cost stays bounded. A state where every phase leaves the same queue
-    (an empty approach) teaches nothing and is not kept."""
+    in between, so the rollout's cost stays bounded, except for an `explore` share of those decisions,
+    a random phase: a network driven well has short queues only, and a model that never saw a long one
+    does not learn to read the numbers (a student makes mistakes, and must know the states they lead
+    to). A state where every phase leaves the same queue (an empty approach) teaches nothing and is not
+    kept."""
 
     network: Network
     horizon_s: int = HORIZON_S
     label_every_s: float = 0.0
     label_from_s: float = 0.0
     period: str = ""
+    explore: float = 0.0
+    seed: int = 1
     labels: list[Label] = field(default_factory=list)
     ties: int = 0
     name: str = "lookahead"
     _next_label_s: dict[str, float] = field(default_factory=dict, init=False)   # per intersection
     _lanes: dict[str, list[str]] = field(default_factory=dict, init=False)
+    _rng: random.Random = field(init=False)
     _tmp: tempfile.TemporaryDirectory = field(
         default_factory=lambda: tempfile.TemporaryDirectory(prefix="signalplan-teacher-"), init=False)
+
+    def __post_init__(self) -> None:
+        self._rng = random.Random(self.seed)
 
     def identity(self) -> dict:
         return {"policy": self.name, "backend": "sumo-lookahead", "model": None, "horizon_s": self.horizon_s}
@@ -70,7 +80,10 @@ class LookaheadTeacher:
         out = []
         for obs in observations:
             if obs.time_s < max(self.label_from_s, self._next_label_s.get(obs.intersection_id, float("-inf"))):
-                out.append(Decision(max_pressure_phase(obs), reasoning="max pressure (between labelled decisions)"))
+                if self.explore and self._rng.random() < self.explore:
+                    out.append(Decision(self._rng.choice(PROMPT_PHASES), reasoning="a random phase (exploring)"))
+                else:
+                    out.append(Decision(max_pressure_phase(obs), reasoning="max pressure (between labelled decisions)"))
                 continue
             self._next_label_s[obs.intersection_id] = obs.time_s + self.label_every_s
             label = self.label(obs)

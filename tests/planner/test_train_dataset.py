@@ -144,3 +144,34 @@ def test_card_calls_a_model_that_controls_worse_than_max_pressure_not_usable() -
     # no rollout prompt held out (or a dataset without the max-pressure phase): not shown to control well
     assert control_against_max_pressure(rows[2:], ["ETWT"])["n"] == 0
     assert not usability({"fallback_rate": 0.0, "control": {"n": 0, "model_score": None}}, force=False)[0]
+
+
+def test_teacher_explores_between_labels_with_its_own_seed(sample_network) -> None:
+    import random
+
+    from planner.policies.max_pressure import max_pressure_phase
+    from planner.training.incident_prompts import random_observation
+    from planner.training.teacher import LookaheadTeacher
+    rng = random.Random(3)
+    states = [random_observation(rng, "B1") for _ in range(40)]    # before label_from_s: none is labelled
+
+    def phases(explore: float, seed: int) -> list[str]:
+        teacher = LookaheadTeacher(sample_network, label_from_s=1e9, explore=explore, seed=seed)
+        return [d.phase for d in teacher.decide(states)]
+
+    assert phases(0.0, 1) == [max_pressure_phase(o) for o in states]
+    explored = phases(1.0, 1)
+    assert explored == phases(1.0, 1) and explored != phases(1.0, 2)     # seeded, so a dataset rebuilds the same
+    assert explored != [max_pressure_phase(o) for o in states] and set(explored) == set(PROMPT_PHASES)
+
+
+def test_training_demand_is_the_busiest_day_of_the_last_week(sample_network) -> None:
+    from pipeline.district import load_district
+    from pipeline.history import partition_dates, read_counts
+    from planner.training.design_hours import busiest_recent_day
+    district = load_district()
+    dates = partition_dates(district.history_dir)[-7:]
+    day, counts = busiest_recent_day(district, sample_network)
+    totals = {d: read_counts(district.history_dir, sample_network, d, d)["count"].sum() for d in dates}
+    assert totals[day] == max(totals.values()) and day != dates[-1]      # the sample's last day is a quiet Sunday
+    assert counts["count"].sum() == totals[day]

@@ -80,7 +80,20 @@ def test_train_both_stages_resume_and_load(tmp_path, capsys) -> None:
     from pipeline.errors import UserError
     with pytest.raises(UserError, match="marks it not usable .held-out fallback rate 60%"):
         make_policy("llm", "transformers", str(model))
+    # ... but `signalplan evaluate` measures it, and says what its card says
+    routes = Path(_demand_routes(out))
+    assert main(["evaluate", "--net", str(REPO / "districts" / "sample" / "network.net.xml"), "--routes",
+                 str(routes), "--policy", "llm", "--backend", "transformers", "--model", str(model),
+                 "--max-new-tokens", "48", "--end", "20", "--json"]) == 0
+    [row] = json.loads(capsys.readouterr().out)["results"]
+    assert row["card_usable"] is False and row["decisions"] > 0
     shutil.rmtree(out)             # about 4 GB of checkpoints and models: not left for pytest's kept folders
+
+
+def _demand_routes(out: Path) -> str:
+    """A route file the training built (its vehicles depart later than the check runs: the check is that the
+    model is measured and that the row says what its card says)."""
+    return str(min((out / "demand").glob("*.rou.xml")))
 
 
 Usage = namedtuple("Usage", "total used free")
@@ -93,10 +106,13 @@ Usage = namedtuple("Usage", "total used free")
     ("gguf", "not a Hugging Face model folder"),
     ("empty-experts", "expert sample file is empty"),
     ("disk", "GB free on its disk; training needs about"),
+    ("explore", "--explore 1.5: a share from 0 to 1"),
 ])
 def test_bad_input_is_one_line(case, message, tmp_path, capsys, monkeypatch) -> None:
-    base, runs, steps = BASE, tmp_path / "runs", "3"
-    if case == "steps":
+    base, runs, steps, extra = BASE, tmp_path / "runs", "3", []
+    if case == "explore":
+        extra = ["--explore", "1.5"]
+    elif case == "steps":
         steps = "0"
     elif case == "missing":
         base = tmp_path / "nowhere"
@@ -115,7 +131,7 @@ def test_bad_input_is_one_line(case, message, tmp_path, capsys, monkeypatch) -> 
     if case in ("empty-experts", "disk") and not BASE.is_dir():
         pytest.skip("tools/fetch_smollm2.py has not fetched the small model")
     code, out, err = _cli(capsys, *TINY, "--base", str(base), "--out", str(tmp_path / "train"),
-                          "--runs", str(runs), "--steps", steps)
+                          "--runs", str(runs), "--steps", steps, *extra)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("signalplan train: error: ") and message in err, err
     assert not (tmp_path / "train").exists()        # nothing started
