@@ -1,4 +1,5 @@
-"""A trained policy against its base model, max-pressure and fixed-time: closed-loop SUMO and incident EAA.
+"""A trained policy against its base model, its teacher, max-pressure and fixed-time: closed-loop SUMO and
+incident EAA.
 
     .venv/bin/python benchmarks/trained_policy.py --trained train/sample/model
         [--base .cache/models/SmolLM2-135M-Instruct] [--backend transformers|vllm] [--minutes 5]
@@ -6,14 +7,16 @@
 
 Scenarios (each run through `signalplan evaluate --json`, so the figures are the product's own):
 - the sample district's busiest design hour of its held-out actual day (routeSampler on that
-  day's counts): a day no training rollout saw, since `signalplan train` drives the history's
-  last day or a nightly run's forecast;
+  day's counts): a day no training rollout saw, since `signalplan train` drives a day of the
+  history or a nightly run's forecast;
 - two networks of `../shared/data/networks/` on their own demand, from its start.
 Printed per scenario and policy: mean delay, ATT, the delay's ratio to max-pressure (the goal is
 <= 1.05), decisions, fallbacks and their rate (goal <= 2 %), decisions per second over the
 command's wall time (model loading included). Then `signalplan incidents-eval` on the paper's
 examples and the district set for the rules, the base model and the trained model (goal: EAA
->= 0.85). The model card of the trained model is shown first, so the table says what it is.
+>= 0.85). The model card of the trained model is shown first, so the table says what it is; a
+model the card refuses is measured all the same and labelled so. The lookahead teacher's row is
+what the trained model imitates, so it bounds what training on it can reach.
 """
 
 from __future__ import annotations
@@ -79,11 +82,11 @@ def signalplan(args: list[str]) -> tuple[dict, float]:
 
 
 def evaluate(sc: Scenario, minutes: float, backend: str, models: dict[str, Path]) -> list[dict]:
-    """Fixed-time and max-pressure, then each model, on one scenario."""
+    """Fixed-time, max-pressure and the lookahead teacher (what training imitates), then each model."""
     span = ["--net", str(sc.net), "--routes", str(sc.routes), "--begin", str(sc.begin_s),
             "--end", str(sc.begin_s + round(minutes * 60))]
-    out, wall = signalplan(["evaluate", *span, "--policy", "fixed-time,max-pressure"])
-    rows = [dict(r, label=r["policy"], wall_s=wall / 2) for r in out["results"]]
+    out, wall = signalplan(["evaluate", *span, "--policy", "fixed-time,max-pressure,lookahead"])
+    rows = [dict(r, label=r["policy"], wall_s=wall / 3) for r in out["results"]]
     for label, model in models.items():
         out, wall = signalplan(["evaluate", *span, "--policy", "llm", "--backend", backend, "--model", str(model),
                                 "--max-new-tokens", "256"])
@@ -106,10 +109,10 @@ def main(argv: list[str] | None = None) -> int:
     shown = ("base_model", "stages", "heldout", "eaa", "usable", "wall_seconds")
     print(f"trained model {args.trained}: "
           + (json.dumps({k: card[k] for k in shown if k in card}, default=str)[:1500] if card else "no model card"))
-    models = {"base model": args.base, "trained model": args.trained}
-    if card is not None and card.get("usable") is False:   # the backends refuse it: say so, score the rest
-        print(f"trained model not usable ({card.get('usable_because')}): its rows are left out")
-        del models["trained model"]
+    refused = card is not None and card.get("usable") is False
+    models = {"base model": args.base, ("trained (refused)" if refused else "trained model"): args.trained}
+    if refused:   # measured all the same: the figures say how far it is from usable
+        print(f"trained model not usable ({card.get('usable_because')}): measured, and refused for planning")
     with tempfile.TemporaryDirectory(prefix="signalplan-trained-") as tmp:
         work = Path(tmp)
         scenarios = [] if args.no_sample else [sample_scenario(work)]

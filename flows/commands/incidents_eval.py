@@ -34,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     examples = load_examples(args.set_file)
     district = load_district(args.district)
     policy = incident_policy(district, args.backend or "rules", args.model, args.server, args.timeout,
-                             args.max_new_tokens)
+                             args.max_new_tokens, require_usable=False)   # a score, not a decision
     t0 = time.perf_counter()
     res = evaluate_set(policy, examples)
     res["seconds"] = round(time.perf_counter() - t0, 2)

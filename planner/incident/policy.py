@@ -16,8 +16,9 @@ INCIDENT_BACKENDS = ("rules", "max-pressure", "transformers", "vllm", "openai")
 
 def incident_policy(district: District, backend: str | None, model: str | None,
                     server: str = DEFAULT_SERVER, timeout_s: float = 60.0,
-                    max_new_tokens: int = 512) -> Policy:
-    """The deciding policy: the given backend, else the district's configured LLM, else the rule policy."""
+                    max_new_tokens: int = 512, require_usable: bool = True) -> Policy:
+    """The deciding policy: the given backend, else the district's configured LLM, else the rule policy
+    (`require_usable=False`: measuring a model whose card refuses it, never deciding with it)."""
     from planner.policies.llm import Sampling
     from planner.policies.registry import make_policy
     if backend is None:
@@ -32,4 +33,5 @@ def incident_policy(district: District, backend: str | None, model: str | None,
         return IncidentRulePolicy()
     if backend == "max-pressure":
         return make_policy("max-pressure")
-    return make_policy("llm", backend, model, Sampling(max_new_tokens=max_new_tokens), server, timeout_s)
+    return make_policy("llm", backend, model, Sampling(max_new_tokens=max_new_tokens), server, timeout_s,
+                       require_usable=require_usable)
