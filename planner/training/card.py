@@ -1,11 +1,10 @@
 """The model card (`model_card.json` in the model folder): what the model was trained from and on, how it
 did on what it was not trained on, and whether it may drive a district.
 
-A model is written with `"usable": false` unless the run was forced when its held-out fallback rate is
+Unless the run was forced, a model is written with `"usable": false` when its held-out fallback rate is
 over MAX_FALLBACK_RATE, or when on the held-out rollout prompts its phases leave more queue than
-max-pressure's would, by the stage-2 reward's score or by vehicle-seconds (answering in a legal form is
-not controlling well); the policy registry refuses
-such a folder (`check_usable`).
+max-pressure's would, by the stage-2 reward's score or in vehicle-seconds (answering in a legal form is
+not controlling well). The policy registry refuses such a folder for planning (`check_usable`).
 """
 
 from __future__ import annotations
