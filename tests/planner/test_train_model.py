@@ -88,7 +88,8 @@ def test_train_both_stages_resume_and_load(tmp_path, capsys) -> None:
     [row] = json.loads(capsys.readouterr().out)["results"]
     assert row["card_usable"] is False and row["decisions"] > 0
     one = out / "one_incident.jsonl"
-    one.write_text((REPO / "data" / "incidents" / "paper_examples.jsonl").read_text().splitlines()[0] + "\n")
+    lines = (REPO / "data" / "incidents" / "paper_examples.jsonl").read_text().splitlines()
+    one.write_text(next(x for x in lines if x.startswith("{")) + "\n")
     assert main(["incidents-eval", "--set", str(one), "--backend", "transformers", "--model", str(model),
                  "--max-new-tokens", "48", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["n"] == 1
