@@ -6,8 +6,10 @@ on the scenario's own demand, then the incumbent, Webster (`tlsCycleAdaptation.p
 phases (a reference, not a plan) are simulated on the same demand and seeds. Printed per network:
 mean time loss, travel time, max queue, teleports, and whether the goals hold (plan <= 0.95 x the
 best of the three tools, <= 1.05 x max-pressure). Rows are appended to `--table` as they finish.
+The search budget is `signalplan plan`'s own default (`[planning] refine_budget_runs`, 40 runs)
+unless `--budget` sets it: a user's plan is searched with that budget, so the benchmark is too.
 
-    .venv/bin/python benchmarks/plan_quality_networks.py /work/shared/data/networks --budget 12
+    .venv/bin/python benchmarks/plan_quality_networks.py /work/shared/data/networks [--budget RUNS]
 """
 
 from __future__ import annotations
@@ -94,7 +96,7 @@ def _pressure(sig, green_state: str) -> float:
     return total
 
 
-def bench(folder: Path, work: Path, budget: int, seeds: tuple[int, ...]) -> dict:
+def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...]) -> dict:
     from dataclasses import replace
 
     from flows.commands.plan import _district
@@ -124,6 +126,7 @@ def bench(folder: Path, work: Path, budget: int, seeds: tuple[int, ...]) -> dict
     table["plan"] = dict(table[plan], source=plan)
     tools = min(table[v]["mean_delay_s"] for v in ("incumbent", "webster", "webster+tlsCoordinator") if v in table)
     return {"network": folder.name, "signals": len(network.signals), "verdict": decision.verdict["verdict"],
+            "budget": district.planning.refine_budget_runs if budget is None else budget,
             "table": table, "plan_vs_tools": round(table["plan"]["mean_delay_s"] / tools, 3),
             "plan_vs_max_pressure": round(table["plan"]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3),
             "cpu_s_main": round(time.process_time() - t0, 1)}
@@ -132,7 +135,8 @@ def bench(folder: Path, work: Path, budget: int, seeds: tuple[int, ...]) -> dict
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("networks", type=Path, help="folder of scenario folders, each with a .sumocfg")
-    ap.add_argument("--budget", type=int, default=12, help="design-hour search runs per network")
+    ap.add_argument("--budget", type=int, default=None,
+                    help="design-hour search runs per network (default: the product's, [planning] refine_budget_runs)")
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--only", help="comma-separated scenario names")
     ap.add_argument("--work", type=Path, default=Path("/tmp/signalplan-bench-networks"))
@@ -148,7 +152,8 @@ def main(argv: list[str] | None = None) -> int:
         r = bench(folder, args.work / folder.name, args.budget, seeds)
         with args.table.open("a") as fh:
             fh.write(json.dumps(r) + "\n")
-        print(f"\n{r['network']} ({r['signals']} signals): {r['verdict']}; plan = {r['table']['plan']['source']}")
+        print(f"\n{r['network']} ({r['signals']} signals, budget {r['budget']} runs): {r['verdict']}; "
+              f"plan = {r['table']['plan']['source']}")
         print(f"{'variant':24s} {'time loss':>9s} {'travel':>8s} {'max q':>6s} {'telep':>6s}")
         for v, m in r["table"].items():
             print(f"{v:24s} {m['mean_delay_s']:9.1f} {m['mean_travel_time_s']:8.1f} {m['queue_max_veh']:6.0f} "
