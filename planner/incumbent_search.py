@@ -55,6 +55,10 @@ CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screen
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
 QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
+PER_SIGNAL_TRIALS_MAX = 12             # networks up to this size try each signal's incumbent in a run of its own
+# Above it a signal's own approaches decide, and they also feel the neighbours' programs: on the
+# sample district an unchanged signal's approach delay moved by up to 5 % with one neighbour retimed.
+LOCAL_GAIN = 0.10
 
 Programs = dict[str, PeriodProgram]
 
@@ -80,6 +84,10 @@ class _Probe:
         self.runs = 0
 
     def __call__(self, trials: Sequence[tuple[str, Programs | None]]) -> list[tuple[float, float]]:
+        return [(r["mean_delay_s"], r["queue_max_veh"]) for r, _ in self.run(trials)]
+
+    def run(self, trials: Sequence[tuple[str, Programs | None]]) -> list[tuple[dict, list[dict]]]:
+        """Each trial's network row and approach rows."""
         jobs = []
         for k, (_name, progs) in enumerate(trials):
             adds: tuple[str, ...] = ()
@@ -89,11 +97,11 @@ class _Probe:
                 adds = (str(plan_to_additional(plan, self.network, add_file, timezone=self.timezone)),)
             jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, self.seed, {}))
         self.runs += len(jobs)
-        rows = [n for n, _ in parallel_map(simulate_job, jobs, self.map_fn)]
-        for (name, _), r in zip(trials, rows):
+        rows = parallel_map(simulate_job, jobs, self.map_fn)
+        for (name, _), (r, _) in zip(trials, rows):
             self.log.append({"period": self.label, "trial": name, "mean_delay_s": r["mean_delay_s"],
                              "queue_max_veh": r["queue_max_veh"], "teleports": r["teleports"]})
-        return [(r["mean_delay_s"], r["queue_max_veh"]) for r in rows]
+        return rows
 
 
 def _whole_day(prog: PeriodProgram) -> PeriodProgram:
@@ -295,9 +303,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                            seed=district.planning.seeds[0], batch=2)
         if found.name is not None:
             (delay, queue), best = found.score, tried[found.name]
-    kept = _keep_where_better(signals, best, (delay, queue), incumbent_score, probe)
+    kept = _keep_where_better(signals, best, (delay, queue), incumbent_score, probe, network)
     for s in kept:
-        best[s] = _whole_day(incumbent_program(signals[s], "00:00", "24:00"))
+        best[s] = _street(signals[s])
     return best, kept, how
 
 
@@ -312,27 +320,65 @@ def _better(trial: tuple[float, float], current: tuple[float, float], guard: flo
 
 
 def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
-                       incumbent: tuple[float, float], probe: _Probe) -> dict[str, str]:
-    """Signals whose incumbent program, put back alone into the plan, measures better than its retiming."""
+                       incumbent: tuple[float, float], probe: _Probe, network: Network,
+                       per_signal_max: int = PER_SIGNAL_TRIALS_MAX) -> dict[str, str]:
+    """Signals whose incumbent program, put back into the plan, measures better than its retiming:
+    one run per signal on networks of up to `per_signal_max` signals, else from each signal's own
+    approaches in one run of each (`_kept_by_approach_delay`)."""
     if len(signals) == 1:
         s = next(iter(signals))
         if incumbent[0] <= score[0]:
             return {s: f"its current program measured {incumbent[0]:.1f} s mean delay, its best retiming "
                        f"{score[0]:.1f} s"}
         return {}
-    trials = [(f"{s} on its incumbent", {**best, s: _whole_day(incumbent_program(signals[s], "00:00", "24:00"))})
-              for s in signals]
+    if len(signals) > per_signal_max:
+        return _kept_by_approach_delay(signals, best, score, probe, network)
+    trials = [(f"{s} on its incumbent", {**best, s: _street(signals[s])}) for s in signals]
     results = probe(trials)
     better = {s: r for s, r in zip(signals, results) if r[0] < score[0] and r[1] <= score[1] * (1 + QUEUE_SLACK)}
     if not better:
         return {}
-    together = {**best, **{s: _whole_day(incumbent_program(signals[s], "00:00", "24:00")) for s in better}}
+    together = {**best, **{s: _street(signals[s]) for s in better}}
     (both,) = probe([("kept together", together)])
     if both[0] >= score[0] and len(better) > 1:   # together they do not help: keep only the best one
         s = min(better, key=lambda k: better[k][0])
         better = {s: better[s]}
     return {s: f"with its current program the network measured {r[0]:.1f} s mean delay, with its "
                f"retiming {score[0]:.1f} s" for s, r in better.items()}
+
+
+def _street(sig: Signal) -> PeriodProgram:
+    return _whole_day(incumbent_program(sig, "00:00", "24:00"))
+
+
+def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
+                            probe: _Probe, network: Network) -> dict[str, str]:
+    """The signals whose own approaches ran with less control delay on the street's programs than
+    on the plan, put back together, where that run measures better than the plan: three runs
+    whatever the size of the network (a run per signal made a 196-signal grid's search quadratic)."""
+    (_, on_street), (_, on_plan) = probe.run([("incumbent, per approach", None), ("plan, per approach", best)])
+    street, plan = _delay_per_signal(on_street, network), _delay_per_signal(on_plan, network)
+    better = {s for s in signals if s in street and s in plan and street[s] < plan[s] * (1 - LOCAL_GAIN)}
+    if not better:
+        return {}
+    (both,) = probe([(f"{len(better)} signals kept together", {**best, **{s: _street(signals[s]) for s in better}})])
+    if not (both[0] < score[0] and both[1] <= score[1] * (1 + QUEUE_SLACK)):
+        return {}
+    return {s: f"its approaches measured {street[s]:.1f} s mean control delay on its current program "
+               f"against {plan[s]:.1f} s retimed, and the network {both[0]:.1f} s mean delay with the "
+               f"{len(better)} such signals kept against {score[0]:.1f} s" for s in sorted(better)}
+
+
+def _delay_per_signal(approaches: list[dict], network: Network) -> dict[str, float]:
+    """Vehicle-weighted mean control delay of each signal's approaches in one run."""
+    delay: dict[str, float] = {}
+    vehicles: dict[str, int] = {}
+    for a in approaches:
+        i = network.intersections.get(a["intersection_id"])
+        s = i.tls_id if i is not None else a["intersection_id"]
+        delay[s] = delay.get(s, 0.0) + a["control_delay_s"] * a["vehicles"]
+        vehicles[s] = vehicles.get(s, 0) + a["vehicles"]
+    return {s: delay[s] / n for s, n in vehicles.items() if n > 0}
 
 
 def _shift(split: dict[str, float], group: str, d: float) -> dict[str, float]:

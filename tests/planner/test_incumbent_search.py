@@ -1,8 +1,14 @@
-"""The search's rule for keeping a move: the verdict's max-queue guard first, delay second."""
+"""The search's rule for keeping a move (the verdict's max-queue guard first, delay second), and
+which signals keep the street's program."""
 
 from __future__ import annotations
 
-from planner.incumbent_search import _better
+import pytest
+from conftest import random_routes
+
+from pipeline.district import SignalSettings
+from planner.incumbent_search import _better, _keep_where_better, _Probe, _street
+from planner.retiming import program
 
 GUARD = 41.8   # an incumbent's worst queue of 38 veh, plus the 10 % slack
 
@@ -18,3 +24,27 @@ def test_over_the_guard_a_move_that_brings_the_queue_down_is_kept_at_a_small_del
     assert not _better((200.0, 50), (170.0, 62), GUARD)      # delay up 18 %: not worth it
     assert _better((160.0, 62), (170.0, 62), GUARD)          # less delay, the queue no higher
     assert not _better((160.0, 64), (170.0, 62), GUARD)      # less delay, but further over the guard
+
+
+@pytest.mark.slow
+def test_a_large_network_puts_back_the_signals_its_approaches_name_in_three_runs(sample_network, tmp_path):
+    """Above the per-signal size the check reads each signal's own approaches: the signal whose
+    retiming starves all but its first phase is put back, after three runs, not one per signal."""
+    signals = dict(sample_network.signals)
+    street = {s: _street(sig) for s, sig in signals.items()}
+    bad = sorted(signals)[0]
+    first = signals[bad].groups[0].name
+    starved = program(signals[bad], "00:00", "24:00",
+                      {g.name: 90.0 if g.name == first else 0.0 for g in signals[bad].groups},
+                      SignalSettings(), cycle_s=150)
+    plan = {**street, bad: starved}
+    probe = _Probe(sample_network, random_routes(tmp_path, 900, 1.2, 3), (0, 900), 1, tmp_path, None, [],
+                   "t", "UTC")
+    on_plan, on_street = probe([("plan", plan), ("street", None)])
+    assert on_street[0] < on_plan[0]          # the starved signal costs the network delay
+    probe.runs = 0
+    kept = _keep_where_better(signals, plan, on_plan, on_street, probe, sample_network,
+                              per_signal_max=len(signals) - 1)
+    assert probe.runs == 3
+    assert bad in kept and "its approaches measured" in kept[bad]
+    assert set(kept) == {bad}                # its unchanged neighbours stay as they are
