@@ -12,7 +12,7 @@ each lane's vehicles evenly over the turns its connections in the network serve.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
@@ -57,6 +57,9 @@ class DetectorMap:
     detectors: dict[str, Detector]
     full_edges: tuple[str, ...]      # edges counted in full: their count is an edge count
     notes: tuple[str, ...]
+    # turns off a partly counted edge whose every lane is counted by detectors of that turn alone
+    # (a turn pocket's detector): their sum is the turn's count
+    turn_counted: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict)
 
     def on_edge(self, edge: str) -> list[Detector]:
         return [d for d in self.detectors.values() if d.edge == edge]
@@ -109,7 +112,8 @@ def read_detectors(path: Path | str, network: Network) -> DetectorMap:
     if not detectors:
         raise UserError(f"{path}: no row has a detector_id; expected each detector's id beside its lane")
     full, notes = _coverage(detectors, counted_by, net, path)
-    return DetectorMap(path, detectors, full, tuple(notes))
+    exact = _turns_counted(detectors, counted_by, net, full)
+    return DetectorMap(path, detectors, full, tuple(notes), exact)
 
 
 def _has_lane(net, lane_id: str) -> bool:
@@ -155,10 +159,31 @@ def _coverage(detectors: dict[str, Detector], counted_by: dict[str, Detector], n
         if missing:
             notes.append(f"{path}: edge {edge}: {len(lanes) - len(missing)} of its {len(lanes)} lanes have a "
                          f"detector ({', '.join(missing)} none); its counts shape the movements but not "
-                         "the edge's total in the demand")
+                         "the edge's total in the demand, except a turn whose every lane they count")
         else:
             full.append(edge)
     return tuple(full), notes
+
+
+def _turns_counted(detectors: dict[str, Detector], counted_by: dict[str, Detector], net,
+                   full: tuple[str, ...]) -> dict[tuple[str, str], tuple[str, ...]]:
+    """Turns off partly counted edges that their detectors count exactly: every car lane with a
+    connection to the turn's exit is counted by a detector that counts that turn and nothing else."""
+    out: dict[tuple[str, str], tuple[str, ...]] = {}
+    for edge in sorted({d.edge for d in detectors.values()} - set(full)):
+        serving: dict[str, set[str]] = {}
+        for ln in net.getEdge(edge).getLanes():
+            if ln.allows("passenger"):
+                for c in ln.getOutgoing():
+                    serving.setdefault(c.getToLane().getEdge().getID(), set()).add(ln.getID())
+        for to, lanes in sorted(serving.items()):
+            if not all(ln in counted_by for ln in lanes):
+                continue
+            by = {counted_by[ln] for ln in lanes}
+            if all({(t.from_edge, t.to_edge) for t in d.turns} == {(edge, to)} and set(d.lanes) <= lanes
+                   for d in by):
+                out[(edge, to)] = tuple(sorted(d.id for d in by))
+    return out
 
 
 def turn_shares(dmap: DetectorMap, network: Network, ratios: TurnRatios | None = None) -> pd.DataFrame:

@@ -217,7 +217,12 @@ def routes_from_counts(counts: pd.DataFrame, network: Network, counting: tuple[D
     """Routes for one local day from counts of either kind (or a forecast quantile `value`): turn
     counts from movement counts; edge counts and turning ratios from detector counts, with
     `counting` the district's detector map and turn shares. Inputs are written beside `out`."""
-    from pipeline.sumo.edge_counts import without_dead_end_turnarounds, write_edge_counts, write_turn_ratios
+    from pipeline.sumo.edge_counts import (
+        without_dead_end_turnarounds,
+        write_edge_counts,
+        write_exact_turn_counts,
+        write_turn_ratios,
+    )
     stem = out.name.split(".")[0]
     if counting is None:
         turns = write_turn_counts(counts, network, day, timezone, out.with_name(f"{stem}.turns.xml"), value=value)
@@ -225,5 +230,6 @@ def routes_from_counts(counts: pd.DataFrame, network: Network, counting: tuple[D
     dmap, shares = counting
     edges = write_edge_counts(counts, dmap, day, timezone, out.with_name(f"{stem}.edges.xml"), value)
     ratios = write_turn_ratios(counts, shares, dmap, out.with_name(f"{stem}.ratios.xml"), value)
-    return sample_routes(None, without_dead_end_turnarounds(candidates, network.path), out, seed, optimize=False,
+    exact = write_exact_turn_counts(counts, dmap, day, timezone, out.with_name(f"{stem}.turns.xml"), value)
+    return sample_routes(exact, without_dead_end_turnarounds(candidates, network.path), out, seed, optimize=False,
                          mismatch=mismatch, edge_counts=edges, turn_ratios=ratios)

@@ -5,6 +5,8 @@ Detector counts (or their forecast) summed per edge become SUMO edgeData interva
 shares (a survey's ratios, else the lanes' split) weighted by the day's volumes become one
 `edgeRelation probability` interval for the whole day (`--turn-ratio-files`): routeSampler
 applies a ratio interval to every count interval, so ratios cannot vary by the quarter hour.
+On an edge counted in part, a turn whose every lane is counted by a turn-lane detector (a left
+pocket's, say) is a turn count (`edgeRelation count`, `--turn-files`) beside the edge counts.
 Candidate routes that turn back at a dead end of the network are left out of edge-count
 sampling: there one vehicle meets the counts of two approaches (on the Hangzhou 1x1 network 130
 of 1,169 vehicles of 07:00-09:00 did, loading it 9 % below the same day's movement-count demand).
@@ -16,6 +18,7 @@ import datetime as dt
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import sumolib
 
@@ -47,6 +50,31 @@ def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, tim
         if iv is None or iv.get("begin") != str(begin):
             iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin), end=str(begin + interval_s))
         ET.SubElement(iv, "edge", id=str(edge), entered=str(int(round(float(n)))))
+    ET.indent(root)
+    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
+    return out
+
+
+def write_exact_turn_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
+                            value: str = "count") -> Path | None:
+    """Counts of the turns that turn-lane detectors count exactly on partly counted edges, as
+    routeSampler edgeRelation intervals; None when the map has no such turn."""
+    if not dmap.turn_counted:
+        return None
+    turn_of = {det: turn for turn, dets in dmap.turn_counted.items() for det in dets}
+    df = series.assign(begin=_local_begin(series, day, timezone), turn=series["intersection_id"].map(turn_of))
+    df = df[(df["begin"] >= 0) & (df["begin"] < LocalDay(day, timezone).length_s) & df["turn"].notna()]
+    grouped = df.groupby(["begin", "interval_s", "turn"], sort=True)
+    totals = grouped[value].sum()
+    # a turn with one of its detectors missing from the interval would be undercounted: left out there
+    complete = grouped["intersection_id"].nunique().to_numpy() == np.array(
+        [len(dmap.turn_counted[t]) for t in totals.index.get_level_values("turn")])
+    root = ET.Element("data")
+    iv = None
+    for (begin, interval_s, (from_edge, to_edge)), n in totals[complete].items():
+        if iv is None or iv.get("begin") != str(begin):
+            iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin), end=str(begin + interval_s))
+        ET.SubElement(iv, "edgeRelation", attrib={"from": from_edge, "to": to_edge, "count": str(int(round(float(n))))})
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return out

@@ -15,7 +15,7 @@ from pipeline.district import load_district
 from pipeline.errors import UserError
 from pipeline.history import read_counts, write_counts
 from pipeline.schema import NO_KEY
-from pipeline.sumo.edge_counts import write_edge_counts, write_turn_ratios
+from pipeline.sumo.edge_counts import write_edge_counts, write_exact_turn_counts, write_turn_ratios
 from pipeline.turns import read_turns
 
 ZONE = "UTC"
@@ -132,6 +132,63 @@ def test_edge_counts_sum_a_fully_counted_edges_detectors(tmp_path, sample_networ
     per_edge = {e.get("id"): int(e.get("entered")) for e in intervals[0]}
     assert set(per_edge) == set(dmap.full_edges)
     assert all(n == 7 * len(dmap.on_edge(e)) for e, n in per_edge.items())
+
+
+def _turn_of(sample_network, lane: str, direction: str) -> tuple[str, str]:
+    import sumolib
+    net = sumolib.net.readNet(str(sample_network.path))
+    (to,) = {c.getToLane().getEdge().getID() for c in net.getLane(lane).getOutgoing() if c.getDirection() == direction}
+    return lane.rsplit("_", 1)[0], to
+
+
+def test_turn_lane_detectors_on_a_partly_counted_edge_are_turn_counts(tmp_path, sample_network, junction):
+    """The sample's approaches: lane 0 right and through, lane 1 through, lane 2 a left pocket. With
+    lane 0 uncounted, the left is counted exactly (its only lane) and the through is not (lane 0
+    also serves it); a lane-0 detector of the right turn alone counts the right exactly."""
+    right_through, through, left = [ln for ln in _lanes(junction) if ln.startswith(_lanes(junction)[0][:-2])]
+    dmap = read_detectors(_write(tmp_path, [{"detector_id": "T", "lane": through},
+                                            {"detector_id": "L", "lane": left}]), sample_network)
+    edge = left.rsplit("_", 1)[0]
+    assert edge not in dmap.full_edges
+    assert dmap.turn_counted == {_turn_of(sample_network, left, "l"): ("L",)}
+    out = write_exact_turn_counts(_counts(["T", "L"], 9), dmap, dt.date(2026, 9, 1), ZONE, tmp_path / "t.xml")
+    assert out is not None
+    rows = [(iv.get("begin"), r.get("from"), r.get("to"), r.get("count"))
+            for iv in ET.parse(out).getroot().iter("interval") for r in iv]
+    turn = _turn_of(sample_network, left, "l")
+    assert rows == [("0", *turn, "9"), ("900", *turn, "9")]
+    right = read_detectors(_write(tmp_path, [{"detector_id": "R", "lane": right_through, "movement": "R"}]),
+                           sample_network)
+    assert right.turn_counted == {_turn_of(sample_network, right_through, "r"): ("R",)}
+    whole = read_detectors(_write(tmp_path, [{"detector_id": f"D{n}", "lane": ln}
+                                             for n, ln in enumerate((right_through, through, left))]), sample_network)
+    assert edge in whole.full_edges and whole.turn_counted == {}   # a whole edge is an edge count
+    assert write_exact_turn_counts(_counts(["D0"], 1), whole, dt.date(2026, 9, 1), ZONE, tmp_path / "n.xml") is None
+
+
+def test_routes_meet_a_turn_pockets_count_on_a_partly_counted_edge(tmp_path, sample_network, junction):
+    """routeSampler gets the pocket's count as a turn count beside a whole edge's count: the sampled
+    routes make that turn as often as its detector counted, where before nothing asked them to."""
+    from pipeline.sumo.demand import candidate_routes, routes_from_counts
+    by_edge: dict[str, list[str]] = {}
+    for ln in _lanes(junction):
+        by_edge.setdefault(ln.rsplit("_", 1)[0], []).append(ln)
+    whole, partial = sorted(by_edge)[:2]
+    pocket = by_edge[partial][-1]
+    rows = [{"detector_id": f"W{n}", "lane": ln} for n, ln in enumerate(by_edge[whole])]
+    dmap = read_detectors(_write(tmp_path, [*rows, {"detector_id": "P", "lane": pocket}]), sample_network)
+    counts = pd.concat([_counts([r["detector_id"] for r in rows], 20), _counts(["P"], 12)], ignore_index=True)
+    out = routes_from_counts(counts, sample_network, (dmap, turn_shares(dmap, sample_network)),
+                             dt.date(2026, 9, 1), ZONE, candidate_routes(sample_network, tmp_path / "cache"),
+                             tmp_path / "routes.rou.xml", seed=1)
+    turn = _turn_of(sample_network, pocket, "l")
+    made = entered = 0
+    for flow in ET.parse(out).getroot().iter("flow"):
+        edges = flow.find("route").get("edges").split()
+        n = int(flow.get("number", 1))
+        made += n * any((a, b) == turn for a, b in zip(edges, edges[1:]))
+        entered += n * (whole in edges)
+    assert made == 24 and entered == 20 * len(rows) * 2
 
 
 def test_history_of_a_detector_district_names_an_unknown_detector(tmp_path, sample_network):
