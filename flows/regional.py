@@ -2,7 +2,8 @@
 
 A large district is split into regions (pipeline.regions) that simulate independently; each
 region is one task, so a process pool or a Dask cluster runs them side by side. The flow merges
-the per-region rows into district figures.
+the per-region rows into district figures. A detector district's regions sample their demand
+from the detectors on their own roads.
 """
 
 from __future__ import annotations
@@ -16,8 +17,8 @@ from prefect import flow, task
 from prefect.cache_policies import NO_CACHE
 
 from flows.runners import one_api_server, simulation_slot
+from pipeline.detectors import district_detectors
 from pipeline.district import load_district
-from pipeline.errors import UserError
 from pipeline.history import read_counts
 from pipeline.network import load_network
 from pipeline.regions import DEFAULT_MAX_SIGNALS, Region, merge_network_rows, simulate_region, split_regions
@@ -27,12 +28,14 @@ def region_run(district_dir: str, region: Region, day: dt.date, begin_s: int, en
                work_dir: str, cache_dir: str) -> dict:
     """Plain function: one region's demand and simulation, with the process that ran it and its wall time."""
     district = load_district(district_dir)
-    counts = read_counts(district.history_dir, None, day, day)
+    counting = district_detectors(district, load_network(district.network_file))
+    detectors = set(counting[0].detectors) if counting else None
+    counts = read_counts(district.history_dir, None, day, day, detectors=detectors)
     t0 = time.perf_counter()
     with simulation_slot():
         net_row, app_rows = simulate_region(district.network_file, region, counts, day, district.timezone,
                                             district.incumbent_file, begin_s, end_s, seed, Path(work_dir),
-                                            Path(cache_dir))
+                                            Path(cache_dir), counting)
     return {"network": net_row, "approaches": app_rows, "pid": os.getpid(),
             "seconds": round(time.perf_counter() - t0, 3)}
 
@@ -47,9 +50,6 @@ def region_task(district_dir: str, region: Region, day: dt.date, begin_s: int, e
 
 def regions_of(district_dir: str, max_signals: int = DEFAULT_MAX_SIGNALS) -> list[Region]:
     district = load_district(district_dir)
-    if district.counts_kind != "movement":   # a region's demand is its signals' turn counts
-        raise UserError(f"{district.root}: the regional simulation runs on movement counts; this district "
-                        "counts detectors ([district] detectors), so plan it with the nightly")
     return split_regions(load_network(district.network_file), max_signals)
 
 

@@ -19,6 +19,7 @@ from typing import Any
 
 import pandas as pd
 
+from pipeline.detectors import DetectorMap
 from pipeline.network import Network, load_network
 from pipeline.runfolder import sha256_file
 from pipeline.sumo import run_binary
@@ -134,6 +135,15 @@ def region_network(network: Network, region: Region, cache_dir: Path) -> Network
     return sub
 
 
+def region_detectors(dmap: DetectorMap, shares: pd.DataFrame, edges: set[str]) -> tuple[DetectorMap, pd.DataFrame]:
+    """The detectors on a region's roads, and their turns that stay on them (a turn out of the cut
+    network has nowhere to go there)."""
+    keep = {i: d for i, d in dmap.detectors.items() if d.edge in edges}
+    turns = {t: ds for t, ds in dmap.turn_counted.items() if t[1] in edges and set(ds) <= set(keep)}
+    region_map = DetectorMap(dmap.path, keep, tuple(e for e in dmap.full_edges if e in edges), dmap.notes, turns)
+    return region_map, shares[shares["detector_id"].isin(keep) & shares["to_edge"].isin(edges)]
+
+
 def region_counts(counts: pd.DataFrame, region: Region) -> pd.DataFrame:
     """The counts (or forecast) rows of the region's own signals: its demand, boundary included."""
     return counts[counts["intersection_id"].astype(str).isin(region.intersection_ids)]
@@ -157,15 +167,18 @@ def merge_network_rows(rows: list[dict]) -> dict:
 
 def simulate_region(network_file: Path, region: Region, counts: pd.DataFrame, day: dt.date, timezone: str,
                     programs_file: Path, begin_s: int, end_s: int, seed: int, work_dir: Path,
-                    cache_dir: Path) -> tuple[dict, list[dict]]:
+                    cache_dir: Path, counting: tuple[DetectorMap, pd.DataFrame] | None = None
+                    ) -> tuple[dict, list[dict]]:
     """One region's fixed-time run on the counts of its signals over [begin_s, end_s) of a local day.
 
     Builds (or reuses) the region's network and route candidates, fits routes to the region's
-    turn counts with routeSampler and simulates the plan in `programs_file` restricted to it.
-    Returns the network row and the approach rows, tagged with the region.
+    turn counts with routeSampler (or, with `counting`, a detector district's map and turn shares,
+    to the counts of the detectors on the region's roads) and simulates the plan in
+    `programs_file` restricted to it. Returns the network row and the approach rows, tagged with
+    the region.
     """
     from pipeline.plan import Plan
-    from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
+    from pipeline.sumo.demand import candidate_routes, routes_from_counts, sample_routes, write_turn_counts
     from pipeline.sumo.programs import plan_from_additional, plan_to_additional
     from pipeline.sumo.simulation import run_fixed_time
 
@@ -176,9 +189,15 @@ def simulate_region(network_file: Path, region: Region, counts: pd.DataFrame, da
     sub = region_network(network, region, cache)
     midnight = pd.Timestamp(dt.datetime.combine(day, dt.time(0)), tz=timezone)
     t = (counts["interval_start"] - midnight).dt.total_seconds()
-    own = region_counts(counts[(t >= begin_s) & (t < end_s)], region)
-    turns = write_turn_counts(own, sub, day, timezone, work / "turns.xml")
-    routes = sample_routes(turns, candidate_routes(sub, cache), work / f"routes-s{seed}.rou.xml", seed)
+    window = counts[(t >= begin_s) & (t < end_s)]
+    out = work / f"routes-s{seed}.rou.xml"
+    if counting is None:
+        turns = write_turn_counts(region_counts(window, region), sub, day, timezone, work / "turns.xml")
+        routes = sample_routes(turns, candidate_routes(sub, cache), out, seed)
+    else:
+        dmap, shares = region_detectors(*counting, set(region_edges(network, region)))
+        own = window[window["intersection_id"].astype(str).isin(dmap.detectors)]
+        routes = routes_from_counts(own, sub, (dmap, shares), day, timezone, candidate_routes(sub, cache), out, seed)
     plan: Plan = plan_from_additional(Path(programs_file), sub, district=region.name, target_date=day.isoformat(),
                                       name="programs")
     programs = plan_to_additional(plan, sub, work / "programs.add.xml", timezone=timezone)

@@ -145,3 +145,28 @@ def test_init_on_a_real_network_with_detector_counts_from_its_routes(tmp_path, c
     assert set(back["intersection_id"]) == set(lanes["detector_id"]) and set(back["movement"]) == {"-"}
     plan_from_additional(out / "incumbent.add.xml", network, district="hz", target_date="2026-04-02",
                          name="incumbent")
+
+
+@pytest.mark.slow
+def test_a_detector_district_simulates_region_by_region(tmp_path, capsys, sample_network):
+    """The regional simulation of a large district takes detector counts too: each region samples
+    its demand from the detectors on its own roads."""
+    from flows.regional import region_run, regions_of
+    lanes = _detector_map(sample_network, tmp_path / "template")
+    lanes.to_csv(tmp_path / "detectors.csv", index=False)
+    volumes = {(r["intersection_id"], r["approach"], r["movement"]): 120.0 for r in sample_network.movement_table}
+    _detector_counts(sample_network, lanes, volumes, dt.date(2026, 9, 1), 2).to_csv(tmp_path / "c.csv", index=False)
+    out = tmp_path / "det"
+    assert main(["district", "init", "--net", str(sample_network.path), "--out", str(out), "--counts",
+                 str(tmp_path / "c.csv"), "--key", "detector", "--time", "time", "--value", "volume",
+                 "--detectors", str(tmp_path / "detectors.csv"), "--timezone", ZONE, "--country", "CN"]) == 0
+    regions = regions_of(str(out), max_signals=5)
+    day = dt.date(2026, 9, 2)
+    begin_s, end_s = load_district(out).local_day(day).span_s("08:00", "08:10")
+    rows = [region_run(str(out), r, day, begin_s, end_s, 1, str(tmp_path / "work"), str(tmp_path / "cache"))
+            for r in regions]
+    assert len(rows) == 2 and all(r["network"]["vehicles_loaded"] > 50 for r in rows)
+    assert {a["intersection_id"] for r in rows for a in r["approaches"]} == set(sample_network.intersections)
+    for r in regions:   # each region's routes were fitted to edge counts of its own detectors
+        edges = ET.parse(tmp_path / "work" / r.name / "routes-s1.edges.xml").getroot()
+        assert len(edges.findall("interval/edge")) > 0
