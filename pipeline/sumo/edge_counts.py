@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import datetime as dt
 import xml.etree.ElementTree as ET
+from collections.abc import Callable, Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -30,29 +32,43 @@ def _local_begin(series: pd.DataFrame, day: dt.date, timezone: str) -> pd.Series
     return ((series["interval_start"] - LocalDay(day, timezone).midnight).dt.total_seconds()).astype(int)
 
 
-def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
-                      value: str = "count") -> Path:
-    """Detector counts of one local day as edgeData intervals (seconds from midnight), one `edge`
-    per fully counted edge with the sum of its detectors, where all of them have a count."""
-    edge_of = {d.id: d.edge for d in dmap.detectors.values() if d.edge in dmap.full_edges}
-    df = series.assign(begin=_local_begin(series, day, timezone), edge=series["intersection_id"].map(edge_of))
-    df = df[(df["begin"] >= 0) & (df["begin"] < LocalDay(day, timezone).length_s) & df["edge"].notna()]
-    grouped = df.groupby(["begin", "interval_s", "edge"], sort=True)
+def _complete_totals(series: pd.DataFrame, group_of: Mapping[str, Any], size: Mapping[Any, int], day: dt.date,
+                     timezone: str, value: str) -> pd.Series:
+    """Per (begin, interval_s, group): the sum of the group's detectors over one local day, only in
+    the intervals where every one of its `size` detectors has a count. A group missing one (no
+    forecast, not even a fallback's) would be undercounted, so it says nothing there."""
+    df = series.assign(begin=_local_begin(series, day, timezone), group=series["intersection_id"].map(group_of))
+    df = df[(df["begin"] >= 0) & (df["begin"] < LocalDay(day, timezone).length_s) & df["group"].notna()]
+    grouped = df.groupby(["begin", "interval_s", "group"], sort=True)
     totals = grouped[value].sum()
-    # an edge with a detector missing from the interval (no forecast, not even a fallback's) would be
-    # undercounted: it is left to the turning ratios and the other edges' counts
-    lanes_in = grouped["intersection_id"].nunique()
-    needed = lanes_in.index.get_level_values("edge").map(lambda e: len(dmap.on_edge(e)))
-    totals = totals[(lanes_in.to_numpy() == needed.to_numpy())]
+    needed = np.array([size[g] for g in totals.index.get_level_values("group")], dtype=int)
+    return totals[grouped["intersection_id"].nunique().to_numpy() == needed]
+
+
+def _write_intervals(totals: pd.Series, element: Callable[[Any, int], tuple[str, dict[str, str]]],
+                     out: Path) -> Path:
+    """routeSampler's count intervals (seconds from midnight), one `element(group, count)` per total."""
     root = ET.Element("data")
     iv = None
-    for (begin, interval_s, edge), n in totals.items():
+    for (begin, interval_s, group), n in totals.items():
         if iv is None or iv.get("begin") != str(begin):
             iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin), end=str(begin + interval_s))
-        ET.SubElement(iv, "edge", id=str(edge), entered=str(int(round(float(n)))))
+        tag, attrib = element(group, int(round(float(n))))
+        ET.SubElement(iv, tag, attrib=attrib)
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return out
+
+
+def write_edge_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
+                      value: str = "count") -> Path:
+    """Detector counts of one local day as edgeData intervals (seconds from midnight), one `edge`
+    per fully counted edge with the sum of its detectors, where all of them have a count (else the
+    edge is left to the turning ratios and the other edges' counts there)."""
+    edge_of = {d.id: d.edge for d in dmap.detectors.values() if d.edge in dmap.full_edges}
+    size = {e: len(dmap.on_edge(e)) for e in dmap.full_edges}
+    totals = _complete_totals(series, edge_of, size, day, timezone, value)
+    return _write_intervals(totals, lambda edge, n: ("edge", {"id": str(edge), "entered": str(n)}), out)
 
 
 def write_exact_turn_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.date, timezone: str, out: Path,
@@ -62,22 +78,10 @@ def write_exact_turn_counts(series: pd.DataFrame, dmap: DetectorMap, day: dt.dat
     if not dmap.turn_counted:
         return None
     turn_of = {det: turn for turn, dets in dmap.turn_counted.items() for det in dets}
-    df = series.assign(begin=_local_begin(series, day, timezone), turn=series["intersection_id"].map(turn_of))
-    df = df[(df["begin"] >= 0) & (df["begin"] < LocalDay(day, timezone).length_s) & df["turn"].notna()]
-    grouped = df.groupby(["begin", "interval_s", "turn"], sort=True)
-    totals = grouped[value].sum()
-    # a turn with one of its detectors missing from the interval would be undercounted: left out there
-    complete = grouped["intersection_id"].nunique().to_numpy() == np.array(
-        [len(dmap.turn_counted[t]) for t in totals.index.get_level_values("turn")])
-    root = ET.Element("data")
-    iv = None
-    for (begin, interval_s, (from_edge, to_edge)), n in totals[complete].items():
-        if iv is None or iv.get("begin") != str(begin):
-            iv = ET.SubElement(root, "interval", id=f"i{begin}", begin=str(begin), end=str(begin + interval_s))
-        ET.SubElement(iv, "edgeRelation", attrib={"from": from_edge, "to": to_edge, "count": str(int(round(float(n))))})
-    ET.indent(root)
-    out.write_text(ET.tostring(root, encoding="unicode") + "\n")
-    return out
+    size = {turn: len(dets) for turn, dets in dmap.turn_counted.items()}
+    totals = _complete_totals(series, turn_of, size, day, timezone, value)
+    return _write_intervals(totals, lambda turn, n: ("edgeRelation", {"from": turn[0], "to": turn[1],
+                                                                      "count": str(n)}), out)
 
 
 def write_turn_ratios(series: pd.DataFrame, shares: pd.DataFrame, dmap: DetectorMap, out: Path,
