@@ -1,8 +1,11 @@
 """The Plan contract: a day's time-of-day signal timings for a district, as versioned JSON.
 
-A plan holds, per intersection, a list of periods covering the day; each period is one fixed-time
-program: cycle, offset and ordered phases (green, yellow, all-red). The plan id is a hash of the
-content, so the same inputs give the same id.
+A plan holds, per intersection, a list of periods covering the day; each period is one program:
+cycle, offset and ordered phases (green, yellow, all-red). A period is fixed-time, or actuated
+when its phases carry a minimum and a maximum green: the controller then ends each green between
+them when its approaches' detectors see a gap (SUMO's `actuated` type), and the cycle is the
+nominal one, from the greens it starts with. The plan id is a hash of the content, so the same
+inputs give the same id.
 """
 
 from __future__ import annotations
@@ -11,10 +14,12 @@ import hashlib
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import cast
 
 from pipeline.errors import UserError
 
 SCHEMA_VERSION = 1
+_ACTUATED = ("min_green_s", "max_green_s")
 
 
 @dataclass(frozen=True)
@@ -23,10 +28,23 @@ class PhaseTiming:
     green_s: int
     yellow_s: int
     all_red_s: int
+    min_green_s: int | None = None   # both set: an actuated green, ended by a detector gap in between
+    max_green_s: int | None = None
+
+    def __post_init__(self):
+        if (self.min_green_s is None) != (self.max_green_s is None):
+            raise ValueError(f"phase {self.name}: an actuated green needs both min_green_s and max_green_s")
+        if self.min_green_s is not None and not self.min_green_s <= self.green_s <= cast(int, self.max_green_s):
+            raise ValueError(f"phase {self.name}: green {self.green_s} s outside its actuated range "
+                             f"{self.min_green_s}-{self.max_green_s} s")
 
     @property
     def duration_s(self) -> int:
         return self.green_s + self.yellow_s + self.all_red_s
+
+    @property
+    def actuated(self) -> bool:
+        return self.max_green_s is not None
 
 
 @dataclass(frozen=True)
@@ -41,6 +59,11 @@ class PeriodProgram:
         total = sum(p.duration_s for p in self.phases)
         if total != self.cycle_s:
             raise ValueError(f"period {self.start}-{self.end}: phases sum to {total} s, cycle is {self.cycle_s} s")
+
+    @property
+    def actuated(self) -> bool:
+        """Whether any green of the period is ended by its detectors (else the period is fixed-time)."""
+        return any(p.actuated for p in self.phases)
 
 
 @dataclass(frozen=True)
@@ -66,7 +89,12 @@ class Plan:
         return hashlib.sha256(body.encode()).hexdigest()[:16]
 
     def _body(self) -> dict:
-        return asdict(self)
+        body = asdict(self)
+        for ip in body["intersections"]:   # a fixed-time phase reads, and hashes, as it always has
+            for period in ip["periods"]:
+                period["phases"] = [{k: v for k, v in ph.items() if v is not None or k not in _ACTUATED}
+                                    for ph in period["phases"]]
+        return body
 
     def to_dict(self) -> dict:
         return {"plan_id": self.plan_id, **self._body()}

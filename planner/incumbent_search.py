@@ -3,7 +3,9 @@
 Per period, on its design hour: Webster (`tlsCycleAdaptation.py`) and Webster with
 `tlsCoordinator.py` offsets are the baselines; the product's plan starts from the better of them
 and of Webster's greens on a range of cycles and on the fewest of the incumbent's phases that
-serve every movement, then a pattern search in SUMO moves the cycle (network-wide and per
+serve every movement. That start is tried with its greens actuated (each ended by a detector gap
+between its minimum and a multiple of its fixed length, SUMO's `actuated` controller), and goes
+on actuated where that measures better. Then a pattern search in SUMO moves the cycle (network-wide and per
 signal) and green between each signal's phases, and leaves phases out or brings them back, with
 the coordinator's offsets recomputed for every trial on a network of several signals. Runs the
 walk does not need (it stops where no step of the smallest size helps) go to optuna's TPE sampler
@@ -17,7 +19,7 @@ from __future__ import annotations
 import datetime as dt
 from collections.abc import Sequence
 from collections.abc import Set as AbstractSet
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from statistics import mean
 from typing import cast
@@ -33,6 +35,7 @@ from planner.candidates import design_vehicles
 from planner.corridors import Corridor, common_cycles, coordinate, corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
 from planner.retiming import (
+    actuated,
     can_skip,
     coordinator_offsets,
     greens,
@@ -51,7 +54,14 @@ COORDINATED = "webster+tlsCoordinator"
 CANDIDATE = "candidate"
 BY_TOOL = "tlsCoordinator.py offsets"
 BY_CORRIDOR = "a common cycle and green waves on each corridor"
+BY_ACTUATION = "none: actuated greens, each signal running free"
 CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screened beside Webster's own
+# The start's greens actuated up to this many times their fixed length, tried before the walk. On atlanta_1x5 the
+# street's phases actuated up to 2x and 3x measured 123 and 117 s mean time loss against 210 s
+# fixed, and on kn-hz 29 s against 116 s; on cologne1's joined cluster they lost (57-60 s
+# against 39 s), so fixed time stays a start beside them.
+MAX_GREEN_FACTORS = (2.0, 3.0)
+ACTUATED = "actuated"
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
 QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
@@ -161,8 +171,19 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
             ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
              f"tlsCoordinator ({len(out.trials)} design-hour runs)"),
-            *(f"coordination {h}" for h in how_by_period if len(signals) > 1)), **args)}
+            *(f"coordination {h}" for h in how_by_period if len(signals) > 1),
+            *_actuation_note(chosen[CANDIDATE])), **args)}
     return out
+
+
+def _actuation_note(programs: dict[str, list[PeriodProgram]]) -> tuple[str, ...]:
+    """What an actuated program needs on the street, named in the plan where it has one."""
+    on = sorted(s for s, progs in programs.items() if any(p.actuated for p in progs))
+    if not on:
+        return ()
+    return (f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
+            "its approaches' detectors see a 3 s gap; SUMO measured it with a detector at every incoming "
+            "lane, so the street needs working stop-line detectors there",)
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
@@ -189,14 +210,19 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     several = len(signals) > 1
     n = iter(range(10 ** 6))
     how = BY_TOOL
+    max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
 
-    def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None) -> Programs:
+    def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
+              factor: float | None = None) -> Programs:
         """Programs from per-signal greens: a group without a green in `splits` is left out."""
         by = by or how
+        factor = max_factor if factor is None else factor
         if by == BY_CORRIDOR:
             cycles = common_cycles(corridors, cycles)
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
+        if factor:
+            return {s: actuated(signals[s], p, settings, factor) for s, p in progs.items()}
         if not several:
             return progs
         if by == BY_CORRIDOR:
@@ -242,6 +268,15 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     (delay, queue), start_name, best = min(starts, key=lambda x: key(x[0]))
     if start_name == "corridors":   # the walk and the sampler go on from the corridors' coordination
         how = BY_CORRIDOR
+    # the start's greens actuated, where that measures better: the walk and the sampler then move
+    # the greens the controller starts from, and each maximum with them
+    forms = [(f"{start_name}, {ACTUATED} up to x{f}", {s: actuated(signals[s], replace(p, offset_s=0), settings, f)
+                                                       for s, p in best.items()}) for f in MAX_GREEN_FACTORS]
+    better = [(r, f, progs) for r, f, (_, progs) in zip(probe(forms), MAX_GREEN_FACTORS, forms)
+              if _better(r, (delay, queue), guard)]
+    if better:
+        (delay, queue), max_factor, best = min(better, key=lambda x: key(x[0]))
+        how = BY_ACTUATION
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
     cycle_step, green_step = 10, 4
@@ -391,7 +426,8 @@ def _shift(split: dict[str, float], group: str, d: float) -> dict[str, float]:
 
 
 def _key(progs: Programs) -> tuple:
-    return tuple(sorted((s, p.cycle_s, p.offset_s, tuple(ph.green_s for ph in p.phases)) for s, p in progs.items()))
+    return tuple(sorted((s, p.cycle_s, p.offset_s, tuple((ph.green_s, ph.max_green_s) for ph in p.phases))
+                        for s, p in progs.items()))
 
 
 def mean_by_variant(rows: list[dict], metric: str) -> dict[str, float]:

@@ -12,6 +12,7 @@ import math
 import xml.etree.ElementTree as ET
 from collections import Counter
 from collections.abc import Mapping
+from dataclasses import replace
 from pathlib import Path
 from typing import cast
 
@@ -95,6 +96,31 @@ def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], sett
     return PeriodProgram(start, end, cycle, offset_s % cycle, phases)
 
 
+def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor: float) -> PeriodProgram:
+    """The program's greens as actuated ones: each runs from its minimum (`min_greens`) to `factor`
+    times its fixed green, ended when its approaches' detectors see a gap. The maximums are scaled
+    down, never below the fixed greens, so that a cycle of every green at its maximum stays within
+    the district's longest cycle."""
+    mins = min_greens(sig, settings)
+    change = sum(p.yellow_s + p.all_red_s for p in prog.phases)
+    room = max(settings.max_cycle_s, prog.cycle_s) - change
+    want = {p.name: max(p.green_s, round(p.green_s * factor)) for p in prog.phases}
+    extra = sum(want[p.name] - p.green_s for p in prog.phases)
+    fit = min(1.0, (room - sum(p.green_s for p in prog.phases)) / extra) if extra > 0 else 1.0
+    phases = []
+    for p in prog.phases:
+        lo = min(mins[p.name], p.green_s)
+        hi = p.green_s + math.floor((want[p.name] - p.green_s) * fit)
+        phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo else replace(p, min_green_s=None,
+                                                                                          max_green_s=None))
+    return replace(prog, phases=tuple(phases))
+
+
+def fixed(prog: PeriodProgram) -> PeriodProgram:
+    """The program with every green fixed at its nominal length."""
+    return replace(prog, phases=tuple(replace(p, min_green_s=None, max_green_s=None) for p in prog.phases))
+
+
 def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:
     """The incumbent's groups a program leaves out."""
     return frozenset(g.name for g in sig.groups) - {p.name for p in prog.phases}
@@ -152,6 +178,8 @@ def violations(prog: PeriodProgram, sig: Signal, settings: SignalSettings) -> li
         where = f"{sig.id} {prog.start}-{prog.end} {ph.name}"
         if ph.green_s < mins[g.name]:
             out.append(f"{where}: green {ph.green_s} s below the minimum {mins[g.name]} s")
+        if ph.min_green_s is not None and ph.min_green_s < mins[g.name]:
+            out.append(f"{where}: actuated minimum green {ph.min_green_s} s below the minimum {mins[g.name]} s")
         if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
             out.append(f"{where}: change interval {ph.yellow_s}+{ph.all_red_s} s, the incumbent runs "
                        f"{g.yellow_s}+{g.all_red_s} s")

@@ -50,7 +50,8 @@ def timeline_figure(plans: dict[str, IntersectionPlan]) -> go.Figure:
                     legendgroup=ph.name, showlegend=ph.name not in shown,
                     marker=dict(color=PHASE_COLOURS.get(ph.name, OTHER_COLOUR), line=dict(width=0.5, color="white")),
                     hovertemplate=(f"{label} {period.start}–{period.end}<br>cycle {period.cycle_s} s, "
-                                   f"offset {period.offset_s} s<br>{ph.name}: green {ph.green_s} s, "
+                                   f"offset {period.offset_s} s<br>{ph.name}: green {ph.green_s} s"
+                                   f"{f' (actuated {ph.min_green_s}–{ph.max_green_s} s)' if ph.actuated else ''}, "
                                    f"yellow {ph.yellow_s} s, all-red {ph.all_red_s} s<extra></extra>")))
                 shown.add(ph.name)
                 at += width

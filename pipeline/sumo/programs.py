@@ -1,4 +1,4 @@
-"""Plan <-> SUMO additional file: one static `tlLogic` per (intersection, period), `WAUT` switching.
+"""Plan <-> SUMO additional file: one `tlLogic` per (intersection, period), `WAUT` switching.
 
 Phase names carry the plan's phase and its part (`NTST`, `NTST:y`, `NTST:r`), so the file converts
 back to the same plan without loss. Simulation time 0 is local midnight of the plan's day: each
@@ -10,6 +10,7 @@ program's `period` parameter, local wall-clock time as in the plan.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 from pathlib import Path
 from typing import IO, cast
 
@@ -20,6 +21,8 @@ from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
 from pipeline.signals import Signal
+
+MAX_GAP_S = 3.0   # SUMO's default gap, written out so that the file says what the plan means
 
 
 def program_id(plan_name: str, period: PeriodProgram) -> str:
@@ -43,14 +46,13 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
             _write_waut(root, plan, ip, sig.id, timezone)
             continue
         for period in ip.periods:
-            tl = ET.SubElement(root, "tlLogic", id=inter.tls_id, type="static",
-                               programID=program_id(plan.name, period), offset=str(period.offset_s))
+            tl = _tl_logic(root, inter.tls_id, period, program_id(plan.name, period))
             for ph in period.phases:
                 if ph.name == "PED":  # exclusive walk: no right turn on red across the crosswalks
                     green = yellow = "r" * inter.n_links
                 else:
                     green, yellow = inter.green_state(ph.name), inter.yellow_state(ph.name)
-                ET.SubElement(tl, "phase", duration=str(ph.green_s), state=green, name=ph.name)
+                _green_phase(tl, ph, green)
                 if ph.yellow_s:
                     ET.SubElement(tl, "phase", duration=str(ph.yellow_s), state=yellow, name=f"{ph.name}:y")
                 if ph.all_red_s:
@@ -61,6 +63,23 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
     ET.indent(root)
     out.write_text(ET.tostring(root, encoding="unicode") + "\n")
     return out
+
+
+def _tl_logic(root: ET.Element, tls_id: str, period: PeriodProgram, prog_id: str) -> ET.Element:
+    """A period's program element: SUMO's `actuated` type (detectors it places on every incoming
+    lane, a green ended at a `MAX_GAP_S` gap) where the period's greens have ranges, else `static`."""
+    tl = ET.SubElement(root, "tlLogic", id=tls_id, type="actuated" if period.actuated else "static",
+                       programID=prog_id, offset=str(period.offset_s))
+    if period.actuated:
+        ET.SubElement(tl, "param", key="max-gap", value=str(MAX_GAP_S))
+    return tl
+
+
+def _green_phase(tl: ET.Element, ph: PhaseTiming, state: str) -> None:
+    attrs = {"duration": str(ph.green_s), "state": state, "name": ph.name}
+    if ph.actuated:
+        attrs.update(minDur=str(ph.min_green_s), maxDur=str(ph.max_green_s))
+    ET.SubElement(tl, "phase", attrs)
 
 
 def _four_phase(ip: IntersectionPlan) -> bool:
@@ -83,13 +102,13 @@ def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str,
 def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_id: str) -> None:
     """One period on the incumbent's phase groups: each green with its own states, then the
     incumbent's change interval as it is (`P0`, `P0:y`, `P0:r`, `P0:r2`...)."""
-    tl = ET.SubElement(root, "tlLogic", id=sig.id, type="static", programID=prog_id, offset=str(period.offset_s))
+    tl = _tl_logic(root, sig.id, period, prog_id)
     for ph in period.phases:
         g = sig.group(ph.name)
         if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
             raise ValueError(f"{sig.id} {ph.name}: change interval {ph.yellow_s}+{ph.all_red_s} s differs "
                              f"from the incumbent's {g.yellow_s}+{g.all_red_s} s")
-        ET.SubElement(tl, "phase", duration=str(ph.green_s), state=g.green_state, name=ph.name)
+        _green_phase(tl, ph, g.green_state)
         seen: dict[str, int] = {}
         for state, dur in g.change:
             kind = "y" if "y" in state.lower() else "r"
@@ -121,13 +140,14 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
             dur = int(float(cast(str, ph.get("duration"))))
             base, _, part = name.partition(":")
             if not part:
-                phases.append(PhaseTiming(base, dur, 0, 0))
+                actuated = tl.get("type") == "actuated" and ph.get("maxDur") is not None
+                lo, hi = ((int(float(cast(str, ph.get("minDur", dur)))), int(float(cast(str, ph.get("maxDur")))))
+                          if actuated else (None, None))
+                phases.append(PhaseTiming(base, dur, 0, 0, lo, hi))
             elif part.startswith("y"):
-                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, phases[-1].yellow_s + dur,
-                                         phases[-1].all_red_s)
+                phases[-1] = replace(phases[-1], yellow_s=phases[-1].yellow_s + dur)
             elif part.startswith("r"):
-                phases[-1] = PhaseTiming(phases[-1].name, phases[-1].green_s, phases[-1].yellow_s,
-                                         phases[-1].all_red_s + dur)
+                phases[-1] = replace(phases[-1], all_red_s=phases[-1].all_red_s + dur)
         if not phases or any(not p.name for p in phases):
             raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')} has unnamed "
                             "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")

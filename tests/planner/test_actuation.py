@@ -1,0 +1,98 @@
+"""Actuated greens: a plan's range for each green, written for SUMO's actuated controller, read back,
+and measured in SUMO to end an empty approach's green early."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from statistics import mean
+
+import pytest
+
+from pipeline.district import SignalSettings
+from pipeline.network import load_network
+from pipeline.plan import PeriodProgram, PhaseTiming, Plan
+from pipeline.sumo import run_binary
+from pipeline.sumo.programs import plan_from_additional, plan_to_additional
+from planner.retiming import actuated, fixed, incumbent_program, plan_of, violations
+
+
+@pytest.fixture(scope="module")
+def cross(tmp_path_factory):
+    """One signalised cross (netgenerate's 3x3 grid, its middle junction alone with a light)."""
+    d = tmp_path_factory.mktemp("cross")
+    net = d / "cross.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "200",
+                               "--grid.attach-length", "0", "--tls.set", "B1", "-o", str(net)])
+    return load_network(net)
+
+
+def test_actuated_greens_run_from_the_minimum_to_the_factor_within_the_longest_cycle(cross):
+    sig = cross.signals["B1"]
+    settings = SignalSettings()
+    prog = incumbent_program(sig, "00:00", "24:00")
+    act = actuated(sig, prog, settings, 3.0)
+    assert act.actuated and act.cycle_s == prog.cycle_s
+    greens = [p for p in act.phases if p.actuated]
+    assert greens, "no green of the cross got a range"
+    for p in greens:
+        assert p.min_green_s is not None and p.max_green_s is not None
+        assert p.min_green_s <= p.green_s <= p.max_green_s <= 3 * p.green_s
+    change = sum(p.yellow_s + p.all_red_s for p in act.phases)
+    assert sum(p.max_green_s or p.green_s for p in act.phases) + change <= max(settings.max_cycle_s, act.cycle_s)
+    assert violations(act, sig, settings) == []
+    assert fixed(act) == prog
+
+
+def test_a_phase_range_must_hold_its_green():
+    with pytest.raises(ValueError, match="outside its actuated range"):
+        PhaseTiming("P0", 40, 3, 0, 5, 30)
+    with pytest.raises(ValueError, match="needs both"):
+        PhaseTiming("P0", 40, 3, 0, 5, None)
+
+
+def test_an_actuated_plan_round_trips_and_a_fixed_one_keeps_its_json(cross, tmp_path):
+    sig = cross.signals["B1"]
+    prog = incumbent_program(sig, "00:00", "24:00")
+    act = actuated(sig, prog, SignalSettings(), 2.0)
+    plan = plan_of({"B1": [act]}, district="cross", target_date="2026-12-17", name="candidate")
+    add = plan_to_additional(plan, cross, tmp_path / "a.add.xml", timezone="UTC")
+    tl = ET.parse(add).getroot().find("tlLogic")
+    assert tl is not None and tl.get("type") == "actuated"
+    back = plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate",
+                                policy=plan.policy)
+    assert back.plan_id == plan.plan_id
+    assert Plan.from_dict(json.loads(plan.to_json())).plan_id == plan.plan_id
+    still = plan_of({"B1": [prog]}, district="cross", target_date="2026-12-17", name="candidate")
+    phases = still.to_dict()["intersections"][0]["periods"][0]["phases"]
+    assert all(set(ph) == {"name", "green_s", "yellow_s", "all_red_s"} for ph in phases)
+    fixed_tl = ET.parse(plan_to_additional(still, cross, tmp_path / "f.add.xml", timezone="UTC")).getroot()
+    assert fixed_tl.find("tlLogic").get("type") == "static"   # type: ignore[union-attr]
+
+
+def test_sumo_ends_the_empty_roads_green_early_and_the_busy_road_waits_less(cross, tmp_path):
+    """Traffic on the west-east road only: the actuated cross gives the empty north-south road its
+    minimum, so the west-east drivers lose less time than on the same greens fixed."""
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text('<routes><flow id="we" from="A1B1" to="B1C1" begin="0" end="900" vehsPerHour="700"/>'
+                      '<flow id="ew" from="C1B1" to="B1A1" begin="0" end="900" vehsPerHour="700"/></routes>')
+    sig = cross.signals["B1"]
+    prog = incumbent_program(sig, "00:00", "24:00")
+    loss = {}
+    for name, p in (("fixed", prog), ("actuated", actuated(sig, prog, SignalSettings(), 2.0))):
+        add = plan_to_additional(plan_of({"B1": [p]}, district="cross", target_date="", name=name), cross,
+                                 tmp_path / f"{name}.add.xml", timezone="UTC")
+        trips = tmp_path / f"{name}.trips.xml"
+        run_binary("sumo", ["-n", str(cross.path), "-r", str(routes), "-a", str(add), "--tripinfo-output",
+                            str(trips), "--no-step-log", "--no-warnings", "--seed", "1"])
+        loss[name] = mean(float(t.get("timeLoss", 0)) for t in ET.parse(trips).getroot().iter("tripinfo"))
+    assert loss["actuated"] < 0.8 * loss["fixed"], loss
+
+
+def test_an_actuated_program_below_the_minimum_green_is_named(cross):
+    sig = cross.signals["B1"]
+    prog = incumbent_program(sig, "00:00", "24:00")
+    short = PeriodProgram(prog.start, prog.end, prog.cycle_s, prog.offset_s, tuple(
+        PhaseTiming(p.name, p.green_s, p.yellow_s, p.all_red_s, 1, p.green_s) if p.green_s > 1 else p
+        for p in prog.phases))
+    assert any("actuated minimum green 1 s" in v for v in violations(short, sig, SignalSettings()))
