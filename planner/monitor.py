@@ -38,11 +38,21 @@ YELLOW = "y"
 
 @dataclass(frozen=True)
 class Step:
-    """One phase of a program: how long its state holds."""
+    """One phase of a program: how long its state holds (an actuated green: from `min_s` to `max_s`)."""
 
     duration_s: float
     state: str
     name: str
+    min_s: float | None = None
+    max_s: float | None = None
+
+    @property
+    def shortest_s(self) -> float:
+        return self.duration_s if self.min_s is None else self.min_s
+
+    @property
+    def longest_s(self) -> float:
+        return self.duration_s if self.max_s is None else self.max_s
 
 
 def concurrent_conflicts(state: str, sig: SignalConflicts) -> list[tuple[int, int]]:
@@ -78,6 +88,10 @@ def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Ste
     if not signal.min_cycle_s <= cycle <= signal.max_cycle_s:
         out.append(f"{where}: cycle {cycle:g} s outside the district's {signal.min_cycle_s}-"
                    f"{signal.max_cycle_s} s")
+    longest = sum(st.longest_s for st in steps)
+    if longest > max(cycle, signal.max_cycle_s):   # an actuated cycle with every green at its maximum
+        out.append(f"{where}: every green at its maximum makes a {longest:g} s cycle, above the district's "
+                   f"{signal.max_cycle_s} s")
     if not 0 <= offset_s < cycle:
         out.append(f"{where}: offset {offset_s:g} s outside the cycle (0 to {cycle:g} s)")
     return out + _clearance_faults(where, steps, sig, signal)
@@ -104,9 +118,9 @@ def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signa
         k = first
         while True:   # walk one cycle from the first green onset, one green run at a time
             green_starts.setdefault(i, []).append(starts[k % n])
-            g = 0.0
+            g = 0.0   # the shortest this green can run: an actuated one may end at its minimum
             while chars[k % n] in GREEN:
-                g += steps[k % n].duration_s
+                g += steps[k % n].shortest_s
                 k += 1
             end_name = steps[(k - 1) % n].name
             if g < signal.min_green_s:
@@ -140,8 +154,13 @@ def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signa
 
 
 def _steps(tl: ET.Element) -> list[Step]:
-    return [Step(float(ph.get("duration", "0")), ph.get("state", ""), ph.get("name") or "")
-            for ph in tl.iter("phase")]
+    actuated = tl.get("type") == "actuated"
+
+    def bound(ph: ET.Element, key: str) -> float | None:
+        value = ph.get(key)
+        return float(value) if actuated and value is not None else None
+    return [Step(float(ph.get("duration", "0")), ph.get("state", ""), ph.get("name") or "", bound(ph, "minDur"),
+                 bound(ph, "maxDur")) for ph in tl.iter("phase")]
 
 
 def check_bytes(data: bytes, network_file: Path, signal: SignalSettings, *, network: Network | None = None,

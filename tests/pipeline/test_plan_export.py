@@ -67,3 +67,30 @@ def test_sumo_loads_the_programs_and_switches_by_time(tmp_path):
     assert after == "candidate@07:00"
     assert sum(p.duration for p in logic.phases) == 40 + 12 + 24 + 10 + 20 + 24
     assert [p.name for p in logic.phases][-2:] == ["PED", "PED:r"]
+
+
+def test_an_actuated_plan_round_trips_and_passes_the_monitor(tmp_path):
+    from dataclasses import replace
+
+    from pipeline.district import load_district
+    from planner import monitor
+    district = load_district()
+    network = load_network(SAMPLE / "network.net.xml")
+    plan = _plan(network)
+    plan = replace(plan, intersections=tuple(IntersectionPlan(ip.intersection_id, tuple(
+        replace(p, phases=tuple(replace(ph, min_green_s=min(ph.green_s, 7), max_green_s=ph.green_s + 3)
+                                for ph in p.phases)) for p in ip.periods)) for ip in plan.intersections))
+    add = plan_to_additional(plan, network, tmp_path / "plan.add.xml", timezone="Asia/Shanghai")
+    back = plan_from_additional(add, network, district=plan.district, target_date=plan.target_date,
+                                name=plan.name, inputs=plan.inputs, policy=plan.policy)
+    assert back.to_dict() == plan.to_dict()
+    # the ranges add no fault to the fixed plan's own (its periods break the sample's pedestrian windows)
+    fixed = plan_to_additional(_plan(network), network, tmp_path / "fixed.add.xml", timezone="Asia/Shanghai")
+    known = monitor.check_file(fixed, network.path, district.signal, load_in_sumo=False)
+    assert monitor.check_file(add, network.path, district.signal, load_in_sumo=False) == known
+    assert monitor.sumo_load_faults(add.read_bytes(), network.path) == []
+    # a minimum under the district's minimum green is what the monitor is there to stop
+    text = add.read_text().replace('minDur="7"', 'minDur="3"', 1)
+    (tmp_path / "short.add.xml").write_text(text)
+    new = set(monitor.check_file(tmp_path / "short.add.xml", network.path, district.signal, load_in_sumo=False))
+    assert any("green 3 s, below the minimum" in f for f in new - set(known)), new - set(known)

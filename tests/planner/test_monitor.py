@@ -43,6 +43,16 @@ def test_each_fault_is_named(phases, offset: float, message: str) -> None:
     assert any(message in f for f in faults), faults
 
 
+def test_an_actuated_green_is_judged_at_its_shortest_and_its_cycle_at_its_longest() -> None:
+    ok = [Step(20, "Gr", "p0", 7, 40), *_program(*GOOD[1:])]
+    assert check_program("J", "x", 0, ok, FOES, SIG) == []
+    short = [Step(20, "Gr", "p0", 5, 40), *_program(*GOOD[1:])]
+    assert any("green 5 s, below the minimum 7 s" in f for f in check_program("J", "x", 0, short, FOES, SIG))
+    long = [Step(20, "Gr", "p0", 7, 100), *_program(*GOOD[1:])]
+    assert any("every green at its maximum makes a 130 s cycle" in f
+               for f in check_program("J", "x", 0, long, FOES, SIG))
+
+
 def test_a_permissive_green_that_yields_is_not_a_conflict() -> None:
     # Link 1 gives way to link 0 (FOES.yields), so g beside G is what SUMO's response allows;
     # the reverse, link 0 permissive beside a protected link 1, is not covered by a yield.
