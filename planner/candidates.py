@@ -1,5 +1,5 @@
 """Candidate plans for a day: Webster, Webster with green-wave offsets, Webster on a progression
-cycle, and the policy-distilled plan.
+cycle, Webster with actuated greens, and the policy-distilled plan.
 
 Webster is SUMO's `tlsCycleAdaptation.py` run on the P50 routes of each period's design hour. Its
 output follows the network's own program (unnamed phases, permissive lefts, its own yellows),
@@ -13,6 +13,7 @@ from __future__ import annotations
 import datetime as dt
 import tempfile
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 from pathlib import Path
 from typing import cast
 
@@ -22,7 +23,8 @@ from pipeline.district import District
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo import run_tool
-from planner.constraints import violations
+from planner.actuation import with_ranges
+from planner.constraints import PED_PHASE, minimum_greens, violations
 from planner.distill import design_hour, distill_plan
 from planner.offsets import coordinate_period
 from planner.progression import progress_period, through_flows
@@ -34,6 +36,13 @@ DISTILLED = "policy-distilled"
 DISTILLED_OFFSETS = "policy-distilled+offsets"
 FLOW_RATIO = "flow-ratio"
 WEBSTER_PROGRESSION = "webster+progression"
+WEBSTER_ACTUATED = "webster+actuated"
+ACTUATED_FACTOR = 2.0       # each green up to twice its Webster length (planner/actuation.py)
+
+
+def is_screened(name: str) -> bool:
+    """Whether a candidate is screened against the incumbent: the coordinated ones and the actuated one."""
+    return is_coordinated(name) or name.endswith("+actuated")
 
 
 def is_coordinated(name: str) -> bool:
@@ -164,6 +173,22 @@ def with_progression(plan: Plan, network: Network, district: District, forecast:
                                      "arterials aligned along their cross streets"))
 
 
+def with_actuation(plan: Plan, network: Network, district: District, name: str,
+                   factor: float = ACTUATED_FACTOR) -> Plan:
+    """The same greens actuated: each from its minimum to `factor` times its length, ended by a
+    detector gap; every signal runs free (its offsets mean nothing to a green that gaps out)."""
+    by_iid = {}
+    for ip in plan.intersections:
+        inter = network.intersections[ip.intersection_id]
+        by_iid[ip.intersection_id] = [
+            with_ranges(replace(p, offset_s=0), minimum_greens(inter, district.signal,
+                                                               any(ph.name == PED_PHASE for ph in p.phases)),
+                        district.signal.max_cycle_s, factor) for p in ip.periods]
+    return _plan(district, dt.date.fromisoformat(plan.target_date), name, by_iid,
+                 plan.inputs, plan.policy, notes=(*plan.notes, f"greens actuated up to {factor:g}x, each signal "
+                                                  "running free: it needs stop-line detectors on every approach"))
+
+
 def build_candidates(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
                      periods: list[tuple[str, str]], routes_p50: Path,
                      green_by_period: dict[str, dict[str, dict[str, float]]], inputs: dict[str, str],
@@ -174,7 +199,8 @@ def build_candidates(network: Network, district: District, forecast: pd.DataFram
     out = {WEBSTER: web, WEBSTER_OFFSETS: with_offsets(web, network, district, forecast, target_date,
                                                        WEBSTER_OFFSETS),
            WEBSTER_PROGRESSION: with_progression(web, network, district, forecast, target_date,
-                                                 WEBSTER_PROGRESSION)}
+                                                 WEBSTER_PROGRESSION),
+           WEBSTER_ACTUATED: with_actuation(web, network, district, WEBSTER_ACTUATED)}
     # without policy greens the synthesis splits by critical flow ratios alone: say so in the name
     name = DISTILLED if green_by_period else FLOW_RATIO
     distilled = distill_plan(network, district, forecast, target_date, periods, green_by_period,

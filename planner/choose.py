@@ -23,7 +23,7 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, Plan
 from pipeline.sumo.programs import on_day
-from planner.candidates import assert_safe, build_candidates, is_coordinated
+from planner.candidates import assert_safe, build_candidates, is_coordinated, is_screened
 from planner.distill import design_hour
 from planner.refine import WARMUP_S, refine
 from planner.selection import MapFn, by_variant, evaluate_windows, select_plan
@@ -73,7 +73,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     day = district.local_day(target_date)
     seed = district.planning.seeds[0]
     choice = Choice(plan=next(iter(candidates.values())), candidates=candidates)
-    screened = {k: v for k, v in candidates.items() if is_coordinated(k)} or candidates
+    screened = {k: v for k, v in candidates.items() if is_screened(k)} or candidates
     incumbent = district.incumbent_additional
     if incumbent is not None:   # the street's switch times at this day's local hours
         incumbent = on_day(incumbent, day, work_dir / "incumbent-on-day.add.xml")

@@ -67,10 +67,16 @@ def violations(program: PeriodProgram, inter: Intersection, signal: SignalSettin
             out.append(f"{where}: not a phase of the plan (expected {', '.join(mins)})")
         elif ph.green_s < mins[ph.name]:
             out.append(f"{where}: green {ph.green_s} s below the minimum {mins[ph.name]} s")
+        elif ph.min_green_s is not None and ph.min_green_s < mins[ph.name]:
+            out.append(f"{where}: actuated minimum green {ph.min_green_s} s below the minimum {mins[ph.name]} s")
         if ph.name != PED_PHASE and ph.yellow_s != signal.yellow_s:
             out.append(f"{where}: yellow {ph.yellow_s} s, the district sets {signal.yellow_s} s")
         if ph.all_red_s < signal.all_red_s:
             out.append(f"{where}: all-red {ph.all_red_s} s below {signal.all_red_s} s")
+    longest = sum((p.max_green_s or p.green_s) + p.yellow_s + p.all_red_s for p in program.phases)
+    if longest > max(program.cycle_s, signal.max_cycle_s):
+        out.append(f"{inter.id} {program.start}-{program.end}: every green at its maximum makes a {longest} s "
+                   f"cycle, above the maximum {signal.max_cycle_s} s")
     if program.cycle_s > signal.max_cycle_s:
         out.append(f"{inter.id} {program.start}-{program.end}: cycle {program.cycle_s} s above the "
                    f"maximum {signal.max_cycle_s} s")

@@ -61,6 +61,7 @@ CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screen
 # fixed, and on kn-hz 29 s against 116 s; on cologne1's joined cluster they lost (57-60 s
 # against 39 s), so fixed time stays a start beside them.
 MAX_GREEN_FACTORS = (2.0, 3.0)
+MAX_FACTOR_STEPS = (1.25, 0.8)   # the walk's moves of an actuated start's maximums
 ACTUATED = "actuated"
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
@@ -282,41 +283,46 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     cycle_step, green_step = 10, 4
     left = budget - probe.runs
     while left > 0:
-        specs = []   # network-wide moves first: they are what a small budget should try
+        # network-wide moves first: they are what a small budget should try. An actuated green that
+        # gaps out before its maximum runs as long whatever its nominal length, so there the
+        # maximums' factor goes first
+        specs: list[tuple[str, dict[str, int], dict[str, dict[str, float]], float]] = [
+            (f"maximums x{r:g}", cycles, splits, max_factor * r) for r in MAX_FACTOR_STEPS if max_factor]
         for d in (cycle_step, -cycle_step):
-            specs.append((f"all cycles {d:+d}", {s: c + d for s, c in cycles.items()}, splits))
+            specs.append((f"all cycles {d:+d}", {s: c + d for s, c in cycles.items()}, splits, max_factor))
         if several:
-            specs += [(f"{s} cycle {d:+d}", {**cycles, s: cycles[s] + d}, splits)
+            specs += [(f"{s} cycle {d:+d}", {**cycles, s: cycles[s] + d}, splits, max_factor)
                       for d in (cycle_step, -cycle_step) for s in signals]
-        specs += [(f"{s} {g} {d:+d} s", cycles, {**splits, s: _shift(sp, g, d)})
+        specs += [(f"{s} {g} {d:+d} s", cycles, {**splits, s: _shift(sp, g, d)}, max_factor)
                   for s, sp in splits.items() for g in sp for d in (green_step, -green_step)]
         for s, sp in splits.items():   # leave a phase out, or bring one back at its minimum
             left_out = frozenset(g.name for g in signals[s].groups) - set(sp)
             for g in signals[s].groups:
                 if g.name in sp and len(sp) > 1 and can_skip(signals[s], left_out | {g.name}):
                     specs.append((f"{s} without {g.name}", cycles, {**splits, s: {k: v for k, v in sp.items()
-                                                                                   if k != g.name}}))
+                                                                                   if k != g.name}}, max_factor))
                 elif g.name in left_out and can_skip(signals[s], left_out - {g.name}):
-                    specs.append((f"{s} with {g.name} again", cycles, {**splits, s: {**sp, g.name: 0.0}}))
-        built: list[tuple[str, Programs, dict[str, int], dict[str, dict[str, float]]]] = []
+                    specs.append((f"{s} with {g.name} again", cycles, {**splits, s: {**sp, g.name: 0.0}},
+                                  max_factor))
+        built: list[tuple[str, Programs, float]] = []
         seen = {_key(best)}
-        for name, cyc, spl in specs:
+        for name, cyc, spl, fac in specs:
             if len(built) >= left:
                 break
-            progs = build(cyc, spl)
+            progs = build(cyc, spl, factor=fac)
             if _key(progs) not in seen:   # a move the limits absorb would spend a run on nothing
                 seen.add(_key(progs))
-                built.append((name, progs, cyc, spl))
+                built.append((name, progs, fac))
         if not built:
             if cycle_step > 2 or green_step > 1:
                 cycle_step, green_step = max(2, cycle_step // 2), max(1, green_step // 2)
                 continue
             break
-        results = probe([(name, progs) for name, progs, _, _ in built])
+        results = probe([(name, progs) for name, progs, _ in built])
         left -= len(built)
         good = [(r, b) for r, b in zip(results, built) if _better(r, (delay, queue), guard)]
         if good:
-            (delay, queue), (_, best, cycles, splits) = min(good, key=lambda x: key(x[0]))
+            (delay, queue), (_, best, max_factor) = min(good, key=lambda x: key(x[0]))
             cycles = {s: p.cycle_s for s, p in best.items()}
             splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
         elif cycle_step > 2 or green_step > 1:

@@ -23,6 +23,8 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo.programs import plan_to_additional
+from planner.actuation import factor_of, with_ranges
+from planner.constraints import PED_PHASE, minimum_greens
 from planner.distill import design_hour
 from planner.offsets import align_arterials, arterials, coordinate_period
 from planner.progression import cross_flows, through_flows
@@ -85,9 +87,14 @@ def apply_knobs(programs: dict[str, PeriodProgram], k: Knobs, network: Network, 
         cycle = min(max(prog.cycle_s + k.cycle_s, district.signal.min_cycle_s), district.signal.max_cycle_s)
         if coordinated:   # a longer coordinated cycle is bought for the green wave: its slack goes to the arterial
             g["ETWT"] += max(0, cycle - prog.cycle_s)
-        out[iid] = program_from_greens(network.intersections[iid], prog.start, prog.end, g, district.signal,
-                                       cycle_s=cycle, offset_s=prog.offset_s)
-    if coordinated:
+        new = program_from_greens(network.intersections[iid], prog.start, prog.end, g, district.signal,
+                                  cycle_s=cycle, offset_s=prog.offset_s)
+        if prog.actuated:   # the greens the controller starts from move; each maximum moves with its green
+            inter = network.intersections[iid]
+            mins = minimum_greens(inter, district.signal, any(p.name == PED_PHASE for p in new.phases))
+            new = with_ranges(new, mins, district.signal.max_cycle_s, factor_of(prog))
+        out[iid] = new
+    if coordinated and not any(p.actuated for p in out.values()):   # actuated signals run free
         out = coordinate_period(network, out, district.signal, through_flows(design), speed_factor=k.speed)
         out = align_arterials(network, arterials(network), out, cross_flows(design))
     return out

@@ -12,7 +12,6 @@ import math
 import xml.etree.ElementTree as ET
 from collections import Counter
 from collections.abc import Mapping
-from dataclasses import replace
 from pathlib import Path
 from typing import cast
 
@@ -20,6 +19,7 @@ from pipeline.district import SignalSettings
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
+from planner.actuation import with_ranges
 
 
 def min_greens(sig: Signal, settings: SignalSettings) -> dict[str, int]:
@@ -97,28 +97,8 @@ def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], sett
 
 
 def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor: float) -> PeriodProgram:
-    """The program's greens as actuated ones: each runs from its minimum (`min_greens`) to `factor`
-    times its fixed green, ended when its approaches' detectors see a gap. The maximums are scaled
-    down, never below the fixed greens, so that a cycle of every green at its maximum stays within
-    the district's longest cycle."""
-    mins = min_greens(sig, settings)
-    change = sum(p.yellow_s + p.all_red_s for p in prog.phases)
-    room = max(settings.max_cycle_s, prog.cycle_s) - change
-    want = {p.name: max(p.green_s, round(p.green_s * factor)) for p in prog.phases}
-    extra = sum(want[p.name] - p.green_s for p in prog.phases)
-    fit = min(1.0, (room - sum(p.green_s for p in prog.phases)) / extra) if extra > 0 else 1.0
-    phases = []
-    for p in prog.phases:
-        lo = min(mins[p.name], p.green_s)
-        hi = p.green_s + math.floor((want[p.name] - p.green_s) * fit)
-        phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo else replace(p, min_green_s=None,
-                                                                                          max_green_s=None))
-    return replace(prog, phases=tuple(phases))
-
-
-def fixed(prog: PeriodProgram) -> PeriodProgram:
-    """The program with every green fixed at its nominal length."""
-    return replace(prog, phases=tuple(replace(p, min_green_s=None, max_green_s=None) for p in prog.phases))
+    """The program's greens actuated from their `min_greens` to `factor` times their fixed length."""
+    return with_ranges(prog, min_greens(sig, settings), settings.max_cycle_s, factor)
 
 
 def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:

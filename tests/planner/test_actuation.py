@@ -14,7 +14,8 @@ from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
-from planner.retiming import actuated, fixed, incumbent_program, plan_of, violations
+from planner.actuation import fixed
+from planner.retiming import actuated, incumbent_program, plan_of, violations
 
 
 @pytest.fixture(scope="module")

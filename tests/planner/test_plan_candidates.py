@@ -12,6 +12,7 @@ from pipeline.network import PHASES, load_network
 from pipeline.sumo import run_binary, run_tool
 from planner.candidates import (
     WEBSTER,
+    WEBSTER_ACTUATED,
     WEBSTER_OFFSETS,
     WEBSTER_PROGRESSION,
     assert_safe,
@@ -71,7 +72,8 @@ def test_cycle_adaptation_becomes_a_safe_named_plan(grid, tmp_path):
     demand = counts_from_routes(routes, network, DAY, "UTC")
     plans = build_candidates(network, district, demand, DAY, [("00:00", "00:15"), ("00:15", "24:00")], routes,
                              {}, inputs={}, policy={})
-    assert {WEBSTER, WEBSTER_OFFSETS, WEBSTER_PROGRESSION, "flow-ratio", "flow-ratio+offsets"} == set(plans)
+    assert {WEBSTER, WEBSTER_OFFSETS, WEBSTER_PROGRESSION, WEBSTER_ACTUATED, "flow-ratio",
+            "flow-ratio+offsets"} == set(plans)
     for plan in plans.values():
         assert_safe(plan, network, district)
         for ip in plan.intersections:   # the mandatory pedestrian window got its PED phase
@@ -83,6 +85,17 @@ def test_cycle_adaptation_becomes_a_safe_named_plan(grid, tmp_path):
     progression = {ip.intersection_id: ip.periods[1] for ip in plans[WEBSTER_PROGRESSION].intersections}
     assert len({p.cycle_s for p in progression.values()}) == 1
     assert progression["B1"].cycle_s >= max(ip.periods[1].cycle_s for ip in plans[WEBSTER].intersections)
+    # the actuated candidate starts from Webster's greens, each up to twice as long, the walk fixed
+    act = plans[WEBSTER_ACTUATED].intersection("B1")
+    for fixed_p, act_p in zip(plans[WEBSTER].intersection("B1").periods, act.periods):
+        assert [p.green_s for p in act_p.phases] == [p.green_s for p in fixed_p.phases]
+        for p in act_p.phases:
+            if p.name == "PED":
+                assert not p.actuated
+            elif p.actuated:
+                assert p.min_green_s is not None and p.max_green_s is not None
+                assert p.min_green_s <= p.green_s < p.max_green_s <= 2 * p.green_s
+    assert any(p.actuated for period in act.periods for p in period.phases)
 
 
 def test_select_plan_least_delay_within_the_queue_guard():
