@@ -89,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
              for d, rows_ in (("p50", outcome.network_rows), ("actual", act_rows))}
     for r in mp:
         table["p50" if r["label"] == "forecast" else "actual"][REFERENCE] = r
-    order = ["incumbent", "webster", "webster+offsets", "webster+progression", "policy-distilled",
+    order = ["incumbent", "webster", "webster+offsets", "webster+progression", "webster+actuated", "policy-distilled",
              "policy-distilled+offsets", "candidate", REFERENCE]
     print(f"\nspan {args.span}; chosen plan: {outcome.chosen} ({outcome.verdict['verdict']} on forecast P50)")
     print(f"{'variant':26s} {'fc delay':>9s} {'fc maxQ':>8s} {'act delay':>10s} {'act maxQ':>9s} "

@@ -282,6 +282,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
     cycle_step, green_step = 10, 4
     left = budget - probe.runs
+    seen = {_key(best)}   # every program measured: the seed is fixed, so a second run tells nothing new
     while left > 0:
         # network-wide moves first: they are what a small budget should try. An actuated green that
         # gaps out before its maximum runs as long whatever its nominal length, so there the
@@ -305,7 +306,6 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                     specs.append((f"{s} with {g.name} again", cycles, {**splits, s: {**sp, g.name: 0.0}},
                                   max_factor))
         built: list[tuple[str, Programs, float]] = []
-        seen = {_key(best)}
         for name, cyc, spl, fac in specs:
             if len(built) >= left:
                 break

@@ -36,9 +36,10 @@ CLEARANCE_S = 900         # simulate past the demand so late trips are measured,
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plan", help="plan an arbitrary SUMO network from routes or counts",
-                       description="Plan fixed time-of-day programs for the four-leg signals of a SUMO "
-                                   "network over the span of the given demand, validate against the "
-                                   "network's own programs, and write plan JSON and a SUMO additional.")
+                       description="Plan time-of-day programs (fixed-time, or actuated where SUMO measures "
+                                   "that better) for the signals of a SUMO network over the span of the "
+                                   "given demand, validate against the network's own programs, and write "
+                                   "plan JSON and a SUMO additional.")
     p.add_argument("--net", metavar="NET.net.xml", help="SUMO network (default: the --config scenario's)")
     demand = p.add_mutually_exclusive_group()
     demand.add_argument("--routes", metavar="R.rou.xml[,R2...]",

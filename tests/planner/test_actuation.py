@@ -97,3 +97,29 @@ def test_an_actuated_program_below_the_minimum_green_is_named(cross):
         PhaseTiming(p.name, p.green_s, p.yellow_s, p.all_red_s, 1, p.green_s) if p.green_s > 1 else p
         for p in prog.phases))
     assert any("actuated minimum green 1 s" in v for v in violations(short, sig, SignalSettings()))
+
+
+@pytest.mark.slow
+def test_plan_command_actuates_a_cross_whose_side_road_arrivals_come_and_go(cross, tmp_path, capsys):
+    """Random arrivals on a light side road: the search tries the start's greens actuated, and the
+    plan it writes is actuated because SUMO measured it better than the best fixed-time programs."""
+    from flows.cli import main
+    routes = tmp_path / "cross.rou.xml"
+    routes.write_text('<routes>' + "".join(
+        f'<flow id="{a}{b}" from="{a}" to="{b}" begin="0" end="1800" probability="{p}"/>'
+        for a, b, p in (("A1B1", "B1C1", 0.14), ("C1B1", "B1A1", 0.14), ("B0B1", "B1B2", 0.04),
+                        ("B2B1", "B1B0", 0.04))) + '</routes>')
+    out = tmp_path / "out"
+    assert main(["plan", "--net", str(cross.path), "--routes", str(routes), "--out", str(out), "--budget", "14",
+                 "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    trials = json.loads((out / "screening.json").read_text())["trials"]
+    assert any("actuated up to" in t["trial"] for t in trials)
+    plan = Plan.read(out / "plan.json")
+    assert summary["chosen"] == "candidate", summary
+    assert plan.intersection("B1").periods[0].actuated
+    assert any("actuated greens at B1" in n for n in plan.notes)
+    assert ET.parse(out / "plan.add.xml").getroot().find("tlLogic").get("type") == "actuated"  # type: ignore[union-attr]
+    rows = json.loads((out / "validation.json").read_text())["network"]
+    delay = {v: mean(r["mean_delay_s"] for r in rows if r["variant"] == v) for v in {r["variant"] for r in rows}}
+    assert delay["candidate"] < min(delay["incumbent"], delay["webster"]), delay
