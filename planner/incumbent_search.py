@@ -294,9 +294,12 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         if several:
             specs += [(f"{s} cycle {d:+d}", {**cycles, s: cycles[s] + d}, splits, max_factor)
                       for d in (cycle_step, -cycle_step) for s in signals]
+        # an actuated green's nominal length matters only through its maximum, which the factor and
+        # the cycles already move: on atlanta_1x5 14 of 20 such moves measured exactly what the unmoved
+        # programs did (124.23 s)
         specs += [(f"{s} {g} {d:+d} s", cycles, {**splits, s: _shift(sp, g, d)}, max_factor)
-                  for s, sp in splits.items() for g in sp for d in (green_step, -green_step)]
-        for s, sp in splits.items():   # leave a phase out, or bring one back at its minimum
+                  for s, sp in splits.items() for g in sp for d in (green_step, -green_step) if not max_factor]
+        for s, sp in splits.items() if not max_factor else ():   # leave a phase out, or bring one back
             left_out = frozenset(g.name for g in signals[s].groups) - set(sp)
             for g in signals[s].groups:
                 if g.name in sp and len(sp) > 1 and can_skip(signals[s], left_out | {g.name}):

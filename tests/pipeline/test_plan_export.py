@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 from conftest import SAMPLE
@@ -78,7 +79,7 @@ def test_an_actuated_plan_round_trips_and_passes_the_monitor(tmp_path):
     network = load_network(SAMPLE / "network.net.xml")
     plan = _plan(network)
     plan = replace(plan, intersections=tuple(IntersectionPlan(ip.intersection_id, tuple(
-        replace(p, phases=tuple(replace(ph, min_green_s=min(ph.green_s, 7), max_green_s=ph.green_s + 3)
+        replace(p, phases=tuple(replace(ph, min_green_s=ph.green_s, max_green_s=ph.green_s + 3)
                                 for ph in p.phases)) for p in ip.periods)) for ip in plan.intersections))
     add = plan_to_additional(plan, network, tmp_path / "plan.add.xml", timezone="Asia/Shanghai")
     back = plan_from_additional(add, network, district=plan.district, target_date=plan.target_date,
@@ -90,7 +91,7 @@ def test_an_actuated_plan_round_trips_and_passes_the_monitor(tmp_path):
     assert monitor.check_file(add, network.path, district.signal, load_in_sumo=False) == known
     assert monitor.sumo_load_faults(add.read_bytes(), network.path) == []
     # a minimum under the district's minimum green is what the monitor is there to stop
-    text = add.read_text().replace('minDur="7"', 'minDur="3"', 1)
+    text = re.sub(r'minDur="\d+"', 'minDur="3"', add.read_text(), count=1)
     (tmp_path / "short.add.xml").write_text(text)
     new = set(monitor.check_file(tmp_path / "short.add.xml", network.path, district.signal, load_in_sumo=False))
     assert any("green 3 s, below the minimum" in f for f in new - set(known)), new - set(known)
