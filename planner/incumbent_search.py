@@ -356,11 +356,13 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
 def _better(trial: tuple[float, float], current: tuple[float, float], guard: float) -> bool:
     """Over the guard, a move is kept when it brings the worst queue down at no more than the slack
     in added delay, or cuts delay by `MIN_GAIN` without raising the queue. Within the guard, when it
-    cuts delay by `MIN_GAIN` and lets the worst queue grow by no more than the slack, never over the guard."""
+    cuts delay by `MIN_GAIN` and lets the worst queue grow by no more than the slack (or one vehicle),
+    never over the guard."""
     (delay, queue), (d0, q0) = trial, current
     if q0 > guard:
         return (queue < q0 - 0.5 and delay <= d0 * (1 + QUEUE_SLACK)) or (queue <= q0 and delay < d0 * (1 - MIN_GAIN))
-    return delay < d0 * (1 - MIN_GAIN) and queue <= min(q0 * (1 + QUEUE_SLACK), guard)
+    # a queue is a count: on a junction whose worst queue is 9 vehicles, 10 % is less than one more car
+    return delay < d0 * (1 - MIN_GAIN) and queue <= min(max(q0 * (1 + QUEUE_SLACK), q0 + 1), guard)
 
 
 def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[float, float],

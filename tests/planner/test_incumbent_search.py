@@ -17,6 +17,8 @@ def test_within_the_guard_a_move_must_cut_delay_and_stay_within_it():
     assert _better((190.0, 36), (200.0, 35), GUARD)
     assert not _better((199.5, 35), (200.0, 35), GUARD)      # under the 0.5 % least gain
     assert not _better((150.0, 45), (200.0, 40), GUARD)      # much less delay, but over the guard: refused
+    assert _better((24.2, 10), (27.6, 9), GUARD)             # one more car on a queue of 9 is within the slack
+    assert not _better((24.2, 11), (27.6, 9), GUARD)         # two more is not
 
 
 def test_over_the_guard_a_move_that_brings_the_queue_down_is_kept_at_a_small_delay_cost():
