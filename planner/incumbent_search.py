@@ -7,7 +7,8 @@ serve every movement. That start is tried with its greens actuated (each ended b
 between its minimum and a multiple of its fixed length, SUMO's `actuated` controller), and goes
 on actuated where that measures better. Then a pattern search in SUMO moves the cycle (network-wide and per
 signal) and green between each signal's phases, and leaves phases out or brings them back, with
-the coordinator's offsets recomputed for every trial on a network of several signals. Runs the
+the coordinator's offsets recomputed for every trial on a network of several signals; from an
+actuated start it moves the maximums and the cycles instead. Runs the
 walk does not need (it stops where no step of the smallest size helps) go to optuna's TPE sampler
 over the whole allowed cycle range, from where the walk ended (`planner/tpe_search.py`).
 Finally each signal is tried on its incumbent program: where the street's own program measures
@@ -30,7 +31,7 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
-from pipeline.sumo.programs import plan_to_additional
+from pipeline.sumo.programs import MAX_GAP_S, plan_to_additional
 from planner.candidates import design_vehicles
 from planner.corridors import Corridor, common_cycles, coordinate, corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
@@ -183,7 +184,7 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]]) -> tuple[str, ...]
     if not on:
         return ()
     return (f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
-            "its approaches' detectors see a 3 s gap; SUMO measured it with a detector at every incoming "
+            f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector at every incoming "
             "lane, so the street needs working stop-line detectors there",)
 
 
