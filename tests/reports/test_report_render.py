@@ -107,3 +107,20 @@ def test_text_from_the_run_is_escaped(tmp_path: Path) -> None:
 
 def test_level_of_service_thresholds() -> None:
     assert [level_of_service(d) for d in (10, 10.1, 20, 35, 55, 80, 80.1)] == list("ABBCDEF")
+
+
+def test_an_actuated_green_shows_its_range(run_folder: Path) -> None:
+    from dataclasses import replace
+
+    from pipeline.plan import IntersectionPlan, Plan
+    plan = Plan.read(run_folder / rf.PLAN)
+    first = plan.intersections[0]
+    period = first.periods[0]
+    ranged = replace(period, phases=(replace(period.phases[0], min_green_s=period.phases[0].green_s,
+                                             max_green_s=period.phases[0].green_s + 11), *period.phases[1:]))
+    plan = replace(plan, intersections=(IntersectionPlan(first.intersection_id, (ranged, *first.periods[1:])),
+                                        *plan.intersections[1:]))
+    plan.write(run_folder / rf.PLAN)
+    html = render_report(run_folder).read_text()
+    g = period.phases[0].green_s
+    assert f"{period.phases[0].name} {g} s · actuated {g}–{g + 11} s" in html
