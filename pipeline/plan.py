@@ -65,6 +65,11 @@ class PeriodProgram:
         """Whether any green of the period is ended by its detectors (else the period is fixed-time)."""
         return any(p.actuated for p in self.phases)
 
+    @property
+    def longest_cycle_s(self) -> int:
+        """The cycle with every actuated green at its maximum (the cycle itself for fixed time)."""
+        return sum((p.max_green_s or p.green_s) + p.yellow_s + p.all_red_s for p in self.phases)
+
 
 @dataclass(frozen=True)
 class IntersectionPlan:

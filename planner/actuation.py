@@ -32,7 +32,7 @@ def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, 
     for p in prog.phases:
         lo = min(mins.get(p.name, p.green_s), p.green_s)
         hi = p.green_s + math.floor((want[p.name] - p.green_s) * fit)
-        phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo
+        phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo and p.name not in FIXED_PHASES
                       else replace(p, min_green_s=None, max_green_s=None))
     return replace(prog, phases=tuple(phases))
 

@@ -24,7 +24,7 @@ from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo import run_tool
 from planner.actuation import with_ranges
-from planner.constraints import PED_PHASE, minimum_greens, violations
+from planner.constraints import program_minimum_greens, violations
 from planner.distill import design_hour, distill_plan
 from planner.offsets import coordinate_period
 from planner.progression import progress_period, through_flows
@@ -181,8 +181,7 @@ def with_actuation(plan: Plan, network: Network, district: District, name: str,
     for ip in plan.intersections:
         inter = network.intersections[ip.intersection_id]
         by_iid[ip.intersection_id] = [
-            with_ranges(replace(p, offset_s=0), minimum_greens(inter, district.signal,
-                                                               any(ph.name == PED_PHASE for ph in p.phases)),
+            with_ranges(replace(p, offset_s=0), program_minimum_greens(p, inter, district.signal),
                         district.signal.max_cycle_s, factor) for p in ip.periods]
     return _plan(district, dt.date.fromisoformat(plan.target_date), name, by_iid,
                  plan.inputs, plan.policy, notes=(*plan.notes, f"greens actuated up to {factor:g}x, each signal "

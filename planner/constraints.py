@@ -39,6 +39,13 @@ def minimum_greens(inter: Intersection, signal: SignalSettings, exclusive_ped: b
     return mins
 
 
+def program_minimum_greens(program: PeriodProgram, inter: Intersection, signal: SignalSettings) -> dict[str, int]:
+    """`minimum_greens` for a program's own phase set, with its exclusive pedestrian phase's green."""
+    mins = minimum_greens(inter, signal, any(p.name == PED_PHASE for p in program.phases))
+    mins[PED_PHASE] = ped_phase_green_s(inter, signal)
+    return mins
+
+
 def needs_ped_phase(start: str, end: str, signal: SignalSettings) -> bool:
     """Whether a period overlaps one of the district's mandatory pedestrian-phase windows."""
     s, e = minutes(start), minutes(end)
@@ -59,8 +66,7 @@ def violations(program: PeriodProgram, inter: Intersection, signal: SignalSettin
     for name in ("NTST", "NLSL", "ETWT", "ELWL"):
         if name not in names:
             out.append(f"{inter.id} {program.start}-{program.end}: phase {name} missing")
-    mins = minimum_greens(inter, signal, has_ped)
-    mins[PED_PHASE] = ped_phase_green_s(inter, signal)
+    mins = program_minimum_greens(program, inter, signal)
     for ph in program.phases:
         where = f"{inter.id} {program.start}-{program.end} {ph.name}"
         if ph.name not in mins:
@@ -73,9 +79,9 @@ def violations(program: PeriodProgram, inter: Intersection, signal: SignalSettin
             out.append(f"{where}: yellow {ph.yellow_s} s, the district sets {signal.yellow_s} s")
         if ph.all_red_s < signal.all_red_s:
             out.append(f"{where}: all-red {ph.all_red_s} s below {signal.all_red_s} s")
-    longest = sum((p.max_green_s or p.green_s) + p.yellow_s + p.all_red_s for p in program.phases)
-    if longest > max(program.cycle_s, signal.max_cycle_s):
-        out.append(f"{inter.id} {program.start}-{program.end}: every green at its maximum makes a {longest} s "
+    if program.longest_cycle_s > max(program.cycle_s, signal.max_cycle_s):
+        out.append(f"{inter.id} {program.start}-{program.end}: every green at its maximum makes a "
+                   f"{program.longest_cycle_s} s "
                    f"cycle, above the maximum {signal.max_cycle_s} s")
     if program.cycle_s > signal.max_cycle_s:
         out.append(f"{inter.id} {program.start}-{program.end}: cycle {program.cycle_s} s above the "

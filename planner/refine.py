@@ -24,7 +24,7 @@ from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo.programs import plan_to_additional
 from planner.actuation import factor_of, with_ranges
-from planner.constraints import PED_PHASE, minimum_greens
+from planner.constraints import program_minimum_greens
 from planner.distill import design_hour
 from planner.offsets import align_arterials, arterials, coordinate_period
 from planner.progression import cross_flows, through_flows
@@ -90,8 +90,7 @@ def apply_knobs(programs: dict[str, PeriodProgram], k: Knobs, network: Network, 
         new = program_from_greens(network.intersections[iid], prog.start, prog.end, g, district.signal,
                                   cycle_s=cycle, offset_s=prog.offset_s)
         if prog.actuated:   # the greens the controller starts from move; each maximum moves with its green
-            inter = network.intersections[iid]
-            mins = minimum_greens(inter, district.signal, any(p.name == PED_PHASE for p in new.phases))
+            mins = program_minimum_greens(new, network.intersections[iid], district.signal)
             new = with_ranges(new, mins, district.signal.max_cycle_s, factor_of(prog))
         out[iid] = new
     if coordinated and not any(p.actuated for p in out.values()):   # actuated signals run free
