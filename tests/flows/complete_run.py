@@ -31,6 +31,7 @@ def assert_complete_run(run: Path, periods: set[str]) -> dict:
     assert {r["variant"] for r in validation["network"]} == {"incumbent", "candidate", "webster+offsets"}
     screening = rf.read_json(run / rf.SCREENING)
     assert set(screening["per_period"]) == periods
+    assert "webster+actuated" in {r["variant"] for r in screening["network"]}   # screened beside the coordinated
     assert "periods:" in " ".join(plan.notes)
     for row in validation["network"]:
         assert row["vehicles_loaded"] > 0 and row["mean_delay_s"] > 0
