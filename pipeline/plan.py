@@ -4,8 +4,9 @@ A plan holds, per intersection, a list of periods covering the day; each period 
 cycle, offset and ordered phases (green, yellow, all-red). A period is fixed-time, or actuated
 when its phases carry a minimum and a maximum green: the controller then ends each green between
 them when its approaches' detectors see a gap (SUMO's `actuated` type), and the cycle is the
-nominal one, from the greens it starts with. The plan id is a hash of the content, so the same
-inputs give the same id.
+nominal one, from the greens it starts with. An actuated period may say where its detectors sit:
+`detector_gap_s`, seconds of travel at the lane's speed ahead of the stop line. The plan id is a
+hash of the content, so the same inputs give the same id.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from pipeline.errors import UserError
 
 SCHEMA_VERSION = 1
 _ACTUATED = ("min_green_s", "max_green_s")
+_DETECTORS = "detector_gap_s"
+SUMO_DETECTOR_GAP_S = 2.0   # where SUMO places an actuated program's detectors when the plan does not say
 
 
 @dataclass(frozen=True)
@@ -54,16 +57,28 @@ class PeriodProgram:
     cycle_s: int
     offset_s: int
     phases: tuple[PhaseTiming, ...]
+    # an actuated period's detectors, in seconds of travel ahead of the stop line (None: SUMO's 2 s)
+    detector_gap_s: float | None = None
 
     def __post_init__(self):
         total = sum(p.duration_s for p in self.phases)
         if total != self.cycle_s:
             raise ValueError(f"period {self.start}-{self.end}: phases sum to {total} s, cycle is {self.cycle_s} s")
+        if self.detector_gap_s is not None and not (self.actuated and self.detector_gap_s > 0):
+            raise ValueError(f"period {self.start}-{self.end}: a detector gap ({self.detector_gap_s} s) needs "
+                             "actuated greens and a positive distance")
 
     @property
     def actuated(self) -> bool:
         """Whether any green of the period is ended by its detectors (else the period is fixed-time)."""
         return any(p.actuated for p in self.phases)
+
+    @property
+    def detectors_ahead_s(self) -> float | None:
+        """An actuated period's detectors, seconds of travel ahead of the stop line (None: fixed time)."""
+        if not self.actuated:
+            return None
+        return SUMO_DETECTOR_GAP_S if self.detector_gap_s is None else self.detector_gap_s
 
     @property
     def longest_cycle_s(self) -> int:
@@ -97,6 +112,8 @@ class Plan:
         body = asdict(self)
         for ip in body["intersections"]:   # a fixed-time phase reads, and hashes, as it always has
             for period in ip["periods"]:
+                if period[_DETECTORS] is None:
+                    del period[_DETECTORS]
                 period["phases"] = [{k: v for k, v in ph.items() if v is not None or k not in _ACTUATED}
                                     for ph in period["phases"]]
         return body
@@ -124,7 +141,7 @@ class Plan:
         inters = tuple(
             IntersectionPlan(ip["intersection_id"], tuple(
                 PeriodProgram(p["start"], p["end"], p["cycle_s"], p["offset_s"],
-                              tuple(PhaseTiming(**ph) for ph in p["phases"]))
+                              tuple(PhaseTiming(**ph) for ph in p["phases"]), p.get(_DETECTORS))
                 for p in ip["periods"]))
             for ip in d["intersections"])
         plan = cls(district=d["district"], target_date=d["target_date"], name=d["name"],

@@ -5,6 +5,11 @@ A fixed-time program serves the design hour's average; a green that ends when it
 gives the time to the other approaches on every cycle where arrivals run light, which is where
 adaptive control beats fixed time. On atlanta_1x5 the street's own phases actuated up to 3x
 measured 117 s mean time loss against 210 s fixed (SUMO's `actuated` controller).
+
+Where the detectors sit matters as much as the range. On cologne1's joined cluster the street's
+phases actuated up to 3x measured 60.1 s with SUMO's detectors 2 s of travel ahead of the stop
+line and 32.4 s with them 1 s ahead, while on Hangzhou's bc-tyc junction it went the other way
+(80.5 s against 102.6 s): so the position is a choice the plan search measures (`DETECTOR_GAPS_S`).
 """
 
 from __future__ import annotations
@@ -13,15 +18,20 @@ import math
 from collections.abc import Mapping
 from dataclasses import replace
 
-from pipeline.plan import PeriodProgram
+from pipeline.plan import SUMO_DETECTOR_GAP_S, PeriodProgram
 
 FIXED_PHASES = ("PED",)   # an exclusive walk has no vehicle detector to end it: it stays fixed
+# detector positions, seconds of travel ahead of the stop line: SUMO's default (about 28 m at
+# 50 km/h), then one near the stop line, where a queue that spills back past it cannot hold it on
+DETECTOR_GAPS_S = (SUMO_DETECTOR_GAP_S, 1.0)
 
 
-def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, factor: float) -> PeriodProgram:
-    """Each green from its minimum to `factor` times its fixed length. The maximums are scaled down,
-    never below the fixed greens, so that a cycle of every green at its maximum stays within
-    `max_cycle_s` (or the program's own cycle where that is longer)."""
+def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, factor: float,
+                detector_gap_s: float = DETECTOR_GAPS_S[0]) -> PeriodProgram:
+    """Each green from its minimum to `factor` times its fixed length, on detectors `detector_gap_s`
+    ahead of the stop line. The maximums are scaled down, never below the fixed greens, so that a
+    cycle of every green at its maximum stays within `max_cycle_s` (or the program's own cycle
+    where that is longer)."""
     change = sum(p.yellow_s + p.all_red_s for p in prog.phases)
     room = max(max_cycle_s, prog.cycle_s) - change
     want = {p.name: p.green_s if p.name in FIXED_PHASES else max(p.green_s, round(p.green_s * factor))
@@ -34,12 +44,14 @@ def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, 
         hi = p.green_s + math.floor((want[p.name] - p.green_s) * fit)
         phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo and p.name not in FIXED_PHASES
                       else replace(p, min_green_s=None, max_green_s=None))
-    return replace(prog, phases=tuple(phases))
+    ranged = any(p.actuated for p in phases)
+    return replace(prog, phases=tuple(phases), detector_gap_s=detector_gap_s if ranged else None)
 
 
 def fixed(prog: PeriodProgram) -> PeriodProgram:
     """The program with every green fixed at its nominal length."""
-    return replace(prog, phases=tuple(replace(p, min_green_s=None, max_green_s=None) for p in prog.phases))
+    return replace(prog, detector_gap_s=None,
+                   phases=tuple(replace(p, min_green_s=None, max_green_s=None) for p in prog.phases))
 
 
 def factor_of(prog: PeriodProgram) -> float:

@@ -32,6 +32,7 @@ from pipeline.network import Network
 from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
 from pipeline.sumo.programs import MAX_GAP_S, plan_to_additional
+from planner.actuation import DETECTOR_GAPS_S
 from planner.candidates import design_vehicles
 from planner.corridors import Corridor, common_cycles, coordinate, corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
@@ -60,7 +61,9 @@ CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screen
 # The start's greens actuated up to this many times their fixed length, tried before the walk. On atlanta_1x5 the
 # street's phases actuated up to 2x and 3x measured 123 and 117 s mean time loss against 210 s
 # fixed, and on kn-hz 29 s against 116 s; on cologne1's joined cluster they lost (57-60 s
-# against 39 s), so fixed time stays a start beside them.
+# against 39 s) with SUMO's detector position and won (32 s) with the detectors nearer the stop
+# line (`planner.actuation.DETECTOR_GAPS_S`), so each factor is tried at each position, and fixed
+# time stays a start beside them.
 MAX_GREEN_FACTORS = (2.0, 3.0)
 MAX_FACTOR_STEPS = (1.25, 0.8)   # the walk's moves of an actuated start's maximums
 ACTUATED = "actuated"
@@ -117,7 +120,7 @@ class _Probe:
 
 
 def _whole_day(prog: PeriodProgram) -> PeriodProgram:
-    return PeriodProgram("00:00", "24:00", prog.cycle_s, prog.offset_s, prog.phases)
+    return replace(prog, start="00:00", end="24:00")
 
 
 def search_network(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
@@ -180,16 +183,18 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
 
 def _actuation_note(programs: dict[str, list[PeriodProgram]]) -> tuple[str, ...]:
     """What an actuated program needs on the street, named in the plan where it has one."""
-    on = sorted(s for s, progs in programs.items() if any(p.actuated for p in progs))
-    if not on:
-        return ()
-    return (f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
-            f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector at every incoming "
-            "lane, so the street needs working stop-line detectors there",)
+    gaps: dict[float, list[str]] = {}
+    for s, progs in sorted(programs.items()):
+        for gap in sorted({p.detectors_ahead_s for p in progs if p.detectors_ahead_s is not None}):
+            gaps.setdefault(gap, []).append(s)
+    return tuple(f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
+                 f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
+                 f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "
+                 "detectors there" for gap, on in sorted(gaps.items()))
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
-    return PeriodProgram(start, end, prog.cycle_s, prog.offset_s, prog.phases)
+    return replace(prog, start=start, end=end)
 
 
 def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path, timezone: str) -> Programs:
@@ -199,8 +204,7 @@ def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path, t
     plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
     add = plan_to_additional(plan, network, stem.with_suffix(".programs.add.xml"), timezone=timezone)
     offsets = coordinator_offsets(network.path, add, vehicles, stem.with_suffix(".offsets.add.xml"))
-    return {s: PeriodProgram(p.start, p.end, p.cycle_s, offsets.get(s, p.offset_s) % p.cycle_s, p.phases)
-            for s, p in progs.items()}
+    return {s: replace(p, offset_s=offsets.get(s, p.offset_s) % p.cycle_s) for s, p in progs.items()}
 
 
 def _search_period(network: Network, district: District, signals: dict[str, Signal], web: Programs,
@@ -213,6 +217,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     n = iter(range(10 ** 6))
     how = BY_TOOL
     max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
+    detector_gap = DETECTOR_GAPS_S[0]   # and their detectors this far ahead of the stop line
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
               factor: float | None = None) -> Programs:
@@ -224,7 +229,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
-            return {s: actuated(signals[s], p, settings, factor) for s, p in progs.items()}
+            return {s: actuated(signals[s], p, settings, factor, detector_gap) for s, p in progs.items()}
         if not several:
             return progs
         if by == BY_CORRIDOR:
@@ -271,13 +276,15 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     if start_name == "corridors":   # the walk and the sampler go on from the corridors' coordination
         how = BY_CORRIDOR
     # the start's greens actuated, where that measures better: the walk and the sampler then move
-    # the greens the controller starts from, and each maximum with them
-    forms = [(f"{start_name}, {ACTUATED} up to x{f}", {s: actuated(signals[s], replace(p, offset_s=0), settings, f)
-                                                       for s, p in best.items()}) for f in MAX_GREEN_FACTORS]
-    better = [(r, f, progs) for r, f, (_, progs) in zip(probe(forms), MAX_GREEN_FACTORS, forms)
+    # the maximums and the cycles, on the detectors' position that measured best
+    shapes = [(f, g) for g in DETECTOR_GAPS_S for f in MAX_GREEN_FACTORS]
+    forms = [(f"{start_name}, {ACTUATED} up to x{f}, detectors {g:g} s ahead",
+              {s: actuated(signals[s], replace(p, offset_s=0), settings, f, g) for s, p in best.items()})
+             for f, g in shapes]
+    better = [(r, shape, progs) for r, shape, (_, progs) in zip(probe(forms), shapes, forms)
               if _better(r, (delay, queue), guard)]
     if better:
-        (delay, queue), max_factor, best = min(better, key=lambda x: key(x[0]))
+        (delay, queue), (max_factor, detector_gap), best = min(better, key=lambda x: key(x[0]))
         how = BY_ACTUATION
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
@@ -438,8 +445,8 @@ def _shift(split: dict[str, float], group: str, d: float) -> dict[str, float]:
 
 
 def _key(progs: Programs) -> tuple:
-    return tuple(sorted((s, p.cycle_s, p.offset_s, tuple((ph.green_s, ph.max_green_s) for ph in p.phases))
-                        for s, p in progs.items()))
+    return tuple(sorted((s, p.cycle_s, p.offset_s, p.detector_gap_s or 0.0,
+                         tuple((ph.green_s, ph.max_green_s) for ph in p.phases)) for s, p in progs.items()))
 
 
 def mean_by_variant(rows: list[dict], metric: str) -> dict[str, float]:

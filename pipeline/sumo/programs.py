@@ -67,11 +67,14 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
 
 def _tl_logic(root: ET.Element, tls_id: str, period: PeriodProgram, prog_id: str) -> ET.Element:
     """A period's program element: SUMO's `actuated` type (detectors it places on every incoming
-    lane, a green ended at a `MAX_GAP_S` gap) where the period's greens have ranges, else `static`."""
+    lane, `detector-gap` seconds ahead of the stop line, a green ended at a `MAX_GAP_S` gap) where
+    the period's greens have ranges, else `static`."""
     tl = ET.SubElement(root, "tlLogic", id=tls_id, type="actuated" if period.actuated else "static",
                        programID=prog_id, offset=str(period.offset_s))
     if period.actuated:
         ET.SubElement(tl, "param", key="max-gap", value=str(MAX_GAP_S))
+    if period.detector_gap_s is not None:
+        ET.SubElement(tl, "param", key="detector-gap", value=str(period.detector_gap_s))
     return tl
 
 
@@ -152,11 +155,27 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
             raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')} has unnamed "
                             "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")
         cycle = sum(p.duration_s for p in phases)
+        gap = _detector_gap(path, tl, params) if any(p.actuated for p in phases) else None
         out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
-                                                     tuple(phases)))
+                                                     tuple(phases), gap))
     for periods in out.values():
         periods.sort(key=lambda p: minutes(p.start))
     return out
+
+
+def _detector_gap(path: Path | IO[bytes], tl: ET.Element, params: dict) -> float | None:
+    """An actuated program's `detector-gap` parameter, where it has one."""
+    value = params.get("detector-gap")
+    if value is None:
+        return None
+    try:
+        gap = float(value)
+    except ValueError:
+        gap = 0.0
+    if gap <= 0:
+        raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')}: detector-gap {value!r}; "
+                        "expected a positive number of seconds")
+    return gap
 
 
 def plan_from_additional(path: Path, network: Network, *, district: str, target_date: str, name: str,

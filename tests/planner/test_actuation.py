@@ -14,7 +14,8 @@ from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
-from planner.actuation import fixed
+from pipeline.errors import UserError
+from planner.actuation import DETECTOR_GAPS_S, fixed
 from planner.retiming import actuated, incumbent_program, plan_of, violations
 
 
@@ -71,6 +72,49 @@ def test_an_actuated_plan_round_trips_and_a_fixed_one_keeps_its_json(cross, tmp_
     assert fixed_tl.find("tlLogic").get("type") == "static"   # type: ignore[union-attr]
 
 
+def test_the_detectors_position_round_trips_and_sumo_places_them_there(cross, tmp_path):
+    """A plan's detector gap is written as SUMO's `detector-gap`, read back with the same plan id,
+    and SUMO's generated detectors sit that many seconds of travel ahead of each stop line."""
+    import libsumo
+    sig = cross.signals["B1"]
+    prog = incumbent_program(sig, "00:00", "24:00")
+    ahead: dict[float, list[float]] = {}
+    for gap in DETECTOR_GAPS_S:
+        act = actuated(sig, prog, SignalSettings(), 2.0, gap)
+        assert act.detectors_ahead_s == gap
+        plan = plan_of({"B1": [act]}, district="cross", target_date="2026-12-17", name="candidate")
+        add = plan_to_additional(plan, cross, tmp_path / f"g{gap}.add.xml", timezone="UTC")
+        params = {q.get("key"): q.get("value") for q in ET.parse(add).getroot().iter("param")}
+        assert float(params["detector-gap"]) == gap
+        back = plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate",
+                                    policy=plan.policy)
+        assert back.plan_id == plan.plan_id
+        libsumo.start(["sumo", "-n", str(cross.path), "-a", str(add), "--no-step-log", "--no-warnings"])
+        try:
+            loops = libsumo.inductionloop.getIDList()
+            assert loops, "SUMO generated no detectors for the actuated program"
+            ahead[gap] = [(libsumo.lane.getLength(libsumo.inductionloop.getLaneID(d))
+                           - libsumo.inductionloop.getPosition(d))
+                          / libsumo.lane.getMaxSpeed(libsumo.inductionloop.getLaneID(d)) for d in loops]
+        finally:
+            libsumo.close()
+    for gap, seconds in ahead.items():
+        assert all(abs(t - gap) < 0.2 for t in seconds), (gap, seconds)
+
+
+def test_a_detector_gap_needs_actuated_greens_and_a_number(cross, tmp_path):
+    prog = incumbent_program(cross.signals["B1"], "00:00", "24:00")
+    with pytest.raises(ValueError, match="needs actuated greens"):
+        PeriodProgram(prog.start, prog.end, prog.cycle_s, prog.offset_s, prog.phases, 1.0)
+    assert fixed(actuated(cross.signals["B1"], prog, SignalSettings(), 2.0, 1.0)).detector_gap_s is None
+    plan = plan_of({"B1": [actuated(cross.signals["B1"], prog, SignalSettings(), 2.0, 1.0)]},
+                   district="cross", target_date="2026-12-17", name="candidate")
+    add = plan_to_additional(plan, cross, tmp_path / "a.add.xml", timezone="UTC")
+    add.write_text(add.read_text().replace('key="detector-gap" value="1.0"', 'key="detector-gap" value="near"'))
+    with pytest.raises(UserError, match="detector-gap 'near'; expected a positive number"):
+        plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate")
+
+
 def test_sumo_ends_the_empty_roads_green_early_and_the_busy_road_waits_less(cross, tmp_path):
     """Traffic on the west-east road only: the actuated cross gives the empty north-south road its
     minimum, so the west-east drivers lose less time than on the same greens fixed."""
@@ -114,11 +158,14 @@ def test_plan_command_actuates_a_cross_whose_side_road_arrivals_come_and_go(cros
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     trials = json.loads((out / "screening.json").read_text())["trials"]
-    assert any("actuated up to" in t["trial"] for t in trials)
+    assert {g for g in DETECTOR_GAPS_S if any(f"detectors {g:g} s ahead" in t["trial"] for t in trials)} \
+        == set(DETECTOR_GAPS_S)
     plan = Plan.read(out / "plan.json")
     assert summary["chosen"] == "candidate", summary
     assert plan.intersection("B1").periods[0].actuated
-    assert any("actuated greens at B1" in n for n in plan.notes)
+    gap = plan.intersection("B1").periods[0].detectors_ahead_s
+    assert gap in DETECTOR_GAPS_S
+    assert any("actuated greens at B1" in n and f"{gap:g} s of travel ahead" in n for n in plan.notes)
     assert ET.parse(out / "plan.add.xml").getroot().find("tlLogic").get("type") == "actuated"  # type: ignore[union-attr]
     rows = json.loads((out / "validation.json").read_text())["network"]
     delay = {v: mean(r["mean_delay_s"] for r in rows if r["variant"] == v) for v in {r["variant"] for r in rows}}
