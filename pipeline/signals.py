@@ -4,13 +4,14 @@ A *signal* is one `tlLogic` (a junction or a joined cluster of junctions) with e
 controls: U-turns, shared lanes and pedestrian crossings included. Its incumbent program is read
 as *phase groups*: one green phase (a phase with no yellow) followed by the change interval that
 ends it (its yellow and red-only phases). Plans on the incumbent's own phases keep each group's
-states and its change interval and change only green durations, cycle and offset.
+states and its change interval and change only green durations, cycle and offset. An incumbent of
+SUMO's `actuated` type keeps its greens' ranges (`minDur`/`maxDur`) and its detectors' position.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import sumolib
@@ -39,6 +40,7 @@ class PhaseGroup:
     green_state: str
     green_s: int
     change: tuple[tuple[str, int], ...]   # (state, seconds) of the yellow and red-only phases after it
+    green_range_s: tuple[int, int] | None = None   # an actuated incumbent's minDur and maxDur
 
     @property
     def yellow_s(self) -> int:
@@ -61,6 +63,7 @@ class Signal:
     groups: tuple[PhaseGroup, ...]
     offset_s: int
     incoming: dict[str, list[str]] = field(default_factory=dict)  # incoming edge -> edges back to the last junction
+    detector_gap_s: float | None = None   # an actuated incumbent's `detector-gap`, where it sets one
 
     @property
     def n_links(self) -> int:
@@ -142,12 +145,37 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
         if in_edge.getID() not in incoming:
             incoming[in_edge.getID()] = _chain_back(in_edge)
     program = next(iter(tls.getPrograms().values()))
-    groups, offset = phase_groups([(ph.state, round(float(ph.duration))) for ph in program.getPhases()],
-                                  round(float(program._offset)) if hasattr(program, "_offset") else 0)
+    phases = program.getPhases()
+    # only SUMO's gap-based `actuated` type: a delay-based or NEMA controller is not what a plan exports
+    actuated = getattr(program, "_type", "static") == "actuated"
+    ranges = [_range(ph) if actuated else None for ph in phases]
+    groups, offset = phase_groups([(ph.state, round(float(ph.duration))) for ph in phases],
+                                  round(float(program._offset)) if hasattr(program, "_offset") else 0, ranges)
+    gap = program.getParams().get("detector-gap") if actuated and any(ranges) else None
     xs = [c[0] for c in nodes.values()] or [0.0]
     ys = [c[1] for c in nodes.values()] or [0.0]
     return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),
-                  links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming)
+                  links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming,
+                  detector_gap_s=_positive(gap))
+
+
+def _range(phase) -> tuple[int, int] | None:
+    """A phase's actuated range, widened to hold its duration (SUMO starts a green there), if it has one."""
+    if phase.minDur is None or phase.maxDur is None:
+        return None
+    lo, hi, dur = float(phase.minDur), float(phase.maxDur), float(phase.duration)
+    if lo < 0 or hi < 0 or lo == hi:
+        return None
+    return round(min(lo, dur)), round(max(hi, dur))
+
+
+def _positive(value: str | None) -> float | None:
+    """A `detector-gap` value SUMO would use: a positive number, else its own default (None)."""
+    try:
+        gap = float(value) if value is not None else 0.0
+    except ValueError:
+        gap = 0.0
+    return gap if gap > 0 else None
 
 
 def is_green(state: str) -> bool:
@@ -155,8 +183,10 @@ def is_green(state: str) -> bool:
     return "y" not in state.lower() and any(c in "Gg" for c in state)
 
 
-def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0) -> tuple[tuple[PhaseGroup, ...], int]:
-    """The incumbent's (state, seconds) phases as groups, and the offset of the first group's green.
+def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0,
+                 ranges: list[tuple[int, int] | None] | None = None) -> tuple[tuple[PhaseGroup, ...], int]:
+    """The incumbent's (state, seconds) phases as groups, and the offset of the first group's green;
+    `ranges` (one per phase) are an actuated program's green ranges.
 
     A program that opens with its change interval is rotated so that a group starts the cycle; the
     offset moves with it, so the program runs exactly as before.
@@ -165,14 +195,15 @@ def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0) -> tuple[tupl
     if first is None:   # no phase ever green: one group that keeps the program as it is
         return (PhaseGroup("P0", phases[0][0], phases[0][1], tuple(phases[1:])),), offset_s
     lead = sum(d for _, d in phases[:first])
-    rotated = phases[first:] + phases[:first]
+    spans = ranges or [None] * len(phases)
+    rotated = list(zip(phases[first:] + phases[:first], spans[first:] + spans[:first]))
     groups: list[PhaseGroup] = []
-    for state, dur in rotated:
+    for (state, dur), span in rotated:
         if is_green(state):
-            groups.append(PhaseGroup(f"P{len(groups)}", state, dur, ()))
+            groups.append(PhaseGroup(f"P{len(groups)}", state, dur, (), span))
         else:
             g = groups[-1]
-            groups[-1] = PhaseGroup(g.name, g.green_state, g.green_s, (*g.change, (state, dur)))
+            groups[-1] = replace(g, change=(*g.change, (state, dur)))
     # SUMO runs a program at (time - offset) into its cycle; with the change interval moved to the
     # end, the same instants need an offset `lead` larger (checked in libsumo against the original)
     return tuple(groups), offset_s + lead

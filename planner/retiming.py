@@ -109,10 +109,13 @@ def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:
 
 
 def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
-    """The incumbent's program as it runs, as one period."""
-    phases = tuple(PhaseTiming(g.name, g.green_s, g.yellow_s, g.all_red_s) for g in sig.groups)
+    """The incumbent's program as it runs, as one period: actuated where the street's is."""
+    phases = tuple(PhaseTiming(g.name, g.green_s, g.yellow_s, g.all_red_s, *(g.green_range_s or (None, None)))
+                   for g in sig.groups)
     cycle = sum(p.duration_s for p in phases)
-    return PeriodProgram(start, end, cycle, sig.offset_s % cycle if cycle else 0, phases)
+    actuated = any(p.actuated for p in phases)
+    return PeriodProgram(start, end, cycle, sig.offset_s % cycle if cycle else 0, phases,
+                         sig.detector_gap_s if actuated else None)
 
 
 def lean_structures(sig: Signal, by_green: dict[str, float], n: int = 2) -> list[frozenset[str]]:

@@ -120,3 +120,38 @@ def test_an_incumbent_giving_crossing_throughs_green_together_is_a_conflict(tmp_
         net = sumolib.net.readNet(str(path), withPrograms=True)
         found = {s for s, sig in read_signals(path).items() if sig.conflicts(net)}
         assert found == expected
+
+
+def test_an_actuated_incumbent_keeps_its_ranges_and_detectors_and_runs_as_the_street_does(tmp_path):
+    """A network whose lights are SUMO's `actuated` type: the incumbent read from it is actuated
+    with the street's own minDur/maxDur and detector-gap, and the program written back from that
+    reading runs in SUMO exactly as the network's own (same trips, same time loss)."""
+    import xml.etree.ElementTree as ET
+    net = tmp_path / "act.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "200", "--grid.attach-length", "0",
+                               "--tls.set", "B1", "--tls.default-type", "actuated", "-o", str(net)])
+    tree = ET.parse(net)
+    tl = tree.getroot().find("tlLogic")
+    assert tl is not None and tl.get("type") == "actuated"
+    ET.SubElement(tl, "param", key="detector-gap", value="1.5")
+    tree.write(net)
+    network = load_network(net)
+    sig = network.signals["B1"]
+    ranged = [g for g in sig.groups if g.green_range_s]
+    assert ranged and sig.detector_gap_s == 1.5
+    prog = incumbent_program(sig, "00:00", "24:00")
+    assert prog.actuated and prog.detectors_ahead_s == 1.5
+    assert [(p.min_green_s, p.max_green_s) for p in prog.phases if p.actuated] == [g.green_range_s for g in ranged]
+    plan = Plan(district="act", target_date="2026-12-17", name="incumbent", inputs={}, policy={},
+                intersections=(IntersectionPlan("B1", (prog,)),))
+    add = plan_to_additional(plan, network, tmp_path / "inc.add.xml", timezone="UTC")
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text('<routes><flow id="we" from="A1B1" to="B1C1" begin="0" end="600" probability="0.2"/>'
+                      '<flow id="ns" from="B2B1" to="B1B0" begin="0" end="600" probability="0.05"/></routes>')
+    loss = {}
+    for name, extra in (("street", []), ("read back", ["-a", str(add)])):
+        trips = tmp_path / f"{name.replace(' ', '_')}.xml"
+        run_binary("sumo", ["-n", str(net), "-r", str(routes), *extra, "--tripinfo-output", str(trips),
+                            "--no-step-log", "--no-warnings", "--seed", "3"])
+        loss[name] = sorted(float(t.get("timeLoss", 0)) for t in ET.parse(trips).getroot().iter("tripinfo"))
+    assert loss["street"] and loss["read back"] == loss["street"]

@@ -10,11 +10,11 @@ from statistics import mean
 import pytest
 
 from pipeline.district import SignalSettings
+from pipeline.errors import UserError
 from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
-from pipeline.errors import UserError
 from planner.actuation import DETECTOR_GAPS_S, fixed
 from planner.retiming import actuated, incumbent_program, plan_of, violations
 
