@@ -13,12 +13,14 @@ from __future__ import annotations
 import datetime as dt
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Set as AbstractSet
 from dataclasses import replace
 from pathlib import Path
 from typing import cast
 
 import pandas as pd
 
+from pipeline.detectors import read_detectors
 from pipeline.district import District
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
@@ -174,18 +176,40 @@ def with_progression(plan: Plan, network: Network, district: District, forecast:
 
 
 def with_actuation(plan: Plan, network: Network, district: District, name: str,
-                   factor: float = ACTUATED_FACTOR) -> Plan:
+                   factor: float = ACTUATED_FACTOR, detected: AbstractSet[str] | None = None) -> Plan:
     """The same greens actuated: each from its minimum to `factor` times its length, ended by a
-    detector gap; every signal runs free (its offsets mean nothing to a green that gaps out)."""
-    by_iid = {}
+    detector gap; every signal runs free (its offsets mean nothing to a green that gaps out).
+    Given the lanes the district's detectors count (`detected`), a junction with an incoming lane
+    none counts keeps its fixed greens: a green with no detector to end it would always run to
+    its maximum."""
+    by_iid: dict[str, list[PeriodProgram]] = {}
+    blind: list[str] = []
     for ip in plan.intersections:
         inter = network.intersections[ip.intersection_id]
+        missing = sorted({lk.from_lane for lk in inter.links} - detected) if detected is not None else []
+        if missing:
+            blind.append(f"{ip.intersection_id} (no detector on {', '.join(missing[:3])}"
+                         f"{f' and {len(missing) - 3} more' if len(missing) > 3 else ''})")
+            by_iid[ip.intersection_id] = list(ip.periods)
+            continue
         by_iid[ip.intersection_id] = [
             with_ranges(replace(p, offset_s=0), program_minimum_greens(p, inter, district.signal),
                         district.signal.max_cycle_s, factor) for p in ip.periods]
+    notes = [f"greens actuated up to {factor:g}x, each actuated signal running free: it needs stop-line "
+             "detectors on every approach lane"]
+    if blind:
+        notes.append(f"kept fixed-time, for want of detectors in {Path(str(district.detectors_file)).name}: "
+                     + "; ".join(blind))
     return _plan(district, dt.date.fromisoformat(plan.target_date), name, by_iid,
-                 plan.inputs, plan.policy, notes=(*plan.notes, f"greens actuated up to {factor:g}x, each signal "
-                                                  "running free: it needs stop-line detectors on every approach"))
+                 plan.inputs, plan.policy, notes=(*plan.notes, *notes))
+
+
+def detected_lanes(network: Network, district: District) -> frozenset[str] | None:
+    """The lanes the district's detectors count (`detectors.csv`); None where it counts movements."""
+    if district.detectors_file is None:
+        return None
+    return frozenset(ln for d in read_detectors(district.detectors_file, network).detectors.values()
+                     for ln in d.lanes)
 
 
 def build_candidates(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
@@ -199,7 +223,8 @@ def build_candidates(network: Network, district: District, forecast: pd.DataFram
                                                        WEBSTER_OFFSETS),
            WEBSTER_PROGRESSION: with_progression(web, network, district, forecast, target_date,
                                                  WEBSTER_PROGRESSION),
-           WEBSTER_ACTUATED: with_actuation(web, network, district, WEBSTER_ACTUATED)}
+           WEBSTER_ACTUATED: with_actuation(web, network, district, WEBSTER_ACTUATED,
+                                            detected=detected_lanes(network, district))}
     # without policy greens the synthesis splits by critical flow ratios alone: say so in the name
     name = DISTILLED if green_by_period else FLOW_RATIO
     distilled = distill_plan(network, district, forecast, target_date, periods, green_by_period,

@@ -277,10 +277,14 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         how = BY_CORRIDOR
     # the start's greens actuated, where that measures better: the walk and the sampler then move
     # the maximums and the cycles, on the detectors' position that measured best
-    shapes = [(f, g) for g in DETECTOR_GAPS_S for f in MAX_GREEN_FACTORS]
-    forms = [(f"{start_name}, {ACTUATED} up to x{f}, detectors {g:g} s ahead",
-              {s: actuated(signals[s], replace(p, offset_s=0), settings, f, g) for s, p in best.items()})
-             for f, g in shapes]
+    forms: list[tuple[str, Programs]] = []
+    shapes: list[tuple[float, float]] = []
+    for ahead in DETECTOR_GAPS_S:
+        for f in MAX_GREEN_FACTORS:
+            progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f, ahead) for s, p in best.items()}
+            if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
+                forms.append((f"{start_name}, {ACTUATED} up to x{f}, detectors {ahead:g} s ahead", progs))
+                shapes.append((f, ahead))
     better = [(r, shape, progs) for r, shape, (_, progs) in zip(probe(forms), shapes, forms)
               if _better(r, (delay, queue), guard)]
     if better:
@@ -290,7 +294,8 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
     cycle_step, green_step = 10, 4
     left = budget - probe.runs
-    seen = {_key(best)}   # every program measured: the seed is fixed, so a second run tells nothing new
+    # every program measured: the seed is fixed, so a second run tells nothing new
+    seen = {_key(best), *(_key(progs) for _, progs in forms)}
     while left > 0:
         # network-wide moves first: they are what a small budget should try. An actuated green that
         # gaps out before its maximum runs as long whatever its nominal length, so there the

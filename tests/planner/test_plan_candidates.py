@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as dt
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -20,6 +21,7 @@ from planner.candidates import (
     design_vehicles,
     name_greens,
     run_cycle_adaptation,
+    with_actuation,
 )
 from planner.selection import select_plan
 
@@ -96,6 +98,14 @@ def test_cycle_adaptation_becomes_a_safe_named_plan(grid, tmp_path):
                 assert p.min_green_s is not None and p.max_green_s is not None
                 assert p.min_green_s <= p.green_s < p.max_green_s <= 2 * p.green_s
     assert any(p.actuated for period in act.periods for p in period.phases)
+    # where the district's detectors leave a lane of B1 uncounted, B1 keeps Webster's fixed greens
+    lanes = {iid: {lk.from_lane for lk in inter.links} for iid, inter in network.intersections.items()}
+    blind = sorted(lanes["B1"])[0]
+    partly = with_actuation(plans[WEBSTER], network, replace(district, detectors_file=tmp_path / "detectors.csv"),
+                            WEBSTER_ACTUATED, detected=frozenset().union(*lanes.values()) - {blind})
+    assert partly.intersection("B1").periods == plans[WEBSTER].intersection("B1").periods
+    assert all(any(p.actuated for p in partly.intersection(iid).periods) for iid in lanes if iid != "B1")
+    assert any("detectors.csv" in n and f"B1 (no detector on {blind})" in n for n in partly.notes)
 
 
 def test_select_plan_least_delay_within_the_queue_guard():
