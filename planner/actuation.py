@@ -6,10 +6,10 @@ gives the time to the other approaches on every cycle where arrivals run light, 
 adaptive control beats fixed time. On atlanta_1x5 the street's own phases actuated up to 3x
 measured 117 s mean time loss against 210 s fixed (SUMO's `actuated` controller).
 
-Where the detectors sit matters as much as the range. On cologne1's joined cluster the street's
-phases actuated up to 3x measured 60.1 s with SUMO's detectors 2 s of travel ahead of the stop
-line and 32.4 s with them 1 s ahead, while on Hangzhou's bc-tyc junction it went the other way
-(80.5 s against 102.6 s): so the position is a choice the plan search measures (`DETECTOR_GAPS_S`).
+The detectors are where the street has them: an actuated incumbent's own `detector-gap`, else
+SUMO's default position. Moving them is not searched: with the maximums capped to the longest
+cycle, detectors 1 s instead of 2 s ahead of the stop line measured within 1 % on the design
+hours of all six shared networks, and worse on five (`benchmarks/plan_quality_networks.py`).
 """
 
 from __future__ import annotations
@@ -18,20 +18,17 @@ import math
 from collections.abc import Mapping
 from dataclasses import replace
 
-from pipeline.plan import SUMO_DETECTOR_GAP_S, PeriodProgram
+from pipeline.plan import PeriodProgram
 
 FIXED_PHASES = ("PED",)   # an exclusive walk has no vehicle detector to end it: it stays fixed
-# detector positions, seconds of travel ahead of the stop line: SUMO's default (about 28 m at
-# 50 km/h), then one near the stop line, where a queue that spills back past it cannot hold it on
-DETECTOR_GAPS_S = (SUMO_DETECTOR_GAP_S, 1.0)
 
 
 def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, factor: float,
-                detector_gap_s: float = DETECTOR_GAPS_S[0]) -> PeriodProgram:
+                detector_gap_s: float | None = None) -> PeriodProgram:
     """Each green from its minimum to `factor` times its fixed length, on detectors `detector_gap_s`
-    ahead of the stop line. The maximums are scaled down, never below the fixed greens, so that a
-    cycle of every green at its maximum stays within `max_cycle_s` (or the program's own cycle
-    where that is longer)."""
+    ahead of the stop line (None: SUMO's position). The maximums are scaled down, never below the
+    fixed greens, so that a cycle of every green at its maximum stays within `max_cycle_s` (or the
+    program's own cycle where that is longer)."""
     change = sum(p.yellow_s + p.all_red_s for p in prog.phases)
     room = max(max_cycle_s, prog.cycle_s) - change
     want = {p.name: p.green_s if p.name in FIXED_PHASES else max(p.green_s, round(p.green_s * factor))

@@ -32,7 +32,6 @@ from pipeline.network import Network
 from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
 from pipeline.sumo.programs import MAX_GAP_S, plan_to_additional
-from planner.actuation import DETECTOR_GAPS_S
 from planner.candidates import design_vehicles
 from planner.corridors import Corridor, common_cycles, coordinate, corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
@@ -61,9 +60,7 @@ CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screen
 # The start's greens actuated up to this many times their fixed length, tried before the walk. On atlanta_1x5 the
 # street's phases actuated up to 2x and 3x measured 123 and 117 s mean time loss against 210 s
 # fixed, and on kn-hz 29 s against 116 s; on cologne1's joined cluster they lost (57-60 s
-# against 39 s) with SUMO's detector position and won (32 s) with the detectors nearer the stop
-# line (`planner.actuation.DETECTOR_GAPS_S`), so each factor is tried at each position, and fixed
-# time stays a start beside them.
+# against 39 s), so fixed time stays a start beside them.
 MAX_GREEN_FACTORS = (2.0, 3.0)
 MAX_FACTOR_STEPS = (1.25, 0.8)   # the walk's moves of an actuated start's maximums
 ACTUATED = "actuated"
@@ -217,7 +214,6 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     n = iter(range(10 ** 6))
     how = BY_TOOL
     max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
-    detector_gap = DETECTOR_GAPS_S[0]   # and their detectors this far ahead of the stop line
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
               factor: float | None = None) -> Programs:
@@ -229,7 +225,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
-            return {s: actuated(signals[s], p, settings, factor, detector_gap) for s, p in progs.items()}
+            return {s: actuated(signals[s], p, settings, factor) for s, p in progs.items()}
         if not several:
             return progs
         if by == BY_CORRIDOR:
@@ -276,19 +272,18 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     if start_name == "corridors":   # the walk and the sampler go on from the corridors' coordination
         how = BY_CORRIDOR
     # the start's greens actuated, where that measures better: the walk and the sampler then move
-    # the maximums and the cycles, on the detectors' position that measured best
+    # the greens the controller starts from, and each maximum with them
     forms: list[tuple[str, Programs]] = []
-    shapes: list[tuple[float, float]] = []
-    for ahead in DETECTOR_GAPS_S:
-        for f in MAX_GREEN_FACTORS:
-            progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f, ahead) for s, p in best.items()}
-            if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
-                forms.append((f"{start_name}, {ACTUATED} up to x{f}, detectors {ahead:g} s ahead", progs))
-                shapes.append((f, ahead))
-    better = [(r, shape, progs) for r, shape, (_, progs) in zip(probe(forms), shapes, forms)
+    factors: list[float] = []
+    for f in MAX_GREEN_FACTORS:
+        progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f) for s, p in best.items()}
+        if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
+            forms.append((f"{start_name}, {ACTUATED} up to x{f}", progs))
+            factors.append(f)
+    better = [(r, f, progs) for r, f, (_, progs) in zip(probe(forms), factors, forms)
               if _better(r, (delay, queue), guard)]
     if better:
-        (delay, queue), (max_factor, detector_gap), best = min(better, key=lambda x: key(x[0]))
+        (delay, queue), max_factor, best = min(better, key=lambda x: key(x[0]))
         how = BY_ACTUATION
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}

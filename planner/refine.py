@@ -16,7 +16,6 @@ from __future__ import annotations
 import datetime as dt
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import cast
 
 import pandas as pd
 
@@ -92,8 +91,7 @@ def apply_knobs(programs: dict[str, PeriodProgram], k: Knobs, network: Network, 
                                   cycle_s=cycle, offset_s=prog.offset_s)
         if prog.actuated:   # the greens the controller starts from move; each maximum moves with its green
             mins = program_minimum_greens(new, network.intersections[iid], district.signal)
-            new = with_ranges(new, mins, district.signal.max_cycle_s, factor_of(prog),
-                              cast(float, prog.detectors_ahead_s))
+            new = with_ranges(new, mins, district.signal.max_cycle_s, factor_of(prog), prog.detector_gap_s)
         out[iid] = new
     if coordinated and not any(p.actuated for p in out.values()):   # actuated signals run free
         out = coordinate_period(network, out, district.signal, through_flows(design), speed_factor=k.speed)

@@ -19,7 +19,7 @@ from pipeline.district import SignalSettings
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
-from planner.actuation import DETECTOR_GAPS_S, with_ranges
+from planner.actuation import with_ranges
 
 
 def min_greens(sig: Signal, settings: SignalSettings) -> dict[str, int]:
@@ -96,11 +96,10 @@ def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], sett
     return PeriodProgram(start, end, cycle, offset_s % cycle, phases)
 
 
-def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor: float,
-             detector_gap_s: float = DETECTOR_GAPS_S[0]) -> PeriodProgram:
+def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor: float) -> PeriodProgram:
     """The program's greens actuated from their `min_greens` to `factor` times their fixed length,
-    on detectors `detector_gap_s` ahead of the stop line."""
-    return with_ranges(prog, min_greens(sig, settings), settings.max_cycle_s, factor, detector_gap_s)
+    on the street's detectors (an actuated incumbent's position, else SUMO's)."""
+    return with_ranges(prog, min_greens(sig, settings), settings.max_cycle_s, factor, sig.detector_gap_s)
 
 
 def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 from statistics import mean
 
 import pytest
@@ -15,7 +16,7 @@ from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
-from planner.actuation import DETECTOR_GAPS_S, fixed
+from planner.actuation import fixed
 from planner.retiming import actuated, incumbent_program, plan_of, violations
 
 
@@ -79,13 +80,13 @@ def test_the_detectors_position_round_trips_and_sumo_places_them_there(cross, tm
     sig = cross.signals["B1"]
     prog = incumbent_program(sig, "00:00", "24:00")
     ahead: dict[float, list[float]] = {}
-    for gap in DETECTOR_GAPS_S:
-        act = actuated(sig, prog, SignalSettings(), 2.0, gap)
-        assert act.detectors_ahead_s == gap
+    for gap in (None, 1.0):
+        act = replace(actuated(sig, prog, SignalSettings(), 2.0), detector_gap_s=gap)
+        assert act.detectors_ahead_s == (gap or 2.0)
         plan = plan_of({"B1": [act]}, district="cross", target_date="2026-12-17", name="candidate")
         add = plan_to_additional(plan, cross, tmp_path / f"g{gap}.add.xml", timezone="UTC")
         params = {q.get("key"): q.get("value") for q in ET.parse(add).getroot().iter("param")}
-        assert float(params["detector-gap"]) == gap
+        assert params.get("detector-gap") == (None if gap is None else str(gap))
         back = plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate",
                                     policy=plan.policy)
         assert back.plan_id == plan.plan_id
@@ -93,7 +94,7 @@ def test_the_detectors_position_round_trips_and_sumo_places_them_there(cross, tm
         try:
             loops = libsumo.inductionloop.getIDList()
             assert loops, "SUMO generated no detectors for the actuated program"
-            ahead[gap] = [(libsumo.lane.getLength(libsumo.inductionloop.getLaneID(d))
+            ahead[gap or 2.0] = [(libsumo.lane.getLength(libsumo.inductionloop.getLaneID(d))
                            - libsumo.inductionloop.getPosition(d))
                           / libsumo.lane.getMaxSpeed(libsumo.inductionloop.getLaneID(d)) for d in loops]
         finally:
@@ -106,8 +107,9 @@ def test_a_detector_gap_needs_actuated_greens_and_a_number(cross, tmp_path):
     prog = incumbent_program(cross.signals["B1"], "00:00", "24:00")
     with pytest.raises(ValueError, match="needs actuated greens"):
         PeriodProgram(prog.start, prog.end, prog.cycle_s, prog.offset_s, prog.phases, 1.0)
-    assert fixed(actuated(cross.signals["B1"], prog, SignalSettings(), 2.0, 1.0)).detector_gap_s is None
-    plan = plan_of({"B1": [actuated(cross.signals["B1"], prog, SignalSettings(), 2.0, 1.0)]},
+    near = replace(actuated(cross.signals["B1"], prog, SignalSettings(), 2.0), detector_gap_s=1.0)
+    assert fixed(near).detector_gap_s is None
+    plan = plan_of({"B1": [near]},
                    district="cross", target_date="2026-12-17", name="candidate")
     add = plan_to_additional(plan, cross, tmp_path / "a.add.xml", timezone="UTC")
     add.write_text(add.read_text().replace('key="detector-gap" value="1.0"', 'key="detector-gap" value="near"'))
@@ -158,14 +160,12 @@ def test_plan_command_actuates_a_cross_whose_side_road_arrivals_come_and_go(cros
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     trials = json.loads((out / "screening.json").read_text())["trials"]
-    assert {g for g in DETECTOR_GAPS_S if any(f"detectors {g:g} s ahead" in t["trial"] for t in trials)} \
-        == set(DETECTOR_GAPS_S)
+    assert any("actuated up to" in t["trial"] for t in trials)
     plan = Plan.read(out / "plan.json")
     assert summary["chosen"] == "candidate", summary
     assert plan.intersection("B1").periods[0].actuated
-    gap = plan.intersection("B1").periods[0].detectors_ahead_s
-    assert gap in DETECTOR_GAPS_S
-    assert any("actuated greens at B1" in n and f"{gap:g} s of travel ahead" in n for n in plan.notes)
+    assert plan.intersection("B1").periods[0].detectors_ahead_s == 2.0   # SUMO's, the street having none
+    assert any("actuated greens at B1" in n and "2 s of travel ahead" in n for n in plan.notes)
     assert ET.parse(out / "plan.add.xml").getroot().find("tlLogic").get("type") == "actuated"  # type: ignore[union-attr]
     rows = json.loads((out / "validation.json").read_text())["network"]
     delay = {v: mean(r["mean_delay_s"] for r in rows if r["variant"] == v) for v in {r["variant"] for r in rows}}
