@@ -5,8 +5,9 @@ cycle, offset and ordered phases (green, yellow, all-red). A period is fixed-tim
 when its phases carry a minimum and a maximum green: the controller then ends each green between
 them when its approaches' detectors see a gap (SUMO's `actuated` type), and the cycle is the
 nominal one, from the greens it starts with. An actuated period may say where its detectors sit:
-`detector_gap_s`, seconds of travel at the lane's speed ahead of the stop line. The plan id is a
-hash of the content, so the same inputs give the same id.
+`detector_gap_s`, seconds of travel at the lane's speed ahead of the stop line, and which greens
+are `skippable`: passed over, straight to the next green with a vehicle waiting, while their
+detectors see none. The plan id is a hash of the content, so the same inputs give the same id.
 """
 
 from __future__ import annotations
@@ -33,10 +34,13 @@ class PhaseTiming:
     all_red_s: int
     min_green_s: int | None = None   # both set: an actuated green, ended by a detector gap in between
     max_green_s: int | None = None
+    skippable: bool = False          # an actuated green the controller passes over while no vehicle waits
 
     def __post_init__(self):
         if (self.min_green_s is None) != (self.max_green_s is None):
             raise ValueError(f"phase {self.name}: an actuated green needs both min_green_s and max_green_s")
+        if self.skippable and self.max_green_s is None:
+            raise ValueError(f"phase {self.name}: only an actuated green can be skipped (it has no detectors)")
         if self.min_green_s is not None and not self.min_green_s <= self.green_s <= cast(int, self.max_green_s):
             raise ValueError(f"phase {self.name}: green {self.green_s} s outside its actuated range "
                              f"{self.min_green_s}-{self.max_green_s} s")
@@ -114,7 +118,8 @@ class Plan:
             for period in ip["periods"]:
                 if period[_DETECTORS] is None:
                     del period[_DETECTORS]
-                period["phases"] = [{k: v for k, v in ph.items() if v is not None or k not in _ACTUATED}
+                period["phases"] = [{k: v for k, v in ph.items()
+                                     if not (k in _ACTUATED and v is None or k == "skippable" and not v)}
                                     for ph in period["phases"]]
         return body
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from collections.abc import Set as AbstractSet
 from dataclasses import replace
 
 from pipeline.plan import PeriodProgram
@@ -40,15 +41,24 @@ def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, 
         lo = min(mins.get(p.name, p.green_s), p.green_s)
         hi = p.green_s + math.floor((want[p.name] - p.green_s) * fit)
         phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo and p.name not in FIXED_PHASES
-                      else replace(p, min_green_s=None, max_green_s=None))
+                      else replace(p, min_green_s=None, max_green_s=None, skippable=False))
     ranged = any(p.actuated for p in phases)
     return replace(prog, phases=tuple(phases), detector_gap_s=detector_gap_s if ranged else None)
 
 
 def fixed(prog: PeriodProgram) -> PeriodProgram:
     """The program with every green fixed at its nominal length."""
-    return replace(prog, detector_gap_s=None,
-                   phases=tuple(replace(p, min_green_s=None, max_green_s=None) for p in prog.phases))
+    return replace(prog, detector_gap_s=None, phases=tuple(
+        replace(p, min_green_s=None, max_green_s=None, skippable=False) for p in prog.phases))
+
+
+def with_skipping(prog: PeriodProgram, needed: AbstractSet[str]) -> PeriodProgram:
+    """Every actuated green skippable but those `needed` (the only green of some link). A skippable
+    green whose detectors see no vehicle is passed over: on cologne1 the street's four phases
+    actuated measured 32.0 s mean time loss, and 21.6 s with the protected left-turn phases skipped
+    when empty (SUMO's actuated controller, 3 seeds; max-pressure 20.9 s)."""
+    return replace(prog, phases=tuple(replace(p, skippable=p.actuated and p.name not in needed)
+                                      for p in prog.phases))
 
 
 def factor_of(prog: PeriodProgram) -> float:

@@ -44,6 +44,7 @@ from planner.retiming import (
     lean_structures,
     plan_of,
     program,
+    skipping,
     violations,
     webster_greens,
 )
@@ -184,10 +185,14 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]]) -> tuple[str, ...]
     for s, progs in sorted(programs.items()):
         for gap in sorted({p.detectors_ahead_s for p in progs if p.detectors_ahead_s is not None}):
             gaps.setdefault(gap, []).append(s)
-    return tuple(f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
-                 f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
-                 f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "
-                 "detectors there" for gap, on in sorted(gaps.items()))
+    skipped = [f"{s} ({', '.join(sorted({ph.name for p in progs for ph in p.phases if ph.skippable}))})"
+               for s, progs in sorted(programs.items()) if any(ph.skippable for p in progs for ph in p.phases)]
+    return (*(f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
+              f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
+              f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "
+              "detectors there" for gap, on in sorted(gaps.items())),
+            *((f"phases passed over while no vehicle waits for them, their movements keeping a green in "
+               f"another phase: {'; '.join(skipped)}",) if skipped else ()))
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
@@ -214,6 +219,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     n = iter(range(10 ** 6))
     how = BY_TOOL
     max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
+    skip_idle = False  # and the greens another phase also serves are passed over while no vehicle waits
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
               factor: float | None = None) -> Programs:
@@ -225,7 +231,8 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
-            return {s: actuated(signals[s], p, settings, factor) for s, p in progs.items()}
+            progs = {s: actuated(signals[s], p, settings, factor) for s, p in progs.items()}
+            return {s: skipping(signals[s], p) for s, p in progs.items()} if skip_idle else progs
         if not several:
             return progs
         if by == BY_CORRIDOR:
@@ -274,16 +281,20 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     # the start's greens actuated, where that measures better: the walk and the sampler then move
     # the greens the controller starts from, and each maximum with them
     forms: list[tuple[str, Programs]] = []
-    factors: list[float] = []
-    for f in MAX_GREEN_FACTORS:
-        progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f) for s, p in best.items()}
-        if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
-            forms.append((f"{start_name}, {ACTUATED} up to x{f}", progs))
-            factors.append(f)
-    better = [(r, f, progs) for r, f, (_, progs) in zip(probe(forms), factors, forms)
+    shapes: list[tuple[float, bool]] = []
+    for skip in (False, True):
+        for f in MAX_GREEN_FACTORS:
+            progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f) for s, p in best.items()}
+            if skip:
+                progs = {s: skipping(signals[s], p) for s, p in progs.items()}
+            if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
+                forms.append((f"{start_name}, {ACTUATED} up to x{f}" + (", idle phases skipped" if skip else ""),
+                              progs))
+                shapes.append((f, skip))
+    better = [(r, shape, progs) for r, shape, (_, progs) in zip(probe(forms), shapes, forms)
               if _better(r, (delay, queue), guard)]
     if better:
-        (delay, queue), max_factor, best = min(better, key=lambda x: key(x[0]))
+        (delay, queue), (max_factor, skip_idle), best = min(better, key=lambda x: key(x[0]))
         how = BY_ACTUATION
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
@@ -446,7 +457,8 @@ def _shift(split: dict[str, float], group: str, d: float) -> dict[str, float]:
 
 def _key(progs: Programs) -> tuple:
     return tuple(sorted((s, p.cycle_s, p.offset_s, p.detector_gap_s or 0.0,
-                         tuple((ph.green_s, ph.max_green_s) for ph in p.phases)) for s, p in progs.items()))
+                         tuple((ph.green_s, ph.max_green_s, ph.skippable) for ph in p.phases))
+                        for s, p in progs.items()))
 
 
 def mean_by_variant(rows: list[dict], metric: str) -> dict[str, float]:

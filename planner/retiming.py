@@ -19,7 +19,7 @@ from pipeline.district import SignalSettings
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
-from planner.actuation import with_ranges
+from planner.actuation import with_ranges, with_skipping
 
 
 def min_greens(sig: Signal, settings: SignalSettings) -> dict[str, int]:
@@ -100,6 +100,20 @@ def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor:
     """The program's greens actuated from their `min_greens` to `factor` times their fixed length,
     on the street's detectors (an actuated incumbent's position, else SUMO's)."""
     return with_ranges(prog, min_greens(sig, settings), settings.max_cycle_s, factor, sig.detector_gap_s)
+
+
+def skipping(sig: Signal, prog: PeriodProgram) -> PeriodProgram:
+    """The program's actuated greens skippable when no vehicle waits, where passing one over leaves
+    every link it serves a green in another phase (a protected left that is permissive with the
+    through, as actuated controllers skip it): no movement, and no crosswalk, loses its green."""
+    names = [p.name for p in prog.phases]
+    needed = set()
+    for n in names:
+        others = [sig.group(m).green_state for m in names if m != n]
+        if any(c in "Gg" and not any(o[i] in "Gg" for o in others)
+               for i, c in enumerate(sig.group(n).green_state)):
+            needed.add(n)
+    return with_skipping(prog, frozenset(needed))
 
 
 def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:

@@ -46,6 +46,9 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
             _write_waut(root, plan, ip, sig.id, timezone)
             continue
         for period in ip.periods:
+            if any(ph.skippable for ph in period.phases):
+                raise ValueError(f"{ip.intersection_id} {period.start}: skippable greens are written on the "
+                                 "incumbent's phases only, not on the four phases")
             tl = _tl_logic(root, inter.tls_id, period, program_id(plan.name, period))
             for ph in period.phases:
                 if ph.name == "PED":  # exclusive walk: no right turn on red across the crosswalks
@@ -104,13 +107,16 @@ def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str,
 
 def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_id: str) -> None:
     """One period on the incumbent's phase groups: each green with its own states, then the
-    incumbent's change interval as it is (`P0`, `P0:y`, `P0:r`, `P0:r2`...)."""
+    incumbent's change interval as it is (`P0`, `P0:y`, `P0:r`, `P0:r2`...); where greens are
+    skippable, the changes that pass over them follow (`skips`)."""
     tl = _tl_logic(root, sig.id, period, prog_id)
+    first: list[int] = []   # per green: its index, then the index of what follows it in the sequence
     for ph in period.phases:
         g = sig.group(ph.name)
         if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
             raise ValueError(f"{sig.id} {ph.name}: change interval {ph.yellow_s}+{ph.all_red_s} s differs "
                              f"from the incumbent's {g.yellow_s}+{g.all_red_s} s")
+        first.append(len(tl.findall("phase")))
         _green_phase(tl, ph, g.green_state)
         seen: dict[str, int] = {}
         for state, dur in g.change:
@@ -118,7 +124,60 @@ def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_
             seen[kind] = seen.get(kind, 0) + 1
             suffix = kind if seen[kind] == 1 else f"{kind}{seen[kind]}"
             ET.SubElement(tl, "phase", duration=str(dur), state=state, name=f"{ph.name}:{suffix}")
+    if any(ph.skippable for ph in period.phases):
+        _write_skips(tl, sig, period, first)
+        ET.SubElement(tl, "param", key="skippable", value=" ".join(p.name for p in period.phases if p.skippable))
     ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
+
+
+def skips(sig: Signal, period: PeriodProgram) -> dict[str, list[tuple[str, list[tuple[str, int]]]]]:
+    """Per green, the greens it may go to instead of the next when those between are skippable and
+    see no vehicle, each with its change interval: a yellow for every link the target does not
+    serve, then red-only, each as long as the longest of the changes it stands for. Every state is
+    the source green's with links taken away, so it holds no conflict the source did not."""
+    phases = period.phases
+    n = len(phases)
+    out: dict[str, list[tuple[str, list[tuple[str, int]]]]] = {}
+    for k, ph in enumerate(phases):
+        src = sig.group(ph.name).green_state
+        t = (k + 1) % n
+        while phases[t].skippable and (t + 1) % n != k:
+            t = (t + 1) % n
+            between = [phases[(k + i) % n] for i in range((t - k) % n)]   # the source and those passed over
+            dst = sig.group(phases[t].name).green_state
+            keep = [a in "Gg" and b in "Gg" for a, b in zip(src, dst)]
+            yellow = "".join(a if kp else ("y" if a in "Gg" else "r") for a, kp in zip(src, keep))
+            red = "".join(a if kp else "r" for a, kp in zip(src, keep))
+            change = [(s, d) for s, d in ((yellow, max(p.yellow_s for p in between)),
+                                          (red, max(p.all_red_s for p in between))) if d > 0 and s != src]
+            out.setdefault(ph.name, []).append((phases[t].name, change))
+    return out
+
+
+def _write_skips(tl: ET.Element, sig: Signal, period: PeriodProgram, first: list[int]) -> None:
+    """The changes that pass over skippable greens, after the sequence; each green lists where it may
+    go next (the sequence first, SUMO's actuated controller choosing a target with a vehicle waiting)."""
+    phases = tl.findall("phase")
+    phases[-1].set("next", "0")   # the sequence closes on its first green, not on the changes after it
+    index = {p.name: first[k] for k, p in enumerate(period.phases)}
+    by_source = skips(sig, period)
+    for k, source in enumerate(p.name for p in period.phases):
+        targets = by_source.get(source, [])
+        if not targets:
+            continue
+        nxt = [str(first[k] + 1 if first[k] + 1 < len(phases) else 0)]
+        for target, change in targets:
+            start = len(tl.findall("phase"))
+            for state, dur in change:
+                part = "y" if "y" in state else "r"
+                ET.SubElement(tl, "phase", duration=str(dur), state=state, name=f"{source}>{target}:{part}")
+            added = tl.findall("phase")[start:]
+            if added:
+                added[-1].set("next", str(index[target]))
+                nxt.append(str(start))
+            else:
+                nxt.append(str(index[target]))
+        phases[first[k]].set("next", " ".join(nxt))
 
 
 def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str, list[PeriodProgram]]:
@@ -142,6 +201,8 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
             name = ph.get("name") or ""
             dur = int(float(cast(str, ph.get("duration"))))
             base, _, part = name.partition(":")
+            if ">" in base:   # a change that passes over skippable greens: written from them, not read
+                continue
             if not part:
                 actuated = tl.get("type") == "actuated" and ph.get("maxDur") is not None
                 lo, hi = ((int(float(cast(str, ph.get("minDur", dur)))), int(float(cast(str, ph.get("maxDur")))))
@@ -154,6 +215,7 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
         if not phases or any(not p.name for p in phases):
             raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')} has unnamed "
                             "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")
+        phases = _skippable(path, tl, params, phases)
         cycle = sum(p.duration_s for p in phases)
         gap = _detector_gap(path, tl, params) if any(p.actuated for p in phases) else None
         out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
@@ -161,6 +223,15 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
     for periods in out.values():
         periods.sort(key=lambda p: minutes(p.start))
     return out
+
+
+def _skippable(path: Path | IO[bytes], tl: ET.Element, params: dict, phases: list[PhaseTiming]) -> list[PhaseTiming]:
+    """The phases with the `skippable` parameter's greens marked; each must be an actuated green."""
+    names = set(str(params.get("skippable") or "").split())
+    for name in sorted(names - {p.name for p in phases if p.actuated}):
+        raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')}: skippable phase {name!r} is "
+                        "not one of its actuated greens; expected names of greens with minDur and maxDur")
+    return [replace(p, skippable=p.name in names) for p in phases]
 
 
 def _detector_gap(path: Path | IO[bytes], tl: ET.Element, params: dict) -> float | None:

@@ -15,9 +15,9 @@ from pipeline.errors import UserError
 from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
-from pipeline.sumo.programs import plan_from_additional, plan_to_additional
+from pipeline.sumo.programs import plan_from_additional, plan_to_additional, skips
 from planner.actuation import fixed
-from planner.retiming import actuated, incumbent_program, plan_of, violations
+from planner.retiming import actuated, incumbent_program, plan_of, skipping, violations
 
 
 @pytest.fixture(scope="module")
@@ -170,3 +170,92 @@ def test_plan_command_actuates_a_cross_whose_side_road_arrivals_come_and_go(cros
     rows = json.loads((out / "validation.json").read_text())["network"]
     delay = {v: mean(r["mean_delay_s"] for r in rows if r["variant"] == v) for v in {r["variant"] for r in rows}}
     assert delay["candidate"] < min(delay["incumbent"], delay["webster"]), delay
+
+
+@pytest.fixture(scope="module")
+def left_cross(tmp_path_factory):
+    """One signalised cross with left-turn lanes: netgenerate's program gives each road a through
+    phase with permissive lefts, then a protected left phase."""
+    d = tmp_path_factory.mktemp("left")
+    net = d / "left.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "300", "--grid.attach-length", "0",
+                               "-L", "2", "--turn-lanes", "1", "--turn-lanes.length", "60", "--no-turnarounds", "true",
+                               "--tls.set", "B1", "--tls.layout", "opposites", "-o", str(net)])
+    return load_network(net)
+
+
+def test_a_protected_left_that_is_permissive_elsewhere_is_skippable_and_its_changes_only_take_greens_away(
+        left_cross, tmp_path):
+    sig = left_cross.signals["B1"]
+    prog = skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0))
+    greens = {ph.name: sig.group(ph.name).green_state for ph in prog.phases}
+    skippable = {ph.name for ph in prog.phases if ph.skippable}
+    assert skippable and skippable != set(greens)   # the lefts, never the throughs
+    for name in skippable:   # every link a skippable phase serves has a green in another phase
+        others = [g for n, g in greens.items() if n != name]
+        assert all(c not in "Gg" or any(o[i] in "Gg" for o in others) for i, c in enumerate(greens[name]))
+    for source, targets in skips(sig, prog).items():
+        for target, change in targets:
+            assert change, (source, target)
+            for state, _ in change:
+                for i, c in enumerate(state):
+                    assert c in "yr" or greens[source][i] in "Gg" and greens[target][i] in "Gg", (source, target, i)
+                    if c == "y":
+                        assert greens[source][i] in "Gg" and greens[target][i] not in "Gg"
+            assert "y" in change[0][0]   # a green the target does not serve turns yellow first
+    plan = plan_of({"B1": [prog]}, district="left", target_date="2026-12-17", name="candidate")
+    add = plan_to_additional(plan, left_cross, tmp_path / "s.add.xml", timezone="UTC")
+    back = plan_from_additional(add, left_cross, district="left", target_date="2026-12-17", name="candidate",
+                                policy=plan.policy)
+    assert back.plan_id == plan.plan_id
+    assert any(ph.skippable for ph in back.intersection("B1").periods[0].phases)
+
+
+def test_sumo_passes_over_a_left_phase_no_vehicle_calls_and_serves_it_when_one_does(left_cross, tmp_path):
+    """Through traffic only: the protected-left state shows far less often than on the same ranges
+    without skipping; with left-turners on one road, it shows more."""
+    import libsumo
+    sig = left_cross.signals["B1"]
+    plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
+    prog = skipping(sig, plain)
+    lefts = {sig.group(ph.name).green_state for ph in prog.phases if ph.skippable}
+
+    def left_seconds(program, flows, tag):
+        add = plan_to_additional(plan_of({"B1": [program]}, district="left", target_date="", name=tag), left_cross,
+                                 tmp_path / f"{tag}.add.xml", timezone="UTC")
+        routes = tmp_path / f"{tag}.rou.xml"
+        routes.write_text("<routes>" + "".join(
+            f'<flow id="f{k}" from="{a}" to="{b}" begin="0" end="900" vehsPerHour="400"/>'
+            for k, (a, b) in enumerate(flows)) + "</routes>")
+        libsumo.start(["sumo", "-n", str(left_cross.path), "-r", str(routes), "-a", str(add), "--no-step-log",
+                       "--no-warnings", "--seed", "1"])
+        try:
+            shown = 0
+            for _ in range(900):
+                libsumo.simulationStep()
+                shown += libsumo.trafficlight.getRedYellowGreenState("B1") in lefts
+            return shown
+        finally:
+            libsumo.close()
+
+    through = [("A1B1", "B1C1"), ("C1B1", "B1A1"), ("B0B1", "B1B2"), ("B2B1", "B1B0")]
+    seconds = {"plain, through": left_seconds(plain, through, "plain"),
+               "skipping, through": left_seconds(prog, through, "skip"),
+               "skipping, lefts": left_seconds(prog, [*through, ("A1B1", "B1B2"), ("C1B1", "B1B0")], "lefts")}
+    assert seconds["skipping, through"] < 0.5 * seconds["plain, through"], seconds
+    assert seconds["skipping, lefts"] > seconds["skipping, through"], seconds
+
+
+def test_only_an_actuated_green_on_the_incumbents_phases_can_be_skippable(left_cross, tmp_path):
+    with pytest.raises(ValueError, match="only an actuated green can be skipped"):
+        PhaseTiming("P1", 6, 3, 0, skippable=True)
+    sig = left_cross.signals["B1"]
+    prog = skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0))
+    assert not any(p.skippable for p in fixed(prog).phases)
+    plan = plan_of({"B1": [prog]}, district="left", target_date="2026-12-17", name="candidate")
+    add = plan_to_additional(plan, left_cross, tmp_path / "s.add.xml", timezone="UTC")
+    fixed_name = next(p.name for p in prog.phases if not p.actuated or not p.skippable)
+    text = add.read_text()
+    add.write_text(text.replace('key="skippable" value="', f'key="skippable" value="{fixed_name}x '))
+    with pytest.raises(UserError, match=f"skippable phase '{fixed_name}x' is not one of its actuated greens"):
+        plan_from_additional(add, left_cross, district="left", target_date="2026-12-17", name="candidate")
