@@ -34,7 +34,7 @@ class PhaseTiming:
     all_red_s: int
     min_green_s: int | None = None   # both set: an actuated green, ended by a detector gap in between
     max_green_s: int | None = None
-    skippable: bool = False          # an actuated green the controller passes over while no vehicle waits
+    skippable: bool = False          # an actuated green the controller may pass over (planner.actuation)
 
     def __post_init__(self):
         if (self.min_green_s is None) != (self.max_green_s is None):

@@ -53,10 +53,16 @@ def fixed(prog: PeriodProgram) -> PeriodProgram:
 
 
 def with_skipping(prog: PeriodProgram, needed: AbstractSet[str]) -> PeriodProgram:
-    """Every actuated green skippable but those `needed` (the only green of some link). A skippable
-    green whose detectors see no vehicle is passed over: on cologne1 the street's four phases
-    actuated measured 32.0 s mean time loss, and 21.6 s with the protected left-turn phases skipped
-    when empty (SUMO's actuated controller, 3 seeds; max-pressure 20.9 s)."""
+    """Every actuated green skippable but those `needed` (the only green of some link).
+
+    SUMO's actuated controller then chooses among the next green and the skippable ones after it by
+    the detectors with a vehicle waiting: a skippable green is passed over when none waits for it,
+    or when fewer of its detectors have one waiting than a later green's, and a detector that has
+    waited 180 s (its `inactive-threshold`) brings the sequence back round to it. On cologne1 the
+    street's four phases actuated measured 32.0 s mean time loss, and 21.6 s with the protected
+    left-turn phases skippable (3 seeds; max-pressure 20.9 s); on kn-hz, where every link is green
+    in two of eight phases, 30.6 s against 73.2 s, so the search keeps it only where it measures
+    better."""
     return replace(prog, phases=tuple(replace(p, skippable=p.actuated and p.name not in needed)
                                       for p in prog.phases))
 

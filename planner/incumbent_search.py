@@ -191,8 +191,9 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]]) -> tuple[str, ...]
               f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
               f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "
               "detectors there" for gap, on in sorted(gaps.items())),
-            *((f"phases passed over while no vehicle waits for them, their movements keeping a green in "
-               f"another phase: {'; '.join(skipped)}",) if skipped else ()))
+            *((f"phases passed over when no vehicle waits for them or fewer wait than for a later phase, "
+               f"their movements keeping a green in another phase (a detector kept waiting 180 s is "
+               f"served first): {'; '.join(skipped)}",) if skipped else ()))
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
@@ -219,7 +220,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     n = iter(range(10 ** 6))
     how = BY_TOOL
     max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
-    skip_idle = False  # and the greens another phase also serves are passed over while no vehicle waits
+    skip_idle = False  # and the greens another phase also serves may be passed over
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
               factor: float | None = None) -> Programs:

@@ -103,9 +103,10 @@ def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor:
 
 
 def skipping(sig: Signal, prog: PeriodProgram) -> PeriodProgram:
-    """The program's actuated greens skippable when no vehicle waits, where passing one over leaves
-    every link it serves a green in another phase (a protected left that is permissive with the
-    through, as actuated controllers skip it): no movement, and no crosswalk, loses its green."""
+    """The program's actuated greens skippable where passing one over leaves every link it serves a
+    green in another phase (a protected left that is permissive with the through, as actuated
+    controllers skip it): no movement, and no crosswalk, loses its green. When one is passed over,
+    see `planner.actuation.with_skipping`."""
     names = [p.name for p in prog.phases]
     needed = set()
     for n in names:

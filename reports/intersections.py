@@ -54,7 +54,7 @@ def _period_rows(ip: IntersectionPlan) -> list[dict[str, Any]]:
                            "the stop line" if p.detectors_ahead_s is not None else None),
              "phases": [{"name": ph.name, "green": ph.green_s, "yellow": ph.yellow_s, "all_red": ph.all_red_s,
                          "range": (f"actuated {ph.min_green_s}–{ph.max_green_s} s"
-                                   + (", skipped while no vehicle waits" if ph.skippable else "")
+                                   + (", skipped when fewer vehicles wait for it" if ph.skippable else "")
                                    if ph.actuated else None),
                          "colour": charts.PHASE_COLOURS.get(ph.name, charts.OTHER_COLOUR),
                          "share": round(100 * ph.duration_s / p.cycle_s, 2)} for ph in p.phases]}

@@ -213,12 +213,15 @@ def test_a_protected_left_that_is_permissive_elsewhere_is_skippable_and_its_chan
 
 def test_sumo_passes_over_a_left_phase_no_vehicle_calls_and_serves_it_when_one_does(left_cross, tmp_path):
     """Through traffic only: the protected-left state shows far less often than on the same ranges
-    without skipping; with left-turners on one road, it shows more."""
+    without skipping; with left-turners on one road, it shows more, and the controller still passes
+    it over at times with a left-turner waiting (fewer wait for it than for the through after it)."""
     import libsumo
     sig = left_cross.signals["B1"]
     plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
     prog = skipping(sig, plain)
     lefts = {sig.group(ph.name).green_state for ph in prog.phases if ph.skippable}
+    left_lanes = {lk.from_lane for lk in sig.links if lk.direction == "l"}
+    skipped_waiting = {}
 
     def left_seconds(program, flows, tag):
         add = plan_to_additional(plan_of({"B1": [program]}, district="left", target_date="", name=tag), left_cross,
@@ -230,10 +233,15 @@ def test_sumo_passes_over_a_left_phase_no_vehicle_calls_and_serves_it_when_one_d
         libsumo.start(["sumo", "-n", str(left_cross.path), "-r", str(routes), "-a", str(add), "--no-step-log",
                        "--no-warnings", "--seed", "1"])
         try:
-            shown = 0
+            shown, skips, last = 0, 0, ""
             for _ in range(900):
                 libsumo.simulationStep()
                 shown += libsumo.trafficlight.getRedYellowGreenState("B1") in lefts
+                name = libsumo.trafficlight.getPhaseName("B1")
+                if ">" in name and name != last:   # a change that passes over a skippable green
+                    skips += any(libsumo.lane.getLastStepHaltingNumber(lane) for lane in left_lanes)
+                last = name
+            skipped_waiting[tag] = skips
             return shown
         finally:
             libsumo.close()
@@ -244,6 +252,7 @@ def test_sumo_passes_over_a_left_phase_no_vehicle_calls_and_serves_it_when_one_d
                "skipping, lefts": left_seconds(prog, [*through, ("A1B1", "B1B2"), ("C1B1", "B1B0")], "lefts")}
     assert seconds["skipping, through"] < 0.5 * seconds["plain, through"], seconds
     assert seconds["skipping, lefts"] > seconds["skipping, through"], seconds
+    assert skipped_waiting["lefts"] > 0, skipped_waiting
 
 
 def test_only_an_actuated_green_on_the_incumbents_phases_can_be_skippable(left_cross, tmp_path):
