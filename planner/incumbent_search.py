@@ -29,7 +29,7 @@ import pandas as pd
 
 from pipeline.district import District
 from pipeline.network import Network
-from pipeline.plan import PeriodProgram, Plan
+from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import Signal
 from pipeline.sumo.programs import MAX_GAP_S, plan_to_additional
 from planner.candidates import design_vehicles
@@ -457,9 +457,19 @@ def _shift(split: dict[str, float], group: str, d: float) -> dict[str, float]:
 
 
 def _key(progs: Programs) -> tuple:
-    return tuple(sorted((s, p.cycle_s, p.offset_s, p.detector_gap_s or 0.0,
-                         tuple((ph.green_s, ph.max_green_s, ph.skippable) for ph in p.phases))
+    """What SUMO runs of each program. An actuated green's nominal length, and so its period's cycle,
+    is left out: SUMO's controller runs it from its minimum and maximum alone (on a random 18-signal
+    netgenerate network, the plan's programs with every nominal green moved within its range measured
+    101.41 and 94.15 s on two seeds, exactly as unmoved), so a move that only shifts it is no move.
+    There 28 of the walk's 31 runs had gone on per-signal cycle moves, 24 of them measuring exactly what
+    the unmoved programs did."""
+    return tuple(sorted((s, p.offset_s, p.detector_gap_s or 0.0, tuple(_phase_key(ph) for ph in p.phases))
                         for s, p in progs.items()))
+
+
+def _phase_key(ph: PhaseTiming) -> tuple:
+    timing = (ph.min_green_s, ph.max_green_s, ph.skippable) if ph.actuated else (ph.green_s,)
+    return (ph.name, *timing, ph.yellow_s, ph.all_red_s)
 
 
 def mean_by_variant(rows: list[dict], metric: str) -> dict[str, float]:

@@ -7,6 +7,7 @@ import json
 import xml.etree.ElementTree as ET
 from dataclasses import replace
 from statistics import mean
+from typing import cast
 
 import pytest
 
@@ -268,3 +269,42 @@ def test_only_an_actuated_green_on_the_incumbents_phases_can_be_skippable(left_c
     add.write_text(text.replace('key="skippable" value="', f'key="skippable" value="{fixed_name}x '))
     with pytest.raises(UserError, match=f"skippable phase '{fixed_name}x' is not one of its actuated greens"):
         plan_from_additional(add, left_cross, district="left", target_date="2026-12-17", name="candidate")
+
+
+def test_an_actuated_greens_nominal_length_changes_nothing_sumo_runs_and_the_search_does_not_rerun_it(
+        left_cross, tmp_path):
+    """The same ranges with every nominal green moved within them: SUMO gives every trip the same
+    time loss, and the search's key calls it the same program; a moved maximum, a moved fixed
+    green, or another phase set is a different one."""
+    from planner.incumbent_search import _key
+    sig = left_cross.signals["B1"]
+    prog = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
+    phases = tuple(replace(ph, green_s=ph.min_green_s if k % 2 else ph.max_green_s) if ph.actuated else ph
+                   for k, ph in enumerate(prog.phases))
+    moved = replace(prog, cycle_s=sum(ph.duration_s for ph in phases), phases=phases)
+    assert moved != prog and any(a.green_s != b.green_s for a, b in zip(moved.phases, prog.phases))
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text("<routes>" + "".join(
+        f'<flow id="f{k}" from="{a}" to="{b}" begin="0" end="900" vehsPerHour="{v}"/>'
+        for k, (a, b, v) in enumerate([("A1B1", "B1C1", 500), ("C1B1", "B1A1", 300), ("B0B1", "B1B2", 250),
+                                       ("A1B1", "B1B2", 120), ("B2B1", "B1A1", 90)])) + "</routes>")
+    losses = []
+    for name, p in (("nominal", prog), ("moved", moved)):
+        add = plan_to_additional(plan_of({"B1": [p]}, district="left", target_date="", name=name), left_cross,
+                                 tmp_path / f"{name}.add.xml", timezone="UTC")
+        trips = tmp_path / f"{name}.trips.xml"
+        run_binary("sumo", ["-n", str(left_cross.path), "-r", str(routes), "-a", str(add), "--tripinfo-output",
+                            str(trips), "--no-step-log", "--no-warnings", "--seed", "1"])
+        losses.append({t.get("id"): t.get("timeLoss") for t in ET.parse(trips).getroot().iter("tripinfo")})
+    assert losses[0] and losses[0] == losses[1]
+    assert _key({"B1": moved}) == _key({"B1": prog})
+    first = next(k for k, ph in enumerate(prog.phases) if ph.actuated)
+    longer = list(prog.phases)
+    longer[first] = replace(longer[first], max_green_s=cast(int, longer[first].max_green_s) + 5)
+    assert _key({"B1": replace(prog, phases=tuple(longer))}) != _key({"B1": prog})
+    fixed_prog = fixed(prog)
+    shifted = replace(fixed_prog, cycle_s=fixed_prog.cycle_s + 3, phases=(
+        replace(fixed_prog.phases[0], green_s=fixed_prog.phases[0].green_s + 3), *fixed_prog.phases[1:]))
+    assert _key({"B1": shifted}) != _key({"B1": fixed_prog})
+    renamed = replace(fixed_prog, phases=(replace(fixed_prog.phases[0], name="PX"), *fixed_prog.phases[1:]))
+    assert _key({"B1": renamed}) != _key({"B1": fixed_prog})
