@@ -25,7 +25,13 @@ REFERENCE = "max-pressure"
 
 
 def _rollout(job: tuple) -> dict:
-    """One max-pressure rollout in its own process: green per phase and network metrics."""
+    """One max-pressure rollout as the first simulation of a process (`pipeline.sumo.fresh`): green
+    per phase and network metrics."""
+    from pipeline.sumo.fresh import first_in_process
+    return first_in_process(_rollout_here, job)
+
+
+def _rollout_here(job: tuple) -> dict:
     net, routes, begin, end, label = job
     from planner.policies.max_pressure import MaxPressurePolicy
     from planner.rollout import run_rollout

@@ -84,6 +84,14 @@ def max_pressure(job: tuple) -> dict:
     return {"variant": REFERENCE, "seed": seed, **res.network.__dict__}
 
 
+def max_pressure_fresh(job: tuple) -> dict:
+    """`max_pressure` as the first simulation of a process, as every plan's run is: a worker's second
+    libsumo run differs slightly (`pipeline.sumo.fresh`), and cologne1's reference read 20.9 to 21.3 s
+    from one run of this benchmark to the next before it was run this way."""
+    from pipeline.sumo.fresh import first_in_process
+    return first_in_process(max_pressure, job)
+
+
 def _pressure(sig, green_state: str) -> float:
     import libsumo
     total = 0.0
@@ -113,7 +121,7 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...]) 
     decision = plan_any_network(network, district, demand, day, routes, work, budget_runs=budget)
     begin, end = demand_span(demand, day, district.timezone)
     window = (begin, end + CLEARANCE_S)
-    mp = parallel_map(max_pressure, [(str(network.path), str(routes), *window, s) for s in seeds])
+    mp = parallel_map(max_pressure_fresh, [(str(network.path), str(routes), *window, s) for s in seeds])
     rows = decision.network_rows + mp
     table = {}
     for v in sorted({r["variant"] for r in rows}):
