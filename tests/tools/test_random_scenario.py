@@ -1,0 +1,36 @@
+"""The random scenario the network benchmark is pointed at: a SUMO network with guessed signals and
+an hour of trips that the product reads and routes as a user's `.sumocfg`."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+from pipeline.network import load_network
+from pipeline.sumo.user_demand import read_sumocfg, routed_demand
+
+TOOL = Path(__file__).resolve().parents[2] / "tools" / "random_scenario.py"
+
+
+def _tool():
+    spec = importlib.util.spec_from_file_location("random_scenario", TOOL)
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_a_random_scenario_is_a_config_the_product_reads_and_routes(tmp_path):
+    cfg_path = _tool().write_scenario(tmp_path, seed=11, iterations=15, period_s=6.0)
+    assert cfg_path.parent.name == "random-11"
+    cfg = read_sumocfg(cfg_path)
+    network = load_network(cfg.net)
+    assert network.signals, "netgenerate guessed no signal"
+    routes = routed_demand(network.path, list(cfg.routes), list(cfg.additional), tmp_path / "routed.rou.xml")
+    text = Path(routes).read_text()
+    assert text.count("<vehicle") > 100 and "<route" in text   # SUMO's router gave the trips their routes
+    again = _tool().write_scenario(tmp_path / "again", seed=11, iterations=15, period_s=6.0)
+
+    def trips(folder: Path) -> list[str]:   # the header carries the time it was written
+        return [line for line in (folder / "random-11.trips.xml").read_text().splitlines() if "<trip " in line]
+    assert trips(again.parent) == trips(cfg_path.parent)   # the same seed, the same scenario
