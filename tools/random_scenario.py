@@ -26,7 +26,7 @@ def write_scenario(out: Path, *, seed: int = 7, trips_seed: int | None = None, i
     """The scenario folder `out/random-<seed>[-<trips_seed>]`, with its `.sumocfg`."""
     trips_seed = seed if trips_seed is None else trips_seed
     name = f"random-{seed}" + (f"-{trips_seed}" if trips_seed != seed else "")
-    folder = out / name
+    folder = (out / name).resolve()   # the tools run inside it, so that what they leave behind stays there
     folder.mkdir(parents=True, exist_ok=True)
     net, trips = folder / f"{name}.net.xml", folder / f"{name}.trips.xml"
     run_binary("netgenerate", ["--rand", "--rand.iterations", str(iterations), "--seed", str(seed),
@@ -35,7 +35,7 @@ def write_scenario(out: Path, *, seed: int = 7, trips_seed: int | None = None, i
                                "-o", str(net)])
     run_tool("randomTrips.py", ["-n", str(net), "-o", str(trips), "-e", str(HOUR_S), "-p", str(period_s),
                                 "--fringe-factor", "5", "--min-distance", "400", "--seed", str(trips_seed),
-                                "--validate"])
+                                "--validate"], cwd=folder)
     for leftover in folder.glob("*.rou.xml"):   # randomTrips' --validate leaves its duarouter output behind
         leftover.unlink()
     cfg = folder / f"{name}.sumocfg"

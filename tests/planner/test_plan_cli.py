@@ -85,7 +85,8 @@ def test_plan_command_refuses_impossible_settings(grid3, tmp_path, capsys, setti
 
 
 def test_plan_command_rejects_a_missing_route_file(grid3, tmp_path, capsys):
-    code = main(["plan", "--net", str(grid3[0]), "--routes", str(tmp_path / "nope.rou.xml")])
+    code = main(["plan", "--net", str(grid3[0]), "--routes", str(tmp_path / "nope.rou.xml"),
+                 "--out", str(tmp_path / "o")])
     assert code == 2 and "not found" in capsys.readouterr().err
 
 

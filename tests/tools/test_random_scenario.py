@@ -20,8 +20,14 @@ def _tool():
     return module
 
 
-def test_a_random_scenario_is_a_config_the_product_reads_and_routes(tmp_path):
+def test_a_random_scenario_is_a_config_the_product_reads_and_routes(tmp_path, monkeypatch):
+    here = tmp_path / "here"
+    here.mkdir()
+    monkeypatch.chdir(here)
     cfg_path = _tool().write_scenario(tmp_path, seed=11, iterations=15, period_s=6.0)
+    assert not list(here.iterdir())   # nothing left behind where it was run
+    assert {f.name for f in cfg_path.parent.iterdir()} == {"random-11.net.xml", "random-11.trips.xml",
+                                                          "random-11.sumocfg"}
     assert cfg_path.parent.name == "random-11"
     cfg = read_sumocfg(cfg_path)
     network = load_network(cfg.net)
