@@ -88,13 +88,13 @@ def run(args: argparse.Namespace) -> int:
     check_settings(district.signal)
     for inter in network.intersections.values():
         check_settings(district.signal, inter)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = Path(args.out)   # made once the demand is read, so that refused input leaves nothing behind
     if args.counts:
         args.four_phase = True   # counts are keyed by four-leg approaches and turns
         if network.skipped:
             raise UserError(f"--counts {args.counts}: counts are keyed by four-leg approaches, and "
                             f"{net_path.name} has other signals ({next(iter(network.skipped))}); expected --routes")
+        out.mkdir(parents=True, exist_ok=True)
         demand, day, routes = _routes_from_counts(Path(args.counts), network, district, out)
     else:
         from pipeline.sumo.user_demand import routed_demand
@@ -108,6 +108,7 @@ def run(args: argparse.Namespace) -> int:
     if args.four_phase and network.skipped:
         tls, why = next(iter(sorted(network.skipped.items())))
         raise UserError(f"--four-phase: {tls} is not a plain four-leg cross ({why}); plan it without --four-phase")
+    out.mkdir(parents=True, exist_ok=True)
     if not args.four_phase:
         return _report_any(network, district, demand, day, routes, out, args, t0)
     outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget)

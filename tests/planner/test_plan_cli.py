@@ -88,6 +88,7 @@ def test_plan_command_rejects_a_missing_route_file(grid3, tmp_path, capsys):
     code = main(["plan", "--net", str(grid3[0]), "--routes", str(tmp_path / "nope.rou.xml"),
                  "--out", str(tmp_path / "o")])
     assert code == 2 and "not found" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()   # refused input leaves no output folder behind
 
 
 def test_plan_command_rejects_routes_naming_a_missing_edge(grid3, tmp_path, capsys):
