@@ -64,6 +64,7 @@ class Signal:
     offset_s: int
     incoming: dict[str, list[str]] = field(default_factory=dict)  # incoming edge -> edges back to the last junction
     detector_gap_s: float | None = None   # an actuated incumbent's `detector-gap`, where it sets one
+    one_lane_edges: frozenset[str] = frozenset()   # incoming edges with a single lane for motor vehicles
 
     @property
     def n_links(self) -> int:
@@ -130,6 +131,7 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
     links: dict[int, SignalLink] = {}
     nodes: dict[str, tuple[float, float]] = {}
     incoming: dict[str, list[str]] = {}
+    one_lane: set[str] = set()
     for in_lane, out_lane, idx in tls.getConnections():
         in_edge, out_edge = in_lane.getEdge(), out_lane.getEdge()
         if "crossing" in (in_edge.getFunction(), out_edge.getFunction()):   # walking area -> crosswalk
@@ -140,6 +142,8 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
         direction = next((c.getDirection() for c in in_lane.getOutgoing() if c.getToLane() == out_lane), "")
         links.setdefault(idx, SignalLink(idx, in_edge.getID(), out_edge.getID(), in_lane.getID(), out_lane.getID(),
                                              direction))
+        if sum(1 for ln in in_edge.getLanes() if _motorized(ln)) == 1:
+            one_lane.add(in_edge.getID())
         node = in_edge.getToNode()
         nodes[node.getID()] = node.getCoord()
         if in_edge.getID() not in incoming:
@@ -156,7 +160,13 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
     ys = [c[1] for c in nodes.values()] or [0.0]
     return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),
                   links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming,
-                  detector_gap_s=_positive(gap))
+                  detector_gap_s=_positive(gap), one_lane_edges=frozenset(one_lane))
+
+
+def _motorized(lane) -> bool:
+    """A lane some motor vehicle may use (SUMO counts only these when it places detectors)."""
+    allowed = lane.getPermissions()
+    return bool(set(allowed) - {"pedestrian", "bicycle"}) if allowed is not None else True
 
 
 def _range(phase) -> tuple[int, int] | None:

@@ -15,11 +15,15 @@ hours of all six shared networks, and worse on five (`benchmarks/plan_quality_ne
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+import xml.etree.ElementTree as ET
+from collections import Counter
+from collections.abc import Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import replace
+from pathlib import Path
 
 from pipeline.plan import PeriodProgram
+from pipeline.signals import Signal
 
 FIXED_PHASES = ("PED",)   # an exclusive walk has no vehicle detector to end it: it stays fixed
 
@@ -70,3 +74,62 @@ def with_skipping(prog: PeriodProgram, needed: AbstractSet[str]) -> PeriodProgra
 def factor_of(prog: PeriodProgram) -> float:
     """The largest maximum-over-green of the program's actuated greens (0 for a fixed program)."""
     return max((p.max_green_s / p.green_s for p in prog.phases if p.max_green_s and p.green_s), default=0.0)
+
+
+
+def blind_lanes(sig: Signal, names: Sequence[str]) -> dict[str, frozenset[str]]:
+    """For each green of a program (its groups `names`, in order), the lanes it serves that cannot
+    extend it.
+
+    SUMO's actuated controller lets a lane's detector extend a green only when every link from that
+    lane is green in it: a permissive `g` counts only where it is never a priority green, or is a
+    U-turn, and the lane has a priority green too, or where its road has a single lane; and a detector
+    whose lane leads on to another detected lane of the signal needs that lane's links green as well
+    (`MSActuatedTrafficLightLogic::init`). A shared through-and-left lane whose left turn has its own
+    protected phase extends neither phase, so each ends at its minimum however long that lane's
+    queue: on a random netgenerate network the heaviest approach of a six-leg junction waited 163 s
+    a vehicle. A link green in every phase (a right turn that never stops) makes no lane blind."""
+    states = {n: sig.group(n).green_state for n in names}
+    vehicle = [lk for lk in sig.links if not lk.crossing_m]
+    lane_of = {lk.index: lk.from_lane for lk in vehicle}
+    links_of: dict[str, list[int]] = {}
+    for lk in vehicle:
+        links_of.setdefault(lk.from_lane, []).append(lk.index)
+    never_major = {i for i in lane_of if all(st[i] != "G" for st in states.values())}
+    u_turn = {lk.index for lk in vehicle if lk.direction == "t"}
+    one_lane = {lk.index for lk in vehicle if lk.from_edge in sig.one_lane_edges}
+    always = {i for i in lane_of if all(st[i] in "Gg" for st in states.values())}
+    onward = {ln: {lk.to_lane for lk in vehicle if lk.from_lane == ln and lk.direction != "t"} & set(links_of)
+              for ln in links_of}
+    out = {}
+    for name, st in states.items():
+        major = {ln for ln, idx in links_of.items() if any(st[i] == "G" for i in idx)}
+        green = {i for i in lane_of if st[i] == "G" or (st[i] == "g" and (
+            (i in never_major or i in u_turn) and lane_of[i] in major or i in one_lane))}
+        usable = {ln for ln, idx in links_of.items() if all(i in green for i in idx)}
+        usable = {ln for ln in usable if onward[ln] <= usable}
+        out[name] = frozenset(lane_of[i] for i in lane_of
+                              if st[i] in "Gg" and i not in always and lane_of[i] not in usable)
+    return out
+
+
+def lane_flows(signals: Mapping[str, Signal], vehicles: Path) -> dict[str, float]:
+    """Vehicles per hour on each signal's incoming lanes in a design hour's routes: each movement's
+    vehicles shared evenly among the lanes it may use."""
+    lanes: dict[tuple[str, str], set[str]] = {}
+    for sig in signals.values():
+        for lk in sig.links:
+            if not lk.crossing_m:
+                lanes.setdefault((lk.from_edge, lk.to_edge), set()).add(lk.from_lane)
+    moves: Counter[tuple[str, str]] = Counter()
+    for _, el in ET.iterparse(vehicles):
+        if el.tag == "route" and el.get("edges"):
+            route = (el.get("edges") or "").split()
+            moves.update(m for m in zip(route, route[1:]) if m in lanes)
+        if el.tag == "vehicle":
+            el.clear()
+    out: dict[str, float] = {}
+    for move, n in moves.items():
+        for ln in lanes[move]:
+            out[ln] = out.get(ln, 0.0) + n / len(lanes[move])
+    return out

@@ -32,6 +32,7 @@ from pipeline.network import Network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import Signal
 from pipeline.sumo.programs import MAX_GAP_S, plan_to_additional
+from planner.actuation import lane_flows
 from planner.candidates import design_vehicles
 from planner.corridors import Corridor, common_cycles, coordinate, corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
@@ -152,7 +153,8 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         coord = _coordinate(network, web, veh, work / f"coord-{label}", district.timezone)
         corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
                      if len(signals) > 1 else [])
-        best, kept, how = _search_period(network, district, signals, web, coord, corridors, veh, probe,
+        flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+        best, kept, how = _search_period(network, district, signals, web, coord, corridors, veh, flows, probe,
                                          per_period_budget, work, label)
         how_by_period.append(f"{start}-{end}: {how}" + (
             f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
@@ -211,10 +213,11 @@ def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path, t
 
 
 def _search_period(network: Network, district: District, signals: dict[str, Signal], web: Programs,
-                   coord: Programs, corridors: list[Corridor], vehicles: Path, probe: _Probe, budget: int,
-                   work: Path, label: str) -> tuple[Programs, dict[str, str], str]:
+                   coord: Programs, corridors: list[Corridor], vehicles: Path, flows: dict[str, float],
+                   probe: _Probe, budget: int, work: Path, label: str) -> tuple[Programs, dict[str, str], str]:
     """The period's best programs found within `budget` design-hour runs, the signals kept, and how
-    the offsets were set: by `tlsCoordinator.py`, or per corridor where the screen measured that better."""
+    the offsets were set: by `tlsCoordinator.py`, or per corridor where the screen measured that better.
+    `flows` are the design hour's vehicles per hour on each incoming lane."""
     settings = district.signal
     several = len(signals) > 1
     n = iter(range(10 ** 6))
@@ -232,7 +235,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
-            progs = {s: actuated(signals[s], p, settings, factor) for s, p in progs.items()}
+            progs = {s: actuated(signals[s], p, settings, factor, flows) for s, p in progs.items()}
             return {s: skipping(signals[s], p) for s, p in progs.items()} if skip_idle else progs
         if not several:
             return progs
@@ -285,7 +288,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     shapes: list[tuple[float, bool]] = []
     for skip in (False, True):
         for f in MAX_GREEN_FACTORS:
-            progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f) for s, p in best.items()}
+            progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f, flows) for s, p in best.items()}
             if skip:
                 progs = {s: skipping(signals[s], p) for s, p in progs.items()}
             if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle

@@ -308,3 +308,85 @@ def test_an_actuated_greens_nominal_length_changes_nothing_sumo_runs_and_the_sea
     assert _key({"B1": shifted}) != _key({"B1": fixed_prog})
     renamed = replace(fixed_prog, phases=(replace(fixed_prog.phases[0], name="PX"), *fixed_prog.phases[1:]))
     assert _key({"B1": renamed}) != _key({"B1": fixed_prog})
+
+
+@pytest.fixture(scope="module")
+def two_lane_cross(tmp_path_factory):
+    """A signalised cross of two-lane roads: each road's left lane carries its through and its left."""
+    d = tmp_path_factory.mktemp("shared")
+    net = d / "shared.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "300", "--grid.attach-length", "0",
+                               "-L", "2", "--no-turnarounds", "true", "--tls.set", "B1", "-o", str(net)])
+    return load_network(net)
+
+
+# the cross's throughs with permissive lefts, each followed by a protected-left phase (links 3, 7,
+# 11, 15 are the lefts, each from a lane it shares with a through)
+PROTECTED_LEFTS = [("GGGgrrrrGGGgrrrr", 20), ("yyyyrrrryyyyrrrr", 3), ("rrrGrrrrrrrGrrrr", 8), ("rrryrrrrrrryrrrr", 3),
+                   ("rrrrGGGgrrrrGGGg", 20), ("rrrryyyyrrrryyyy", 3), ("rrrrrrrGrrrrrrrG", 8), ("rrrrrrryrrrrrrry", 3)]
+
+
+def _run_lefts(network, phases, tmp_path, tag):
+    """SUMO's actuated controller on `phases` (state, seconds, minDur, maxDur) with left-turners
+    from one road only: how long each green lasted, by state, and the vehicle-seconds halted on
+    their lane."""
+    import libsumo
+    add = tmp_path / f"{tag}.add.xml"
+    add.write_text('<additional><tlLogic id="B1" type="actuated" programID="t" offset="0">'
+                   + "".join(f'<phase duration="{d}" state="{s}"' + (f' minDur="{lo}" maxDur="{hi}"' if lo else "")
+                             + "/>" for s, d, lo, hi in phases) + "</tlLogic></additional>")
+    routes = tmp_path / f"{tag}.rou.xml"
+    routes.write_text('<routes><flow id="l" from="B2B1" to="B1C1" begin="0" end="900" vehsPerHour="500"/></routes>')
+    libsumo.start(["sumo", "-n", str(network.path), "-r", str(routes), "-a", str(add), "--no-step-log",
+                   "--no-warnings", "--seed", "1"])
+    try:
+        spans: dict[str, list[int]] = {}
+        state, since, halted = "", 0, 0
+        for t in range(900):
+            libsumo.simulationStep()
+            halted += libsumo.lane.getLastStepHaltingNumber("B2B1_1")
+            now = libsumo.trafficlight.getRedYellowGreenState("B1")
+            if now != state:
+                if state and "y" not in state:
+                    spans.setdefault(state, []).append(t - since)
+                state, since = now, t
+        return spans, halted
+    finally:
+        libsumo.close()
+
+
+def _ranges(prog: PeriodProgram, sig) -> list[tuple[str, int, int | None, int | None]]:
+    out: list[tuple[str, int, int | None, int | None]] = []
+    for ph in prog.phases:
+        g = sig.group(ph.name)
+        out.append((g.green_state, ph.green_s, ph.min_green_s, ph.max_green_s))
+        out += [(state, d, None, None) for state, d in g.change]
+    return out
+
+
+def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_planner_holds_those_greens(
+        two_lane_cross, tmp_path):
+    from pipeline.signals import phase_groups
+    from planner.actuation import blind_lanes
+    sig = two_lane_cross.signals["B1"]
+    four = replace(sig, groups=phase_groups(PROTECTED_LEFTS)[0])
+    blind = blind_lanes(four, [g.name for g in four.groups])
+    assert blind["P0"] == {"B2B1_1", "B0B1_1"} and blind["P1"] == {"B2B1_1", "B0B1_1"}, blind
+    assert blind_lanes(sig, [g.name for g in sig.groups]) == {"P0": frozenset(), "P1": frozenset()}
+    # SUMO agrees: left-turners on B2B1_1 alone never extend its greens past their minimum there, and
+    # do extend the through phase of the street's two-phase program, where the left is permissive only
+    plain = actuated(four, incumbent_program(four, "00:00", "24:00"), SignalSettings(), 2.0)
+    spans, halted = _run_lefts(two_lane_cross, _ranges(plain, four), tmp_path, "four")
+    lo = {four.group(p.name).green_state: p.min_green_s for p in plain.phases}
+    for state in (PROTECTED_LEFTS[0][0], PROTECTED_LEFTS[2][0]):
+        assert spans[state] and set(spans[state]) == {lo[state]}, spans
+    two = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
+    spans_two, _ = _run_lefts(two_lane_cross, _ranges(two, sig), tmp_path, "two")
+    assert max(spans_two[sig.groups[0].green_state]) > cast(int, two.phases[0].min_green_s), spans_two
+    # given the lane's flow, the planner holds both greens to what it needs, and its vehicles wait less
+    held = actuated(four, incumbent_program(four, "00:00", "24:00"), SignalSettings(), 2.0, {"B2B1_1": 500.0})
+    mins = {p.name: p.min_green_s for p in held.phases}
+    assert mins["P0"] > lo[PROTECTED_LEFTS[0][0]] and mins["P1"] > lo[PROTECTED_LEFTS[2][0]], mins
+    assert mins["P2"] == plain.phases[2].min_green_s   # the other road's greens are left as they were
+    _, halted_held = _run_lefts(two_lane_cross, _ranges(held, four), tmp_path, "held")
+    assert halted_held < 0.8 * halted, (halted_held, halted)
