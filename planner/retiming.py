@@ -103,9 +103,9 @@ def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor:
 
     Given the design hour's lane flows (veh/h), a green that some of its lanes cannot extend
     (`blind_lanes`) runs at least what the busiest of them needs at the program's cycle (up to its
-    fixed length): SUMO would end it at its minimum however long their queue. On the random
-    netgenerate network that held one six-leg junction's green at 21 s instead of 7 s, and the
-    network's mean time loss went from 97 s to 48 s."""
+    fixed length): SUMO would end it at its minimum however long their queue. On a random
+    netgenerate network (`tools/random_scenario.py --seed 7`) the searched plan's mean time loss went
+    from 97.6 s to 49.5 s, and on cologne1 from 22.3 s to 21.6 s (3 seeds)."""
     mins = min_greens(sig, settings)
     if flows:
         for name, lanes in blind_lanes(sig, [p.name for p in prog.phases]).items():

@@ -123,6 +123,7 @@ def test_bad_input_is_one_line(case, message, tmp_path, capsys, monkeypatch) -> 
     elif case == "missing":
         base = tmp_path / "nowhere"
     elif case == "not-causal":
+        pytest.importorskip("transformers", reason="reading a model's config needs the 'llm' extra (make llm)")
         base = tmp_path / "vit"
         base.mkdir()
         (base / "config.json").write_text(json.dumps({"model_type": "vit"}))
