@@ -46,6 +46,7 @@ from planner.retiming import (
     plan_of,
     program,
     skipping,
+    sole_greens,
     violations,
     webster_greens,
 )
@@ -66,6 +67,8 @@ CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screen
 MAX_GREEN_FACTORS = (2.0, 3.0)
 MAX_FACTOR_STEPS = (1.25, 0.8)   # the walk's moves of an actuated start's maximums
 ACTUATED = "actuated"
+IDLE = "idle phases skipped"           # a green whose links all keep a green in another phase may be passed over
+EVERY = "every phase skippable"        # any actuated green may be, a road's only green too
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
 QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
@@ -177,25 +180,33 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
             ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
              f"tlsCoordinator ({len(out.trials)} design-hour runs)"),
             *(f"coordination {h}" for h in how_by_period if len(signals) > 1),
-            *_actuation_note(chosen[CANDIDATE])), **args)}
+            *_actuation_note(chosen[CANDIDATE], signals)), **args)}
     return out
 
 
-def _actuation_note(programs: dict[str, list[PeriodProgram]]) -> tuple[str, ...]:
+def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str, Signal]) -> tuple[str, ...]:
     """What an actuated program needs on the street, named in the plan where it has one."""
     gaps: dict[float, list[str]] = {}
     for s, progs in sorted(programs.items()):
         for gap in sorted({p.detectors_ahead_s for p in progs if p.detectors_ahead_s is not None}):
             gaps.setdefault(gap, []).append(s)
-    skipped = [f"{s} ({', '.join(sorted({ph.name for p in progs for ph in p.phases if ph.skippable}))})"
-               for s, progs in sorted(programs.items()) if any(ph.skippable for p in progs for ph in p.phases)]
+    skipped, sole = [], []
+    for s, progs in sorted(programs.items()):
+        names = sorted({ph.name for p in progs for ph in p.phases if ph.skippable})
+        if names:
+            skipped.append(f"{s} ({', '.join(names)})")
+            only = sorted(set(names) & {n for p in progs for n in sole_greens(signals[s], [ph.name for ph in p.phases])}
+                          ) if s in signals else []
+            if only:
+                sole.append(f"{s} ({', '.join(only)})")
     return (*(f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
               f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
               f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "
               "detectors there" for gap, on in sorted(gaps.items())),
-            *((f"phases passed over when no vehicle waits for them or fewer wait than for a later phase, "
-               f"their movements keeping a green in another phase (a detector kept waiting 180 s is "
-               f"served first): {'; '.join(skipped)}",) if skipped else ()))
+            *((f"phases passed over when no vehicle waits for them or fewer wait than for a later phase "
+               f"(a detector kept waiting 180 s is served first): {'; '.join(skipped)}",) if skipped else ()),
+            *((f"of these, the only green of some movement, whose vehicles may wait up to that 180 s when "
+               f"busier phases keep calling: {'; '.join(sole)}",) if sole else ()))
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
@@ -223,7 +234,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     n = iter(range(10 ** 6))
     how = BY_TOOL
     max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
-    skip_idle = False  # and the greens another phase also serves may be passed over
+    skip_mode = ""     # and greens may be passed over: IDLE those another phase also serves, EVERY all
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
               factor: float | None = None) -> Programs:
@@ -236,7 +247,8 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
             progs = {s: actuated(signals[s], p, settings, factor, flows) for s, p in progs.items()}
-            return {s: skipping(signals[s], p) for s, p in progs.items()} if skip_idle else progs
+            return ({s: skipping(signals[s], p, every=skip_mode == EVERY) for s, p in progs.items()}
+                    if skip_mode else progs)
         if not several:
             return progs
         if by == BY_CORRIDOR:
@@ -285,20 +297,19 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     # the start's greens actuated, where that measures better: the walk and the sampler then move
     # the greens the controller starts from, and each maximum with them
     forms: list[tuple[str, Programs]] = []
-    shapes: list[tuple[float, bool]] = []
-    for skip in (False, True):
+    shapes: list[tuple[float, str]] = []
+    for skip in ("", IDLE, EVERY):
         for f in MAX_GREEN_FACTORS:
             progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f, flows) for s, p in best.items()}
             if skip:
-                progs = {s: skipping(signals[s], p) for s, p in progs.items()}
+                progs = {s: skipping(signals[s], p, every=skip == EVERY) for s, p in progs.items()}
             if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
-                forms.append((f"{start_name}, {ACTUATED} up to x{f}" + (", idle phases skipped" if skip else ""),
-                              progs))
+                forms.append((f"{start_name}, {ACTUATED} up to x{f}" + (f", {skip}" if skip else ""), progs))
                 shapes.append((f, skip))
     better = [(r, shape, progs) for r, shape, (_, progs) in zip(probe(forms), shapes, forms)
               if _better(r, (delay, queue), guard)]
     if better:
-        (delay, queue), (max_factor, skip_idle), best = min(better, key=lambda x: key(x[0]))
+        (delay, queue), (max_factor, skip_mode), best = min(better, key=lambda x: key(x[0]))
         how = BY_ACTUATION
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}

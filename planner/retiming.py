@@ -116,19 +116,25 @@ def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor:
     return with_ranges(prog, mins, settings.max_cycle_s, factor, sig.detector_gap_s)
 
 
-def skipping(sig: Signal, prog: PeriodProgram) -> PeriodProgram:
+def skipping(sig: Signal, prog: PeriodProgram, every: bool = False) -> PeriodProgram:
     """The program's actuated greens skippable where passing one over leaves every link it serves a
     green in another phase (a protected left that is permissive with the through, as actuated
-    controllers skip it): no movement, and no crosswalk, loses its green. When one is passed over,
-    see `planner.actuation.with_skipping`."""
-    names = [p.name for p in prog.phases]
+    controllers skip it): no movement, and no crosswalk, loses its green. With `every`, each
+    actuated green may be passed over, a road's only green too, as a controller skips a phase with
+    no call: its vehicles then wait at most until their detector has waited 180 s. When one is
+    passed over, see `planner.actuation.with_skipping`."""
+    return with_skipping(prog, frozenset() if every else sole_greens(sig, [p.name for p in prog.phases]))
+
+
+def sole_greens(sig: Signal, names: list[str]) -> frozenset[str]:
+    """The groups of a program (`names`) that are the only green of some link."""
     needed = set()
     for n in names:
         others = [sig.group(m).green_state for m in names if m != n]
         if any(c in "Gg" and not any(o[i] in "Gg" for o in others)
                for i, c in enumerate(sig.group(n).green_state)):
             needed.add(n)
-    return with_skipping(prog, frozenset(needed))
+    return frozenset(needed)
 
 
 def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:

@@ -390,3 +390,46 @@ def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_pl
     assert mins["P2"] == plain.phases[2].min_green_s   # the other road's greens are left as they were
     _, halted_held = _run_lefts(two_lane_cross, _ranges(held, four), tmp_path, "held")
     assert halted_held < 0.8 * halted, (halted_held, halted)
+
+
+def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_still_serves_it(left_cross, tmp_path):
+    """Through traffic on one road only, and one vehicle on the other at 300 s: with every phase
+    skippable the other road's green shows far less than with idle phases alone skippable, and its
+    vehicle still gets through, within the 180 s a waiting detector is made to wait at most."""
+    import libsumo
+
+    from planner.retiming import sole_greens
+    sig = left_cross.signals["B1"]
+    plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
+    every = skipping(sig, plain, every=True)
+    assert all(ph.skippable for ph in every.phases if ph.actuated)
+    assert sole_greens(sig, [ph.name for ph in every.phases])   # the throughs: some road's only green
+    side = next(ph.name for ph in every.phases if sig.group(ph.name).green_state[
+        next(lk.index for lk in sig.links if lk.from_edge.startswith("B0B1") and lk.direction == "s")] == "G")
+    side_state = sig.group(side).green_state
+
+    def run(program, tag):
+        add = plan_to_additional(plan_of({"B1": [program]}, district="left", target_date="", name=tag), left_cross,
+                                 tmp_path / f"{tag}.add.xml", timezone="UTC")
+        routes = tmp_path / f"{tag}.rou.xml"
+        routes.write_text('<routes><flow id="ew" from="A1B1" to="B1C1" begin="0" end="900" vehsPerHour="600"/>'
+                          '<flow id="we" from="C1B1" to="B1A1" begin="0" end="900" vehsPerHour="600"/>'
+                          '<trip id="side" depart="300" from="B0B1" to="B1B2"/></routes>')
+        libsumo.start(["sumo", "-n", str(left_cross.path), "-r", str(routes), "-a", str(add), "--no-step-log",
+                       "--no-warnings", "--seed", "1"])
+        try:
+            shown, waited, arrived = 0, 0.0, False
+            for _ in range(900):
+                libsumo.simulationStep()
+                shown += libsumo.trafficlight.getRedYellowGreenState("B1") == side_state
+                if "side" in libsumo.vehicle.getIDList():
+                    waited = libsumo.vehicle.getAccumulatedWaitingTime("side")
+                arrived = arrived or "side" in libsumo.simulation.getArrivedIDList()
+            return shown, waited, arrived
+        finally:
+            libsumo.close()
+
+    idle_shown, _, _ = run(skipping(sig, plain), "idle")
+    every_shown, waited, arrived = run(every, "every")
+    assert every_shown < 0.5 * idle_shown, (every_shown, idle_shown)
+    assert arrived and waited < 180, waited
