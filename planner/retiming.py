@@ -122,19 +122,32 @@ def skipping(sig: Signal, prog: PeriodProgram, every: bool = False) -> PeriodPro
     controllers skip it): no movement, and no crosswalk, loses its green. With `every`, each
     actuated green may be passed over, a road's only green too, as a controller skips a phase with
     no call: its vehicles then wait at most until their detector has waited 180 s. When one is
-    passed over, see `planner.actuation.with_skipping`."""
-    return with_skipping(prog, frozenset() if every else sole_greens(sig, [p.name for p in prog.phases]))
+    passed over, see `planner.actuation.with_skipping`. Never skippable: a green that is the only
+    green of a crosswalk (no detector calls it for pedestrians) or of a link whose lane cannot call
+    it (`blind_lanes`): nothing would bring the sequence back to it (on a random network's six-leg
+    junction that starved its busiest approach)."""
+    names = [p.name for p in prog.phases]
+    if not every:
+        return with_skipping(prog, sole_greens(sig, names))
+    blind = blind_lanes(sig, names)
+    link = {lk.index: lk for lk in sig.links}
+    return with_skipping(prog, frozenset(n for n, links in _sole_links(sig, names).items() if any(
+        link[i].crossing_m or link[i].from_lane in blind[n] for i in links if i in link)))
 
 
 def sole_greens(sig: Signal, names: list[str]) -> frozenset[str]:
     """The groups of a program (`names`) that are the only green of some link."""
-    needed = set()
+    return frozenset(n for n, links in _sole_links(sig, names).items() if links)
+
+
+def _sole_links(sig: Signal, names: list[str]) -> dict[str, set[int]]:
+    """Per group of a program, the links no other of its groups gives a green."""
+    out = {}
     for n in names:
         others = [sig.group(m).green_state for m in names if m != n]
-        if any(c in "Gg" and not any(o[i] in "Gg" for o in others)
-               for i, c in enumerate(sig.group(n).green_state)):
-            needed.add(n)
-    return frozenset(needed)
+        out[n] = {i for i, c in enumerate(sig.group(n).green_state)
+                  if c in "Gg" and not any(o[i] in "Gg" for o in others)}
+    return out
 
 
 def skipped(sig: Signal, prog: PeriodProgram) -> frozenset[str]:

@@ -390,6 +390,9 @@ def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_pl
     assert mins["P2"] == plain.phases[2].min_green_s   # the other road's greens are left as they were
     _, halted_held = _run_lefts(two_lane_cross, _ranges(held, four), tmp_path, "held")
     assert halted_held < 0.8 * halted, (halted_held, halted)
+    # with every phase skippable, a through phase stays in the sequence: its shared lane could never call it
+    every = {p.name: p.skippable for p in skipping(four, held, every=True).phases}
+    assert every == {"P0": False, "P1": True, "P2": False, "P3": True}, every
 
 
 def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_still_serves_it(left_cross, tmp_path):
@@ -433,3 +436,25 @@ def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_sti
     every_shown, waited, arrived = run(every, "every")
     assert every_shown < 0.5 * idle_shown, (every_shown, idle_shown)
     assert arrived and waited < 180, waited
+
+
+def test_a_phase_that_alone_serves_a_crosswalk_is_never_skippable(cross, tmp_path):
+    """No detector calls a phase for pedestrians: passed over, its walkers would wait for ever."""
+    net = tmp_path / "walk.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "200", "--grid.attach-length", "0",
+                               "--sidewalks.guess", "true", "--crossings.guess", "true", "--tls.set", "B1",
+                               "-o", str(net)])
+    walk = load_network(net).signals["B1"]
+    plain = cross.signals["B1"]
+    prog = skipping(plain, actuated(plain, incumbent_program(plain, "00:00", "24:00"), SignalSettings(), 2.0),
+                    every=True)
+    assert all(p.skippable for p in prog.phases if p.actuated)   # the same cross without crosswalks
+    prog = skipping(walk, actuated(walk, incumbent_program(walk, "00:00", "24:00"), SignalSettings(), 2.0),
+                    every=True)
+    names = [p.name for p in prog.phases]
+    crossings = [lk.index for lk in walk.links if lk.crossing_m]
+    sole = {n for n in names if any(walk.group(n).green_state[i] in "Gg" and not any(
+        walk.group(m).green_state[i] in "Gg" for m in names if m != n) for i in crossings)}
+    assert sole, "no phase is a crosswalk's only green"
+    assert not any(p.skippable for p in prog.phases if p.name in sole), prog.phases
+    assert any(p.skippable for p in prog.phases if p.name not in sole), prog.phases
