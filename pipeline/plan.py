@@ -7,7 +7,9 @@ them when its approaches' detectors see a gap (SUMO's `actuated` type), and the 
 nominal one, from the greens it starts with. An actuated period may say where its detectors sit:
 `detector_gap_s`, seconds of travel at the lane's speed ahead of the stop line, and which greens
 are `skippable`: passed over, straight to the next green with a vehicle waiting, while their
-detectors see none. The plan id is a hash of the content, so the same inputs give the same id.
+detectors see none; and whether its greens `rest`: stay on, past their maximum, while no other
+green's detectors call (a controller's rest in green). The plan id is a hash of the content, so
+the same inputs give the same id.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from pipeline.errors import UserError
 SCHEMA_VERSION = 1
 _ACTUATED = ("min_green_s", "max_green_s")
 _DETECTORS = "detector_gap_s"
+_RESTS = "rests"
 SUMO_DETECTOR_GAP_S = 2.0   # where SUMO places an actuated program's detectors when the plan does not say
 
 
@@ -63,6 +66,7 @@ class PeriodProgram:
     phases: tuple[PhaseTiming, ...]
     # an actuated period's detectors, in seconds of travel ahead of the stop line (None: SUMO's 2 s)
     detector_gap_s: float | None = None
+    rests: bool = False   # an actuated green stays on while no other green's detectors call
 
     def __post_init__(self):
         total = sum(p.duration_s for p in self.phases)
@@ -71,6 +75,8 @@ class PeriodProgram:
         if self.detector_gap_s is not None and not (self.actuated and self.detector_gap_s > 0):
             raise ValueError(f"period {self.start}-{self.end}: a detector gap ({self.detector_gap_s} s) needs "
                              "actuated greens and a positive distance")
+        if self.rests and not self.actuated:
+            raise ValueError(f"period {self.start}-{self.end}: only actuated greens can rest (no detector calls)")
 
     @property
     def actuated(self) -> bool:
@@ -118,6 +124,8 @@ class Plan:
             for period in ip["periods"]:
                 if period[_DETECTORS] is None:
                     del period[_DETECTORS]
+                if not period[_RESTS]:
+                    del period[_RESTS]
                 period["phases"] = [{k: v for k, v in ph.items()
                                      if not (k in _ACTUATED and v is None or k == "skippable" and not v)}
                                     for ph in period["phases"]]
@@ -146,7 +154,8 @@ class Plan:
         inters = tuple(
             IntersectionPlan(ip["intersection_id"], tuple(
                 PeriodProgram(p["start"], p["end"], p["cycle_s"], p["offset_s"],
-                              tuple(PhaseTiming(**ph) for ph in p["phases"]), p.get(_DETECTORS))
+                              tuple(PhaseTiming(**ph) for ph in p["phases"]), p.get(_DETECTORS),
+                              bool(p.get(_RESTS, False)))
                 for p in ip["periods"]))
             for ip in d["intersections"])
         plan = cls(district=d["district"], target_date=d["target_date"], name=d["name"],

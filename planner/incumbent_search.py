@@ -69,6 +69,7 @@ MAX_FACTOR_STEPS = (1.25, 0.8)   # the walk's moves of an actuated start's maxim
 ACTUATED = "actuated"
 IDLE = "idle phases skipped"           # a green whose links all keep a green in another phase may be passed over
 EVERY = "every phase skippable"        # any actuated green may be, a road's only green too
+RESTING = "resting in green"           # a green stays on while no other green's detectors call
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
 QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
@@ -190,6 +191,7 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str,
     for s, progs in sorted(programs.items()):
         for gap in sorted({p.detectors_ahead_s for p in progs if p.detectors_ahead_s is not None}):
             gaps.setdefault(gap, []).append(s)
+    resting = [s for s, progs in sorted(programs.items()) if any(p.rests for p in progs)]
     skipped, sole = [], []
     for s, progs in sorted(programs.items()):
         names = sorted({ph.name for p in progs for ph in p.phases if ph.skippable})
@@ -206,7 +208,9 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str,
             *((f"phases passed over when no vehicle waits for them or fewer wait than for a later phase "
                f"(a detector kept waiting 180 s is served first): {'; '.join(skipped)}",) if skipped else ()),
             *((f"of these, the only green of some movement, whose vehicles may wait up to that 180 s when "
-               f"busier phases keep calling: {'; '.join(sole)}",) if sole else ()))
+               f"busier phases keep calling: {'; '.join(sole)}",) if sole else ()),
+            *((f"greens that rest, staying on past their maximum while no other phase is called: "
+               f"{', '.join(resting)}",) if resting else ()))
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
@@ -235,6 +239,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     how = BY_TOOL
     max_factor = 0.0   # > 0: the greens are actuated up to this factor, and run free (no offsets)
     skip_mode = ""     # and greens may be passed over: IDLE those another phase also serves, EVERY all
+    rest = False       # and each green stays on while no other green's detectors call
 
     def build(cycles: dict[str, int], splits: dict[str, dict[str, float]], by: str | None = None,
               factor: float | None = None) -> Programs:
@@ -247,8 +252,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
             progs = {s: actuated(signals[s], p, settings, factor, flows) for s, p in progs.items()}
-            return ({s: skipping(signals[s], p, every=skip_mode == EVERY) for s, p in progs.items()}
-                    if skip_mode else progs)
+            if skip_mode:
+                progs = {s: skipping(signals[s], p, every=skip_mode == EVERY) for s, p in progs.items()}
+            return {s: replace(p, rests=rest) for s, p in progs.items()}
         if not several:
             return progs
         if by == BY_CORRIDOR:
@@ -311,6 +317,13 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     if better:
         (delay, queue), (max_factor, skip_mode), best = min(better, key=lambda x: key(x[0]))
         how = BY_ACTUATION
+        # resting in green, where that measures better: on a random network's 2- to 5-phase
+        # junctions with light traffic it cut the plan's time loss by 8-14 %, on another it added 4 %
+        resting = {s: replace(p, rests=True) for s, p in best.items()}
+        forms.append((f"{start_name}, {ACTUATED}, {RESTING}", resting))
+        (r,) = probe([forms[-1]])
+        if _better(r, (delay, queue), guard):
+            (delay, queue), best, rest = r, resting, True
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
     cycle_step, green_step = 10, 4
@@ -477,7 +490,7 @@ def _key(progs: Programs) -> tuple:
     101.41 and 94.15 s on two seeds, exactly as unmoved), so a move that only shifts it is no move.
     There 28 of the walk's 31 runs had gone on per-signal cycle moves, 24 of them measuring exactly what
     the unmoved programs did."""
-    return tuple(sorted((s, p.offset_s, p.detector_gap_s or 0.0, tuple(_phase_key(ph) for ph in p.phases))
+    return tuple(sorted((s, p.offset_s, p.detector_gap_s or 0.0, p.rests, tuple(_phase_key(ph) for ph in p.phases))
                         for s, p in progs.items()))
 
 

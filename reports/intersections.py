@@ -51,7 +51,9 @@ def intersections_section(view: RunView, chartset: charts.ChartSet) -> dict[str,
 def _period_rows(ip: IntersectionPlan) -> list[dict[str, Any]]:
     return [{"period": f"{p.start}–{p.end}", "cycle": p.cycle_s, "offset": p.offset_s,
              "detectors": (f"detectors on every approach lane {p.detectors_ahead_s:g} s of travel ahead of "
-                           "the stop line" if p.detectors_ahead_s is not None else None),
+                           "the stop line" + ("; each green rests, staying on while no other phase is called"
+                                              if p.rests else "")
+                           if p.detectors_ahead_s is not None else None),
              "phases": [{"name": ph.name, "green": ph.green_s, "yellow": ph.yellow_s, "all_red": ph.all_red_s,
                          "range": (f"actuated {ph.min_green_s}–{ph.max_green_s} s"
                                    + (", skipped when fewer vehicles wait for it" if ph.skippable else "")

@@ -46,9 +46,9 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
             _write_waut(root, plan, ip, sig.id, timezone)
             continue
         for period in ip.periods:
-            if any(ph.skippable for ph in period.phases):
-                raise ValueError(f"{ip.intersection_id} {period.start}: skippable greens are written on the "
-                                 "incumbent's phases only, not on the four phases")
+            if any(ph.skippable for ph in period.phases) or period.rests:
+                raise ValueError(f"{ip.intersection_id} {period.start}: skippable or resting greens are written "
+                                 "on the incumbent's phases only, not on the four phases")
             tl = _tl_logic(root, inter.tls_id, period, program_id(plan.name, period))
             for ph in period.phases:
                 if ph.name == "PED":  # exclusive walk: no right turn on red across the crosswalks
@@ -127,7 +127,22 @@ def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_
     if any(ph.skippable for ph in period.phases):
         _write_skips(tl, sig, period, first)
         ET.SubElement(tl, "param", key="skippable", value=" ".join(p.name for p in period.phases if p.skippable))
+    if period.rests:
+        _write_rests(tl, period, first)
     ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
+
+
+def _write_rests(tl: ET.Element, period: PeriodProgram, first: list[int]) -> None:
+    """Each actuated green lists itself first among where it may go next: SUMO's actuated controller
+    then keeps it while no other green's detectors call (its default target when none does), and
+    goes on to a called one as it would have (`MSActuatedTrafficLightLogic::decideNextPhase`)."""
+    phases = tl.findall("phase")
+    for k, ph in enumerate(period.phases):
+        if ph.actuated:
+            green = phases[first[k]]
+            after = green.get("next") or str(first[k] + 1 if first[k] + 1 < len(phases) else 0)
+            green.set("next", f"{first[k]} {after}")
+    ET.SubElement(tl, "param", key="rests", value="true")
 
 
 def skips(sig: Signal, period: PeriodProgram) -> dict[str, list[tuple[str, list[tuple[str, int]]]]]:
@@ -218,8 +233,9 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
         phases = _skippable(path, tl, params, phases)
         cycle = sum(p.duration_s for p in phases)
         gap = _detector_gap(path, tl, params) if any(p.actuated for p in phases) else None
+        rests = params.get("rests") == "true" and any(p.actuated for p in phases)
         out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
-                                                     tuple(phases), gap))
+                                                     tuple(phases), gap, rests))
     for periods in out.values():
         periods.sort(key=lambda p: minutes(p.start))
     return out

@@ -458,3 +458,49 @@ def test_a_phase_that_alone_serves_a_crosswalk_is_never_skippable(cross, tmp_pat
     assert sole, "no phase is a crosswalk's only green"
     assert not any(p.skippable for p in prog.phases if p.name in sole), prog.phases
     assert any(p.skippable for p in prog.phases if p.name not in sole), prog.phases
+
+
+def test_a_resting_program_round_trips_and_sumo_keeps_the_busy_road_green_while_the_other_has_no_call(
+        cross, tmp_path):
+    """One road's traffic only, and one vehicle on the other at 300 s: resting, the other road's
+    green shows only for that vehicle; without, it shows every cycle."""
+    import libsumo
+    sig = cross.signals["B1"]
+    plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
+    resting = replace(plain, rests=True)
+    with pytest.raises(ValueError, match="only actuated greens can rest"):
+        replace(fixed(plain), rests=True)
+    plan = plan_of({"B1": [resting]}, district="cross", target_date="2026-12-17", name="candidate")
+    assert plan.plan_id != plan_of({"B1": [plain]}, district="cross", target_date="2026-12-17",
+                                   name="candidate").plan_id
+    assert "rests" not in json.dumps(plan_of({"B1": [plain]}, district="cross", target_date="2026-12-17",
+                                             name="candidate").to_dict())   # as every plan before it read
+    assert Plan.from_dict(plan.to_dict()) == plan
+    add = plan_to_additional(plan, cross, tmp_path / "rest.add.xml", timezone="UTC")
+    back = plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate",
+                                policy=plan.policy)
+    assert back.plan_id == plan.plan_id
+    ew = next(lk.index for lk in sig.links if lk.from_edge == "A1B1" and lk.direction == "s")
+    side = next(g.green_state for g in sig.groups if g.green_state[ew] not in "Gg")
+
+    def shown(program, tag):
+        add = plan_to_additional(plan_of({"B1": [program]}, district="cross", target_date="", name=tag), cross,
+                                 tmp_path / f"{tag}.add.xml", timezone="UTC")
+        routes = tmp_path / f"{tag}.rou.xml"
+        routes.write_text('<routes><flow id="ew" from="A1B1" to="B1C1" begin="0" end="900" vehsPerHour="500"/>'
+                          '<trip id="side" depart="300" from="B0B1" to="B1B2"/></routes>')
+        libsumo.start(["sumo", "-n", str(cross.path), "-r", str(routes), "-a", str(add), "--no-step-log",
+                       "--no-warnings", "--seed", "1"])
+        try:
+            seconds, arrived = 0, False
+            for _ in range(900):
+                libsumo.simulationStep()
+                seconds += libsumo.trafficlight.getRedYellowGreenState("B1") == side
+                arrived = arrived or "side" in libsumo.simulation.getArrivedIDList()
+            return seconds, arrived
+        finally:
+            libsumo.close()
+
+    cycling, _ = shown(plain, "plain")
+    rested, arrived = shown(resting, "rest")
+    assert arrived and 0 < rested < 0.25 * cycling, (rested, cycling)
