@@ -393,6 +393,9 @@ def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_pl
     # with every phase skippable, a through phase stays in the sequence: its shared lane could never call it
     every = {p.name: p.skippable for p in skipping(four, held, every=True).phases}
     assert every == {"P0": False, "P1": True, "P2": False, "P3": True}, every
+    # nor does it rest in green, which would hold that lane until another lane called
+    from planner.retiming import resting
+    assert not resting(four, held).rests and resting(sig, two).rests
 
 
 def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_still_serves_it(left_cross, tmp_path):
