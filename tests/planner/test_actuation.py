@@ -507,3 +507,19 @@ def test_a_resting_program_round_trips_and_sumo_keeps_the_busy_road_green_while_
     cycling, _ = shown(plain, "plain")
     rested, arrived = shown(resting, "rest")
     assert arrived and 0 < rested < 0.25 * cycling, (rested, cycling)
+
+
+def test_the_plan_and_its_report_say_which_greens_rest_and_which_roads_only_green_may_be_passed_over(left_cross):
+    from pipeline.plan import IntersectionPlan
+    from planner.incumbent_search import _actuation_note
+    from reports.intersections import _period_rows
+    sig = left_cross.signals["B1"]
+    prog = replace(skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0),
+                            every=True), rests=True)
+    notes = _actuation_note({"B1": [prog]}, {"B1": sig})
+    assert any(n.startswith("greens that rest") and "B1" in n for n in notes), notes
+    assert any(n.startswith("of these, the only green of some movement") and "B1 (" in n for n in notes), notes
+    rows = _period_rows(IntersectionPlan("B1", (prog,)))
+    assert "each green rests" in rows[0]["detectors"]
+    assert "each green rests" not in (_period_rows(IntersectionPlan("B1", (replace(prog, rests=False),)))[0]
+                                      ["detectors"])
