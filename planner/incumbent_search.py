@@ -102,11 +102,14 @@ class _Probe:
         self.work, self.map_fn, self.log, self.label = work, map_fn, log, label
         self.runs = 0
 
-    def __call__(self, trials: Sequence[tuple[str, Programs | None]]) -> list[tuple[float, float]]:
-        return [(r["mean_delay_s"], r["queue_max_veh"]) for r, _ in self.run(trials)]
+    def __call__(self, trials: Sequence[tuple[str, Programs | None]], seed: int | None = None
+                 ) -> list[tuple[float, float]]:
+        return [(r["mean_delay_s"], r["queue_max_veh"]) for r, _ in self.run(trials, seed)]
 
-    def run(self, trials: Sequence[tuple[str, Programs | None]]) -> list[tuple[dict, list[dict]]]:
-        """Each trial's network row and approach rows."""
+    def run(self, trials: Sequence[tuple[str, Programs | None]], seed: int | None = None
+            ) -> list[tuple[dict, list[dict]]]:
+        """Each trial's network row and approach rows, on the probe's seed unless `seed` is given."""
+        seed = self.seed if seed is None else seed
         jobs = []
         for k, (_name, progs) in enumerate(trials):
             adds: tuple[str, ...] = ()
@@ -114,12 +117,12 @@ class _Probe:
                 plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
                 add_file = self.work / f"{self.label}-{self.runs + k}.add.xml"
                 adds = (str(plan_to_additional(plan, self.network, add_file, timezone=self.timezone)),)
-            jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, self.seed, {}))
+            jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, seed, {}))
         self.runs += len(jobs)
         rows = parallel_map(simulate_job, jobs, self.map_fn)
         for (name, _), (r, _) in zip(trials, rows):
             self.log.append({"period": self.label, "trial": name, "mean_delay_s": r["mean_delay_s"],
-                             "queue_max_veh": r["queue_max_veh"], "teleports": r["teleports"]})
+                             "queue_max_veh": r["queue_max_veh"], "teleports": r["teleports"], "seed": seed})
         return rows
 
 
@@ -322,9 +325,13 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         # junctions with light traffic it cut the plan's time loss by 8-14 %
         rested = {s: resting(signals[s], p) for s, p in best.items()}
         if _key(rested) != _key(best):
+            # judged on two seeds: resting moves every green's end, and one run's worst queue is a
+            # noisy count (on random seed 11 it read 6 against 4 on the search's seed, 4.3 against
+            # 4.3 over three, where resting cut the time loss from 31.3 s to 26.8 s)
             forms.append((f"{start_name}, {ACTUATED}, {RESTING}", rested))
             (r,) = probe([forms[-1]])
-            if _better(r, (delay, queue), guard):
+            r2, now2 = probe([forms[-1], (f"{start_name}, {ACTUATED}", best)], seed=probe.seed + 1)
+            if _better(_mean2(r, r2), _mean2((delay, queue), now2), guard):
                 (delay, queue), best, rest = r, rested, True
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
@@ -400,6 +407,11 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     for s in kept:
         best[s] = _street(signals[s])
     return best, kept, how
+
+
+def _mean2(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:
+    """Two runs' (mean delay, max queue), averaged."""
+    return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
 
 
 def _better(trial: tuple[float, float], current: tuple[float, float], guard: float) -> bool:
