@@ -142,12 +142,12 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
         direction = next((c.getDirection() for c in in_lane.getOutgoing() if c.getToLane() == out_lane), "")
         links.setdefault(idx, SignalLink(idx, in_edge.getID(), out_edge.getID(), in_lane.getID(), out_lane.getID(),
                                              direction))
-        if sum(1 for ln in in_edge.getLanes() if _motorized(ln)) == 1:
-            one_lane.add(in_edge.getID())
         node = in_edge.getToNode()
         nodes[node.getID()] = node.getCoord()
         if in_edge.getID() not in incoming:
             incoming[in_edge.getID()] = _chain_back(in_edge)
+            if sum(1 for ln in in_edge.getLanes() if _motorized(ln)) == 1:
+                one_lane.add(in_edge.getID())
     program = next(iter(tls.getPrograms().values()))
     phases = program.getPhases()
     # only SUMO's gap-based `actuated` type: a delay-based or NEMA controller is not what a plan exports

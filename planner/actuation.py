@@ -76,7 +76,6 @@ def factor_of(prog: PeriodProgram) -> float:
     return max((p.max_green_s / p.green_s for p in prog.phases if p.max_green_s and p.green_s), default=0.0)
 
 
-
 def blind_lanes(sig: Signal, names: Sequence[str]) -> dict[str, frozenset[str]]:
     """For each green of a program (its groups `names`, in order), the lanes it serves that cannot
     extend it.

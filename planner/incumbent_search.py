@@ -185,7 +185,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
             ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
              f"tlsCoordinator ({len(out.trials)} design-hour runs)"),
             *(f"coordination {h}" for h in how_by_period if len(signals) > 1),
-            *_actuation_note(chosen[CANDIDATE], signals)), **args)}
+            *_actuation_note(chosen[CANDIDATE], network.signals)), **args)}
     return out
 
 
@@ -198,13 +198,12 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str,
     rests_at = [s for s, progs in sorted(programs.items()) if any(p.rests for p in progs)]
     skipped, sole = [], []
     for s, progs in sorted(programs.items()):
-        names = sorted({ph.name for p in progs for ph in p.phases if ph.skippable})
+        names = {ph.name for p in progs for ph in p.phases if ph.skippable}
+        only = {n for p in progs for n in sole_greens(signals[s], [ph.name for ph in p.phases])} & names
         if names:
-            skipped.append(f"{s} ({', '.join(names)})")
-            only = sorted(set(names) & {n for p in progs for n in sole_greens(signals[s], [ph.name for ph in p.phases])}
-                          ) if s in signals else []
-            if only:
-                sole.append(f"{s} ({', '.join(only)})")
+            skipped.append(f"{s} ({', '.join(sorted(names))})")
+        if only:
+            sole.append(f"{s} ({', '.join(sorted(only))})")
     return (*(f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
               f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
               f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "

@@ -140,8 +140,7 @@ def _write_rests(tl: ET.Element, period: PeriodProgram, first: list[int]) -> Non
     for k, ph in enumerate(period.phases):
         if ph.actuated:
             green = phases[first[k]]
-            after = green.get("next") or str(first[k] + 1 if first[k] + 1 < len(phases) else 0)
-            green.set("next", f"{first[k]} {after}")
+            green.set("next", f"{first[k]} {green.get('next') or _following(first[k], len(phases))}")
     ET.SubElement(tl, "param", key="rests", value="true")
 
 
@@ -180,7 +179,7 @@ def _write_skips(tl: ET.Element, sig: Signal, period: PeriodProgram, first: list
         targets = by_source.get(source, [])
         if not targets:
             continue
-        nxt = [str(first[k] + 1 if first[k] + 1 < len(phases) else 0)]
+        nxt = [_following(first[k], len(phases))]
         for target, change in targets:
             start = len(tl.findall("phase"))
             for state, dur in change:
@@ -193,6 +192,11 @@ def _write_skips(tl: ET.Element, sig: Signal, period: PeriodProgram, first: list
             else:
                 nxt.append(str(index[target]))
         phases[first[k]].set("next", " ".join(nxt))
+
+
+def _following(index: int, n: int) -> str:
+    """The phase SUMO runs after `index` of `n` when no `next` says otherwise."""
+    return str(index + 1 if index + 1 < n else 0)
 
 
 def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str, list[PeriodProgram]]:
