@@ -162,6 +162,8 @@ def test_plan_command_actuates_a_cross_whose_side_road_arrivals_come_and_go(cros
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     trials = json.loads((out / "screening.json").read_text())["trials"]
     assert any("actuated up to" in t["trial"] for t in trials)
+    # resting in green is judged on the search's seed and the next one
+    assert {t["seed"] for t in trials if t["trial"].endswith("resting in green")} == {1, 2}, trials
     plan = Plan.read(out / "plan.json")
     assert summary["chosen"] == "candidate", summary
     assert plan.intersection("B1").periods[0].actuated
