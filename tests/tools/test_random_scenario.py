@@ -40,3 +40,13 @@ def test_a_random_scenario_is_a_config_the_product_reads_and_routes(tmp_path, mo
     def trips(folder: Path) -> list[str]:   # the header carries the time it was written
         return [line for line in (folder / "random-11.trips.xml").read_text().splitlines() if "<trip " in line]
     assert trips(again.parent) == trips(cfg_path.parent)   # the same seed, the same scenario
+
+
+def test_a_grid_scenario_signals_every_cross_with_protected_lefts(tmp_path):
+    cfg_path = _tool().write_scenario(tmp_path, seed=3, period_s=6.0, grid=3)
+    assert cfg_path.parent.name == "grid3-3"
+    network = load_network(read_sumocfg(cfg_path).net)
+    assert len(network.signals) == 9      # the fringe's dead ends stay unsignalised
+    for sig in network.signals.values():
+        greens = [g.green_state for g in sig.groups]
+        assert len(greens) == 4, f"{sig.tls_id}: {greens}"   # two through and two protected-left phases
