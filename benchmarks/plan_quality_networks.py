@@ -111,7 +111,8 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...]) 
     from planner.selection import parallel_map
     cfg = read_sumocfg(next(folder.glob("*.sumocfg")))
     network = load_network(cfg.net)
-    routes = routed_demand(network.path, list(cfg.routes), list(cfg.additional), work / "routed.rou.xml")
+    routes = routed_demand(network.path, list(cfg.routes), list(cfg.additional), work / "routed.rou.xml",
+                           (cfg.begin_s, cfg.end_s))
     district = _district(network, None, work)
     district = replace(district, planning=replace(district.planning, seeds=seeds))
     import datetime as dt

@@ -66,7 +66,7 @@ def network_scenario(name: str, work: Path) -> Scenario:
     folder = SHARED / name
     cfg = read_sumocfg(next(folder.glob("*.sumocfg")))
     routes = routed_demand(load_network(cfg.net).path, list(cfg.routes), list(cfg.additional),
-                           work / f"{name}.rou.xml")
+                           work / f"{name}.rou.xml", (cfg.begin_s, cfg.end_s))
     return Scenario(name, cfg.net, routes, 0)
 
 

@@ -100,7 +100,8 @@ def run(args: argparse.Namespace) -> int:
         from pipeline.sumo.user_demand import routed_demand
         files = ([Path(r) for r in args.routes.split(",")] if args.routes else list(scenario.routes))
         extra = list(scenario.additional) if scenario else []
-        routes = routed_demand(network.path, files, extra, out / "routed.rou.xml")
+        span = (scenario.begin_s, scenario.end_s) if scenario else (None, None)
+        routes = routed_demand(network.path, files, extra, out / "routed.rou.xml", span)
         day = dt.date(2000, 1, 1)
         demand = counts_from_routes(routes, network, day, district.timezone, by_signal=not args.four_phase)
     if demand.empty:

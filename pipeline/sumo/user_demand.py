@@ -92,16 +92,19 @@ def _known(edges: list[str], net: sumolib.net.Net, route_file: Path, what: str, 
             raise UserError(f"{route_file}: {what} names edge {e!r}, which {net_name} does not have")
 
 
-def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path], out: Path) -> Path:
+def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path], out: Path,
+                  span_s: tuple[int | None, int | None] = (None, None)) -> Path:
     """One route file with every vehicle routed: the given file when it already is one, else
-    duarouter's routes for all of them (trips and flows by origin and destination included)."""
+    duarouter's routes for all of them (trips and flows by origin and destination included).
+    `span_s` is the scenario's begin and end (a `.sumocfg`'s): the vehicles SUMO would never
+    insert there are left out, so that the plan is made for the demand the scenario runs."""
     for f in route_files:
         if not f.is_file():
             raise UserError(f"--routes {f}: file not found")
     net = sumolib.net.readNet(str(net_path))
     needs = [check_edges(f, net, net_path.name) for f in route_files]
     if len(route_files) == 1 and not any(needs) and not additional:
-        return route_files[0]
+        return within_span(route_files[0], span_s, out)
     out.parent.mkdir(parents=True, exist_ok=True)
     args = ["-n", str(net_path), "-r", ",".join(str(f) for f in route_files), "-o", str(out),
             "--no-step-log", "--no-warnings", "--ignore-errors", "false", "--write-trips", "false"]
@@ -113,6 +116,40 @@ def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path
         last = str(exc).strip().splitlines()[-1] if str(exc).strip() else str(exc)
         raise UserError(f"{', '.join(f.name for f in route_files)}: duarouter cannot route the demand "
                         f"({last})") from exc
+    return within_span(out, span_s, out)
+
+
+def within_span(route_file: Path, span_s: tuple[int | None, int | None], out: Path) -> Path:
+    """The route file as SUMO runs it from `begin` to `end`: a vehicle departing before the
+    begin or at the end or later is dropped, a flow is cut to the span. The file itself when
+    all of it is inside, else the cut copy written to `out`."""
+    begin, end = (float("-inf") if span_s[0] is None else span_s[0],
+                  float("inf") if span_s[1] is None else span_s[1])
+    tree = ET.parse(route_file)
+    root, cut = tree.getroot(), False
+    for el in list(root):
+        if el.tag == "flow":
+            b, e = float(el.get("begin", 0)), float(el.get("end", 3600))
+            lo, hi = max(b, begin), min(e, end)
+            if (lo, hi) == (b, e):
+                continue
+            cut = True
+            if hi <= lo:
+                root.remove(el)
+                continue
+            if el.get("number"):   # the same vehicles an hour, as the cut leaves the flow's rate alone
+                el.set("number", str(round(int(float(cast(str, el.get("number")))) * (hi - lo) / (e - b))))
+            el.set("begin", f"{lo:g}")
+            el.set("end", f"{hi:g}")
+        elif el.tag in (*_DEMAND_TAGS, "person"):
+            dep = el.get("depart", "0")
+            if dep.replace(".", "", 1).isdigit() and not begin <= float(dep) < end:
+                root.remove(el)
+                cut = True
+    if not cut:
+        return route_file
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tree.write(out, encoding="UTF-8", xml_declaration=True)
     return out
 
 

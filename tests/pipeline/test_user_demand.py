@@ -39,6 +39,35 @@ def test_a_file_already_routed_is_used_as_it_is(net, tmp_path):
     assert routed_demand(net, [routes], [], tmp_path / "out.rou.xml") == routes
 
 
+def test_the_scenario_span_keeps_the_vehicles_sumo_inserts_and_cuts_flows(net, tmp_path):
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text('<routes><vType id="car"/>'
+                      '<vehicle id="early" depart="100"><route edges="left0A0 A0B0"/></vehicle>'
+                      '<vehicle id="first" depart="600"><route edges="left0A0 A0B0"/></vehicle>'
+                      '<vehicle id="last" depart="1799.5"><route edges="left0A0 A0B0"/></vehicle>'
+                      '<vehicle id="late" depart="1800"><route edges="left0A0 A0B0"/></vehicle>'
+                      '<flow id="f" begin="0" end="1200" number="12"><route edges="left0A0 A0B0"/></flow>'
+                      '<flow id="after" begin="1800" end="2400" number="5"><route edges="left0A0 A0B0"/></flow>'
+                      '</routes>')
+    cut = routed_demand(net, [routes], [], tmp_path / "cut.rou.xml", (600, 1800))
+    root = ET.parse(cut).getroot()
+    assert [el.get("id") for el in root] == ["car", "first", "last", "f"]
+    flow = root.find("flow")
+    assert (flow.get("begin"), flow.get("end"), flow.get("number")) == ("600", "1200", "6")
+    assert ET.parse(routes).getroot().find("vehicle").get("id") == "early"   # the user's file is left as it was
+    # a span that holds the whole file keeps it as it is
+    assert routed_demand(net, [routes], [], tmp_path / "same.rou.xml", (0, None)) == routes
+    assert not (tmp_path / "same.rou.xml").exists()
+
+
+def test_trips_outside_the_span_are_dropped_after_routing(net, tmp_path):
+    trips = tmp_path / "trips.xml"
+    trips.write_text('<routes><trip id="t0" depart="0" from="left0A0" to="A1top0"/>'
+                     '<trip id="t1" depart="900" from="left0A0" to="A1top0"/></routes>')
+    routed = routed_demand(net, [trips], [], tmp_path / "routed.rou.xml", (600, None))
+    assert [el.get("id") for el in ET.parse(routed).getroot().iter("vehicle")] == ["t1"]
+
+
 def test_an_unroutable_trip_is_one_line(net, tmp_path):
     trips = tmp_path / "trips.xml"
     trips.write_text('<routes><trip id="t1" depart="0" from="A0left0" to="left0A0"/></routes>')

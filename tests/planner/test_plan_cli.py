@@ -35,9 +35,9 @@ def grid3(tmp_path_factory) -> tuple[Path, Path]:
 def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, capsys):
     net, routes = grid3
     out = tmp_path / "out"
-    cfg = tmp_path / "grid3.sumocfg"   # a scenario as users have it: net and routes named by a .sumocfg
+    cfg = tmp_path / "grid3.sumocfg"   # a scenario as users have it: net, routes and span named by a .sumocfg
     cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="{routes}"/>'
-                   '</input></configuration>')
+                   '</input><time><begin value="600"/></time></configuration>')
     assert main(["plan", "--config", str(cfg), "--out", str(out), "--budget", "3", "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     network = load_network(net)
@@ -57,6 +57,11 @@ def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, caps
     for r in rows:
         delay.setdefault(r["variant"], []).append(r["mean_delay_s"])
     assert {"incumbent", "webster", "webster+tlsCoordinator", "candidate"} <= set(delay)
+    # the scenario begins at 600 s, so the trips before it are not the demand (SUMO drops them too)
+    import xml.etree.ElementTree as ET
+    in_span = sum(float(v.get("depart")) >= 600 for v in ET.parse(routes).getroot().iter("vehicle"))
+    assert 0 < in_span < sum(1 for _ in ET.parse(routes).getroot().iter("vehicle"))
+    assert {r["vehicles_loaded"] for r in rows if r["variant"] == "incumbent"} == {in_span}
     # offsets per corridor found from the network are screened beside tlsCoordinator's
     screened = {t["trial"] for t in json.loads((out / "screening.json").read_text())["trials"]}
     assert {"webster+tlsCoordinator", "corridors"} <= screened
