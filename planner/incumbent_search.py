@@ -74,6 +74,7 @@ RESTING = "resting in green"           # a green stays on while no other green's
 WARMUP_S = 600
 MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
 QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
+MOVED_SIGNALS_MAX = 4                  # a walk round moves the cycles of the signals with most delay, at most this many
 PER_SIGNAL_TRIALS_MAX = 12             # networks up to this size try each signal's incumbent in a run of its own
 # Above it a signal's own approaches decide, and they also feel the neighbours' programs: on the
 # sample district an unchanged signal's approach delay moved by up to 5 % with one neighbour retimed.
@@ -101,6 +102,7 @@ class _Probe:
         self.timezone = timezone
         self.work, self.map_fn, self.log, self.label = work, map_fn, log, label
         self.runs = 0
+        self.rows: dict[tuple, tuple[dict, list[dict]]] = {}   # (programs' key, seed) -> that run's rows
 
     def __call__(self, trials: Sequence[tuple[str, Programs | None]], seed: int | None = None
                  ) -> list[tuple[float, float]]:
@@ -108,22 +110,33 @@ class _Probe:
 
     def run(self, trials: Sequence[tuple[str, Programs | None]], seed: int | None = None
             ) -> list[tuple[dict, list[dict]]]:
-        """Each trial's network row and approach rows, on the probe's seed unless `seed` is given."""
+        """Each trial's network row and approach rows, on the probe's seed unless `seed` is given.
+        SUMO runs a program on a seed the same way every time, so a trial already run is not run
+        again (nor counted, nor logged twice)."""
         seed = self.seed if seed is None else seed
+        keys = [(("incumbent",) if progs is None else _key(progs), seed) for _, progs in trials]
+        todo = [k for k, key in enumerate(keys) if key not in self.rows and key not in keys[:k]]
         jobs = []
-        for k, (_name, progs) in enumerate(trials):
+        for n, k in enumerate(todo):
+            progs = trials[k][1]
             adds: tuple[str, ...] = ()
             if progs is not None:
                 plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
-                add_file = self.work / f"{self.label}-{self.runs + k}.add.xml"
+                add_file = self.work / f"{self.label}-{self.runs + n}.add.xml"
                 adds = (str(plan_to_additional(plan, self.network, add_file, timezone=self.timezone)),)
             jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, seed, {}))
         self.runs += len(jobs)
-        rows = parallel_map(simulate_job, jobs, self.map_fn)
-        for (name, _), (r, _) in zip(trials, rows):
-            self.log.append({"period": self.label, "trial": name, "mean_delay_s": r["mean_delay_s"],
+        for k, row in zip(todo, parallel_map(simulate_job, jobs, self.map_fn)):
+            self.rows[keys[k]] = row
+            r = row[0]
+            self.log.append({"period": self.label, "trial": trials[k][0], "mean_delay_s": r["mean_delay_s"],
                              "queue_max_veh": r["queue_max_veh"], "teleports": r["teleports"], "seed": seed})
-        return rows
+        return [self.rows[key] for key in keys]
+
+    def approaches(self, progs: Programs, seed: int | None = None) -> list[dict]:
+        """The approach rows of a program already run (none when it was not)."""
+        row = self.rows.get((_key(progs), self.seed if seed is None else seed))
+        return row[1] if row else []
 
 
 def _whole_day(prog: PeriodProgram) -> PeriodProgram:
@@ -315,11 +328,24 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             if all(_key(progs) != _key(other) for _, other in forms):   # x3 is often x2, cut to the longest cycle
                 forms.append((f"{start_name}, {ACTUATED} up to x{f}" + (f", {skip}" if skip else ""), progs))
                 shapes.append((f, skip))
-    better = [(r, shape, progs) for r, shape, (_, progs) in zip(probe(forms), shapes, forms)
-              if _better(r, (delay, queue), guard)]
+    scored = list(zip(probe(forms), shapes, forms))
+    better = [(r, shape, form) for r, shape, form in scored if _better(r, (delay, queue), guard)]
+    so_far = start_name
     if better:
-        (delay, queue), (max_factor, skip_mode), best = min(better, key=lambda x: key(x[0]))
+        (delay, queue), (max_factor, skip_mode), (so_far, best) = min(better, key=lambda x: key(x[0]))
         how = BY_ACTUATION
+    # A form is a new controller, not a step: its worst queue may grow past a step's slack and stay
+    # within the verdict's guard. One run's worst queue is a noisy count, so such a form is kept
+    # when a second seed agrees (on RESCO's arterial4x4 every phase skippable measured 245 s with
+    # a worst queue of 47 against the guard's 48, the form kept 269 s at 40).
+    bold = _bolder([r for r, _, _ in scored], delay, guard)
+    if bold is not None:
+        r, shape, (name, progs) = scored[bold]
+        r2, now2 = probe([(name, progs), (so_far, best)], seed=probe.seed + 1)
+        if _bolder([_mean2(r, r2)], _mean2((delay, queue), now2)[0], guard) == 0:
+            (delay, queue), (max_factor, skip_mode), best = r, shape, progs
+            how = BY_ACTUATION
+    if how == BY_ACTUATION:
         # resting in green, where that measures better: on random networks' 2- to 5-phase
         # junctions with light traffic it cut the plan's time loss by 8-14 %
         rested = {s: resting(signals[s], p) for s, p in best.items()}
@@ -347,8 +373,13 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         for d in (cycle_step, -cycle_step):
             specs.append((f"all cycles {d:+d}", {s: c + d for s, c in cycles.items()}, splits, max_factor))
         if several:
+            # the signals where the delay is: on RESCO's arterial4x4 (16 signals) a round moving every
+            # signal spent the walk's budget at once, 8 of its 14 runs on signals whose actuated
+            # greens never reached a maximum and measured what the unmoved plan did
+            load = _vehicle_delay(probe.approaches(best), network)
+            moved = sorted(signals, key=lambda s: -load.get(s, 0.0))[:MOVED_SIGNALS_MAX]
             specs += [(f"{s} cycle {d:+d}", {**cycles, s: cycles[s] + d}, splits, max_factor)
-                      for d in (cycle_step, -cycle_step) for s in signals]
+                      for s in moved for d in (cycle_step, -cycle_step)]
         # an actuated green's nominal length matters only through its maximum, which the factor and
         # the cycles already move: on atlanta_1x5 14 of 20 such moves measured exactly what the unmoved
         # programs did (124.23 s)
@@ -408,6 +439,13 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     return best, kept, how
 
 
+def _bolder(scores: list[tuple[float, float]], delay: float, guard: float) -> int | None:
+    """The score with the least delay among those within the guard that cut `delay` by `MIN_GAIN`,
+    whatever the queue they started from."""
+    ok = [k for k, (d, q) in enumerate(scores) if q <= guard and d < delay * (1 - MIN_GAIN)]
+    return min(ok, key=lambda k: scores[k][0]) if ok else None
+
+
 def _mean2(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:
     """Two runs' (mean delay, max queue), averaged."""
     return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
@@ -460,8 +498,9 @@ def _street(sig: Signal) -> PeriodProgram:
 def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
                             probe: _Probe, network: Network) -> dict[str, str]:
     """The signals whose own approaches ran with less control delay on the street's programs than
-    on the plan, put back together, where that run measures better than the plan: three runs
-    whatever the size of the network (a run per signal made a 196-signal grid's search quadratic)."""
+    on the plan, put back together, where that run measures better than the plan: at most three
+    runs whatever the size of the network (a run per signal made a 196-signal grid's search
+    quadratic), one where the search has run the street and the plan on its seed already."""
     (_, on_street), (_, on_plan) = probe.run([("incumbent, per approach", None), ("plan, per approach", best)])
     street, plan = _delay_per_signal(on_street, network), _delay_per_signal(on_plan, network)
     better = {s for s in signals if s in street and s in plan and street[s] < plan[s] * (1 - LOCAL_GAIN)}
@@ -473,6 +512,16 @@ def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: t
     return {s: f"its approaches measured {street[s]:.1f} s mean control delay on its current program "
                f"against {plan[s]:.1f} s retimed, and the network {both[0]:.1f} s mean delay with the "
                f"{len(better)} such signals kept against {score[0]:.1f} s" for s in sorted(better)}
+
+
+def _vehicle_delay(approaches: list[dict], network: Network) -> dict[str, float]:
+    """Each signal's total control delay in one run, in vehicle-seconds."""
+    total: dict[str, float] = {}
+    for a in approaches:
+        i = network.intersections.get(a["intersection_id"])
+        s = i.tls_id if i is not None else a["intersection_id"]
+        total[s] = total.get(s, 0.0) + a["control_delay_s"] * a["vehicles"]
+    return total
 
 
 def _delay_per_signal(approaches: list[dict], network: Network) -> dict[str, float]:

@@ -7,7 +7,7 @@ import pytest
 from conftest import random_routes
 
 from pipeline.district import SignalSettings
-from planner.incumbent_search import _better, _keep_where_better, _Probe, _street
+from planner.incumbent_search import _better, _bolder, _keep_where_better, _Probe, _street
 from planner.retiming import program
 
 GUARD = 41.8   # an incumbent's worst queue of 38 veh, plus the 10 % slack
@@ -28,10 +28,20 @@ def test_over_the_guard_a_move_that_brings_the_queue_down_is_kept_at_a_small_del
     assert not _better((160.0, 64), (170.0, 62), GUARD)      # less delay, but further over the guard
 
 
+def test_a_new_controller_form_may_use_the_guard_whatever_queue_the_start_had():
+    # the start ran 319.6 s at a worst queue of 37: a step could raise it to 40.7 at most
+    forms = [(268.6, 40), (266.2, 43), (244.8, 47), (230.0, 49)]
+    assert not _better(forms[2], (319.6, 37), 48.4)
+    assert _bolder(forms, 268.6, 48.4) == 2          # the least delay within the guard (49 is over it)
+    assert _bolder(forms, 244.0, 48.4) is None       # none cuts the delay of the form kept
+    assert _bolder([(244.8, 48.5)], 268.6, 48.4) is None
+
+
 @pytest.mark.slow
 def test_a_large_network_puts_back_the_signals_its_approaches_name_in_three_runs(sample_network, tmp_path):
     """Above the per-signal size the check reads each signal's own approaches: the signal whose
-    retiming starves all but its first phase is put back, after three runs, not one per signal."""
+    retiming starves all but its first phase is put back, after one run, not one per signal: the
+    street and the plan were measured on the probe's seed already, and are not run again."""
     signals = dict(sample_network.signals)
     street = {s: _street(sig) for s, sig in signals.items()}
     bad = sorted(signals)[0]
@@ -47,6 +57,7 @@ def test_a_large_network_puts_back_the_signals_its_approaches_name_in_three_runs
     probe.runs = 0
     kept = _keep_where_better(signals, plan, on_plan, on_street, probe, sample_network,
                               per_signal_max=len(signals) - 1)
-    assert probe.runs == 3
+    assert probe.runs == 1
+    assert [t["trial"] for t in probe.log] == ["plan", "street", "1 signals kept together"]
     assert bad in kept and "its approaches measured" in kept[bad]
     assert set(kept) == {bad}                # its unchanged neighbours stay as they are
