@@ -10,6 +10,10 @@ The search budget is `signalplan plan`'s own default (`[planning] refine_budget_
 unless `--budget` sets it: a user's plan is searched with that budget, so the benchmark is too.
 
     .venv/bin/python benchmarks/plan_quality_networks.py /work/shared/data/networks [--budget RUNS]
+
+Networks nobody here has tuned for: `tools/resco_scenarios.py OUT` (RESCO's real Cologne and
+Ingolstadt scenarios and its two grids) and `tools/random_scenario.py OUT` write folders of the
+same layout.
 """
 
 from __future__ import annotations
