@@ -44,6 +44,17 @@ class Decision:
     search: Search
 
 
+def stranded(network_rows: list[dict]) -> list[str]:
+    """One note per variant whose runs teleported or left vehicles unfinished: a teleport is a
+    vehicle SUMO moved on after it stood for minutes, and its delay is cut short there."""
+    notes = []
+    for v, rows in sorted(by_variant(network_rows).items()):
+        teleports, unfinished = sum(r["teleports"] for r in rows), sum(r["unfinished"] for r in rows)
+        if teleports or unfinished:
+            notes.append(f"{v}: {teleports} teleported and {unfinished} unfinished vehicles over {len(rows)} run(s)")
+    return notes
+
+
 def incumbent_plan(network: Network, district: District, day: dt.date,
                    periods: list[tuple[str, str]]) -> Plan:
     """The programs on the street as a plan: what "keep the current plan" exports."""
@@ -78,6 +89,7 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
         reasons.insert(0, f"{INCUMBENT}: no plan has less mean delay than the current programs")
     notes = [f"{v}: mean delay {d:.1f} s ({(d - base) / base:+.1%} against the incumbent)" if base else
              f"{v}: mean delay {d:.1f} s" for v, d in sorted(delay.items())]
+    notes += stranded(net_rows)
     notes += [f"{s}: kept on its current program ({why})" for s, why in sorted(frozen.items())]
     notes += search.notes
     notes += [f"{s}: keep the current program ({why})" for s, why in sorted(search.kept.items())]

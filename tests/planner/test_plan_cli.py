@@ -65,6 +65,9 @@ def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, caps
     # offsets per corridor found from the network are screened beside tlsCoordinator's
     screened = {t["trial"] for t in json.loads((out / "screening.json").read_text())["trials"]}
     assert {"webster+tlsCoordinator", "corridors"} <= screened
+    for v in delay:   # a variant's teleports and unfinished vehicles are in the notes, none hidden
+        stuck = sum(r["teleports"] + r["unfinished"] for r in rows if r["variant"] == v)
+        assert (stuck > 0) == any(n.startswith(f"{v}: ") and "teleported" in n for n in summary["notes"])
     mean = {v: sum(x) / len(x) for v, x in delay.items()}
     # never worse than the street or the tools on the same demand and seeds (within the queue guard)
     assert summary["verdict"] in ("recommended", "keep the current plan") and summary["reasons"]
