@@ -133,9 +133,9 @@ class _Probe:
                              "queue_max_veh": r["queue_max_veh"], "teleports": r["teleports"], "seed": seed})
         return [self.rows[key] for key in keys]
 
-    def approaches(self, progs: Programs, seed: int | None = None) -> list[dict]:
-        """The approach rows of a program already run (none when it was not)."""
-        row = self.rows.get((_key(progs), self.seed if seed is None else seed))
+    def approaches(self, progs: Programs) -> list[dict]:
+        """The approach rows of a program already run on the probe's seed (none when it was not)."""
+        row = self.rows.get((_key(progs), self.seed))
         return row[1] if row else []
 
 
@@ -376,7 +376,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             # the signals where the delay is: on RESCO's arterial4x4 (16 signals) a round moving every
             # signal spent the walk's budget at once, 8 of its 14 runs on signals whose actuated
             # greens never reached a maximum and measured what the unmoved plan did
-            load = _vehicle_delay(probe.approaches(best), network)
+            load, _ = _signal_totals(probe.approaches(best), network)
             moved = sorted(signals, key=lambda s: -load.get(s, 0.0))[:MOVED_SIGNALS_MAX]
             specs += [(f"{s} cycle {d:+d}", {**cycles, s: cycles[s] + d}, splits, max_factor)
                       for s in moved for d in (cycle_step, -cycle_step)]
@@ -514,18 +514,8 @@ def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: t
                f"{len(better)} such signals kept against {score[0]:.1f} s" for s in sorted(better)}
 
 
-def _vehicle_delay(approaches: list[dict], network: Network) -> dict[str, float]:
-    """Each signal's total control delay in one run, in vehicle-seconds."""
-    total: dict[str, float] = {}
-    for a in approaches:
-        i = network.intersections.get(a["intersection_id"])
-        s = i.tls_id if i is not None else a["intersection_id"]
-        total[s] = total.get(s, 0.0) + a["control_delay_s"] * a["vehicles"]
-    return total
-
-
-def _delay_per_signal(approaches: list[dict], network: Network) -> dict[str, float]:
-    """Vehicle-weighted mean control delay of each signal's approaches in one run."""
+def _signal_totals(approaches: list[dict], network: Network) -> tuple[dict[str, float], dict[str, int]]:
+    """Each signal's total control delay (vehicle-seconds) and vehicles over its approaches in one run."""
     delay: dict[str, float] = {}
     vehicles: dict[str, int] = {}
     for a in approaches:
@@ -533,6 +523,12 @@ def _delay_per_signal(approaches: list[dict], network: Network) -> dict[str, flo
         s = i.tls_id if i is not None else a["intersection_id"]
         delay[s] = delay.get(s, 0.0) + a["control_delay_s"] * a["vehicles"]
         vehicles[s] = vehicles.get(s, 0) + a["vehicles"]
+    return delay, vehicles
+
+
+def _delay_per_signal(approaches: list[dict], network: Network) -> dict[str, float]:
+    """Vehicle-weighted mean control delay of each signal's approaches in one run."""
+    delay, vehicles = _signal_totals(approaches, network)
     return {s: delay[s] / n for s, n in vehicles.items() if n > 0}
 
 

@@ -26,7 +26,7 @@ from planner.incumbent_search import (
     search_network,
 )
 from planner.retiming import incumbent_program, plan_of, violations
-from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan
+from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan, stranded
 
 KEEP = "keep the current plan"
 
@@ -42,17 +42,6 @@ class Decision:
     reasons: list[str]
     verdict: dict
     search: Search
-
-
-def stranded(network_rows: list[dict]) -> list[str]:
-    """One note per variant whose runs teleported or left vehicles unfinished: a teleport is a
-    vehicle SUMO moved on after it stood for minutes, and its delay is cut short there."""
-    notes = []
-    for v, rows in sorted(by_variant(network_rows).items()):
-        teleports, unfinished = sum(r["teleports"] for r in rows), sum(r["unfinished"] for r in rows)
-        if teleports or unfinished:
-            notes.append(f"{v}: {teleports} teleported and {unfinished} unfinished vehicles over {len(rows)} run(s)")
-    return notes
 
 
 def incumbent_plan(network: Network, district: District, day: dt.date,

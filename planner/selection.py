@@ -98,6 +98,22 @@ def evaluate_windows(variants: Mapping[str, Plan | Path | None], network: Networ
     return net_rows, app_rows
 
 
+def stranded(network_rows: Iterable[dict], variants: Sequence[str] | None = None) -> list[str]:
+    """One note per variant (of `variants`, else all) whose runs teleported or left vehicles
+    unfinished, over every demand: a teleport is a vehicle SUMO moved on after it stood for
+    minutes, and its delay is cut short there."""
+    runs: dict[str, list[dict]] = {}
+    for r in network_rows:
+        runs.setdefault(r["variant"], []).append(r)
+    notes = []
+    for v in variants if variants is not None else sorted(runs):
+        rows = runs.get(v, [])
+        teleports, unfinished = sum(r["teleports"] for r in rows), sum(r["unfinished"] for r in rows)
+        if teleports or unfinished:
+            notes.append(f"{v}: {teleports} teleported and {unfinished} unfinished vehicles over {len(rows)} run(s)")
+    return notes
+
+
 def by_variant(rows: Iterable[dict], demand: str = "p50") -> dict[str, list[dict]]:
     """Network rows of one demand grouped by variant: the input of `select_plan`."""
     out: dict[str, list[dict]] = {}

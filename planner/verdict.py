@@ -10,6 +10,7 @@ from pipeline.network import Network
 from pipeline.plan import Plan
 from planner.constraints import violations
 from planner.monitor import check_file
+from planner.selection import stranded
 
 
 def _mean_metric(rows: list[dict], variant: str, demand: str, metric: str) -> float | None:
@@ -52,10 +53,6 @@ def judge(plan: Plan, network: Network, district: District, network_rows: list[d
         if new_f:
             reasons.append(f"{demand.upper()}: level of service F at " +
                            ", ".join(f"{i} {a}" for i, a in new_f) + " (not F under the incumbent)")
-    for variant in (candidate, baseline):
-        unfinished = sum(r["unfinished"] for r in network_rows if r["variant"] == variant)
-        teleports = sum(r["teleports"] for r in network_rows if r["variant"] == variant)
-        if unfinished or teleports:
-            notes.append(f"{variant}: {unfinished} unfinished and {teleports} teleported vehicles over all runs")
+    notes += stranded(network_rows, (candidate, baseline))
     return {"plan_id": plan.plan_id, "verdict": "not recommended" if reasons else "recommended",
             "reasons": reasons, "notes": notes, "monitor": faults if programs is not None else None}

@@ -109,3 +109,23 @@ def random_routes(out_dir: Path, end_s: int, period_s: float, seed: int) -> Path
                                 "-p", str(period_s), "--fringe-factor", "max", "--validate",
                                 "--seed", str(seed)])
     return out
+
+
+def _tool(name: str):
+    """A script of `tools/`, loaded as a module: the tools are run by path, not installed."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).resolve().parents[1] / "tools" / f"{name}.py")
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def random_scenario():
+    return _tool("random_scenario")
+
+
+@pytest.fixture(scope="module")
+def resco_scenarios():
+    return _tool("resco_scenarios")

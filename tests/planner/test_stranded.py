@@ -1,8 +1,8 @@
-"""The never-worse choice's notes: teleported and unfinished vehicles are named per variant."""
+"""The choices' notes: teleported and unfinished vehicles are named per variant."""
 
 from __future__ import annotations
 
-from planner.keep_or_change import stranded
+from planner.selection import stranded
 
 
 def _row(variant: str, seed: int, teleports: int, unfinished: int = 0) -> dict:
@@ -17,3 +17,8 @@ def test_teleports_and_unfinished_vehicles_are_named_per_variant_over_all_runs()
     assert stranded(rows) == ["candidate: 1 teleported and 0 unfinished vehicles over 2 run(s)",
                               "webster: 3 teleported and 3 unfinished vehicles over 2 run(s)"]
     assert stranded([_row("incumbent", 1, 0)]) == []
+    # the nightly's verdict names its candidate and baseline, in that order, over every demand
+    p90 = {**_row("incumbent", 1, 2), "demand": "p90"}
+    assert stranded([*rows, p90], ("candidate", "incumbent")) == [
+        "candidate: 1 teleported and 0 unfinished vehicles over 2 run(s)",
+        "incumbent: 2 teleported and 0 unfinished vehicles over 3 run(s)"]
