@@ -104,6 +104,18 @@ def _quarter_hour(c: DayContext) -> int:
     return 900 // interval_s if interval_s < 900 else 0
 
 
+def _profile_smooth(c: DayContext, plane: np.ndarray) -> np.ndarray:
+    """A profile with its slot-to-slot count noise averaged out: a mean of a few days' counts
+    scatters by slot about as much as it rises into a peak. Below 15-minute data, the mean of
+    the 15 minutes either side; at 15 minutes, a quarter of each neighbouring slot; coarser
+    data (an hour holds the peak itself) as it is."""
+    interval_s = 86400 // plane.shape[1]
+    if interval_s != 900:
+        return _smooth(plane, _quarter_hour(c))
+    padded = np.pad(plane, ((0, 0), (1, 1)), mode="edge")
+    return np.nanmean(np.stack([plane, plane, padded[:, :-2], padded[:, 2:]]), axis=0)
+
+
 def _daily_total(c: DayContext, days_back: range) -> np.ndarray:
     """Mean daily total of each series over the given days back (1 = yesterday)."""
     d = c.past.shape[1]
@@ -138,7 +150,7 @@ def _ratio(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _profile(c: DayContext) -> np.ndarray:
     """The target's same-type-and-weekday profile, smoothed: what the model's level is built from."""
-    return _smooth(c.mean_over(c.daytype_mask(same_weekday=True)), _quarter_hour(c))
+    return _profile_smooth(c, c.mean_over(c.daytype_mask(same_weekday=True)))
 
 
 def _lag_1d_vs_usual(c: DayContext) -> np.ndarray:
@@ -160,7 +172,7 @@ def _median_over(c: DayContext, mask: np.ndarray) -> np.ndarray:
 
 def _weekday_median(c: DayContext) -> np.ndarray:
     """Median over past days of the target's type and weekday, smoothed like the profile."""
-    return _smooth(_median_over(c, c.daytype_mask(same_weekday=True)), _quarter_hour(c))
+    return _profile_smooth(c, _median_over(c, c.daytype_mask(same_weekday=True)))
 
 
 MIDWEEK = (1, 2, 3)         # Tuesday to Thursday: one commuter pattern, so their days pool
@@ -172,7 +184,7 @@ def _midweek_median(c: DayContext) -> np.ndarray:
     kind, wd = c.calendar.day_type(c.target), c.target.weekday()
     group = MIDWEEK if wd in MIDWEEK else (wd,)
     mask = np.array([c.calendar.day_type(d) == kind and d.weekday() in group for d in c.past_days], dtype=bool)
-    return _smooth(_median_over(c, mask), _quarter_hour(c))
+    return _profile_smooth(c, _median_over(c, mask))
 
 
 def _usual_of(c: DayContext, back: int) -> np.ndarray:
@@ -238,7 +250,7 @@ def _district_profile(c: DayContext, same_weekday: bool = True) -> np.ndarray:
     if not full.any():
         return np.full(own.shape, np.nan)
     shape = own[full].sum(axis=0) / scale[full].sum()                 # volume-weighted mean shape
-    return _smooth(scale[:, None] * shape[None], _quarter_hour(c))
+    return _profile_smooth(c, scale[:, None] * shape[None])
 
 
 def _recent_vs_profile(c: DayContext, days: int = 7) -> np.ndarray:
@@ -271,11 +283,11 @@ TRANSFORMS: tuple[Transform, ...] = (
               "mean of the slot over past days of the same type (working day, weekend, holiday)"),
     Transform("daytype_weekday_mean", lambda c: c.mean_over(c.daytype_mask(same_weekday=True)),
               "mean of the slot over past days of the same type and weekday"),
-    Transform("daytype_weekday_smooth", lambda c: _smooth(c.mean_over(c.daytype_mask(same_weekday=True)),
-                                                          _quarter_hour(c)),
-              "the same-type-and-weekday profile, averaged over 15 minutes either side (sub-15-min data)"),
-    Transform("weekday_smooth", lambda c: _smooth(c.mean_over(c.weekday_mask(c.target.weekday())), _quarter_hour(c)),
-              "the same-weekday profile, averaged over 15 minutes either side (sub-15-min data)"),
+    Transform("daytype_weekday_smooth", lambda c: _profile_smooth(
+                  c, c.mean_over(c.daytype_mask(same_weekday=True))),
+              "the same-type-and-weekday profile with its slot noise smoothed out (_profile_smooth)"),
+    Transform("weekday_smooth", lambda c: _profile_smooth(c, c.mean_over(c.weekday_mask(c.target.weekday()))),
+              "the same-weekday profile with its slot noise smoothed out (_profile_smooth)"),
     Transform("slot_mean_7d", lambda c: c.mean_over(np.arange(c.past.shape[1]) >= c.past.shape[1] - 7),
               "mean of the slot over the last 7 days"),
     Transform("total_1d", lambda c: _daily_total(c, range(1, 2)), "the day before's total", "series"),
@@ -296,8 +308,8 @@ TRANSFORMS: tuple[Transform, ...] = (
               "median of the slot over past days of the same type, Tuesday to Thursday pooled"),
     Transform("median_mix", lambda c: (_weekday_median(c) + _midweek_median(c)) / 2,
               "mean of the same-weekday and the midweek-pooled medians: two estimates of one profile"),
-    Transform("daytype_smooth", lambda c: _smooth(c.mean_over(c.daytype_mask()), _quarter_hour(c)),
-              "the whole day type's profile, averaged over 15 minutes either side (sub-15-min data)"),
+    Transform("daytype_smooth", lambda c: _profile_smooth(c, c.mean_over(c.daytype_mask())),
+              "the whole day type's profile with its slot noise smoothed out (_profile_smooth)"),
     Transform("weekday_recent", lambda c: c.mean_over(c.weekday_mask(c.target.weekday()) & _recent(c, 14)),
               "mean of the same weekday and slot over the last two weeks only"),
     Transform("lag_1d_vs_usual", _lag_1d_vs_usual, "the day before's slot against its weekday's usual slot"),

@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 
 from forecasting.cube import PlainLocale
+from forecasting.features import Calendar, DayContext, _profile_smooth
 from forecasting.model import History, pick_level
 from forecasting.synthetic_counts import local_days, movement_keys, synthetic_counts
 
@@ -110,3 +111,21 @@ def test_detectors_of_one_stream_get_the_district_pooled_level():
     pooled = x["district_profile"].to_numpy(float)
     known = ~np.isnan(own) & ~np.isnan(pooled)
     assert np.abs(pooled - y)[known].sum() < 0.99 * np.abs(own - y)[known].sum()
+
+
+def _context(slots: int) -> DayContext:
+    return DayContext(np.zeros((1, 1, slots)), [FIRST], FIRST + dt.timedelta(days=1),
+                      Calendar(frozenset(), frozenset()), np.zeros(1, int), np.full(1, -1), 1)
+
+
+@pytest.mark.parametrize(("slots", "spread"), [(96, [0.25, 0.5, 0.25]), (288, [1 / 7] * 7), (24, [1.0])])
+def test_profile_smoothing_follows_the_resolution(slots, spread):
+    """A 15-minute profile gives a quarter of each slot to either neighbour, 5-minute data is
+    averaged over 15 minutes either side, and an hour (which holds a peak itself) is left as it is."""
+    plane = np.zeros((1, slots))
+    plane[0, 12] = 1.0
+    out = _profile_smooth(_context(slots), plane)[0]
+    half = len(spread) // 2
+    assert np.allclose(out[12 - half:13 + half], spread)
+    assert out.sum() == pytest.approx(1.0) and np.count_nonzero(out) == len(spread)
+
