@@ -18,9 +18,9 @@ February 2016): the model's spatial features and level candidates were chosen on
 sample district and on I-94 before the reported year, never on `pems_detectors`' March days.
 What limits it there: if the lane's vehicles arrive as a Poisson stream, a forecast that knew
 each detector's rate exactly (its share of the lane's measured 15-minute count) would still
-score WAPE about 0.069 on the test days, against the same-weekday mean's 0.097; and the 12
-detectors share one lane, so pooling them removes the noise of their thinning only, not the
-lane's own day-to-day variation.
+score WAPE about 0.069 on the last 7 test days, against the same-weekday mean's 0.097 there
+(0.108 over the whole test month); and the 12 detectors share one lane, so pooling them removes
+the noise of their thinning only, not the lane's own day-to-day variation.
 """
 
 from __future__ import annotations
@@ -119,8 +119,11 @@ def pems_detectors():
 DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i94_hourly_year": i94,
             "pems_detectors": pems_detectors, "pems_detectors_val": pems_detectors_val}
 # One week is 168 hours of I-94: a single weekend event moves its ratio by a few points. The
-# last year, each day forecast from its own 30 days, says what the model is worth there.
-BACKTEST_DAYS = {"i94_hourly_year": 365, "pems_detectors_val": 10}
+# last year, each day forecast from its own 30 days, says what the model is worth there. The
+# PeMS district is scored on every day of its test file (15 weekdays of March 2016), the month
+# the goal speaks of: its last 7 days alone read 0.906 x the weekday mean where the month reads
+# 0.92, so a week there is luck.
+BACKTEST_DAYS = {"i94_hourly_year": 365, "pems_detectors_val": 10, "pems_detectors": 15}
 
 
 def peak_mib() -> float:

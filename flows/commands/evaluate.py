@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
+from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -21,7 +23,8 @@ def register(subparsers) -> None:
     p = subparsers.add_parser(
         "evaluate", help="compare signal-control policies in closed-loop SUMO runs",
         description="Drive every four-leg signal of a SUMO network with each policy (15 s green, 3 s "
-                    "yellow, 2 s all-red) and report ATT, AWT, delay and fallbacks.")
+                    "yellow, 2 s all-red) and report ATT, AWT, delay and fallbacks; with "
+                    "--emergency-every, the emergency vehicles' AETT and AEWT too.")
     p.add_argument("--net", required=True, type=Path, help="SUMO .net.xml")
     p.add_argument("--routes", required=True, type=Path, help="SUMO route file (demand)")
     p.add_argument("--policy", default="fixed-time,max-pressure",
@@ -37,6 +40,9 @@ def register(subparsers) -> None:
     p.add_argument("--begin", type=int, default=0)
     p.add_argument("--end", type=int, default=3600)
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--emergency-every", type=float, metavar="S",
+                   help="turn one vehicle of the demand in every S seconds of departures into an emergency "
+                        "vehicle (seeded by --seed) and report their mean travel and waiting time (AETT, AEWT)")
     p.add_argument("--decisions", type=Path, help="write every decision as JSON lines to this file")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.set_defaults(func=run)
@@ -72,6 +78,13 @@ def run(args: argparse.Namespace) -> int:
                         + "; ".join(f"{k}: {v}" for k, v in sorted(network.skipped.items())))
     sampling = Sampling(max_new_tokens=args.max_new_tokens, temperature=args.temperature, seed=args.seed)
     rows: list[dict[str, Any]] = []
+    work = tempfile.TemporaryDirectory(prefix="signalplan-evaluate-")
+    routes, emergency_ids = args.routes, []
+    if args.emergency_every is not None:
+        from pipeline.sumo.emergency import with_emergency_vehicles
+        routes = Path(work.name) / "with-emergency.rou.xml"
+        emergency_ids = with_emergency_vehicles(args.routes, routes, args.emergency_every, args.seed,
+                                                (args.begin, args.end))
     log = None
     if args.decisions:
         args.decisions.parent.mkdir(parents=True, exist_ok=True)
@@ -85,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
                 # measuring a model its card calls not usable is what evaluation is for; the row says so
                 policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout,
                                      require_usable=False)
-            r = run_rollout(network, args.routes, args.begin, args.end, policy, args.seed)
+            r = run_rollout(network, routes, args.begin, args.end, policy, args.seed)
             if log:
                 for d in r.decisions:
                     log.write(json.dumps(d) + "\n")
@@ -95,16 +108,19 @@ def run(args: argparse.Namespace) -> int:
                          "att_s": r.att_s, "awt_s": r.awt_s, "delay_s": m.mean_delay_s,
                          "throughput": m.throughput_veh, "unfinished": m.unfinished, "teleports": m.teleports,
                          "decisions": len(r.decisions), "fallbacks": r.fallbacks, "cache_hits": r.cache_hits,
-                         "identity": ident, "card_usable": _card_usable(name, args.backend, args.model)})
+                         "identity": ident, "card_usable": _card_usable(name, args.backend, args.model),
+                         "emergency": None if r.metrics.emergency is None else asdict(r.metrics.emergency)})
             close = getattr(getattr(policy, "generator", None), "close", None)
             if close:
                 close()
     finally:
+        work.cleanup()
         if log:
             log.close()
     if args.json:
         json.dump({"net": str(args.net), "routes": str(args.routes), "begin": args.begin, "end": args.end,
-                   "seed": args.seed, "skipped": network.skipped, "results": rows}, sys.stdout, indent=2)
+                   "seed": args.seed, "skipped": network.skipped, "emergency_vehicles": emergency_ids,
+                   "results": rows}, sys.stdout, indent=2)
         print()
         return 0
     print(f"{args.net.name}: {len(network.intersections)} signals, {args.begin}-{args.end} s, seed {args.seed}"
@@ -116,6 +132,12 @@ def run(args: argparse.Namespace) -> int:
         print(f"{row['policy']:<14}{model:<24}{row['att_s']:>8.1f}{row['awt_s']:>8.1f}{row['delay_s']:>9.1f}"
               f"{row['throughput']:>9}{row['unfinished']:>7}{row['decisions']:>10}{row['fallbacks']:>10}"
               f"{row['cache_hits']:>8}")
+        ev = row["emergency"]
+        if emergency_ids:
+            print(f"  emergency vehicles: {len(emergency_ids)} picked, {ev['vehicles'] if ev else 0} ran, "
+                  f"{ev['unfinished'] if ev else 0} unfinished; "
+                  + (f"AETT {ev['mean_travel_time_s']:.1f} s, AEWT {ev['mean_waiting_s']:.1f} s" if ev else
+                     "none entered the network (a lane closed to class emergency?)"))
         if row["card_usable"] is False:
             print(f"  {row['model']}: its model card marks it not usable; measured here, refused for planning")
     return 0

@@ -23,6 +23,7 @@ import libsumo
 
 from pipeline.los import level_of_service
 from pipeline.network import Network
+from pipeline.sumo.emergency import EMERGENCY_TYPE, EmergencyMetrics, emergency_metrics
 from pipeline.sumo.fresh import mark_started
 
 QUEUE_SAMPLE_S = 30
@@ -58,6 +59,7 @@ class ApproachMetrics:
 class SimulationResult:
     network: NetworkMetrics
     approaches: list[ApproachMetrics] = field(default_factory=list)
+    emergency: EmergencyMetrics | None = None    # only when the demand has emergency vehicles
 
     def to_rows(self, **labels) -> tuple[dict, list[dict]]:
         """Validation-result rows (one network row, approach rows) tagged with variant/demand/seed."""
@@ -147,7 +149,7 @@ class Simulation:
         libsumo.close()
         tmp = Path(self._tmp.name)
         try:
-            net = _trip_metrics(tmp / "tripinfo.xml")
+            net, emergency = _trip_metrics(tmp / "tripinfo.xml")
             net.teleports = self.teleports = _teleports(tmp / "statistics.xml")
             approaches = self._approach_metrics(tmp / "edgedata.xml")
         finally:
@@ -156,7 +158,7 @@ class Simulation:
         if self._queue_sum:
             net.queue_mean_veh = sum(self._queue_sum.values()) / (n * len(self._queue_sum))
             net.queue_max_veh = max(self._queue_max.values())
-        return SimulationResult(net, approaches)
+        return SimulationResult(net, approaches, emergency)
 
     def _approach_metrics(self, edgedata: Path) -> list[ApproachMetrics]:
         loss: dict[str, tuple[float, int]] = {}
@@ -208,11 +210,13 @@ def _teleports(statistics: Path) -> int:
     return int(el.get("total", 0)) if el is not None else 0
 
 
-def _trip_metrics(tripinfo: Path) -> NetworkMetrics:
+def _trip_metrics(tripinfo: Path) -> tuple[NetworkMetrics, EmergencyMetrics | None]:
+    """Every vehicle's means, and the emergency vehicles' apart (they are in both)."""
     m = NetworkMetrics()
     if not tripinfo.is_file():
-        return m
+        return m, None
     delay = travel = wait = stops = 0.0
+    emergency: list[dict[str, str]] = []
     for _, el in ET.iterparse(tripinfo):
         if el.tag != "tripinfo":
             continue
@@ -225,12 +229,14 @@ def _trip_metrics(tripinfo: Path) -> NetworkMetrics:
         travel += float(el.get("duration", 0))
         wait += float(el.get("waitingTime", 0))
         stops += float(el.get("waitingCount", 0))
+        if el.get("vType") == EMERGENCY_TYPE:
+            emergency.append(dict(el.attrib))
         el.clear()
     n = max(m.vehicles_loaded, 1)
     m.mean_delay_s, m.mean_travel_time_s = round(delay / n, 2), round(travel / n, 2)
     m.mean_waiting_s, m.mean_stops = round(wait / n, 2), round(stops / n, 3)
     m.throughput_veh = m.vehicles_arrived
-    return m
+    return m, emergency_metrics(emergency)
 
 
 def run_fixed_time(network: Network, routes: Path, additional: list[Path], begin_s: int, end_s: int,

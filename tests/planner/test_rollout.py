@@ -71,6 +71,25 @@ def test_evaluate_command_compares_policies(routes, capsys):
     assert all(r["att_s"] > 0 and r["fallbacks"] == 0 for r in out["results"])
 
 
+def test_evaluate_command_measures_emergency_vehicles(routes, capsys):
+    """One vehicle a minute is an emergency vehicle: each policy's AETT and AEWT are theirs alone."""
+    import json
+
+    from flows.cli import main
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "fixed-time,max-pressure",
+                 "--end", "300", "--emergency-every", "60", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["emergency_vehicles"]) == 5
+    for r in out["results"]:
+        ev = r["emergency"]
+        assert ev["vehicles"] == 5 and 0 <= ev["mean_waiting_s"] < ev["mean_travel_time_s"]
+        assert ev["mean_travel_time_s"] != r["att_s"]                 # five vehicles, not the whole demand
+    assert out["results"][0]["emergency"] != out["results"][1]["emergency"]
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--begin", "5000", "--end", "5300",
+                 "--emergency-every", "60"]) == 2
+    assert "no vehicle or trip with a numeric departure from 5000 to 5300 s" in capsys.readouterr().err
+
+
 @pytest.mark.slow
 def test_evaluate_command_drives_with_the_lookahead_teacher(routes, capsys):
     import json
