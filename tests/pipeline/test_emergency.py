@@ -28,7 +28,8 @@ def test_one_vehicle_in_every_window_becomes_an_emergency_vehicle(tmp_path):
     ev = [v for v in root.iter("vehicle") if v.get("type") == EMERGENCY_TYPE]
     assert [v.get("id") for v in ev] == ids and len(ids) == 6
     assert sorted(int(float(v.get("depart", 0)) // 100) for v in ev) == list(range(6))   # one a window
-    assert len(root.findall("vehicle")) == 60 and root.find("flow") is not None       # the same demand
+    flows = sum(int(f.get("number", 0)) for f in root.iter("flow"))
+    assert len(root.findall("vehicle")) + flows == 69                                # the same demand
     assert with_emergency_vehicles(src, tmp_path / "again.rou.xml", 100, seed=3) == ids
     assert with_emergency_vehicles(src, tmp_path / "other.rou.xml", 100, seed=4) != ids
 
@@ -38,10 +39,30 @@ def test_the_span_bounds_the_pick(tmp_path):
     assert len(ids) == 2 and all(200 <= int(i[1:]) * 10 < 400 for i in ids)
 
 
+def test_a_flow_gives_up_one_vehicle_in_departure_order(tmp_path):
+    """routeSampler's demand is flows: the picked vehicle leaves its flow, which keeps the rest."""
+    flows = tmp_path / "flows.rou.xml"
+    flows.write_text('<routes><flow id="f" begin="0" end="300" number="3" departLane="best">'
+                     '<route edges="a b"/></flow><vehicle id="late" depart="250"><route edges="a b"/></vehicle>'
+                     '<flow id="g" begin="400" end="500" number="1"><route edges="b c"/></flow></routes>')
+    ids = with_emergency_vehicles(flows, tmp_path / "ev.rou.xml", 1000, seed=1, span_s=(0, 240))
+    root = ET.parse(tmp_path / "ev.rou.xml").getroot()
+    (ev,) = [v for v in root.iter("vehicle") if v.get("type") == EMERGENCY_TYPE]
+    assert ids == [ev.get("id")] and ev.get("departLane") == "best" and ev.find("route") is not None
+    assert float(ev.get("depart", -1)) in (0.0, 100.0, 200.0)       # one of the flow's own departures
+    assert root.find("flow[@id='f']").get("number") == "2"          # the flow keeps the other two
+    order = [e.get("id") for e in root if e.tag != "vType"]
+    assert order.index(ev.get("id")) < order.index("late")          # loaded before a later vehicle
+    one = tmp_path / "one.rou.xml"
+    one.write_text('<routes><flow id="g" begin="400" end="500" number="1"><route edges="b c"/></flow></routes>')
+    with_emergency_vehicles(one, tmp_path / "ev1.rou.xml", 1000, seed=1)
+    assert ET.parse(tmp_path / "ev1.rou.xml").getroot().find("flow") is None   # its only vehicle taken
+
+
 def test_bad_requests_are_one_line(tmp_path):
     flows = tmp_path / "flows.rou.xml"
-    flows.write_text('<routes><flow id="f" begin="0" end="600" number="9" from="a" to="b"/></routes>')
-    with pytest.raises(UserError, match="flows are not picked from"):
+    flows.write_text('<routes><flow id="f" begin="0" end="600" vehsPerHour="90" from="a" to="b"/></routes>')
+    with pytest.raises(UserError, match="no vehicle, trip or flow with a number of vehicles"):
         with_emergency_vehicles(flows, tmp_path / "ev.rou.xml", 60, 1)
     with pytest.raises(UserError, match="expected a positive number"):
         with_emergency_vehicles(_demand(tmp_path / "d.rou.xml"), tmp_path / "ev.rou.xml", 0, 1)

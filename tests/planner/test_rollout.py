@@ -87,7 +87,8 @@ def test_evaluate_command_measures_emergency_vehicles(routes, capsys):
     assert out["results"][0]["emergency"] != out["results"][1]["emergency"]
     assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--begin", "5000", "--end", "5300",
                  "--emergency-every", "60"]) == 2
-    assert "no vehicle or trip with a numeric departure from 5000 to 5300 s" in capsys.readouterr().err
+    assert "no vehicle, trip or flow with a number of vehicles departing from 5000 to 5300 s" in \
+        capsys.readouterr().err
 
 
 @pytest.mark.slow
