@@ -8,11 +8,13 @@ neighbour messages count), and each network of `../shared/data/networks/` on its
 start (a network with no signal the rollout drives is skipped, and says so). One vehicle of
 the demand in every `--every` seconds of departures drives as an emergency vehicle (`signalplan evaluate
 --emergency-every`, seeded by the run's seed): the same vehicles for every policy, no blue-light device,
-so their times measure what the control does to them. Printed per scenario and policy, averaged over the
-seeds: AETT and AEWT of the emergency vehicles, their ratio to max-pressure's, the emergency vehicles
-still driving at the end, and the whole demand's ATT beside them. Policies: fixed-time and max-pressure;
-with `--model`, the LLM policy too (transformers backend, neighbour messages on, as in the nightly), with
-its fallback count, since a fallback is a max-pressure decision.
+so their times measure what the control does to them. A signal's observation names an emergency vehicle
+on its approaches (a pre-emption detector's notice, as incident text). Printed per scenario and policy,
+averaged over the seeds: AETT and AEWT of the emergency vehicles, their ratio to max-pressure's, the emergency vehicles
+still driving at the end, and the whole demand's ATT beside them. Policies: fixed-time and max-pressure,
+which do not read the notice; the incident rules (`rules`), max-pressure that serves the noticed
+vehicle's path; with `--model`, the LLM policy too (transformers backend, neighbour messages on, as in
+the nightly), with its fallback count, since a fallback is a max-pressure decision.
 """
 
 from __future__ import annotations
@@ -69,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
         for sc in scenarios:
             span = ["--net", str(sc.net), "--routes", str(sc.routes), "--begin", str(sc.begin_s),
                     "--end", str(sc.begin_s + round(args.minutes * 60))]
-            rows = runs(span, "fixed-time,max-pressure", seeds, args.every, [])
+            rows = runs(span, "fixed-time,max-pressure,rules", seeds, args.every, [])
             if args.model:
                 rows.update(runs(span, "llm", seeds, args.every, ["--backend", "transformers", "--model",
                                                                    str(args.model), "--max-new-tokens", "256"]))

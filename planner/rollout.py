@@ -21,6 +21,7 @@ import libsumo
 
 from pipeline.network import PHASES, Intersection, Network, load_network
 from pipeline.sumo.simulation import Simulation, SimulationResult
+from planner.emergency_notice import emergency_notices as notices_of
 from planner.messaging import MessageBoard
 from planner.observation import Observer
 from planner.policies.base import Decision, Policy
@@ -101,8 +102,10 @@ def rollout_job(job: RolloutJob) -> RolloutResult:
 
 
 def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy: Policy, seed: int,
-                period: str = "", incidents: Mapping[str, str] | None = None) -> RolloutResult:
-    """Drive the network with `policy` from begin_s to end_s and measure the run."""
+                period: str = "", incidents: Mapping[str, str] | None = None,
+                emergency_notices: bool = False) -> RolloutResult:
+    """Drive the network with `policy` from begin_s to end_s and measure the run; with
+    `emergency_notices`, a signal's observation names an emergency vehicle on its approaches."""
     incidents = dict(incidents or {})
     board = MessageBoard(network)
     ids = sorted(network.intersections)
@@ -119,11 +122,14 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
         while sim.time_s < end_s:
             now = sim.time_s
             due = [i for i in ids if ctrl[i].next_decision_s <= now]
+            notices = notices_of(network) if emergency_notices and due else {}
             for group in (0, 1):   # the two half-steps of Algorithm 1
                 members = [i for i in due if board.group[i] == group]
                 if not members:
                     continue
-                obs = [observers[i].observe(now, ctrl[i].phase, incidents.get(i, ""), board.recipients[i])
+                obs = [observers[i].observe(now, ctrl[i].phase,
+                                            " ".join(t for t in (incidents.get(i, ""), notices.get(i, "")) if t),
+                                            board.recipients[i])
                        for i in members]
                 inboxes = [board.read(i) for i in members]
                 chosen = policy.decide(obs, inboxes)

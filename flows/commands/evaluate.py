@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     from planner.policies.base import Policy
 
 LOOKAHEAD = "lookahead"
+RULES = "rules"
 
 
 def register(subparsers) -> None:
@@ -29,7 +30,8 @@ def register(subparsers) -> None:
     p.add_argument("--routes", required=True, type=Path, help="SUMO route file (demand)")
     p.add_argument("--policy", default="fixed-time,max-pressure",
                    help="comma-separated: fixed-time, max-pressure, llm, lookahead (the training teacher: each "
-                        "decision tries every phase for 20 s in SUMO and keeps the least queue) "
+                        "decision tries every phase for 20 s in SUMO and keeps the least queue), rules "
+                        "(max-pressure that serves the road an observation's incident text names) "
                         "(default: fixed-time,max-pressure)")
     p.add_argument("--backend", choices=("transformers", "vllm", "openai"), help="backend of the llm policy")
     p.add_argument("--model", help="local HF folder or .gguf file; for openai, the served model name")
@@ -42,7 +44,8 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--emergency-every", type=float, metavar="S",
                    help="turn one vehicle of the demand in every S seconds of departures into an emergency "
-                        "vehicle (seeded by --seed) and report their mean travel and waiting time (AETT, AEWT)")
+                        "vehicle (seeded by --seed) and report their mean travel and waiting time (AETT, AEWT); "
+                        "a signal's observation then names an emergency vehicle on its approaches")
     p.add_argument("--decisions", type=Path, help="write every decision as JSON lines to this file")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.set_defaults(func=run)
@@ -64,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     from planner.rollout import run_rollout
 
     names = [n.strip() for n in args.policy.split(",") if n.strip()]
-    known = (*POLICIES, LOOKAHEAD)
+    known = (*POLICIES, LOOKAHEAD, RULES)
     for n in names:
         if n not in known:
             raise UserError(f"unknown policy {n!r}; expected one of {', '.join(known)}")
@@ -94,11 +97,15 @@ def run(args: argparse.Namespace) -> int:
             if name == LOOKAHEAD:      # needs the running simulation, so it is made here, not by name
                 from planner.training.teacher import LookaheadTeacher
                 policy: Policy = LookaheadTeacher(network)
+            elif name == RULES:
+                from planner.incident.rules import IncidentRulePolicy
+                policy = IncidentRulePolicy()
             else:
                 # measuring a model its card calls not usable is what evaluation is for; the row says so
                 policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout,
                                      require_usable=False)
-            r = run_rollout(network, routes, args.begin, args.end, policy, args.seed)
+            r = run_rollout(network, routes, args.begin, args.end, policy, args.seed,
+                            emergency_notices=bool(emergency_ids))
             if log:
                 for d in r.decisions:
                     log.write(json.dumps(d) + "\n")

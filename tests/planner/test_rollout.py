@@ -71,20 +71,30 @@ def test_evaluate_command_compares_policies(routes, capsys):
     assert all(r["att_s"] > 0 and r["fallbacks"] == 0 for r in out["results"])
 
 
-def test_evaluate_command_measures_emergency_vehicles(routes, capsys):
-    """One vehicle a minute is an emergency vehicle: each policy's AETT and AEWT are theirs alone."""
+def test_evaluate_command_measures_emergency_vehicles(routes, capsys, tmp_path):
+    """One vehicle a minute is an emergency vehicle: each policy's AETT and AEWT are theirs alone,
+    and a signal is told of one on its approaches, which the incident rules serve and max-pressure
+    does not read."""
     import json
 
     from flows.cli import main
-    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "fixed-time,max-pressure",
-                 "--end", "300", "--emergency-every", "60", "--json"]) == 0
+    log = tmp_path / "decisions.jsonl"
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "fixed-time,max-pressure,rules",
+                 "--end", "300", "--emergency-every", "60", "--decisions", str(log), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert len(out["emergency_vehicles"]) == 5
+    fixed, mp, rules = out["results"]
     for r in out["results"]:
         ev = r["emergency"]
         assert ev["vehicles"] == 5 and 0 <= ev["mean_waiting_s"] < ev["mean_travel_time_s"]
         assert ev["mean_travel_time_s"] != r["att_s"]                 # five vehicles, not the whole demand
-    assert out["results"][0]["emergency"] != out["results"][1]["emergency"]
+    assert rules["emergency"]["mean_waiting_s"] < mp["emergency"]["mean_waiting_s"] < \
+        fixed["emergency"]["mean_waiting_s"]
+    told = [d for d in map(json.loads, log.read_text().splitlines())
+            if d["observation"]["incident"].startswith("An emergency vehicle is approaching on the ")]
+    assert told and {d["policy"]["policy"] for d in told} == {"fixed-time", "max-pressure", "rules"}
+    served = [d for d in told if d["policy"]["policy"] == "rules"]
+    assert served and all("emergency vehicle on the" in d["reasoning"] for d in served)
     assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--begin", "5000", "--end", "5300",
                  "--emergency-every", "60"]) == 2
     assert "no vehicle, trip or flow with a number of vehicles departing from 5000 to 5300 s" in \
