@@ -31,7 +31,7 @@ def emergency_notices(network: Network) -> dict[str, str]:
             for app, chain in inter.approach_chains.items():
                 if road not in chain:
                     continue
-                ahead = chain[chain.index(road) + 1:]
+                ahead = chain[:chain.index(road)]           # a chain runs from the stop line upstream
                 metres = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid)) - libsumo.vehicle.getLanePosition(vid)
                 metres += sum(libsumo.lane.getLength(f"{e}_0") for e in ahead)
                 stop = inter.approach_edges[app]
