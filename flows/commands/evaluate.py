@@ -83,16 +83,16 @@ def run(args: argparse.Namespace) -> int:
     rows: list[dict[str, Any]] = []
     work = tempfile.TemporaryDirectory(prefix="signalplan-evaluate-")
     routes, emergency_ids = args.routes, []
-    if args.emergency_every is not None:
-        from pipeline.sumo.emergency import with_emergency_vehicles
-        routes = Path(work.name) / "with-emergency.rou.xml"
-        emergency_ids = with_emergency_vehicles(args.routes, routes, args.emergency_every, args.seed,
-                                                (args.begin, args.end))
     log = None
-    if args.decisions:
-        args.decisions.parent.mkdir(parents=True, exist_ok=True)
-        log = open(args.decisions, "w")
     try:
+        if args.emergency_every is not None:
+            from pipeline.sumo.emergency import with_emergency_vehicles
+            routes = Path(work.name) / "with-emergency.rou.xml"
+            emergency_ids = with_emergency_vehicles(args.routes, routes, args.emergency_every, args.seed,
+                                                    (args.begin, args.end))
+        if args.decisions:
+            args.decisions.parent.mkdir(parents=True, exist_ok=True)
+            log = open(args.decisions, "w")
         for name in names:
             if name == LOOKAHEAD:      # needs the running simulation, so it is made here, not by name
                 from planner.training.teacher import LookaheadTeacher
