@@ -16,11 +16,12 @@ missing its last 10 days, one stuck for 6 hours on 3 days, one dead for a day, o
 days. `pems_detectors_val` is the same district cut before the test month (its last 10 days,
 February 2016): the model's spatial features and level candidates were chosen on it, on the
 sample district and on I-94 before the reported year, never on `pems_detectors`' March days.
-What limits it there: if the lane's vehicles arrive as a Poisson stream, a forecast that knew
-each detector's rate exactly (its share of the lane's measured 15-minute count) would still
-score WAPE about 0.069 on the last 7 test days, against the same-weekday mean's 0.097 there
-(0.108 over the whole test month); and the 12 detectors share one lane, so pooling them removes
-the noise of their thinning only, not the lane's own day-to-day variation.
+What limits it there: the 12 detectors share one lane, so pooling them removes the noise of
+their thinning only, not the lane's own day-to-day variation. `benchmarks/forecast_bound.py`
+measures it: on the test month a day-type profile built from every other day of both files (the
+future included) reads 0.921 x the same-weekday mean, where the model reads 0.915; told each
+day's own total, the same profile reads 0.859. What is left is the day itself (its level and shape), which the counts
+before it do not tell. A scored day's stuck and dead intervals are faults and are not scored.
 """
 
 from __future__ import annotations
@@ -121,8 +122,8 @@ DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i9
 # One week is 168 hours of I-94: a single weekend event moves its ratio by a few points. The
 # last year, each day forecast from its own 30 days, says what the model is worth there. The
 # PeMS district is scored on every day of its test file (15 weekdays of March 2016), the month
-# the goal speaks of: its last 7 days alone read 0.906 x the weekday mean where the month reads
-# 0.92, so a week there is luck.
+# the goal speaks of: its last 7 days alone read 0.906 x the weekday mean where the month read
+# 0.92 (both before faulty counts were left out of the score), so a week there is luck.
 BACKTEST_DAYS = {"i94_hourly_year": 365, "pems_detectors_val": 10, "pems_detectors": 15}
 
 
@@ -144,6 +145,9 @@ def report(name: str, r: dict, wall_s: float) -> list[str]:
               f"AM {x['wape_am_peak']:.3f}  PM {x['wape_pm_peak']:.3f}")
     ratios = r["ratios"]["model"]
     print("  model WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in ratios.items()))
+    if r["unscored"]["rows"]:
+        print(f"  not scored, flagged faulty: {r['unscored']['rows']} measured intervals "
+              f"({', '.join(r['unscored']['checks'])})")
     if r.get("excluded"):
         print(f"  metrics cover {r['metrics_cover']['series']} of {r['series']} series; excluded:")
         for key, e in r["excluded"].items():

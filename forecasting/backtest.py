@@ -2,8 +2,9 @@
 
 The history of every origin is checked and repaired on its own (a repair never reads the day
 it helps forecast) and each forecaster gets the same repaired window. Scores are against the
-measured counts of the day (rows flagged imputed or missing are not scored); a day without any
-counts is never a target.
+measured counts of the day that pass the same checks (run on the window with the day): a count
+the checks call stuck, dead, an outlier or impossible is a fault, not traffic, and is left out
+and counted; a day without any counts is never a target.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from pipeline.schema import KEYS
 Forecaster = Callable[..., pd.DataFrame]
 AM_PEAK = (7, 9)    # local hours [from, to): the commuter peaks a plan is judged on
 PM_PEAK = (17, 19)
+ABSENCE_CHECKS = {"gap", "missing_day", "clock_change"}   # findings about counts that are not there
 
 
 def metrics(scored: pd.DataFrame, timezone: str) -> dict[str, float]:
@@ -76,6 +78,7 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
     fallback_scored: list[pd.DataFrame] = []
     excluded: dict[str, dict] = {}
     train_s, train_cpu_s, n_findings = [], [], 0
+    unscored: dict = {"rows": 0, "checks": set()}
     for target in targets:
         start = target - dt.timedelta(days=history_days)
         in_window = ((local_day >= start) & (local_day < target)).to_numpy()
@@ -95,7 +98,9 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
                     e["volume_share_max"] = None      # no good count at some origin: unknown
                 else:
                     e["volume_share_max"] = max(e["volume_share_max"], f["volume_share"])
-        actual = _measured(counts[(local_day == target).to_numpy()])
+        actual, n_faulty, checks = _checked_actual(counts, local_day, start, target, district, network, all_keys)
+        unscored["rows"] += n_faulty
+        unscored["checks"] |= checks
         for name, fn in forecasters.items():
             t0 = time.perf_counter()
             fc = forecast_with_fallbacks(history, findings, target, district, network, fn)
@@ -115,6 +120,9 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
     return {"days": [str(d) for d in targets], "first_day": str(targets[0]), "last_day": str(targets[-1]),
             "skipped_days": skipped, "history_days": history_days, "interval_s": interval_s,
             "series": n_series, "findings": n_findings,
+            "unscored": {"rows": unscored["rows"], "checks": sorted(unscored["checks"]),
+                         "what": "measured intervals of the scored days that the data checks flag as faulty "
+                         "(the history's checks, run with the day): no forecast is scored against them"},
             "metrics_cover": {"series": covered, "what": "usable series at each origin; excluded series "
                               "are scored under 'fallback'"},
             "excluded": excluded,
@@ -126,6 +134,22 @@ def backtest(counts: pd.DataFrame, district=None, network=None, days: int = 7, h
 
 def _ratio(a: float, b: float) -> float:
     return float(a / b) if b > 0 else float("nan")
+
+
+def _checked_actual(counts: pd.DataFrame, local_day: pd.Series, start: dt.date, target: dt.date, district,
+                    network, all_keys: pd.DataFrame) -> tuple[pd.DataFrame, int, set[str]]:
+    """The target day's measured counts that pass the same checks as the history, the number left
+    out and the checks that flagged the day: a detector stuck at 41 or dead at 0 is a fault, not
+    the traffic to score against."""
+    actual = _measured(counts[(local_day == target).to_numpy()])
+    window = ((local_day >= start) & (local_day <= target)).to_numpy()
+    checked, findings = check_and_repair(counts[window], district, network, max_unusable_share=1.0,
+                                         expected=all_keys)
+    good = checked.loc[checked["quality"] == "ok", [*KEYS, "interval_start"]]
+    kept = actual.merge(good, on=[*KEYS, "interval_start"], how="inner")
+    checks = {f["check"] for f in findings
+              if f.get("day") == str(target) and f["rows"] and f["check"] not in ABSENCE_CHECKS}
+    return kept, len(actual) - len(kept), checks if len(kept) < len(actual) else set()
 
 
 def _measured(day: pd.DataFrame) -> pd.DataFrame:

@@ -106,6 +106,10 @@ def format_table(result: dict) -> str:
         lines.append(f"{name} WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in r.items()))
     if result.get("skipped_days"):
         lines.append(f"not scored, no counts: {', '.join(result['skipped_days'])}")
+    faulty = result.get("unscored") or {}
+    if faulty.get("rows"):
+        lines.append(f"not scored, flagged faulty by the data checks: {faulty['rows']} interval(s) "
+                     f"({', '.join(c.replace('_', ' ') for c in faulty['checks'])})")
     if result.get("excluded"):
         lines.append(f"metrics cover {result['metrics_cover']['series']} of {result['series']} series; "
                      f"excluded (too much bad data), served by a fallback:")

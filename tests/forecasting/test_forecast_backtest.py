@@ -11,6 +11,7 @@ import pytest
 
 from flows.cli import main
 from forecasting.backtest import backtest
+from forecasting.baselines import BASELINES
 from forecasting.tables import read_table
 from pipeline.errors import UserError
 
@@ -39,6 +40,31 @@ def test_backtest_on_a_crafted_table(tmp_path):
     m = r["models"]["model"]
     assert 0 <= m["wape"] < 0.5 and 0 <= m["coverage_p10_p90"] <= 1 and m["rows"] == 2 * 2 * 24
     assert set(r["ratios"]["model"]) == {"vs_seasonal_naive", "vs_weekday_mean", "vs_yesterday"}
+
+
+def test_a_faulty_count_on_a_scored_day_is_not_scored_against(tmp_path, capsys):
+    counts = read_table(_crafted_csv(tmp_path / "c.csv"), ["sensor"], "time", "volume")
+    last = counts["interval_start"].dt.date == counts["interval_start"].dt.date.max()
+    clean = backtest(counts, days=1, forecasters={"seasonal_naive": BASELINES["seasonal_naive"]})
+    assert clean["unscored"]["rows"] == 0 and clean["unscored"]["checks"] == []
+    # sensor b freezes at 30 from 08:00 to 14:00 (6 hours), then reads 0 to midnight (10 hours)
+    b, hour = counts["intersection_id"] == "b", counts["interval_start"].dt.hour
+    faulty = counts.copy()
+    faulty.loc[last & b & hour.between(8, 13), "count"] = 30
+    faulty.loc[last & b & (hour >= 14), "count"] = 0
+    r = backtest(faulty, days=1, forecasters={"seasonal_naive": BASELINES["seasonal_naive"]})
+    assert r["unscored"]["rows"] == 16 and r["unscored"]["checks"] == ["dead_detector", "stuck_detector"]
+    # the 32 intervals left are scored exactly as before: the faults neither count nor move the score
+    assert r["models"]["seasonal_naive"]["rows"] == clean["models"]["seasonal_naive"]["rows"] - 16
+    naive = {"seasonal_naive": BASELINES["seasonal_naive"]}
+    kept = backtest(counts[~(last & b & (hour >= 8))], days=1, forecasters=naive)
+    assert r["models"]["seasonal_naive"]["wape"] == pytest.approx(kept["models"]["seasonal_naive"]["wape"])
+    faulty.rename(columns={"intersection_id": "sensor", "interval_start": "time", "count": "volume"})[
+        ["sensor", "time", "volume"]].to_csv(tmp_path / "f.csv", index=False)
+    assert main(["backtest", "--counts", str(tmp_path / "f.csv"), "--key", "sensor", "--time", "time",
+                 "--value", "volume", "--days", "1"]) == 0
+    assert ("not scored, flagged faulty by the data checks: 16 interval(s) (dead detector, stuck detector)"
+            in capsys.readouterr().out)
 
 
 @pytest.mark.skipif(not PEMS.is_file(), reason="real data folder absent")
