@@ -20,8 +20,9 @@ SIDE = {"N": "north", "E": "east", "S": "south", "W": "west"}
 TURN = {"L": "turning left", "T": "heading straight through", "R": "turning right"}
 
 
-def emergency_notices(network: Network) -> dict[str, str]:
-    """Per intersection, the notice of the nearest emergency vehicle on its approaches (none if none)."""
+def emergency_notices(network: Network, within_m: float | None = None) -> dict[str, str]:
+    """Per intersection, the notice of the nearest emergency vehicle on its approaches (none if none);
+    with `within_m`, only of one that near the stop line, as a detector of that range would tell."""
     nearest: dict[str, tuple[float, str]] = {}
     for vid in libsumo.vehicle.getIDList():
         if libsumo.vehicle.getTypeID(vid) != EMERGENCY_TYPE:
@@ -34,6 +35,8 @@ def emergency_notices(network: Network) -> dict[str, str]:
                 ahead = chain[:chain.index(road)]           # a chain runs from the stop line upstream
                 metres = libsumo.lane.getLength(libsumo.vehicle.getLaneID(vid)) - libsumo.vehicle.getLanePosition(vid)
                 metres += sum(libsumo.lane.getLength(f"{e}_0") for e in ahead)
+                if within_m is not None and metres > within_m:
+                    continue
                 stop = inter.approach_edges[app]
                 after = route[route.index(stop) + 1] if stop in route[:-1] else None
                 turn = next((m for (a, m), e in inter.exit_edges.items() if a == app and e == after), None)

@@ -103,9 +103,10 @@ def rollout_job(job: RolloutJob) -> RolloutResult:
 
 def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy: Policy, seed: int,
                 period: str = "", incidents: Mapping[str, str] | None = None,
-                emergency_notices: bool = False) -> RolloutResult:
+                emergency_notices: bool = False, notice_within_m: float | None = None) -> RolloutResult:
     """Drive the network with `policy` from begin_s to end_s and measure the run; with
-    `emergency_notices`, a signal's observation names an emergency vehicle on its approaches."""
+    `emergency_notices`, a signal's observation names an emergency vehicle on its approaches
+    (within `notice_within_m` of the stop line when given)."""
     incidents = dict(incidents or {})
     board = MessageBoard(network)
     ids = sorted(network.intersections)
@@ -122,7 +123,7 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
         while sim.time_s < end_s:
             now = sim.time_s
             due = [i for i in ids if ctrl[i].next_decision_s <= now]
-            notices = notices_of(network) if emergency_notices and due else {}
+            notices = notices_of(network, notice_within_m) if emergency_notices and due else {}
             for group in (0, 1):   # the two half-steps of Algorithm 1
                 members = [i for i in due if board.group[i] == group]
                 if not members:

@@ -46,6 +46,10 @@ def register(subparsers) -> None:
                    help="turn one vehicle of the demand in every S seconds of departures into an emergency "
                         "vehicle (seeded by --seed) and report their mean travel and waiting time (AETT, AEWT); "
                         "a signal's observation then names an emergency vehicle on its approaches")
+    p.add_argument("--notice-within", type=float, metavar="M",
+                   help="with --emergency-every: a signal is told of an emergency vehicle only within M metres "
+                        "of its stop line, as a pre-emption detector of that range would (default: anywhere on "
+                        "the approach)")
     p.add_argument("--decisions", type=Path, help="write every decision as JSON lines to this file")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.set_defaults(func=run)
@@ -73,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"unknown policy {n!r}; expected one of {', '.join(known)}")
     if not args.routes.is_file():
         raise UserError(f"{args.routes}: route file not found")
+    if args.notice_within is not None and (args.emergency_every is None or args.notice_within <= 0):
+        raise UserError(f"--notice-within {args.notice_within:g}: needs --emergency-every, and metres above 0")
     if args.end <= args.begin:
         raise UserError(f"--end ({args.end}) must be after --begin ({args.begin})")
     network = load_network(args.net)
@@ -105,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
                 policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout,
                                      require_usable=False)
             r = run_rollout(network, routes, args.begin, args.end, policy, args.seed,
-                            emergency_notices=bool(emergency_ids))
+                            emergency_notices=bool(emergency_ids), notice_within_m=args.notice_within)
             if log:
                 for d in r.decisions:
                     log.write(json.dumps(d) + "\n")
@@ -127,6 +133,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         json.dump({"net": str(args.net), "routes": str(args.routes), "begin": args.begin, "end": args.end,
                    "seed": args.seed, "skipped": network.skipped, "emergency_vehicles": emergency_ids,
+                   "notice_within_m": args.notice_within,
                    "results": rows}, sys.stdout, indent=2)
         print()
         return 0

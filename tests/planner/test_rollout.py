@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -99,6 +100,15 @@ def test_evaluate_command_measures_emergency_vehicles(routes, capsys, tmp_path):
                  "--emergency-every", "60"]) == 2
     assert "no vehicle, trip or flow with a number of vehicles departing from 5000 to 5300 s" in \
         capsys.readouterr().err
+    # a detector reaching 50 m up the approach: every notice the rules read is that near
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--policy", "rules", "--end", "300",
+                 "--emergency-every", "60", "--notice-within", "50", "--decisions", str(log), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["notice_within_m"] == 50
+    near = [d for d in map(json.loads, log.read_text().splitlines()) if d["observation"]["incident"]]
+    assert near and len(near) < len(served)
+    assert all(int(re.search(r"(\d+) m from", d["observation"]["incident"]).group(1)) <= 50 for d in near)
+    assert main(["evaluate", "--net", str(NET), "--routes", str(routes), "--notice-within", "50"]) == 2
+    assert "--notice-within 50: needs --emergency-every" in capsys.readouterr().err
 
 
 @pytest.mark.slow
