@@ -25,10 +25,40 @@ def policy_section(view: RunView) -> dict[str, Any]:
     return {"available": bool(inputs or policy), "why": view.missing.get(rf.INPUTS, ""),
             "policy": policy.get("policy") or "—", "backend": policy.get("backend") or "—",
             "model": policy.get("model") or "no model (rule policy)", "model_sha256": policy.get("model_sha256"),
-            "note": policy.get("note"),
+            "note": policy.get("note"), "card": card_lines(policy.get("card")),
             "seeds": ", ".join(str(s) for s in inputs.get("seeds") or []) or "—",
             "demand_levels": ", ".join(DEMAND_LABEL.get(str(d), str(d)) for d in inputs.get("demand_levels") or [])
             or "—"}
+
+
+def card_lines(card: Any) -> list[dict[str, Any]]:
+    """A district-trained model's card as lines for the report; a model not trained here has none."""
+    if not isinstance(card, dict) or not card:
+        return []
+    held = card.get("heldout") or {}
+    sizes = ", ".join(f"{n} {k}" for k, n in sorted((card.get("train_sizes") or {}).items()) if n)
+    steps = ", ".join(f"{k} {n} steps" for k, n in (card.get("steps") or {}).items())
+    lines = [{"label": "Trained from", "text": f"{card.get('base_model')} on district {card.get('district')}: "
+              f"{sizes or 'no'} prompts; {steps or 'no stage'}"
+              + (f"; {card['wall_seconds'] / 60:.1f} min" if card.get("wall_seconds") else ""), "good": True}]
+    if held.get("n"):
+        rate, agree = held.get("fallback_rate"), held.get("teacher_agreement")
+        text = (f"{held['n']} prompts: {rate:.0%} fell back" if rate is not None else f"{held['n']} prompts")
+        if agree is not None:
+            text += f", the teacher's phase on {agree:.0%}"
+        control = held.get("control") or {}
+        if control.get("model_score") is not None:
+            text += (f"; lookahead score {control['model_score']:.2f} against max-pressure's "
+                     f"{control['max_pressure_score']:.2f}")
+        lines.append({"label": "Held out", "text": text, "good": True})
+    for name, e in (card.get("eaa") or {}).items():
+        if e.get("eaa") is not None:
+            lines.append({"label": f"EAA, {name.replace('_', ' ')}",
+                          "text": f"{e['eaa']:.2f} (the incident rules: {e.get('rule_eaa', float('nan')):.2f})",
+                          "good": e.get("rule_eaa") is None or e["eaa"] >= e["rule_eaa"]})
+    lines.append({"label": "Usable", "text": ("forced past its card: " if card.get("forced") else "")
+                  + str(card.get("usable_because") or ""), "good": bool(card.get("usable")) and not card.get("forced")})
+    return lines
 
 
 def reproducibility_section(view: RunView) -> dict[str, Any]:

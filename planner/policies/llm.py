@@ -21,6 +21,7 @@ from planner.observation import Observation
 from planner.policies.base import Decision
 from planner.policies.max_pressure import max_pressure_phase
 from planner.prompt import Prompt, build_prompt
+from planner.training.card import card_summary, read_card
 
 TRAFFIC_R1_NAMES = ("traffic-r1",)
 
@@ -74,12 +75,14 @@ def answer_regex(max_new_tokens: int, with_message: bool = True) -> str:
 
 
 def model_identity(path: Path, backend: str, sampling: Sampling, **extra) -> dict:
-    """Who answered: model name, path, weights' sha256, backend and sampling."""
+    """Who answered: model name, path, weights' sha256, backend and sampling; for a model trained
+    here, the figures of its card."""
     path = Path(path)
     name = path.stem if path.is_file() else path.name
+    card = read_card(path) if path.is_dir() else None
     return {"policy": "llm", "backend": backend, "model": name, "model_path": str(path),
             "model_sha256": weights_sha256(path), "is_traffic_r1": is_traffic_r1(name),
-            "sampling": asdict(sampling), **extra}
+            "sampling": asdict(sampling), **({"card": card_summary(card)} if card else {}), **extra}
 
 
 def is_traffic_r1(model_name: str) -> bool:

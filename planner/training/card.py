@@ -68,6 +68,21 @@ def read_card(model: Path) -> dict[str, Any] | None:
     return card
 
 
+def card_summary(card: dict[str, Any]) -> dict[str, Any]:
+    """The card's figures a report shows beside the policy: what the model learned from, how long,
+    how it did on what it did not learn from, and whether it was forced past its card."""
+    held = card.get("heldout") or {}
+    data = card.get("data") or {}
+    return {"base_model": card.get("base_model"), "district": card.get("district"),
+            "train_sizes": data.get("train_sizes") or {},
+            "steps": {name: st.get("steps") for name, st in (card.get("stages") or {}).items()},
+            "heldout": {k: held.get(k) for k in ("n", "fallback_rate", "teacher_agreement", "control")},
+            "eaa": {name: {"eaa": e.get("eaa"), "rule_eaa": e.get("rule_eaa")}
+                    for name, e in (card.get("eaa") or {}).items()},
+            "usable": card.get("usable"), "usable_because": card.get("usable_because"),
+            "forced": bool(card.get("forced")), "wall_seconds": card.get("wall_seconds")}
+
+
 def check_usable(model: Path) -> None:
     """Refuse a model folder whose card marks it not usable, naming why and how to proceed."""
     card = read_card(model)

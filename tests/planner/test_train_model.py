@@ -72,6 +72,9 @@ def test_train_both_stages_resume_and_load(tmp_path, capsys) -> None:
     [decision] = policy.decide([observation_from_entry("B1", DEFAULT_EVAL_OBSERVATION, 0.0, "test")], [[]])
     assert decision.phase in ("ETWT", "ELWL", "NTST", "NLSL") and decision.output_tokens > 0
     assert policy.identity()["model"] == "model"
+    shown = policy.identity()["card"]           # what inputs.json records and the report shows
+    assert shown["steps"] == {"sft": 2, "rl": 2} and shown["train_sizes"] == card["data"]["train_sizes"]
+    assert shown["heldout"]["n"] == held["n"] and shown["forced"] is True
 
     # marked not usable, the registry refuses the folder
     card_file = model / "model_card.json"

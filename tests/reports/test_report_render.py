@@ -36,6 +36,33 @@ def test_complete_run_has_every_section(run_folder: Path) -> None:
     assert "<script src" not in html and "<link" not in html
 
 
+def test_a_district_trained_model_shows_its_card(run_folder: Path) -> None:
+    from planner.training.card import card_summary
+    card = {"base_model": "SmolLM2-135M-Instruct", "district": "sample",
+            "data": {"train_sizes": {"rollout": 81, "expert": 0, "incident": 26}},
+            "stages": {"sft": {"steps": 48}},
+            "heldout": {"n": 13, "fallback_rate": 0.0, "teacher_agreement": 0.692,
+                        "control": {"n": 9, "model_score": 0.839, "max_pressure_score": 0.844}},
+            "eaa": {"district_set": {"eaa": 0.471, "rule_eaa": 0.794}},
+            "usable": True, "usable_because": "its phases leave more queue than max-pressure's", "forced": True,
+            "wall_seconds": 1348.3}
+    inputs = rf.read_json(run_folder / rf.INPUTS)
+    rf.write_json(run_folder / rf.INPUTS, {**inputs, "policy": {**inputs["policy"], "card": card_summary(card)}})
+    html = render_report(run_folder).read_text()
+    ran = html[html.index('<section id="what-ran">'):].split("</section>")[0]
+    assert "<dt>Model card</dt>" in ran
+    assert ("Trained from: SmolLM2-135M-Instruct on district sample: 26 incident, 81 rollout prompts; "
+            "sft 48 steps; 22.5 min") in ran
+    assert ("Held out: 13 prompts: 0% fell back, the teacher&#39;s phase on 69%; lookahead score 0.84 against "
+            "max-pressure&#39;s 0.84") in ran
+    assert '<li class="warn">EAA, district set: 0.47 (the incident rules: 0.79)</li>' in ran
+    assert ('<li class="warn">Usable: forced past its card: its phases leave more queue than '
+            "max-pressure&#39;s</li>") in ran
+    # a model not trained here (or no model) has no card line
+    rf.write_json(run_folder / rf.INPUTS, inputs)
+    assert "<dt>Model card</dt>" not in render_report(run_folder).read_text()
+
+
 def test_demand_fit_is_shown_and_a_short_level_flagged(run_folder: Path) -> None:
     html = render_report(run_folder).read_text()
     assert "P50, seed 1: 100.0% of 4,800 turn counts within GEH 5 (worst 3.1); 0 of 60,000" in html
