@@ -1,7 +1,10 @@
 """A detector district end to end: a public SUMO network, detector counts its own routes produce at
 induction loops and a turning survey of two of its approaches, `signalplan district init
 --detectors --turns`, then the nightly's stages: the forecast of the detectors' series, and
-demand sampled from it as edge counts and turning ratios (surveyed, else by the lanes' split)."""
+demand sampled from it as edge counts and turning ratios (surveyed, else by the lanes' split).
+Run in the scenario's own zone and in New York, whose window holds the spring-forward day
+(8 March 2026); in both, one detector is down for two hours, and another is dead from 8 March,
+so it is excluded and served by its own profile from its four good days."""
 
 from __future__ import annotations
 
@@ -24,7 +27,6 @@ from pipeline.sumo import run_binary
 REPO = Path(__file__).resolve().parents[2]
 SHARED = Path(os.environ.get("SIGNALPLAN_SHARED", REPO.parent / "shared"))
 HANGZHOU = SHARED / "data" / "networks" / "hangzhou_1x1_kn-hz_18041608_1h"
-ZONE = "Asia/Shanghai"
 FIRST_DAY, DAYS = dt.date(2026, 3, 2), 9
 PEAK_HOUR = 8                       # the scenario's routes are its 08:00 hour
 QUICK = {"history_days": "7"}
@@ -48,11 +50,12 @@ def loop_counts(net: Path, routes: Path, lanes: list[str], work: Path) -> dict[s
     return {lane: seen[f"L{n}"] for n, lane in enumerate(lanes)}
 
 
-def detector_export(hourly: dict[str, int], ids: dict[str, str]) -> pd.DataFrame:
-    """A city's detector export: 15-minute counts per detector, the loops' peak hour spread over a day
-    by a two-peak profile, with Poisson noise."""
+def detector_export(hourly: dict[str, int], ids: dict[str, str], zone: str) -> pd.DataFrame:
+    """A city's detector export: 15-minute counts per detector in local wall-clock time (a
+    spring-forward day has 92 intervals), the loops' peak hour spread over a day by a two-peak
+    profile, with Poisson noise."""
     rng = np.random.default_rng(7)
-    ts = pd.date_range(pd.Timestamp(FIRST_DAY), periods=DAYS * 96, freq="15min")
+    ts = pd.date_range(pd.Timestamp(FIRST_DAY, tz=zone), periods=DAYS * 96, freq="15min")
     h = ts.hour + ts.minute / 60
     profile = 0.1 + np.exp(-0.5 * ((h - PEAK_HOUR) / 1.5) ** 2) + 0.7 * np.exp(-0.5 * ((h - 17.5) / 2) ** 2)
     weekend = np.where(ts.day_of_week >= 5, 0.7, 1.0)
@@ -78,11 +81,11 @@ def survey(routes: Path, network, approaches: tuple[str, ...]) -> pd.DataFrame:
     return per.assign(ratio=per["n"] / per.groupby("approach")["n"].transform("sum")).drop(columns="n")
 
 
-def peak_movement_geh(run: Path, network, target: dt.date) -> dict[str, float]:
+def peak_movement_geh(run: Path, network, target: dt.date, zone: str) -> dict[str, float]:
     """GEH of each movement's peak-hour vehicles in the sampled routes against the movement forecast."""
     movement = {(r["from_edge"], r["to_edge"]): f"{r['approach']}{r['movement']}" for r in network.movement_table}
     fc = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
-    start = pd.Timestamp(dt.datetime.combine(target, dt.time(PEAK_HOUR)), tz=ZONE)
+    start = pd.Timestamp(dt.datetime.combine(target, dt.time(PEAK_HOUR)), tz=zone)
     in_peak = (fc["interval_start"] >= start) & (fc["interval_start"] < start + pd.Timedelta(hours=1))
     want = fc[in_peak].groupby(fc["approach"] + fc["movement"])["p50"].sum()
     got = dict.fromkeys(want.index, 0)
@@ -97,7 +100,8 @@ def peak_movement_geh(run: Path, network, target: dt.date) -> dict[str, float]:
             for m, w in want.items()}
 
 
-def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
+@pytest.mark.parametrize("zone, country", [("Asia/Shanghai", "CN"), ("America/New_York", "US")])
+def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys, zone, country):
     net, routes = next(HANGZHOU.glob("*.net.xml")).resolve(), next(HANGZHOU.glob("*.rou.xml")).resolve()
     network = load_network(net)
     lanes = sorted({lk.from_lane for i in network.intersections.values() for lk in i.links})
@@ -105,8 +109,11 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     hourly = loop_counts(net, routes, lanes, tmp_path)
     assert sum(hourly.values()) > 600                  # the scenario's ~740 vehicles, those that reached a loop
     pd.DataFrame({"detector_id": list(ids.values()), "lane": list(ids)}).to_csv(tmp_path / "det.csv", index=False)
-    export = detector_export(hourly, ids)
+    export = detector_export(hourly, ids, zone)
     gap = (export["det"] == ids[lanes[0]]) & export["time"].between("2026-03-04 10:00", "2026-03-04 11:45")
+    # busy enough that its zeros cannot be quiet hours, small enough to stay under the volume limit
+    dead = ids[max((la for la in lanes[1:] if hourly[la] < 0.1 * sum(hourly.values())), key=hourly.__getitem__)]
+    export.loc[(export["det"] == dead) & (export["time"] >= "2026-03-08"), "veh"] = 0   # 4 good days left
     export[~gap].to_csv(tmp_path / "counts.csv", index=False)     # a detector down for two hours
     surveyed = survey(routes, network, ("N", "S"))
     surveyed.to_csv(tmp_path / "turns.csv", index=False)
@@ -114,7 +121,7 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     out = tmp_path / "hz"
     assert main(["district", "init", "--net", str(net), "--out", str(out), "--counts", str(tmp_path / "counts.csv"),
                  "--key", "det", "--time", "time", "--value", "veh", "--detectors", str(tmp_path / "det.csv"),
-                 "--turns", str(tmp_path / "turns.csv"), "--timezone", ZONE, "--country", "CN"]) == 0
+                 "--turns", str(tmp_path / "turns.csv"), "--timezone", zone, "--country", country]) == 0
     printed = capsys.readouterr().out
     cfg = out / "district.toml"
     text = cfg.read_text()
@@ -131,7 +138,9 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     target = preflight(str(out), None)
     run = tmp_path / "run"
     run.mkdir()
-    history, _ = load_and_check.fn(str(out), target, run)
+    history, findings = load_and_check.fn(str(out), target, run)
+    [excluded] = [f for f in findings if f["check"] == "unusable_series"]
+    assert excluded["intersection_id"] == dead and excluded["fallback"] == "own_profile", excluded
     forecast_task.fn(str(out), history, target, run)
     demand_task.fn(str(out), str(run / rf.FORECAST), target, "p50", 1, run, tmp_path / "cache")
     forecast = pd.read_parquet(run / rf.FORECAST)
@@ -156,10 +165,10 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys):
     sampled = sum(int(f.get("number", 1)) for f in
                   ET.parse(run / "demand" / "routes-p50-s1.rou.xml").getroot().iter("flow"))
     assert sampled == fit["counted"]          # one signal: no vehicle meets two counts by turning back
-    geh = peak_movement_geh(run, network, target)     # the turns SUMO will drive, against the movement forecast
+    geh = peak_movement_geh(run, network, target, zone)     # the turns SUMO will drive, against the movement forecast
     assert max(geh.values()) < 5, geh
     from planner.periods import periods_from_forecast
-    periods = periods_from_forecast(movements, timezone=ZONE)        # the planner reads movement volumes
+    periods = periods_from_forecast(movements, timezone=zone)        # the planner reads movement volumes
     assert periods[0][0] == "00:00" and periods[-1][1] == "24:00" and len(periods) > 1
     from reports.demand_fit import demand_fit_section
     from reports.runview import load_run
