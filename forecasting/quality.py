@@ -271,8 +271,11 @@ def _dead(cube: Cube, findings: list[dict], bad: np.ndarray) -> None:
     """Zeros for hours where the slot usually carries traffic."""
     n_min = max(4, int(DEAD_HOURS * 3600 / cube.interval_s))
     weekend = cube.weekdays() >= 5
+    # a day of nothing but zeros is not a usual day: a detector dead on most of the window
+    # would otherwise make zeros its usual level and hide its own death
+    alive = np.where((np.nansum(cube.values, axis=2) > 0)[:, :, None], cube.values, np.nan)
     with np.errstate(all="ignore"):   # usual level by day type: Sunday mornings are quiet
-        usual = np.stack([np.nan_to_num(np.nanmedian(cube.values[:, weekend == w], axis=1))
+        usual = np.stack([np.nan_to_num(np.nanmedian(alive[:, weekend == w], axis=1))
                           if (weekend == w).any() else np.zeros(cube.values.shape[::2])
                           for w in (False, True)])                      # [2, S, T]
     T = cube.slots

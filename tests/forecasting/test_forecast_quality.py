@@ -86,6 +86,20 @@ def test_dead_detector_through_the_day(clean):
     assert (repaired["quality"] == "imputed").all() and repaired["count"].mean() > 10
 
 
+def test_a_detector_dead_on_most_of_the_window_is_still_dead(clean):
+    """Its zero days are not its usual level: with 7 of 10 days zero, the median of every slot is 0."""
+    c = clean.copy()
+    days = [FIRST + dt.timedelta(days=n) for n in range(3, 10)]
+    for day in days:
+        c.loc[_rows(c, day, (0, 24)), "count"] = 0
+    _, findings = check_and_repair(c, LOC)
+    flagged = {f["day"] for f in _checks(findings, "dead_detector")}
+    # the run of zeros may start in the quiet night before the first dead day
+    assert {str(d) for d in days} <= flagged <= {str(d) for d in [days[0] - dt.timedelta(days=1), *days]}
+    [excluded] = _checks(findings, "unusable_series")
+    assert (excluded["intersection_id"], excluded["approach"], excluded["movement"]) == KEY
+
+
 def test_outlier_spike(clean):
     c = clean.copy()
     day = FIRST + dt.timedelta(days=7)
