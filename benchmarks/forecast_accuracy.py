@@ -20,8 +20,9 @@ What limits it there: the 12 detectors share one lane, so pooling them removes t
 their thinning only, not the lane's own day-to-day variation. `benchmarks/forecast_bound.py`
 measures it: on the test month a day-type profile built from every other day of both files (the
 future included) reads 0.921 x the same-weekday mean, where the model reads 0.915; told each
-day's own total, the same profile reads 0.859. What is left is the day itself (its level and shape), which the counts
-before it do not tell. A scored day's stuck and dead intervals are faults and are not scored.
+day's own total, the same profile reads 0.859. What is left is the day itself (its level and
+shape), which the counts before it do not tell. A scored day's stuck and dead intervals are
+faults and are not scored.
 """
 
 from __future__ import annotations

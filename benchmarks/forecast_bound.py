@@ -35,6 +35,7 @@ from forecast_accuracy import BACKTEST_DAYS, GOALS, pems_detectors
 import forecasting  # noqa: F401  (sets the OpenMP wait policy before LightGBM loads)
 from forecasting.backtest import backtest
 from forecasting.baselines import BASELINES
+from forecasting.features import quarter_neighbours
 from forecasting.quality import check_and_repair
 from pipeline.schema import KEYS
 
@@ -44,11 +45,6 @@ SAMES: dict[str, Callable[[dt.date, dt.date], bool]] = {
     "daytype": lambda a, b: DAY_TYPE[a.weekday()] == DAY_TYPE[b.weekday()],
     "weekdays": lambda a, b: a.weekday() < 5 and b.weekday() < 5,
 }
-
-
-def _smooth(plane: np.ndarray) -> np.ndarray:
-    padded = np.pad(plane, ((0, 0), (1, 1)), mode="edge")
-    return 0.25 * padded[:, :-2] + 0.5 * padded[:, 1:-1] + 0.25 * padded[:, 2:]
 
 
 def _profiles(counts: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -81,9 +77,9 @@ def bound(counts: pd.DataFrame, same: str, shaped: bool, day_total: bool = False
                 continue
             if shaped:
                 share = np.nansum(own.to_numpy()) / np.nansum(district.loc[own.index].to_numpy())
-                plane = share * np.nanmean(_smooth(district.loc[days].to_numpy(float)), axis=0)
+                plane = share * np.nanmean(quarter_neighbours(district.loc[days].to_numpy(float)), axis=0)
             else:
-                plane = np.nanmean(_smooth(own.to_numpy(float)), axis=0)
+                plane = np.nanmean(quarter_neighbours(own.to_numpy(float)), axis=0)
             if day_total and (series, target) in wide.index:
                 seen = wide.loc[(series, target)].to_numpy(float)
                 plane = plane * np.nansum(seen) / np.nansum(np.where(np.isnan(seen), np.nan, plane))

@@ -112,6 +112,11 @@ def _profile_smooth(c: DayContext, plane: np.ndarray) -> np.ndarray:
     interval_s = 86400 // plane.shape[1]
     if interval_s != 900:
         return _smooth(plane, _quarter_hour(c))
+    return quarter_neighbours(plane)
+
+
+def quarter_neighbours(plane: np.ndarray) -> np.ndarray:
+    """Each 15-minute slot as half itself and a quarter of each neighbour ([S, T], NaN-tolerant)."""
     padded = np.pad(plane, ((0, 0), (1, 1)), mode="edge")
     return np.nanmean(np.stack([plane, plane, padded[:, :-2], padded[:, 2:]]), axis=0)
 

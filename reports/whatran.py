@@ -53,9 +53,10 @@ def card_lines(card: Any) -> list[dict[str, Any]]:
         lines.append({"label": "Held out", "text": text, "good": True})
     for name, e in (card.get("eaa") or {}).items():
         if e.get("eaa") is not None:
-            lines.append({"label": f"EAA, {name.replace('_', ' ')}",
-                          "text": f"{e['eaa']:.2f} (the incident rules: {e.get('rule_eaa', float('nan')):.2f})",
-                          "good": e.get("rule_eaa") is None or e["eaa"] >= e["rule_eaa"]})
+            rules = e.get("rule_eaa")
+            beside = f" (the incident rules: {rules:.2f})" if rules is not None else ""
+            lines.append({"label": f"EAA, {name.replace('_', ' ')}", "text": f"{e['eaa']:.2f}{beside}",
+                          "good": rules is None or e["eaa"] >= rules})
     lines.append({"label": "Usable", "text": ("forced past its card: " if card.get("forced") else "")
                   + str(card.get("usable_because") or ""), "good": bool(card.get("usable")) and not card.get("forced")})
     return lines

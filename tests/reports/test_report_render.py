@@ -63,6 +63,12 @@ def test_a_district_trained_model_shows_its_card(run_folder: Path) -> None:
     assert "<dt>Model card</dt>" not in render_report(run_folder).read_text()
 
 
+def test_a_card_without_the_rules_eaa_shows_the_models_alone() -> None:
+    from reports.whatran import card_lines
+    lines = card_lines({"eaa": {"paper_examples": {"eaa": 0.4, "rule_eaa": None}}, "usable": False})
+    assert {"label": "EAA, paper examples", "text": "0.40", "good": True} in lines
+
+
 def test_demand_fit_is_shown_and_a_short_level_flagged(run_folder: Path) -> None:
     html = render_report(run_folder).read_text()
     assert "P50, seed 1: 100.0% of 4,800 turn counts within GEH 5 (worst 3.1); 0 of 60,000" in html
