@@ -9,6 +9,7 @@ are defined here once, as the set of links each one gives a protected green.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -103,12 +104,15 @@ class Network:
     path: Path
     intersections: dict[str, Intersection]
     skipped: dict[str, str]  # tls id -> why the product cannot plan it
+    # a scenario's own additional files (vehicle types, stops, detectors, the street's programs):
+    # every run loads them, and the programs they load are the incumbent's
+    additional: tuple[Path, ...] = ()
 
     @cached_property
     def signals(self) -> dict:
         """Every signal of the network, of any shape, on its incumbent's phase groups (`pipeline.signals`)."""
         from pipeline.signals import read_signals
-        return read_signals(self.path)
+        return read_signals(self.path, self.additional)
 
     @cached_property
     def movement_table(self) -> list[dict]:
@@ -174,8 +178,9 @@ def _approach_of(edge: sumolib.net.edge.Edge) -> str:
     return _direction_from(x1, y1, x0, y0)
 
 
-def load_network(path: Path) -> Network:
-    """Read a SUMO network; a network with no signalised junction is a user error."""
+def load_network(path: Path, additional: Sequence[Path] = ()) -> Network:
+    """Read a SUMO network, with the scenario's `additional` files every run of it loads; a
+    network with no signalised junction is a user error."""
     path = Path(path).resolve()
     if not path.is_file():
         raise UserError(f"{path}: network file not found")
@@ -194,7 +199,8 @@ def load_network(path: Path) -> Network:
     if not intersections and not skipped:
         raise UserError(f"{path}: the network has no traffic signals; expected at least one "
                         "junction of type traffic_light")
-    return Network(path=path, intersections=intersections, skipped=skipped)
+    return Network(path=path, intersections=intersections, skipped=skipped,
+                   additional=tuple(Path(a).resolve() for a in additional))
 
 
 def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:

@@ -6,16 +6,22 @@ as *phase groups*: one green phase (a phase with no yellow) followed by the chan
 ends it (its yellow and red-only phases). Plans on the incumbent's own phases keep each group's
 states and its change interval and change only green durations, cycle and offset. An incumbent of
 SUMO's `actuated` type keeps its greens' ranges (`minDur`/`maxDur`) and its detectors' position.
+A scenario's additional files may load programs of their own (a `.sumocfg`'s `*_tls.add.xml`): the
+incumbent is then the program SUMO runs there, the last one loaded for each signal.
 """
 
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import cast
 
 import sumolib
 
+from pipeline.errors import UserError
 from pipeline.network import _chain_back
 
 
@@ -121,13 +127,49 @@ def _connections(net: sumolib.net.Net, tls_id: str) -> dict[int, sumolib.net.con
     return out
 
 
-def read_signals(path: Path) -> dict[str, Signal]:
-    """Every traffic light of a network with its incumbent program as phase groups."""
+def read_signals(path: Path, additional: Sequence[Path] = ()) -> dict[str, Signal]:
+    """Every traffic light of a network with its incumbent program as phase groups: the program
+    SUMO runs with the `additional` files loaded after the network (`loaded_programs`)."""
     net = sumolib.net.readNet(str(path), withPrograms=True, withPedestrianConnections=True)
-    return {tls.getID(): signal_of(net, tls) for tls in net.getTrafficLights()}
+    loaded = loaded_programs(additional)
+    return {tls.getID(): signal_of(net, tls, loaded.get(tls.getID())) for tls in net.getTrafficLights()}
 
 
-def signal_of(net: sumolib.net.Net, tls) -> Signal:
+def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProgram]:
+    """The signal programs that additional files load, by signal: SUMO switches a signal to each
+    program it loads, so the last one loaded is the one it runs. A WAUT, which would switch them
+    by time of day, is refused: a signal is planned against one program."""
+    out: dict[str, sumolib.net.TLSProgram] = {}
+    for path in additional:
+        try:
+            root = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as exc:
+            raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
+        waut = next(root.iter("WAUT"), None)
+        if waut is not None:
+            raise UserError(f"{path}: WAUT {waut.get('id')!r} switches signal programs by time of day; "
+                            "expected one program per signal (the plan is compared with the program it runs)")
+        for tl in root.iter("tlLogic"):
+            prog = sumolib.net.TLSProgram(tl.get("programID", ""), _seconds(tl.get("offset", "0"), path),
+                                          tl.get("type", "static"))
+            for ph in tl.iter("phase"):
+                prog.addPhase(ph.get("state", ""), _seconds(ph.get("duration", "0"), path),
+                              _seconds(ph.get("minDur", "-1"), path), _seconds(ph.get("maxDur", "-1"), path))
+            for par in tl.iter("param"):
+                prog.setParam(par.get("key"), par.get("value"))
+            out[cast(str, tl.get("id"))] = prog
+    return out
+
+
+def _seconds(value: str, path: Path) -> float:
+    try:
+        return float(value)
+    except ValueError as exc:
+        raise UserError(f"{path}: {value!r} is not a number of seconds") from exc
+
+
+def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None = None) -> Signal:
+    """One signal on `program` (default: the network's own first program for it)."""
     links: dict[int, SignalLink] = {}
     nodes: dict[str, tuple[float, float]] = {}
     incoming: dict[str, list[str]] = {}
@@ -148,7 +190,7 @@ def signal_of(net: sumolib.net.Net, tls) -> Signal:
             incoming[in_edge.getID()] = _chain_back(in_edge)
             if sum(1 for ln in in_edge.getLanes() if _motorized(ln)) == 1:
                 one_lane.add(in_edge.getID())
-    program = next(iter(tls.getPrograms().values()))
+    program = program or next(iter(tls.getPrograms().values()))
     phases = program.getPhases()
     # only SUMO's gap-based `actuated` type: a delay-based or NEMA controller is not what a plan exports
     actuated = getattr(program, "_type", "static") == "actuated"

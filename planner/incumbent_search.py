@@ -51,7 +51,7 @@ from planner.retiming import (
     violations,
     webster_greens,
 )
-from planner.selection import MapFn, SimJob, parallel_map, simulate_job
+from planner.selection import MapFn, SimJob, loads, parallel_map, simulate_job
 from planner.tpe_search import Cycles, Splits, tpe_search
 
 WEBSTER = "webster"
@@ -124,7 +124,8 @@ class _Probe:
                 plan = plan_of({s: [p] for s, p in progs.items()}, district="probe", target_date="", name="probe")
                 add_file = self.work / f"{self.label}-{self.runs + n}.add.xml"
                 adds = (str(plan_to_additional(plan, self.network, add_file, timezone=self.timezone)),)
-            jobs.append(SimJob(str(self.network.path), str(self.routes), adds, *self.window, seed, {}))
+            jobs.append(SimJob(str(self.network.path), str(self.routes), loads(self.network, adds),
+                               *self.window, seed, {}))
         self.runs += len(jobs)
         for k, row in zip(todo, parallel_map(simulate_job, jobs, self.map_fn)):
             self.rows[keys[k]] = row

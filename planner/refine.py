@@ -28,7 +28,7 @@ from planner.constraints import program_minimum_greens
 from planner.distill import design_hour
 from planner.offsets import align_arterials, arterials, coordinate_period
 from planner.progression import cross_flows, through_flows
-from planner.selection import MapFn, SimJob, parallel_map, scratch_dir, simulate_job
+from planner.selection import MapFn, SimJob, loads, parallel_map, scratch_dir, simulate_job
 from planner.synthesis import DesignFlows, design_flows, greens_of, program_from_greens
 
 WARMUP_S = 600
@@ -132,7 +132,8 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
             add = plan_to_additional(trial, network, work / f"trial-{next(counter)}.add.xml",
                                      timezone=district.timezone)
             for seed in seeds:
-                jobs.append(SimJob(str(network.path), str(routes_p50), (str(add),), *windows[k], seed, {}))
+                jobs.append(SimJob(str(network.path), str(routes_p50), loads(network, [str(add)]),
+                                   *windows[k], seed, {}))
         rows = [n for n, _ in parallel_map(simulate_job, jobs, map_fn)]
         out = []
         for t, (k, knobs) in enumerate(trials):

@@ -38,6 +38,12 @@ class SimJob:
     labels: dict = field(default_factory=dict)
 
 
+def loads(network: Network, programs: Sequence[str] = ()) -> tuple[str, ...]:
+    """The additional files of a run: the scenario's own (vehicle types, stops, detectors, the
+    street's programs) and then the variant's `programs`, which SUMO runs since it loads them last."""
+    return (*(str(a) for a in network.additional), *programs)
+
+
 def simulate_job(job: SimJob) -> tuple[dict, list[dict]]:
     """Run one job as the first simulation of a process (`pipeline.sumo.fresh`); validation rows
     tagged with the job's labels."""
@@ -87,7 +93,7 @@ def evaluate_windows(variants: Mapping[str, Plan | Path | None], network: Networ
                                                     timezone=timezone)),)
         else:
             adds[name] = (str(v),) if v is not None else ()
-    jobs = [SimJob(str(network.path), str(r), adds[name], b, e, seed,
+    jobs = [SimJob(str(network.path), str(r), loads(network, adds[name]), b, e, seed,
                    {"variant": name, "demand": demand, "seed": seed, **({"period": label} if label else {})})
             for label, (b, e) in windows.items() for name in variants
             for demand, r in routes.items() for seed in seeds]

@@ -18,6 +18,7 @@ import time
 import tomllib
 import xml.etree.ElementTree as ET
 from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
@@ -81,8 +82,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("plan: no network; expected --net NET.net.xml or --config X.sumocfg")
     if not (args.routes or args.counts or scenario):
         raise UserError("plan: no demand; expected --routes, --counts or --config X.sumocfg")
-    network = load_network(net_path)
-    check_programs(network.path)
+    network = load_network(net_path, scenario.additional if scenario else ())
+    check_programs(network.path, network.additional)
+    notes = scenario_notes(scenario, network)   # reads the scenario's programs: a refused file leaves nothing
     district = _district(network, settings, Path(args.out))
     from planner.constraints import check_settings
     check_settings(district.signal)
@@ -99,9 +101,9 @@ def run(args: argparse.Namespace) -> int:
     else:
         from pipeline.sumo.user_demand import routed_demand
         files = ([Path(r) for r in args.routes.split(",")] if args.routes else list(scenario.routes))
-        extra = list(scenario.additional) if scenario else []
         span = (scenario.begin_s, scenario.end_s) if scenario else (None, None)
-        routes = routed_demand(network.path, files, extra, out / "routed.rou.xml", span)
+        routes = routed_demand(network.path, files, list(network.additional), out / "routed.rou.xml", span,
+                               notes=notes)
         day = dt.date(2000, 1, 1)
         demand = counts_from_routes(routes, network, day, district.timezone, by_signal=not args.four_phase)
     if demand.empty:
@@ -110,10 +112,12 @@ def run(args: argparse.Namespace) -> int:
         tls, why = next(iter(sorted(network.skipped.items())))
         raise UserError(f"--four-phase: {tls} is not a plain four-leg cross ({why}); plan it without --four-phase")
     out.mkdir(parents=True, exist_ok=True)
+    # a scenario is measured from its begin to its end, as `sumo -c` runs it
+    window = (scenario.begin_s, scenario.end_s) if scenario else (None, None)
     if not args.four_phase:
-        return _report_any(network, district, demand, day, routes, out, args, t0)
-    outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget)
-    findings = [f"{tls}: kept its current program ({why})" for tls, why in sorted(network.skipped.items())]
+        return _report_any(network, district, demand, day, routes, out, args, t0, notes, window)
+    outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget, window_s=window)
+    findings = [*notes, *(f"{tls}: kept its current program ({why})" for tls, why in sorted(network.skipped.items()))]
     c = outcome.choice
     assert c is not None   # plan_network always records its choice
     screening = {"per_period": c.per_period, "reasons": c.reasons, "network": c.screening,
@@ -164,28 +168,55 @@ def _config_files(args: argparse.Namespace):
     return scenario, settings
 
 
-def check_programs(net: Path) -> None:
-    """Refuse a network whose signal programs SUMO itself rejects, with SUMO's own reason."""
+def check_programs(net: Path, additional: Sequence[Path] = ()) -> None:
+    """Refuse a network (with the scenario's `additional` files) whose signal programs SUMO itself
+    rejects, with SUMO's own reason."""
     from pipeline.sumo import run_binary
+    adds = ["-a", ",".join(str(a) for a in additional)] if additional else []
     try:
-        run_binary("sumo", ["-n", str(net), "-e", "1", "--no-step-log", "--no-warnings"])
+        run_binary("sumo", ["-n", str(net), *adds, "-e", "1", "--no-step-log", "--no-warnings"])
     except RuntimeError as exc:
         lines = [ln for ln in str(exc).splitlines() if "Error" in ln] or str(exc).splitlines()
-        raise UserError(f"{net}: SUMO rejects the network ({lines[0].split(': ', 1)[-1].strip()})") from exc
+        what = "the network" + (" and " + ", ".join(a.name for a in additional) if additional else "")
+        raise UserError(f"{net}: SUMO rejects {what} ({lines[0].split(': ', 1)[-1].strip()})") from exc
+
+
+def scenario_notes(scenario, network) -> list[str]:
+    """What a `.sumocfg` brings besides its network and routes, said in the output: the files
+    every run loads, and which programs the incumbent is."""
+    if scenario is None:
+        return []
+    if not network.additional:
+        return ["incumbent: the network's own programs (the scenario loads no additional files)"]
+    from pipeline.signals import loaded_programs
+    loaded = loaded_programs(network.additional)
+    ours = sorted(set(loaded) & set(network.signals))
+    lines = [f"scenario: every run loads {', '.join(a.name for a in network.additional)}"]
+    if not ours:
+        return [*lines, "incumbent: the network's own programs (the scenario's files load none)"]
+    ids = sorted({loaded[s]._id for s in ours})
+    rest = len(network.signals) - len(ours)
+    return [*lines, f"incumbent: program {', '.join(map(repr, ids))} of the scenario's additional files at "
+                    f"{len(ours)} signal(s)" + (f", the network's own at the other {rest}" if rest else "")]
 
 
 def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, out: Path,
-                args: argparse.Namespace, t0: float) -> int:
+                args: argparse.Namespace, t0: float, notes: list[str],
+                window: tuple[int | None, int | None]) -> int:
     """Plan a network on its incumbent's phases and write what the four-phase path writes."""
-    decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget)
-    findings = [n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n]
+    decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget,
+                                window_s=window)
+    findings = [*notes, *(n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n)]
     screening = {"trials": decision.search.trials, "kept": decision.search.kept}
     return _write_outputs(out, network, district.timezone, decision, findings, screening, t0, args.json)
 
 
 def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
-                     budget_runs: int | None = None, map_fn=None, span_s: tuple[int, int] | None = None):
-    """Every signal planned on its incumbent's phases; the never-worse choice (`planner.keep_or_change`)."""
+                     budget_runs: int | None = None, map_fn=None, span_s: tuple[int, int] | None = None,
+                     window_s: tuple[int | None, int | None] = (None, None)):
+    """Every signal planned on its incumbent's phases; the never-worse choice (`planner.keep_or_change`).
+    `window_s` is the span to validate over where the scenario sets it (default: the demand's span
+    and then CLEARANCE_S)."""
     from planner.keep_or_change import decide
     begin, end = span_s or demand_span(demand, day, district.timezone)
     periods = span_periods(demand, day, district.timezone, begin, end)
@@ -197,16 +228,17 @@ def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, rout
         if conflicts:
             frozen[sid] = f"its current program has a conflict: {conflicts[0]}"
     budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
-    window = (begin, min(end, _local_day(day, district.timezone).length_s) + CLEARANCE_S)
+    window = _window(begin, end, day, district.timezone, window_s)
     return decide(network, district, demand, day, periods, routes, window, work, budget_runs=budget,
                   frozen=frozen, map_fn=map_fn)
 
 
 def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
                  green_by_period: dict | None = None, budget_runs: int | None = None, map_fn=None,
-                 span_s: tuple[int, int] | None = None) -> Outcome:
+                 span_s: tuple[int, int] | None = None,
+                 window_s: tuple[int | None, int | None] = (None, None)) -> Outcome:
     """The nightly's choice (per-period screening, composition, refinement), then every candidate
-    and the composed plan validated over the whole span against the incumbent."""
+    and the composed plan validated over the whole span (or `window_s`) against the incumbent."""
     from dataclasses import replace
 
     from pipeline.sumo.programs import on_day
@@ -223,7 +255,7 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
     choice = choose_plan(network, district, demand, day, periods, routes, green_by_period or {},
                          inputs={}, policy=policy, work_dir=work, map_fn=map_fn)
     plans = {**choice.candidates, CHOSEN: choice.plan}
-    window = (begin, min(end, _local_day(day, district.timezone).length_s) + CLEARANCE_S)
+    window = _window(begin, end, day, district.timezone, window_s)
     incumbent = district.incumbent_additional
     if incumbent is not None:   # the street's switch times at this day's local hours
         incumbent = on_day(incumbent, _local_day(day, district.timezone), work / "incumbent-on-day.add.xml")
@@ -233,6 +265,13 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
     chosen, reasons = select_plan(by_variant(net_rows))
     verdict = judge(plans[chosen], network, district, net_rows, app_rows, candidate=chosen)
     return Outcome(plans, net_rows, app_rows, chosen, reasons, verdict, time.perf_counter() - t0, choice)
+
+
+def _window(begin: int, end: int, day: dt.date, timezone: str, given: tuple[int | None, int | None]
+            ) -> tuple[int, int]:
+    """The validation runs' span: the demand's and a clearance after it, or the scenario's own ends."""
+    default = (begin, min(end, _local_day(day, timezone).length_s) + CLEARANCE_S)
+    return (default[0] if given[0] is None else given[0], default[1] if given[1] is None else given[1])
 
 
 def demand_span(demand: pd.DataFrame, day: dt.date, timezone: str) -> tuple[int, int]:

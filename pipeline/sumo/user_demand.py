@@ -93,9 +93,11 @@ def _known(edges: list[str], net: sumolib.net.Net, route_file: Path, what: str, 
 
 
 def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path], out: Path,
-                  span_s: tuple[int | None, int | None] = (None, None)) -> Path:
-    """One route file with every vehicle routed: the given file when it already is one, else
-    duarouter's routes for all of them (trips and flows by origin and destination included).
+                  span_s: tuple[int | None, int | None] = (None, None), notes: list[str] | None = None) -> Path:
+    """One route file with every vehicle routed, as SUMO runs the given files: vehicles and flows
+    keep the routes they have; only trips and flows given by origin and destination are routed
+    (duarouter, with the scenario's `additional` files for their vehicle types and stops), and
+    `notes` then says so. Several files are merged into one in departure order.
     `span_s` is the scenario's begin and end (a `.sumocfg`'s): the vehicles SUMO would never
     insert there are left out, so that the plan is made for the demand the scenario runs."""
     for f in route_files:
@@ -103,11 +105,14 @@ def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path
             raise UserError(f"--routes {f}: file not found")
     net = sumolib.net.readNet(str(net_path))
     needs = [check_edges(f, net, net_path.name) for f in route_files]
-    if len(route_files) == 1 and not any(needs) and not additional:
-        return within_span(route_files[0], span_s, out)
+    if not any(needs):
+        merged = route_files[0] if len(route_files) == 1 else merge_routes(route_files, out)
+        return within_span(merged, span_s, out)
     out.parent.mkdir(parents=True, exist_ok=True)
+    # --skip-new-routes: a vehicle that has a route keeps it (duarouter would otherwise route it anew)
     args = ["-n", str(net_path), "-r", ",".join(str(f) for f in route_files), "-o", str(out),
-            "--no-step-log", "--no-warnings", "--ignore-errors", "false", "--write-trips", "false"]
+            "--no-step-log", "--no-warnings", "--ignore-errors", "false", "--write-trips", "false",
+            "--skip-new-routes"]
     if additional:
         args += ["-a", ",".join(str(a) for a in additional)]
     try:
@@ -116,7 +121,36 @@ def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path
         last = str(exc).strip().splitlines()[-1] if str(exc).strip() else str(exc)
         raise UserError(f"{', '.join(f.name for f in route_files)}: duarouter cannot route the demand "
                         f"({last})") from exc
+    if notes is not None:
+        routed = ", ".join(f.name for f, n in zip(route_files, needs) if n)
+        notes.append(f"demand: the trips and flows of {routed} given by origin and destination were routed "
+                     f"with duarouter ({out}); every vehicle with a route keeps it")
     return within_span(out, span_s, out)
+
+
+def merge_routes(route_files: list[Path], out: Path) -> Path:
+    """Several route files as one, as SUMO loads them: the definitions (vehicle types, routes)
+    first, then the vehicles, flows and persons in departure order, of the first file first where
+    they depart together."""
+    defs: list[ET.Element] = []
+    demand: list[tuple[float, int, ET.Element]] = []
+    for f in route_files:
+        try:
+            root = ET.parse(f).getroot()
+        except ET.ParseError as exc:
+            raise UserError(f"{f}: not a readable SUMO route file ({exc})") from exc
+        for el in root:
+            if el.tag in (*_DEMAND_TAGS, "person", "personFlow", "container", "containerFlow"):
+                t = el.get("depart", el.get("begin", "0"))
+                demand.append((float(t) if t.replace(".", "", 1).isdigit() else 0.0, len(demand), el))
+            else:
+                defs.append(el)
+    root = ET.Element("routes")
+    root.extend(defs)
+    root.extend(el for _, _, el in sorted(demand, key=lambda d: (d[0], d[1])))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    ET.ElementTree(root).write(out, encoding="UTF-8", xml_declaration=True)
+    return out
 
 
 def within_span(route_file: Path, span_s: tuple[int | None, int | None], out: Path) -> Path:

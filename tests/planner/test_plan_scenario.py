@@ -1,0 +1,93 @@
+"""`signalplan plan --config` runs the scenario the `.sumocfg` describes: its additional files (the
+street's programs, vehicle types, bus stops) in every run, its routes as given. Real SUMO."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+import sumolib
+
+from flows.cli import main
+from pipeline.network import load_network
+from pipeline.sumo import run_binary
+
+CITY_GREENS = (15, 55)   # the street's programs: clearly not the net's 42/42
+
+
+@pytest.fixture(scope="module")
+def scenario(tmp_path_factory) -> Path:
+    """A 2x2 grid whose `.sumocfg` loads its own programs, a bus type and a bus stop the bus serves."""
+    d = tmp_path_factory.mktemp("scenario")
+    net = d / "grid.net.xml"
+    run_binary("netgenerate", ["--grid", "--grid.number", "2", "--grid.length", "200", "--grid.attach-length",
+                               "150", "--default-junction-type", "traffic_light", "--no-turnarounds", "true",
+                               "-o", str(net)])
+    programs = []
+    for tls in sumolib.net.readNet(str(net), withPrograms=True).getTrafficLights():
+        phases = next(iter(tls.getPrograms().values())).getPhases()
+        durations = [CITY_GREENS[0], 3, CITY_GREENS[1], 3]
+        programs.append(f'<tlLogic id="{tls.getID()}" type="static" programID="city" offset="7">'
+                        + "".join(f'<phase duration="{t}" state="{ph.state}"/>' for t, ph in zip(durations, phases))
+                        + "</tlLogic>")
+    (d / "grid_tls.add.xml").write_text(f"<additional>{''.join(programs)}</additional>\n")
+    (d / "grid_vtypes.add.xml").write_text('<additional><vType id="city_bus" vClass="bus" length="12"/></additional>\n')
+    (d / "grid_stops.add.xml").write_text(
+        '<additional><busStop id="stop_A0A1" lane="A0A1_0" startPos="80" endPos="100"/></additional>\n')
+    flows = [("we", "left0A0 A0B0 B0right0"), ("ew", "right1B1 B1A1 A1left1"),
+             ("sn", "bottom0A0 A0A1 A1top0"), ("ns", "top1B1 B1B0 B0bottom1"),
+             ("turn", "left1A1 A1B1 B1B0 B0bottom1")]
+    (d / "grid.rou.xml").write_text(
+        "<routes>" + "".join(f'<flow id="{k}" begin="0" end="600" vehsPerHour="420" departLane="best">'
+                             f'<route edges="{e}"/></flow>' for k, e in flows)
+        + '<flow id="bus" type="city_bus" begin="0" end="600" period="120"><route edges="bottom0A0 A0A1 A1top0"/>'
+          '<stop busStop="stop_A0A1" duration="15"/></flow></routes>\n')
+    cfg = d / "grid.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="grid.net.xml"/><route-files value="grid.rou.xml"/>'
+                   '<additional-files value="grid_vtypes.add.xml,grid_stops.add.xml,grid_tls.add.xml"/></input>'
+                   '<time><begin value="0"/><end value="1500"/></time></configuration>\n')
+    return cfg
+
+
+def sumo_c(cfg: Path, seed: int, tripinfo: Path, *extra: str) -> dict:
+    """A plain `sumo -c` run of the scenario: the figures the product reports, from its tripinfo."""
+    run_binary("sumo", ["-c", str(cfg), "--seed", str(seed), "--tripinfo-output", str(tripinfo),
+                        "--tripinfo-output.write-unfinished", "--no-step-log", *extra])
+    trips = list(ET.parse(tripinfo).getroot().iter("tripinfo"))
+    return {"vehicles_loaded": len(trips),
+            "vehicles_arrived": sum(float(t.get("arrival", -1)) >= 0 for t in trips),
+            "mean_delay_s": round(sum(float(t.get("timeLoss", 0)) for t in trips) / len(trips), 2)}
+
+
+def test_the_incumbent_is_the_program_the_scenario_runs(scenario):
+    net = load_network(scenario.parent / "grid.net.xml")
+    own = load_network(net.path, [scenario.parent / "grid_tls.add.xml"])
+    for sid, sig in own.signals.items():
+        assert [g.green_s for g in sig.groups] == list(CITY_GREENS)
+        assert [g.green_s for g in net.signals[sid].groups] == [42, 42]
+
+
+@pytest.mark.slow
+def test_plan_config_measures_the_incumbent_as_sumo_c_does(scenario, tmp_path, capfd):
+    settings = tmp_path / "district.toml"
+    settings.write_text("[planning]\nseeds = [1, 2]\n")
+    out = tmp_path / "out"
+    assert main(["plan", "--config", str(scenario), "--settings", str(settings), "--out", str(out),
+                 "--budget", "2"]) == 0
+    printed = capfd.readouterr()
+    assert "is not known" not in printed.out + printed.err   # the bus stop and the bus type are loaded
+    assert "incumbent: program 'city' of the scenario's additional files at 4 signal(s)" in printed.out
+    assert "duarouter" not in printed.out   # the routes are run as given
+    assert not (out / "routed.rou.xml").exists()
+    rows = [r for r in json.loads((out / "validation.json").read_text())["network"] if r["variant"] == "incumbent"]
+    assert sorted(r["seed"] for r in rows) == [1, 2]
+    for r in rows:
+        plain = sumo_c(scenario, r["seed"], tmp_path / f"tripinfo-{r['seed']}.xml")
+        assert {k: r[k] for k in plain} == plain
+        assert plain["vehicles_loaded"] > 0
+    # the figures are the scenario's programs', not the net's own (which the same run gives otherwise)
+    net_own = sumo_c(scenario, 1, tmp_path / "tripinfo-net.xml", "-a",
+                     ",".join(str(scenario.parent / f) for f in ("grid_vtypes.add.xml", "grid_stops.add.xml")))
+    assert net_own["mean_delay_s"] != next(r["mean_delay_s"] for r in rows if r["seed"] == 1)
