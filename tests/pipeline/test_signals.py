@@ -155,3 +155,31 @@ def test_an_actuated_incumbent_keeps_its_ranges_and_detectors_and_runs_as_the_st
                             "--no-step-log", "--no-warnings", "--seed", "3"])
         loss[name] = sorted(float(t.get("timeLoss", 0)) for t in ET.parse(trips).getroot().iter("tripinfo"))
     assert loss["street"] and loss["read back"] == loss["street"]
+
+
+def test_the_incumbent_is_the_program_the_additional_files_load_last(real_net, tmp_path):
+    from pipeline.errors import UserError
+    from pipeline.signals import read_signals
+    own = load_network(real_net).signals
+    sid, sig = sorted(own.items())[0]
+    states = [g.green_state for g in sig.groups]
+
+    def program(prog_id: str, green_s: int) -> str:
+        phases = [f'<phase duration="{green_s}" state="{s}"/><phase duration="4" state="{yellow(s)}"/>'
+                  for s in states]
+        return f'<tlLogic id="{sid}" programID="{prog_id}" offset="5">{"".join(phases)}</tlLogic>'
+
+    def yellow(state: str) -> str:
+        return state.replace("G", "y").replace("g", "y")
+    first, second = tmp_path / "a.add.xml", tmp_path / "b.add.xml"
+    first.write_text(f"<additional>{program('early', 11)}</additional>")
+    second.write_text(f"<additional>{program('street', 17)}</additional>")
+    loaded = read_signals(real_net, [first, second])
+    assert [g.green_s for g in loaded[sid].groups] == [17] * len(states)   # SUMO runs the last one loaded
+    assert [g.green_s for g in read_signals(real_net, [second, first])[sid].groups] == [11] * len(states)
+    assert {s: x.groups for s, x in loaded.items() if s != sid} == {s: x.groups for s, x in own.items() if s != sid}
+    waut = tmp_path / "waut.add.xml"
+    waut.write_text(f'<additional><WAUT id="w" refTime="0" startProg="street"><wautSwitch time="3600" to="early"/>'
+                    f'</WAUT><wautJunction wautID="w" junctionID="{sid}"/></additional>')
+    with pytest.raises(UserError, match="waut.add.xml: WAUT 'w' switches signal programs by time of day"):
+        read_signals(real_net, [first, second, waut])

@@ -86,3 +86,30 @@ def test_sumocfg_names_its_files_relative_to_itself(net, tmp_path):
                    '<additional-files value="vtypes.add.xml"/></input></configuration>')
     with pytest.raises(UserError, match="additional-files> names vtypes.add.xml, which does not exist"):
         read_sumocfg(cfg)
+
+
+def test_a_vehicle_with_a_route_keeps_it_where_trips_beside_it_are_routed(net, tmp_path):
+    routes = tmp_path / "mixed.rou.xml"
+    detour = "left0A0 A0A1 A1B1 B1B0 B0right0"   # the long way round, which a router would not choose
+    routes.write_text(f'<routes><vehicle id="v" depart="0"><route edges="{detour}"/></vehicle>'
+                      '<trip id="t" depart="1" from="left0A0" to="B0right0"/></routes>')
+    notes: list[str] = []
+    routed = routed_demand(net, [routes], [], tmp_path / "routed.rou.xml", notes=notes)
+    edges = {el.get("id"): el.find("route").get("edges") for el in ET.parse(routed).getroot().iter("vehicle")}
+    assert edges["v"] == detour and edges["t"] == "left0A0 A0B0 B0right0"
+    assert len(notes) == 1 and "mixed.rou.xml" in notes[0] and "duarouter" in notes[0]
+
+
+def test_routed_files_are_merged_in_departure_order_without_routing(net, tmp_path):
+    cars, buses = tmp_path / "cars.rou.xml", tmp_path / "buses.rou.xml"
+    cars.write_text('<routes><route id="r" edges="left0A0 A0A1 A1B1"/><vehicle id="c0" depart="0" route="r"/>'
+                    '<vehicle id="c10" depart="10" route="r"/></routes>')
+    buses.write_text('<routes><vType id="bus" vClass="bus"/><flow id="b" type="bus" begin="5" end="60" number="2">'
+                     '<route edges="left0A0 A0B0"/></flow><vehicle id="b10" depart="10" route="r"/></routes>')
+    notes: list[str] = []
+    merged = routed_demand(net, [cars, buses], [], tmp_path / "merged.rou.xml", notes=notes)
+    root = ET.parse(merged).getroot()
+    assert [el.get("id") for el in root] == ["r", "bus", "c0", "b", "c10", "b10"]   # a tie: the first file first
+    assert notes == []
+    # the scenario's additional files (vehicle types, stops) alone are no reason to route
+    assert routed_demand(net, [cars], [tmp_path / "vtypes.add.xml"], tmp_path / "x.rou.xml") == cars

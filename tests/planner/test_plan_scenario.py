@@ -91,3 +91,40 @@ def test_plan_config_measures_the_incumbent_as_sumo_c_does(scenario, tmp_path, c
     net_own = sumo_c(scenario, 1, tmp_path / "tripinfo-net.xml", "-a",
                      ",".join(str(scenario.parent / f) for f in ("grid_vtypes.add.xml", "grid_stops.add.xml")))
     assert net_own["mean_delay_s"] != next(r["mean_delay_s"] for r in rows if r["seed"] == 1)
+    # the plan's programs, loaded after the scenario's, are the ones its runs measured
+    summary = json.loads((out / "summary.json").read_text())
+    if summary["chosen"] != "incumbent":
+        chosen = next(r for r in json.loads((out / "validation.json").read_text())["network"]
+                      if r["variant"] == summary["chosen"] and r["seed"] == 1)
+        files = [scenario.parent / f for f in ("grid_vtypes.add.xml", "grid_stops.add.xml", "grid_tls.add.xml")]
+        plain = sumo_c(scenario, 1, tmp_path / "tripinfo-plan.xml", "-a",
+                       ",".join(str(f) for f in [*files, out / "plan.add.xml"]))
+        assert {k: chosen[k] for k in plain} == plain
+
+
+def _variant(scenario: Path, dst: Path, tls: str) -> Path:
+    """The scenario in `dst` with another signal-program file."""
+    for f in scenario.parent.iterdir():
+        (dst / f.name).write_bytes(f.read_bytes())
+    (dst / "grid_tls.add.xml").write_text(tls)
+    return dst / scenario.name
+
+
+def test_a_scenario_switching_programs_by_time_of_day_is_one_line(scenario, tmp_path, capsys):
+    text = (scenario.parent / "grid_tls.add.xml").read_text().replace(
+        "</additional>", '<WAUT id="day" refTime="0" startProg="city"><wautSwitch time="0" to="city"/></WAUT>'
+                         '<wautJunction wautID="day" junctionID="A0"/></additional>')
+    cfg = _variant(scenario, tmp_path, text)
+    code = main(["plan", "--config", str(cfg), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2 and "grid_tls.add.xml: WAUT 'day' switches signal programs" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_a_scenario_program_sumo_rejects_is_one_line(scenario, tmp_path, capsys):
+    text = (scenario.parent / "grid_tls.add.xml").read_text().replace('state="', 'state="G', 1)
+    cfg = _variant(scenario, tmp_path, text)
+    code = main(["plan", "--config", str(cfg), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2 and "SUMO rejects the network and grid_vtypes.add.xml" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
