@@ -150,22 +150,41 @@ def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProg
             raise UserError(f"{path}: WAUT {waut.get('id')!r} switches signal programs by time of day; "
                             "expected one program per signal (the plan is compared with the program it runs)")
         for tl in root.iter("tlLogic"):
-            prog = sumolib.net.TLSProgram(tl.get("programID", ""), _seconds(tl.get("offset", "0"), path),
+            prog = sumolib.net.TLSProgram(tl.get("programID", ""), _number(tl.get("offset", "0"), path),
                                           tl.get("type", "static"))
             for ph in tl.iter("phase"):
-                prog.addPhase(ph.get("state", ""), _seconds(ph.get("duration", "0"), path),
-                              _seconds(ph.get("minDur", "-1"), path), _seconds(ph.get("maxDur", "-1"), path))
+                prog.addPhase(ph.get("state", ""), _number(ph.get("duration", "0"), path),
+                              _number(ph.get("minDur", "-1"), path), _number(ph.get("maxDur", "-1"), path),
+                              [int(_number(n, path)) for n in ph.get("next", "").split()], ph.get("name", ""))
             for par in tl.iter("param"):
                 prog.setParam(par.get("key"), par.get("value"))
             out[cast(str, tl.get("id"))] = prog
     return out
 
 
-def _seconds(value: str, path: Path) -> float:
+def with_programs(net_path: Path, additional: Sequence[Path], out: Path) -> Path:
+    """The network with the programs SUMO runs when `additional` loads after it in place of its own
+    (`loaded_programs`), for a tool that reads programs from a network only (tlsCycleAdaptation.py);
+    the network itself where the files load none."""
+    loaded = loaded_programs(additional)
+    if not loaded:
+        return net_path
+    tree = ET.parse(net_path)
+    root = tree.getroot()
+    for k, el in enumerate(list(root)):
+        if el.tag == "tlLogic" and el.get("id") in loaded:
+            tls_id = cast(str, el.get("id"))
+            root[k] = ET.fromstring(loaded[tls_id].toXML(tls_id))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tree.write(out, encoding="UTF-8", xml_declaration=True)
+    return out
+
+
+def _number(value: str, path: Path) -> float:
     try:
         return float(value)
     except ValueError as exc:
-        raise UserError(f"{path}: {value!r} is not a number of seconds") from exc
+        raise UserError(f"{path}: {value!r} where a tlLogic expects a number") from exc
 
 
 def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None = None) -> Signal:

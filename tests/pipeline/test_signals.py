@@ -183,3 +183,22 @@ def test_the_incumbent_is_the_program_the_additional_files_load_last(real_net, t
                     f'</WAUT><wautJunction wautID="w" junctionID="{sid}"/></additional>')
     with pytest.raises(UserError, match="waut.add.xml: WAUT 'w' switches signal programs by time of day"):
         read_signals(real_net, [first, second, waut])
+
+
+def test_a_network_with_the_scenario_programs_reads_as_the_scenario_runs(real_net, tmp_path):
+    from pipeline.signals import read_signals, with_programs
+    sid, sig = sorted(load_network(real_net).signals.items())[0]
+    # a program of another shape than the net's: its first green twice in the cycle
+    phases = "".join(f'<phase duration="{d}" state="{s}"/>' for s, d in
+                     [(sig.groups[0].green_state, 13), *sig.groups[0].change,
+                      *((g.green_state, 21) for g in sig.groups[1:]), *sig.groups[-1].change,
+                      (sig.groups[0].green_state, 9), *sig.groups[0].change])
+    add = tmp_path / "street_tls.add.xml"
+    add.write_text(f'<additional><tlLogic id="{sid}" type="static" programID="street" offset="3">{phases}'
+                   '</tlLogic></additional>')
+    street = with_programs(real_net, [add], tmp_path / "street.net.xml")
+    assert {s: x.groups for s, x in read_signals(street).items()} == \
+        {s: x.groups for s, x in read_signals(real_net, [add]).items()}
+    assert len(read_signals(street)[sid].groups) == len(sig.groups) + 1
+    run_binary("sumo", ["-n", str(street), "-e", "1", "--no-step-log"])   # SUMO loads the copy as it is
+    assert with_programs(real_net, [], tmp_path / "none.net.xml") == real_net
