@@ -69,6 +69,7 @@ def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: fl
     findings: list[dict] = []
     counts = snap_off_grid(counts, off_grid, tz, findings)
     counts = _duplicates(counts, tz, findings)
+    once = _single_copies(counts, tz, findings)
     counts, impossible = _impossible(counts, tz, district, network, findings)
     keys = None
     if expected is not None:
@@ -95,6 +96,9 @@ def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: fl
     out = out[out["count"].notna()].reset_index(drop=True)
     out["count"] = np.rint(out["count"]).astype(np.int32)
     out["quality"] = np.where(out.pop("imputed") > 0, "imputed", "ok")
+    if not once.empty:   # both copies read the slot, which holds the counted one
+        hit = _row_keys(out).isin(_row_keys(once))
+        out.loc[hit, "quality"] = "imputed"
     return out, findings
 
 
@@ -171,6 +175,42 @@ def _duplicates(counts: pd.DataFrame, tz: str, findings: list[dict]) -> pd.DataF
                                                quality=("quality", "first")).reset_index()
     agg.loc[agg["n"] > 1, "quality"] = "imputed"
     return agg.drop(columns="n")
+
+
+def _row_keys(frame: pd.DataFrame) -> pd.MultiIndex:
+    """(series, UTC second) of each row, comparable whatever the timestamps' unit."""
+    secs = pd.DatetimeIndex(frame["interval_start"]).as_unit("s").asi8
+    return pd.MultiIndex.from_arrays([*(frame[k].astype(str).to_numpy() for k in KEYS), secs])
+
+
+def _single_copies(counts: pd.DataFrame, tz: str, findings: list[dict]) -> pd.DataFrame:
+    """Fall-back days whose repeated hour a series counted once (an export with the same
+    intervals every day): the absent copy is a gap, a finding, and its rows come out imputed."""
+    from forecasting.cube import day_intervals, local_day_and_slot
+    interval_s = int(counts["interval_s"].iloc[0])
+    counted = counts[counts["quality"] != "missing"]
+    have = _row_keys(counted)
+    lost = []
+    for day in sorted(set(_local_day(counted["interval_start"], tz))):
+        starts = day_intervals(day, tz, interval_s)
+        if len(starts) * interval_s <= 86400:
+            continue
+        _, slot = local_day_and_slot(pd.Series(starts), tz, interval_s)
+        twice = pd.Series(slot).duplicated(keep=False).to_numpy()
+        rep = pd.DataFrame({"interval_start": starts[twice], "slot": slot[twice]})
+        keys = counted.loc[counted["interval_start"].isin(rep["interval_start"]), KEYS].drop_duplicates()
+        grid = keys.merge(rep, how="cross")
+        grid["n"] = _row_keys(grid).isin(have)
+        per_slot = grid.groupby([*KEYS, "slot"])["n"].transform("sum")
+        absent = grid[~grid["n"] & (per_slot > 0)]
+        for key, g in absent.groupby(KEYS, sort=True):
+            local = pd.DatetimeIndex(g["interval_start"]).tz_convert(ZoneInfo(tz))
+            findings.append(_finding("gap", tuple(key), day, len(g),
+                                     f"the repeated hour {local.min():%H:%M}-{local.max():%H:%M} (the clocks "
+                                     f"fall back) counted once: {len(g)} interval(s) of its other copy missing",
+                                     "imputed from the counted copy of the same clock time"))
+        lost.append(absent[[*KEYS, "interval_start"]])
+    return pd.concat(lost, ignore_index=True) if lost else counts.iloc[:0][[*KEYS, "interval_start"]]
 
 
 def _impossible(counts, tz, district, network, findings) -> tuple[pd.DataFrame, pd.DataFrame]:

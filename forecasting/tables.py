@@ -24,12 +24,19 @@ MAX_NOTES = 5           # gap lines printed per table before "and N more"
 
 
 def read_table(path: Path | str, keys: list[str] | None = None, time_col: str | None = None,
-               value_col: str | None = None, timezone: str = "UTC", off_grid: str = "refuse") -> pd.DataFrame:
+               value_col: str | None = None, timezone: str = "UTC", off_grid: str = "refuse",
+               nonexistent: str = "drop") -> pd.DataFrame:
     """Read a CSV/parquet long table and return it in the Counts columns (quality 'ok').
 
     What the reader noticed and how the run goes on (gaps, snapped counts) is in `attrs["notes"]`.
     """
     path = Path(path)
+    raw = read_raw(path)
+    return counts_from_table(raw, keys, time_col, value_col, str(path), timezone, off_grid, nonexistent)
+
+
+def read_raw(path: Path) -> pd.DataFrame:
+    """A CSV or parquet file as it is, column names stripped; an unreadable one is a UserError."""
     if not path.is_file():
         raise UserError(f"{path}: file not found")
     try:
@@ -38,13 +45,19 @@ def read_table(path: Path | str, keys: list[str] | None = None, time_col: str | 
     except Exception as exc:
         raise UserError(f"{path}: not a readable CSV or parquet table ({exc})") from None
     raw.columns = [str(c).strip() for c in raw.columns]
-    return counts_from_table(raw, keys, time_col, value_col, str(path), timezone, off_grid)
+    return raw
 
 
 def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col: str | None = None,
                       value_col: str | None = None, name: str = "table", timezone: str = "UTC",
-                      off_grid: str = "refuse") -> pd.DataFrame:
-    """Map a long table's columns onto the Counts contract; errors name the column and fix."""
+                      off_grid: str = "refuse", nonexistent: str = "drop",
+                      labels: pd.Series | None = None) -> pd.DataFrame:
+    """Map a long table's columns onto the Counts contract; errors name the column and fix.
+
+    `nonexistent` is what becomes of counts at local times the spring-forward skips: "drop",
+    "shift" (read at the offset before the change) or "refuse"; zeros there are always dropped.
+    `labels` names each row in messages where the table was reshaped from another one.
+    """
     cols = list(raw.columns)
     if keys is None:
         keys = KEYS if all(k in cols for k in KEYS) else []
@@ -65,9 +78,11 @@ def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col
         series = raw[keys[0]].astype(str)
         for k in keys[1:]:
             series = series + "/" + raw[k].astype(str)
-    ts = parse_timestamps(raw[time_col], f"{name}: column {time_col!r}", timezone, series)
+    notes: list[str] = []
+    ts = parse_timestamps(raw[time_col], name if labels is not None else f"{name}: column {time_col!r}",
+                          timezone, series, nonexistent, raw[value_col], notes, labels)
     value = pd.to_numeric(raw[value_col], errors="coerce")
-    if value.isna().mean() > 0.5:
+    if (value.isna() & raw[value_col].notna()).mean() > 0.5:   # blanks are lost records, not text
         raise UserError(f"{name}: column {value_col!r} is mostly not numbers; expected counts")
     out = pd.DataFrame({"intersection_id": series.to_numpy(), "approach": NO_KEY, "movement": NO_KEY,
                         "interval_start": ts.to_numpy(), "count": value.to_numpy()})
@@ -76,7 +91,6 @@ def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col
             out[k] = raw[k].astype(str).to_numpy()
     out = out.dropna(subset=["interval_start"])
     interval_s = infer_interval(out, name)
-    notes: list[str] = []
     out = _off_grid(out, interval_s, timezone, off_grid, f"{name}: column {time_col!r}", notes)
     out["interval_s"] = np.int32(interval_s)
     out["quality"] = np.where(out["count"].isna(), "missing", "ok")
@@ -89,10 +103,13 @@ def counts_from_table(raw: pd.DataFrame, keys: list[str] | None = None, time_col
 
 
 def parse_timestamps(col: pd.Series, where: str, timezone: str = "UTC",
-                     series: pd.Series | None = None) -> pd.Series:
+                     series: pd.Series | None = None, nonexistent: str = "refuse",
+                     value: pd.Series | None = None, notes: list[str] | None = None,
+                     labels: pd.Series | None = None) -> pd.Series:
     """Timestamps as UTC. Naive ones are wall-clock time in `timezone`: a time the spring-forward
-    skips is refused, the repeated fall-back hour is read in order per series (earlier first).
-    A column mixing naive and aware values is refused, naming a row of each."""
+    skips is dropped (NaT), shifted or refused as `_skipped_times` says, the repeated fall-back
+    hour is read in order per series (earlier first). A column mixing naive and aware values is
+    refused, naming a row of each."""
     if pd.api.types.is_datetime64_any_dtype(col):
         ts = pd.Series(col, index=col.index)
     else:
@@ -116,10 +133,12 @@ def parse_timestamps(col: pd.Series, where: str, timezone: str = "UTC",
         ts = pd.Series(ts, index=col.index)
     if ts.dt.tz is not None:
         return ts.dt.tz_convert("UTC")
-    return _localize(ts, timezone, where, series)
+    return _localize(ts, timezone, where, series, nonexistent, value, notes, labels)
 
 
-def _localize(ts: pd.Series, timezone: str, where: str, series: pd.Series | None) -> pd.Series:
+def _localize(ts: pd.Series, timezone: str, where: str, series: pd.Series | None,
+              nonexistent: str = "refuse", value: pd.Series | None = None,
+              notes: list[str] | None = None, labels: pd.Series | None = None) -> pd.Series:
     """Naive wall-clock times in `timezone` as UTC, across both clock changes of the year."""
     tz = ZoneInfo(timezone)
     group = series if series is not None else pd.Series(0, index=ts.index)
@@ -127,12 +146,55 @@ def _localize(ts: pd.Series, timezone: str, where: str, series: pd.Series | None
     first = group.groupby([group, ts]).cumcount().to_numpy() == 0
     local = pd.DatetimeIndex(ts).tz_localize(tz, ambiguous=first, nonexistent="NaT")
     skipped = local.isna() & ts.notna().to_numpy()
+    utc = pd.Series(local.tz_convert("UTC"), index=ts.index)
     if skipped.any():
-        r = int(np.flatnonzero(skipped)[0])
-        raise UserError(f"{where}: row {r} is {ts.iat[r]}, a local time that does not exist in {timezone} "
-                        "(the clocks skip it in spring); expected local wall-clock times, or timestamps "
-                        "with a UTC offset")
-    return pd.Series(local.tz_convert("UTC"), index=ts.index)
+        utc = _skipped_times(ts, utc, skipped, timezone, where, nonexistent, value, notes, labels)
+    return utc
+
+
+def _skipped_times(ts: pd.Series, utc: pd.Series, skipped: np.ndarray, timezone: str, where: str,
+                   policy: str, value: pd.Series | None, notes: list[str] | None,
+                   labels: pd.Series | None = None) -> pd.Series:
+    """Rows at local times the spring-forward skips. Exports that write every interval of every
+    day pad that hour, usually with zeros: zeros (or blanks) are dropped with a note; counts are
+    dropped, read at the UTC offset in force before the change ("shift"), or refused."""
+    held = (pd.to_numeric(value, errors="coerce").fillna(0).to_numpy()[skipped] if value is not None
+            else np.zeros(int(skipped.sum())))
+    rows = np.flatnonzero(skipped)
+    total = float(held.sum())
+    day_of = ts.iloc[rows].dt.date.to_numpy()
+    name = (lambda r: f"row {r}") if labels is None else (lambda r: str(labels.iat[r]))
+    if total and policy == "refuse":
+        r = int(rows[np.flatnonzero(held)[0]])
+        raise UserError(f"{where}: {name(r)} is {ts.iat[r]}, a local time that does not exist in {timezone} "
+                        f"(the clocks skip it in spring), and {rows.size} such row(s) hold {total:g} "
+                        "vehicles; expected local wall-clock times, timestamps with a UTC offset, or "
+                        "[data] nonexistent_times = \"drop\" or \"shift\" (--nonexistent-times)")
+    shift = bool(total) and policy == "shift"
+    if shift:   # fold=0 on a time in the gap takes the offset before the change (PEP 495)
+        tz = ZoneInfo(timezone)
+        utc = utc.copy()
+        utc.iloc[rows] = [pd.Timestamp(t.to_pydatetime().replace(tzinfo=tz, fold=0)).tz_convert("UTC")
+                          for t in ts.iloc[rows]]
+    for day in sorted(set(day_of)):
+        on = day_of == day
+        r, t = rows[on], ts.iloc[rows[on]]
+        listed = ", ".join(name(x) for x in r[:4]) + (f" and {r.size - 4} more" if r.size > 4 else "")
+        what = (f"{where}: {r.size} row(s) at {t.min():%H:%M}-{t.max():%H:%M} on {day}, local times that "
+                f"do not exist in {timezone} (the clocks skip them in spring; {listed}), hold "
+                f"{float(held[on].sum()):g} vehicles")
+        if not total:
+            how = "dropped: the export pads the skipped hour"
+        elif shift:
+            how = ("read at the UTC offset before the change, so 02:15 is 03:15 where the clocks jump "
+                   "an hour ([data] nonexistent_times = \"shift\"); where that is an interval the table "
+                   "already has, the data checks keep the mean of the two")
+        else:
+            how = ("dropped ([data] nonexistent_times = \"drop\"; \"shift\" reads them at the offset "
+                   "before the change, \"refuse\" stops)")
+        if notes is not None:
+            notes.append(f"{what}; {how}")
+    return utc
 
 
 def infer_interval(counts: pd.DataFrame, name: str) -> int:
@@ -184,6 +246,13 @@ def _gaps(counts: pd.DataFrame, interval_s: int, timezone: str, name: str) -> li
         for k in np.flatnonzero(step > interval_s):
             a = (t[k] + pd.Timedelta(seconds=interval_s)).tz_convert(timezone)
             b = t[k + 1].tz_convert(timezone)
+            last = t[k].tz_convert(timezone).tz_localize(None) + pd.Timedelta(seconds=interval_s)
+            if b.tz_localize(None) == last and a.tz_localize(None) < last:   # the clock went back
+                lines.append(f"{name}: series {sid}: the repeated hour of {a:%Y-%m-%d} (the clocks fall "
+                             f"back) comes once, read as its first copy; the other copy, "
+                             f"{int(step[k] // interval_s) - 1} intervals from {a:%H:%M}, is a gap, imputed "
+                             "from the counted copy")
+                continue
             lines.append(f"{name}: series {sid}: no counts from {a:%Y-%m-%d %H:%M} to {b:%H:%M} local "
                          f"({int(step[k] // interval_s) - 1} intervals of {interval_s // 60} min); "
                          "imputed from the same weekday and slot")

@@ -54,7 +54,9 @@ class PlanningSettings:
     rollout_minutes: Annotated[int, Field(ge=1, le=60)] = 60  # minutes of each period's design hour the policy drives
     # an unconfirmed incident action then is stale
     incident_confirm_within_min: Annotated[int, Field(ge=1, le=240)] = 10
-    seeds: Annotated[tuple[int, ...], Field(min_length=1)] = (1,)
+    # SUMO seeds, paired: the plan and the incumbent run on each with the same routes
+    seeds: Annotated[tuple[Annotated[int, Field(ge=0, le=2**31 - 1)], ...], Field(min_length=1)] = (1, 2, 3)
+    single_seed: bool = False   # allow a verdict on one seed (one random draw; the report says so)
     # the plan must beat the incumbent's delay by this share
     delay_margin: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.05
     period_boundaries: tuple[HHMM, ...] = ()  # engineer-set "HH:MM" boundaries; empty: from forecast
@@ -70,6 +72,8 @@ class DataSettings:
 
     max_unusable_volume_share: Annotated[float, Field(ge=0.0, le=1.0)] = 0.2  # stop above this share
     off_grid: Literal["refuse", "snap"] = "refuse"   # counts off the 15-minute grid
+    # counts a naive export puts at local times the spring-forward skips (zeros are always dropped)
+    nonexistent_times: Literal["drop", "shift", "refuse"] = "drop"
 
 
 @dataclass(frozen=True, config=_STRICT)
@@ -135,6 +139,8 @@ class District:
 
 SECTIONS = {"district": DistrictSection, "signal": SignalSettings, "planning": PlanningSettings,
             "data": DataSettings, "schedule": ScheduleSettings}
+NO_SEEDS = ("expected at least one SUMO seed; the plan and the incumbent are compared seed by seed, "
+            "e.g. seeds = [1, 2, 3]")
 _EXPECTED = {"int_type": "expected a whole number", "float_type": "expected a number",
              "string_type": "expected a quoted string", "tuple_type": "expected a list",
              "bool_type": "expected true or false", "missing": "is required"}
@@ -162,6 +168,8 @@ def _section(raw: dict, name: str, cls, path: Path):
         expected = _EXPECTED.get(err["type"], err["msg"][0].lower() + err["msg"][1:])
         if err["type"] == "tuple_type" or (field_name == "seeds" and not isinstance(got, list)):
             expected = "expected a list, e.g. seeds = [1, 2]" if field_name == "seeds" else "expected a list [...]"
+        if field_name == "seeds" and err["type"] == "too_short":
+            expected = NO_SEEDS
         shown = "" if err["type"] == "missing" else f" = {_toml(got)}"
         raise UserError(f"{path}: [{name}] {key}{shown}: {expected}") from None
 
@@ -198,6 +206,7 @@ def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan
     if plan.validation_span[0] >= plan.validation_span[1]:
         raise UserError(f"{cfg}: [planning] validation_span {list(plan.validation_span)}: the start must come "
                         "before the end")
+    _check_seeds(cfg, plan)
     if "p50" not in plan.demand_levels:
         raise UserError(f"{cfg}: [planning] demand_levels {list(plan.demand_levels)}: p50 is required (the plan "
                         "is made and judged on it)")
@@ -219,6 +228,20 @@ def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan
     if plan.server is not None and not plan.server.startswith(("http://", "https://")):
         raise UserError(f"{cfg}: [planning] server {plan.server!r}: expected an http(s):// base URL, e.g. "
                         "http://127.0.0.1:8000/v1")
+
+
+def _check_seeds(cfg: Path, plan: PlanningSettings) -> None:
+    """Paired seeds: at least one, each once, and one only where the district allows a one-seed verdict."""
+    seeds = list(plan.seeds)
+    if not seeds:
+        raise UserError(f"{cfg}: [planning] seeds = []: {NO_SEEDS}")
+    if len(set(seeds)) != len(seeds):
+        raise UserError(f"{cfg}: [planning] seeds = {seeds}: each seed once (a repeated seed repeats the same run)")
+    if len(seeds) == 1 and not plan.single_seed:
+        raise UserError(f"{cfg}: [planning] seeds = {seeds}: one seed is one random draw of SUMO's drivers and "
+                        "departures, and the verdict needs the plan to hold on every seed of several; expected "
+                        "at least two (the default is seeds = [1, 2, 3]), or single_seed = true to judge on one "
+                        "(the report then says so)")
 
 
 def load_district(root: Path | str | None = None) -> District:

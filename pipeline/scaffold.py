@@ -42,7 +42,9 @@ COMMENTS = {   # one line per setting: what it means to the engineer
     "policy": "\"max-pressure\", or \"llm\" with backend and model",
     "backend": "for policy = \"llm\": \"transformers\", \"vllm\" or \"openai\"",
     "model": "for policy = \"llm\": a local folder, GGUF file or served model name",
-    "seeds": "SUMO seeds every simulation is run with", "delay_margin":
+    "seeds": "SUMO seeds, paired: the plan and the incumbent run on each; the plan must hold on every one",
+    "single_seed": "allow a verdict on one seed (one random draw of SUMO's drivers; the report says so)",
+    "delay_margin":
     "the plan must beat the incumbent's delay by this share",
     "period_boundaries": "engineer-set \"HH:MM\" period boundaries; empty: from the forecast",
     "history_days": "days of counts behind each forecast",
@@ -51,6 +53,8 @@ COMMENTS = {   # one line per setting: what it means to the engineer
     "refine_budget_runs": "SUMO runs the plan refinement may spend (0: none)",
     "max_unusable_volume_share": "stop when series too broken to use carry more than this share of the volume",
     "off_grid": "a count off the 15-minute grid: \"refuse\" or \"snap\" (to the nearest interval)",
+    "nonexistent_times": "counts at local times the spring-forward skips: \"drop\", \"shift\" (read at "
+                         "the offset before the change) or \"refuse\"; zeros there are always dropped",
 }
 
 
@@ -76,8 +80,10 @@ def settings_defaults(cls) -> dict[str, object]:
             for f in dataclasses.fields(cls)}
 
 
-def district_toml(name: str, timezone: str, country: str, detectors: bool = False, turns: bool = False) -> str:
-    """The config text: the [district] keys, then every setting at its default, commented."""
+def district_toml(name: str, timezone: str, country: str, detectors: bool = False, turns: bool = False,
+                  data: dict[str, object] | None = None) -> str:
+    """The config text: the [district] keys, then every setting at its default, commented; `data`
+    holds the [data] settings the counts were read with, written instead of their defaults."""
     lines = [f"# District {name}, written by `signalplan district init`. Paths are relative to this folder.",
              "", "[district]", f"name = {_toml_value(name)}",
              f"timezone = {_toml_value(timezone)}          # IANA zone: naive count times are local time here",
@@ -91,7 +97,8 @@ def district_toml(name: str, timezone: str, country: str, detectors: bool = Fals
     lines.append("")
     for section, cls in (("signal", SignalSettings), ("planning", PlanningSettings), ("data", DataSettings)):
         lines.append(f"[{section}]")
-        for name, default in settings_defaults(cls).items():
+        chosen = (data or {}) if section == "data" else {}
+        for name, default in {**settings_defaults(cls), **chosen}.items():
             if default is None:
                 lines.append(f"# {name} = \"\"   # {COMMENTS.get(name, '')}")
                 continue
@@ -179,7 +186,8 @@ def detector_series(counts: pd.DataFrame, dmap: DetectorMap, where: str, notes: 
 
 def init_district(net: Path, out: Path, name: str | None = None, timezone: str = "UTC", country: str = "",
                   counts: pd.DataFrame | None = None, detectors: Path | None = None,
-                  counts_name: str = "counts", turns: Path | None = None) -> list[str]:
+                  counts_name: str = "counts", turns: Path | None = None,
+                  data: dict[str, object] | None = None) -> list[str]:
     """Write a district folder; returns notes on what was assumed or converted. With `detectors`
     the district is counted per detector: the map (and a survey's `turns`) are checked against the
     network and copied, and the history keeps one series per detector."""
@@ -201,8 +209,12 @@ def init_district(net: Path, out: Path, name: str | None = None, timezone: str =
     shutil.copyfile(net, out / NETWORK)
     network = load_network(out / NETWORK)
     (out / "district.toml").write_text(district_toml(name or out.name, timezone, country,
-                                                     detectors is not None, turns is not None))
+                                                     detectors is not None, turns is not None, data))
     _, notes = export_incumbent(network, out / INCUMBENT)
+    if network.skipped:
+        tls, why = next(iter(sorted(network.skipped.items())))
+        notes.append(f"{len(network.skipped)} of {len(network.signals)} signals are not plain four-leg crosses "
+                     f"({tls}: {why}): the nightly plans every signal on its own phases, without policy rollouts")
     if dmap is None:
         detector_template(network, out / DETECTORS)
         notes.append(f"{out / DETECTORS}: a template of every signalised lane; put each detector's id "
@@ -229,8 +241,6 @@ def check_district(root: Path) -> list[str]:
     missing = []
     district = load_district(root)
     network = load_network(district.network_file)
-    for tls, why in sorted(network.skipped.items()):
-        missing.append(f"signal {tls} keeps its current program: {why}")
     if not district.incumbent_file.is_file():
         missing.append(f"{district.incumbent_file}: no incumbent programs")
     if not district.history_dir.is_dir():
