@@ -11,9 +11,9 @@ import argparse
 import dataclasses
 import json
 import sys
-from pathlib import Path
 from typing import TYPE_CHECKING
 
+from flows.export_args import add_export_arguments, export_options_given, read_export
 from pipeline.errors import UserError
 
 if TYPE_CHECKING:
@@ -29,7 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                                           "WAPE and P10-P90 coverage.")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--district", metavar="DIR", help="district folder (default: the bundled sample)")
-    src.add_argument("--counts", metavar="FILE", help="a long count table, CSV or parquet")
+    src.add_argument("--counts", metavar="FILE", help="a count table, CSV or parquet: long (a row per "
+                     "series and interval), or wide with --wide (a row per detector and day)")
     p.add_argument("--key", metavar="COL", nargs="+", help="key columns of --counts (default: "
                    "intersection_id approach movement if present, else one series)")
     p.add_argument("--time", metavar="COL", help="timestamp column of --counts (default interval_start)")
@@ -37,6 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--timezone", default="UTC", help="for --counts: the zone the counts were taken in; "
                    "naive timestamps are local wall-clock time there, aware ones are converted "
                    "(default UTC)")
+    add_export_arguments(p)
     p.add_argument("--off-grid", choices=("refuse", "snap"), default=None,
                    help="a count off the interval grid: refuse it (default) or move it to the nearest "
                         "interval with a finding (a district's [data] off_grid)")
@@ -56,17 +58,16 @@ def _run(args: argparse.Namespace) -> int:
     from forecasting.cube import PlainLocale, check_timezone
     district: PlainLocale | District
     if args.counts:
-        from forecasting.tables import read_table
         check_timezone(args.timezone, "--timezone")
-        counts = read_table(Path(args.counts), args.key, args.time, args.value, timezone=args.timezone,
-                            off_grid=args.off_grid or "refuse")
+        counts = read_export(args, args.off_grid or "refuse")
         for note in counts.attrs.get("notes", []):
             print(note, file=sys.stderr)
         district, network, history_days = PlainLocale(args.timezone, args.country), None, args.history_days or 30
     else:
-        if args.key or args.time or args.value:
-            raise UserError("--key, --time and --value describe a --counts table; a district's "
-                            "history has the Counts columns")
+        given = export_options_given(args)
+        if given:
+            raise UserError(f"{', '.join(given)} describe a --counts table; a district's history has the "
+                            "Counts columns")
         from pipeline.district import load_district
         from pipeline.history import read_counts
         from pipeline.network import load_network

@@ -9,6 +9,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from flows.export_args import add_export_arguments, export_options_given, read_export
 from pipeline.errors import UserError
 
 
@@ -24,12 +25,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     i.add_argument("--net", required=True, metavar="NET.net.xml", help="the SUMO network, with its programs")
     i.add_argument("--out", required=True, metavar="DIR", help="the new district folder")
     i.add_argument("--name", help="district name (default: the folder's name)")
-    i.add_argument("--counts", metavar="FILE", help="a long count table, CSV or parquet: per movement "
-                   "(intersection_id approach movement) or per detector (with --detectors)")
+    i.add_argument("--counts", metavar="FILE", help="a count table, CSV or parquet: per movement "
+                   "(intersection_id approach movement) or per detector (with --detectors); long (a row "
+                   "per series and interval), or wide with --wide (a row per detector and day)")
     i.add_argument("--key", metavar="COL", nargs="+", help="key columns of --counts (a detector id, or "
                    "intersection_id approach movement)")
     i.add_argument("--time", metavar="COL", help="timestamp column of --counts (default interval_start)")
     i.add_argument("--value", metavar="COL", help="count column of --counts (default count)")
+    add_export_arguments(i)
     i.add_argument("--detectors", metavar="FILE", help="detectors.csv: detector_id, lane or edge, optional "
                    "movement (the turns a turn-lane detector counts); the template init writes lists the lanes")
     i.add_argument("--turns", metavar="FILE", help="turns.csv with --detectors: a survey's turning ratios, "
@@ -48,22 +51,23 @@ def _init(args: argparse.Namespace) -> int:
     check_timezone(args.timezone, "--timezone")
     counts = None
     if args.counts:
-        from forecasting.tables import read_table
-        counts = read_table(Path(args.counts), args.key, args.time, args.value, timezone=args.timezone,
-                            off_grid=args.off_grid)
+        counts = read_export(args, args.off_grid)
         if int(counts["interval_s"].iloc[0]) != 900:
             raise UserError(f"{args.counts}: counts every {int(counts['interval_s'].iloc[0]) // 60} min; the "
                             "Counts dataset holds 15-minute counts (aggregate the export first)")
-    elif args.key or args.time or args.value:
-        raise UserError("--key, --time and --value describe a --counts table; give --counts FILE")
+    elif export_options_given(args):
+        raise UserError(f"{', '.join(export_options_given(args))} describe a --counts table; give "
+                        "--counts FILE")
     detectors = Path(args.detectors) if args.detectors else None
     turns = Path(args.turns) if args.turns else None
     for f in (detectors, turns):
         if f is not None and not f.is_file():
             raise UserError(f"{f}: file not found")
     notes = [*(counts.attrs.get("notes", []) if counts is not None else [])]
+    # the district records how its history's clock-change rows were read
+    data = {"nonexistent_times": args.nonexistent_times} if args.nonexistent_times else None
     notes += init_district(Path(args.net), Path(args.out), args.name, args.timezone, args.country, counts,
-                           detectors, args.counts or "counts", turns)
+                           detectors, args.counts or "counts", turns, data)
     for n in notes:
         print(f"note: {n}", file=sys.stderr)
     missing = check_district(Path(args.out))

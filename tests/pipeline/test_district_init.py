@@ -170,3 +170,36 @@ def test_a_detector_district_simulates_region_by_region(tmp_path, capsys, sample
     for r in regions:   # each region's routes were fitted to edge counts of its own detectors
         edges = ET.parse(tmp_path / "work" / r.name / "routes-s1.edges.xml").getroot()
         assert len(edges.findall("interval/edge")) > 0
+
+
+def test_init_from_a_wide_export_with_a_padded_spring_forward_hour(tmp_path, capsys):
+    """A signal system's wide export in Australia/Melbourne: one row per movement and day, 96 columns
+    every day, the hour the clocks skip on 2026-10-04 written as zeros."""
+    zone = "Australia/Melbourne"
+    counts = read_counts(SAMPLE / "history", start="2026-09-15", end="2026-10-15")
+    local = pd.DatetimeIndex(counts["interval_start"]).tz_convert(zone)
+    keep = (local.date >= dt.date(2026, 9, 20)) & (local.date <= dt.date(2026, 10, 8))
+    counts, local = counts[keep].reset_index(drop=True), local[keep]
+    keys = ["intersection_id", "approach", "movement"]
+    grid = (counts[keys].drop_duplicates().merge(pd.DataFrame({"date": sorted(set(local.date))}), how="cross")
+            .merge(pd.DataFrame({"slot": range(96)}), how="cross"))
+    cells = counts[keys].assign(date=local.date, slot=local.hour * 4 + local.minute // 15, count=counts["count"])
+    wide = grid.merge(cells, how="left", on=[*keys, "date", "slot"])
+    skipped = (wide["date"] == dt.date(2026, 10, 4)) & wide["slot"].between(8, 11)
+    wide.loc[skipped, "count"] = 0          # elsewhere a lost record stays a blank cell
+    wide = (wide.pivot(index=[*keys, "date"], columns="slot", values="count").reset_index())
+    wide.columns = [*keys, "date", *[f"{k // 4:02d}:{k % 4 * 15:02d}" for k in range(96)]]
+    wide.to_csv(tmp_path / "wide.csv", index=False)
+    out = tmp_path / "d"
+    assert main(["district", "init", "--net", str(SAMPLE / "network.net.xml"), "--out", str(out),
+                 "--counts", str(tmp_path / "wide.csv"), "--wide", "--key", *keys, "--timezone", zone,
+                 "--nonexistent-times", "refuse"]) == 0
+    err = capsys.readouterr().err
+    assert "02:00-02:45 on 2026-10-04, local times that do not exist in Australia/Melbourne" in err
+    assert "hold 0 vehicles" in err      # padding is dropped even where counts there would be refused
+    district = load_district(out)
+    assert district.data.nonexistent_times == "refuse"
+    back = read_counts(district.history_dir, load_network(district.network_file))
+    back = back[back["quality"] != "missing"]
+    assert len(back) == len(counts) and back["count"].sum() == counts["count"].sum()
+    assert back["interval_start"].min() == counts["interval_start"].min()
