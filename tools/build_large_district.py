@@ -53,6 +53,7 @@ pedestrian_phase_hours = ["07:00-09:00", "17:00-19:00"]
 [planning]
 policy = "max-pressure"
 seeds = [1]
+single_seed = true
 delay_margin = 0.05
 history_days = 30
 
