@@ -13,6 +13,7 @@ the model's inputs. Its forecast then comes, in this order, from:
 from __future__ import annotations
 
 import datetime as dt
+import warnings
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import cast
@@ -34,17 +35,43 @@ def _day_type(day: dt.date) -> bool:
     return day.weekday() >= 5
 
 
-def own_profile(cube: Cube, s: int, target: dt.date) -> dict[str, np.ndarray] | None:
-    """P10/P50/P90 [T] of one series from its well-counted days of the target's day type."""
+def _profile_days(cube: Cube, s: int, target: dt.date) -> np.ndarray | None:
+    """The [D', T] counts an own profile is read from: well-counted days, of the target's day type
+    where there are two; None with fewer than MIN_GOOD_DAYS well-counted days."""
     v = cube.values[s]                                           # [D, T], NaN where bad or absent
     good = np.mean(~np.isnan(v), axis=1) >= GOOD_DAY_SHARE
     if good.sum() < MIN_GOOD_DAYS:
         return None
     same = good & np.array([_day_type(d) == _day_type(target) for d in cube.days])
-    rows = v[same] if same.sum() >= 2 else v[good]
-    p50 = np.nan_to_num(np.nanmedian(rows, axis=0))
-    lo, hi = np.nan_to_num(np.nanquantile(rows, [0.1, 0.9], axis=0))
+    return v[same] if same.sum() >= 2 else v[good]
+
+
+def unseen_slots(cube: Cube, s: int, target: dt.date) -> int:
+    """Slots of the day an own profile never saw counted (read from the slots beside them)."""
+    rows = _profile_days(cube, s, target)
+    return 0 if rows is None else int(np.isnan(rows).all(axis=0).sum())
+
+
+def own_profile(cube: Cube, s: int, target: dt.date) -> dict[str, np.ndarray] | None:
+    """P10/P50/P90 [T] of one series from its well-counted days of the target's day type; a slot
+    lost on every one of them is read from the nearest counted slots, not taken as empty."""
+    rows = _profile_days(cube, s, target)
+    if rows is None:
+        return None
+    seen = ~np.isnan(rows).all(axis=0)
+    with warnings.catch_warnings():   # unseen slots are all-NaN columns: filled just below
+        warnings.simplefilter("ignore", RuntimeWarning)
+        p50 = np.nanmedian(rows, axis=0)
+        lo, hi = np.nanquantile(rows, [0.1, 0.9], axis=0)
+    p50, lo, hi = (_across_day(x, seen) for x in (p50, lo, hi))
     return {"p10": np.minimum(lo, BAND[0] * p50), "p50": p50, "p90": np.maximum(hi, BAND[1] * p50)}
+
+
+def _across_day(x: np.ndarray, seen: np.ndarray) -> np.ndarray:
+    """Unseen slots linearly between the counted slots around them, midnight wrapping round."""
+    T = x.size
+    at = np.flatnonzero(seen)
+    return np.interp(np.arange(T), np.concatenate([at - T, at, at + T]), np.tile(x[at], 3))
 
 
 def green_shares(network, incumbent: Path | None) -> dict[str, np.ndarray]:

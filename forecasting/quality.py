@@ -399,7 +399,7 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
     """Series past `max_bad_share` of bad intervals: [S] bool. Each gets a finding with its
     fallback and its share of the district's volume (estimated for the day after the history);
     UserError when together they carry more than `max_share` of it."""
-    from forecasting.fallback import UNUSABLE, fill
+    from forecasting.fallback import UNUSABLE, fill, unseen_slots
     if not present.any():
         raise UserError("no counts in the history window")
     share = bad[:, present].reshape(len(cube.keys), -1).mean(axis=1)
@@ -430,11 +430,14 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
         key = tuple(cube.keys.iloc[s][KEYS])
         days = [str(cube.days[d]) for d in np.flatnonzero(bad[s].mean(axis=1) > 0.25)]
         span = f"{days[0]}..{days[-1]}" if len(days) > 2 else ", ".join(days) or "scattered"
+        unseen = unseen_slots(measured, int(s), target) if served[int(s)] == "own_profile" else 0
         f = _finding(UNUSABLE, key, None, int(bad[s].sum()),
                      f"{share[s]:.0%} of intervals bad (days {span}); " +
                      ("its volume is unknown: no good count in the window" if unknown[s] else
                       f"about {volume[s] / total:.1%} of the district's volume"),
-                     f"excluded from the model; forecast from {SERVED_BY[served[int(s)]]}"
+                     (f"excluded from the model; forecast from {SERVED_BY[served[int(s)]]}" +
+                      (f"; {unseen} of its {cube.slots} slots never counted on those days, read from the "
+                       "slots beside them" if unseen else ""))
                      if served[int(s)] != "none" else "excluded from the model; no fallback: not forecast")
         f.update(fallback=served[int(s)], bad_share=round(float(share[s]), 4),
                  volume_share=None if unknown[s] else round(float(volume[s] / total), 4),

@@ -192,3 +192,31 @@ def test_read_table_names_nonexistent_times_with_counts_under_refuse(tmp_path, c
     err = capsys.readouterr().err.strip()
     assert "c.csv: column 'time': row 488 is 2024-03-10 02:00:00, a local time that does not exist" in err
     assert "hold 24 vehicles" in err and len(err.splitlines()) == 1
+
+
+def _lossy(tmp_path) -> str:
+    """Three sensors, one losing a fifth of its records, one losing every third day and, every
+    day, its whole 03:00 hour (a scanner that sees too few vehicles at night to report)."""
+    raw = _scats(dt.date(2024, 5, 1), 24, sensors=("a", "b", "c"))
+    rng = np.random.default_rng(9)
+    slot = raw.groupby(["sensor", raw["time"].str[:10]]).cumcount()
+    third = pd.to_datetime(raw["time"]).dt.day % 3 == 0
+    lost = (((raw["sensor"] == "b") & (rng.random(len(raw)) < 0.2))
+            | ((raw["sensor"] == "c") & (third | slot.between(12, 15))))
+    raw["volume"] = raw["volume"].astype(float).where(~lost)
+    raw.to_csv(tmp_path / "lossy.csv", index=False)
+    return str(tmp_path / "lossy.csv")
+
+
+@pytest.mark.filterwarnings("error")
+def test_no_library_warning_reaches_the_terminal_what_matters_is_a_finding(tmp_path, capsys):
+    path = _lossy(tmp_path)
+    assert main(["backtest", "--counts", path, "--key", "sensor", "--time", "time", "--value", "volume",
+                 "--days", "2", "--history-days", "14", "--max-unusable-share", "0.9"]) == 0
+    captured = capsys.readouterr()
+    assert "Warning" not in captured.err and "Warning" not in captured.out
+    counts = read_table(path, ["sensor"], "time", "volume")
+    window = counts[_local_day(counts, "UTC") < dt.date(2024, 5, 24)]
+    _, findings = check_and_repair(window, PlainLocale(), max_unusable_share=0.9)
+    [c] = [f for f in findings if f["check"] == "unusable_series"]
+    assert c["intersection_id"] == "c" and "4 of its 96 slots never counted on those days" in c["action"]
