@@ -6,6 +6,12 @@ on the scenario's own demand, then the incumbent, Webster (`tlsCycleAdaptation.p
 phases (a reference, not a plan) are simulated on the same demand and seeds. Printed per network:
 mean time loss, travel time, max queue, teleports, and whether the goals hold (plan <= 0.95 x the
 best of the three tools, <= 1.05 x max-pressure). Rows are appended to `--table` as they finish.
+
+With `--nightly` each network also gets the product's nightly row: a detector district built with
+`district init` from counts its own routes produce at loops on every signalised lane
+(`tools/scenario_district.py`: a day profile peaking at the scenario's hour, weekends lower, Poisson
+noise, one dead detector), the nightly on it, and the nightly's program for the scenario's hour run on
+the scenario's own routes beside the rest. The nightly plans from forecast counts, not the routes.
 The search budget is `signalplan plan`'s own default (`[planning] refine_budget_runs`, 40 runs)
 unless `--budget` sets it: a user's plan is searched with that budget, so the benchmark is too.
 
@@ -33,7 +39,10 @@ from flows.commands.plan import (
 from pipeline.network import load_network
 from pipeline.sumo.user_demand import read_sumocfg, routed_demand
 
+REPO = Path(__file__).resolve().parents[1]
 REFERENCE = "max-pressure"
+NIGHTLY = "nightly"
+NIGHTLY_DAYS = 35          # 30 days of history and the days after it
 DECISION_S = 5
 
 
@@ -108,7 +117,41 @@ def _pressure(sig, green_state: str) -> float:
     return total
 
 
-def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...]) -> dict:
+def nightly_plan(cfg, work: Path, seeds: tuple[int, ...]):
+    """The nightly's plan for a scenario's network from a detector district made of its routes, and
+    the nightly's wall seconds; the programs of the period holding the scenario's hour run all day."""
+    import importlib.util
+    from dataclasses import replace
+
+    from flows.cli import main
+    from pipeline.plan import IntersectionPlan, Plan, minutes
+    spec = importlib.util.spec_from_file_location("scenario_district", REPO / "tools" / "scenario_district.py")
+    assert spec and spec.loader
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    scenario = tool.Scenario(cfg.net, tuple(cfg.routes), int(cfg.begin_s or 0), int(cfg.end_s or 3600))
+    district = work / "district"
+    if not district.is_dir():
+        tool.build(scenario, district, work / "export", days=NIGHTLY_DAYS)
+        cfg_file = district / "district.toml"
+        seeds_line = f"seeds = [{', '.join(map(str, seeds))}]"
+        cfg_file.write_text(cfg_file.read_text().replace("seeds = [1]", seeds_line))
+    t0 = time.perf_counter()
+    if main(["nightly", "--district", str(district), "--out", str(work / "runs"), "--json"]) != 0:
+        raise SystemExit(f"the nightly failed on {district}")
+    wall = time.perf_counter() - t0
+    run = max((work / "runs").glob("*/*/*"), key=lambda p: p.stat().st_mtime)
+    plan = Plan.read(run / "plan.json")
+    hour = (scenario.begin_s // 3600 if scenario.begin_s else 8) * 60   # the hour the district's counts peak at
+    whole_day = []
+    for ip in plan.intersections:
+        [prog] = [p for p in ip.periods if minutes(p.start) <= hour < minutes(p.end)]
+        whole_day.append(IntersectionPlan(ip.intersection_id, (replace(prog, start="00:00", end="24:00"),)))
+    verdict = json.loads((run / "verdict.json").read_text())["verdict"]
+    return replace(plan, intersections=tuple(whole_day)), verdict, wall
+
+
+def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...], nightly: bool = False) -> dict:
     from dataclasses import replace
 
     from flows.commands.plan import _district
@@ -128,6 +171,13 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...]) 
     window = (begin, end + CLEARANCE_S)
     mp = parallel_map(max_pressure_fresh, [(str(network.path), str(routes), *window, s) for s in seeds])
     rows = decision.network_rows + mp
+    extra = {}
+    if nightly:
+        from planner.selection import evaluate
+        plan, verdict, wall = nightly_plan(cfg, work / "nightly", seeds)
+        rows += evaluate({NIGHTLY: plan}, network, {"p50": routes}, seeds, *window, work / "nightly-eval",
+                         timezone=district.timezone)[0]
+        extra = {"nightly_verdict": verdict, "nightly_wall_s": round(wall, 1)}
     table = {}
     for v in sorted({r["variant"] for r in rows}):
         mine = [r for r in rows if r["variant"] == v]
@@ -138,11 +188,16 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...]) 
     plan = decision.chosen
     table["plan"] = dict(table[plan], source=plan)
     tools = min(table[v]["mean_delay_s"] for v in ("incumbent", "webster", "webster+tlsCoordinator") if v in table)
-    return {"network": folder.name, "signals": len(network.signals), "verdict": decision.verdict["verdict"],
-            "budget": district.planning.refine_budget_runs if budget is None else budget,
-            "table": table, "plan_vs_tools": round(table["plan"]["mean_delay_s"] / tools, 3),
-            "plan_vs_max_pressure": round(table["plan"]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3),
-            "cpu_s_main": round(time.process_time() - t0, 1)}
+    out = {"network": folder.name, "signals": len(network.signals), "verdict": decision.verdict["verdict"],
+           "budget": district.planning.refine_budget_runs if budget is None else budget,
+           "table": table, "plan_vs_tools": round(table["plan"]["mean_delay_s"] / tools, 3),
+           "plan_vs_max_pressure": round(table["plan"]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3),
+           "cpu_s_main": round(time.process_time() - t0, 1), **extra}
+    if nightly:
+        out["nightly_vs_tools"] = round(table[NIGHTLY]["mean_delay_s"] / tools, 3)
+        out["nightly_vs_max_pressure"] = round(table[NIGHTLY]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3)
+        out["nightly_vs_plan"] = round(table[NIGHTLY]["mean_delay_s"] / table["plan"]["mean_delay_s"], 3)
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -152,6 +207,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="design-hour search runs per network (default: the product's, [planning] refine_budget_runs)")
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--only", help="comma-separated scenario names")
+    ap.add_argument("--nightly", action="store_true",
+                    help="also build a detector district of each network and run the nightly on it")
     ap.add_argument("--work", type=Path, default=Path("/tmp/signalplan-bench-networks"))
     ap.add_argument("--table", type=Path, default=Path("/tmp/signalplan-bench-networks/table.jsonl"))
     args = ap.parse_args(argv)
@@ -162,7 +219,7 @@ def main(argv: list[str] | None = None) -> int:
         folders = sorted((f for f in folders if f.name in order), key=lambda f: order.index(f.name))
     args.table.parent.mkdir(parents=True, exist_ok=True)
     for folder in folders:
-        r = bench(folder, args.work / folder.name, args.budget, seeds)
+        r = bench(folder, args.work / folder.name, args.budget, seeds, args.nightly)
         with args.table.open("a") as fh:
             fh.write(json.dumps(r) + "\n")
         print(f"\n{r['network']} ({r['signals']} signals, budget {r['budget']} runs): {r['verdict']}; "
@@ -173,6 +230,11 @@ def main(argv: list[str] | None = None) -> int:
                   f"{m['teleports']:6.1f}")
         print(f"plan / best tool {r['plan_vs_tools']:.3f} (goal <= 0.95); plan / max-pressure "
               f"{r['plan_vs_max_pressure']:.3f} (goal <= 1.05)", flush=True)
+        if args.nightly:
+            print(f"nightly ({r['nightly_verdict']}, {r['nightly_wall_s']:.0f} s): / best tool "
+                  f"{r['nightly_vs_tools']:.3f} (goal <= 0.95); / max-pressure {r['nightly_vs_max_pressure']:.3f} "
+                  f"(goal <= 1.05); / plan {r['nightly_vs_plan']:.3f} (what planning from forecast counts costs)",
+                  flush=True)
     return 0
 
 

@@ -26,7 +26,7 @@ from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo import run_tool
 from planner.actuation import with_ranges
-from planner.constraints import program_minimum_greens, violations
+from planner.constraints import plan_violations, program_minimum_greens
 from planner.distill import design_hour, distill_plan
 from planner.offsets import coordinate_period
 from planner.progression import progress_period, through_flows
@@ -239,8 +239,7 @@ def build_candidates(network: Network, district: District, forecast: pd.DataFram
 
 def assert_safe(plan: Plan, network: Network, district: District) -> None:
     """No plan that breaks a constraint leaves the planner."""
-    broken = [v for ip in plan.intersections for prog in ip.periods
-              for v in violations(prog, network.intersections[ip.intersection_id], district.signal)]
+    broken = plan_violations(plan, network, district.signal)
     if broken:
         raise AssertionError(f"plan {plan.name} breaks constraints: " + "; ".join(broken[:5]))
 

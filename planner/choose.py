@@ -42,6 +42,9 @@ class Choice:
     per_period: dict[str, str] = field(default_factory=dict)  # period -> winning candidate
     reasons: dict[str, list[str]] = field(default_factory=dict)
     refinements: list[dict] = field(default_factory=list)
+    reference: str | None = "webster+offsets"   # the textbook plan validated beside the chosen one
+    kept: dict[str, str] = field(default_factory=dict)    # signal -> why it runs its current program
+    notes: list[str] = field(default_factory=list)
 
 
 def compose(candidates: dict[str, Plan], per_period: dict[str, str], periods: list[tuple[str, str]],
@@ -103,3 +106,24 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
                                                f"SUMO runs ({len(evaluations)} evaluations)",))
     assert_safe(choice.plan, network, district)
     return choice
+
+
+def choose_on_own_phases(network: Network, district: District, demand: pd.DataFrame, target_date: dt.date,
+                         periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
+                         policy: dict, work_dir: Path, map_fn: MapFn | None = None) -> Choice:
+    """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
+    (`planner.incumbent_search`) on each period's design hour of the forecast demand."""
+    from planner.incumbent_search import CANDIDATE, COORDINATED, WEBSTER, search_network
+    t0 = time.perf_counter()
+    search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
+                            budget_runs=district.planning.refine_budget_runs, map_fn=map_fn)
+    LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
+             time.perf_counter() - t0, len(search.trials))
+    found = search.plans[CANDIDATE]
+    plan = Plan(district=found.district, target_date=found.target_date, name=CHOSEN, inputs=inputs, policy=policy,
+                intersections=found.intersections, notes=found.notes)
+    assert_safe(plan, network, district)
+    reference = COORDINATED if len(network.signals) > 1 else WEBSTER
+    candidates = {k: v for k, v in search.plans.items() if k != CANDIDATE}
+    return Choice(plan=plan, candidates=candidates, screening=search.trials, reference=reference,
+                  kept=dict(search.kept), notes=list(search.notes))

@@ -8,11 +8,13 @@ exclusive pedestrian phase in the hours the district names.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
+from collections.abc import Set as AbstractSet
 
 from pipeline.district import SignalSettings
 from pipeline.errors import UserError
-from pipeline.network import Intersection
-from pipeline.plan import PeriodProgram, minutes
+from pipeline.network import PHASES, Intersection, Network
+from pipeline.plan import PeriodProgram, Plan, minutes
 
 PED_PHASE = "PED"
 # Pedestrians walking beside a through phase cross the two legs of the other road.
@@ -54,6 +56,30 @@ def needs_ped_phase(start: str, end: str, signal: SignalSettings) -> bool:
         if s < we and ws < e:
             return True
     return False
+
+
+def plan_violations(plan: Plan, network: Network, signal: SignalSettings,
+                    skip: AbstractSet[str] = frozenset()) -> list[str]:
+    """Every constraint a plan breaks (`program_violations` over its signals)."""
+    return program_violations({ip.intersection_id: ip.periods for ip in plan.intersections}, network, signal, skip)
+
+
+def program_violations(programs: Mapping[str, Sequence[PeriodProgram]], network: Network, signal: SignalSettings,
+                       skip: AbstractSet[str] = frozenset()) -> list[str]:
+    """Every constraint the programs of each signal break: a program on the four planner phases of a
+    plain cross is held to them, any other to its signal's own phase groups (`planner.retiming`)."""
+    from planner.retiming import violations as own_phase_violations
+    tls_of = {i.id: i.tls_id for i in network.intersections.values()}
+    out = []
+    for sid, progs in programs.items():
+        if sid in skip:
+            continue
+        on_four = sid in network.intersections and all(ph.name in (*PHASES, PED_PHASE)
+                                                       for prog in progs for ph in prog.phases)
+        for prog in progs:
+            out += (violations(prog, network.intersections[sid], signal) if on_four
+                    else own_phase_violations(prog, network.signals[tls_of.get(sid, sid)], signal))
+    return out
 
 
 def violations(program: PeriodProgram, inter: Intersection, signal: SignalSettings) -> list[str]:

@@ -18,6 +18,8 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import Plan
+from pipeline.sumo.programs import plan_to_additional
+from planner.constraints import plan_violations
 from planner.incumbent_search import (
     CANDIDATE,
     COORDINATED,
@@ -25,8 +27,9 @@ from planner.incumbent_search import (
     Search,
     search_network,
 )
-from planner.retiming import incumbent_program, plan_of, violations
+from planner.retiming import incumbent_program, plan_of
 from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan, stranded
+from planner.verdict import judge
 
 KEEP = "keep the current plan"
 
@@ -62,9 +65,7 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
     if len(network.signals) - len(frozen) < 2:
         plans.pop(COORDINATED, None)   # one signal: no offsets to coordinate, the same as Webster
     for name, plan in plans.items():
-        broken = [v for ip in plan.intersections for p in ip.periods
-                  for v in violations(p, network.signals[ip.intersection_id], district.signal)
-                  if ip.intersection_id not in frozen]
+        broken = plan_violations(plan, network, district.signal, skip=set(frozen))
         if broken:
             raise AssertionError(f"plan {name} breaks its limits: " + "; ".join(broken[:5]))
     net_rows, app_rows = evaluate({INCUMBENT: None, **plans}, network, {"p50": routes},
@@ -82,10 +83,21 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
     notes += [f"{s}: kept on its current program ({why})" for s, why in sorted(frozen.items())]
     notes += search.notes
     notes += [f"{s}: keep the current program ({why})" for s, why in sorted(search.kept.items())]
+    judged, judged_name = None, chosen
+    if chosen != INCUMBENT:   # the one judge: the margin on every seed, P90, LOS, gridlock, the conflict monitor
+        judged = judge(plans[chosen], network, district, net_rows, app_rows, candidate=chosen,
+                       programs=plan_to_additional(plans[chosen], network, work / f"{chosen}.add.xml",
+                                                   timezone=district.timezone))
+        notes += [n for n in judged["notes"] if n not in notes]
+        if judged["verdict"] != "recommended":
+            reasons.insert(0, f"{INCUMBENT}: {chosen} measured less delay but the verdict does not recommend it")
+            chosen = INCUMBENT
     if chosen == INCUMBENT:
         plans[INCUMBENT] = incumbent_plan(network, district, day, periods)
         best = min((v for v in delay if v != INCUMBENT), key=lambda v: delay[v], default=None)
-        if best is None:
+        if judged is not None:
+            why = f"{judged_name} is not recommended: " + "; ".join(judged["reasons"])
+        elif best is None:
             why = "no plan to compare"
         elif delay[best] < base:   # less delay, but a longer worst queue than the guard allows
             queue = {v: mean(r["queue_max_veh"] for r in rows) for v, rows in by_variant(net_rows).items()}
@@ -102,4 +114,5 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
             + ", ".join(f"{v} {delay[v]:.1f} s" for v in (WEBSTER, COORDINATED, CANDIDATE)
                         if v in delay and v != chosen)], "notes": notes}
     verdict["plan_id"] = plans[chosen].plan_id
+    verdict["monitor"] = judged["monitor"] if judged is not None else None
     return Decision(plans, net_rows, app_rows, chosen, reasons, verdict, search)

@@ -217,13 +217,12 @@ def _coverage_faults(tls_id: str, spans: Sequence[tuple[str, ...]]) -> list[str]
 def _phase_rule_faults(data: bytes, network: Network, signal: SignalSettings) -> list[str]:
     """The planner's phase rules (minimum greens with pedestrian clearance) on the file's programs."""
     from pipeline.sumo.programs import additional_to_periods
-    from planner.constraints import violations
+    from planner.constraints import program_violations
     try:
         periods = additional_to_periods(io.BytesIO(data), network)
     except (UserError, ValueError, IndexError) as exc:
         return [f"programs do not read as the plan's phases ({exc})"]
-    return [v for iid, progs in sorted(periods.items()) for prog in progs
-            for v in violations(prog, network.intersections[iid], signal)]
+    return program_violations(dict(sorted(periods.items())), network, signal)
 
 
 def sumo_load_faults(data: bytes, network_file: Path) -> list[str]:

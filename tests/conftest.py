@@ -129,3 +129,8 @@ def random_scenario():
 @pytest.fixture(scope="module")
 def resco_scenarios():
     return _tool("resco_scenarios")
+
+
+@pytest.fixture(scope="module")
+def scenario_district():
+    return _tool("scenario_district")
