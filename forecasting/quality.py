@@ -2,9 +2,11 @@
 
 Each check records findings {check, intersection_id, approach, movement, day, rows, detail,
 action}; every repaired interval is re-estimated from the same weekday and slot of the window
-and flagged `imputed`, so bad data is never silently used. A series with too much bad data is
-excluded from the model and served by a fallback (`forecasting.fallback`); the run stops, naming
-them, only when the excluded series carry more than a set share of the district's volume.
+and flagged `imputed`, so bad data is never silently used. Lost is not broken: a missing record
+is a gap, imputed for the features but never learnt from, and only faulty counts (stuck, dead,
+impossible, outliers) or too few well-counted days exclude a series from the model; it is then
+served by a fallback (`forecasting.fallback`), and the run stops, naming them, only when the
+excluded series carry more than a set share of the district's volume.
 """
 
 from __future__ import annotations
@@ -20,7 +22,10 @@ from forecasting.cube import Cube, from_cube, to_cube
 from pipeline.errors import UserError
 from pipeline.schema import KEYS
 
-MAX_BAD_SHARE = 0.25        # above this share of repaired intervals a series is excluded
+MAX_BAD_SHARE = 0.25        # above this share of faulty intervals a series is excluded
+MIN_MODEL_DAYS = 7          # well-counted days a series needs to be learnt (a week: the weekly lag)
+RECENT_DAYS = 7             # a series with no well-counted day this recent has no lags to read
+MODEL_DAY_SHARE = 0.5       # a day with this share of its intervals counted is one to learn from
 MAX_UNUSABLE_VOLUME_SHARE = 0.2   # excluded series may carry at most this share of the volume
 STUCK_HOURS = 2.0           # the same non-zero count this long is a frozen detector
 DEAD_HOURS = 4.0            # zeros this long where traffic is expected: a dead detector
@@ -77,14 +82,14 @@ def _check_and_repair(counts: pd.DataFrame, district, network, max_bad_share: fl
                 .sort_values(KEYS).reset_index(drop=True))
     cube = to_cube(counts, tz, keys=keys)
     bad = np.zeros(cube.values.shape, dtype=bool)
-    _gaps(cube, impossible, findings, bad)
+    lost = _gaps(cube, impossible, findings, bad)
     _clock_changes(cube, findings)
     _stuck(cube, findings, bad)
     _dead(cube, findings, bad)
     _outliers(cube, findings, bad)
     bad |= impossible_mask(cube, impossible)
     absent = _absent_days(cube, impossible)
-    unusable = _exclude_unusable(cube, bad, max_bad_share, max_unusable_share, ~absent,
+    unusable = _exclude_unusable(cube, bad, lost, max_bad_share, max_unusable_share, ~absent,
                                  district, network, findings)
     repaired = _impute(cube, bad)
     repaired.values[:, absent] = np.nan
@@ -263,7 +268,8 @@ def _absent_days(cube: Cube, impossible: pd.DataFrame) -> np.ndarray:
     return ~seen.any(axis=(0, 2))
 
 
-def _gaps(cube: Cube, impossible: pd.DataFrame, findings: list[dict], bad: np.ndarray) -> None:
+def _gaps(cube: Cube, impossible: pd.DataFrame, findings: list[dict], bad: np.ndarray) -> np.ndarray:
+    """Intervals with no record (lost, not faulty): a finding per series and day, imputed; the mask."""
     absent = _absent_days(cube, impossible)
     for d in np.flatnonzero(absent):
         findings.append(_finding("missing_day", None, cube.days[d], 0, "no counts at all for the day",
@@ -272,6 +278,7 @@ def _gaps(cube: Cube, impossible: pd.DataFrame, findings: list[dict], bad: np.nd
     _per_day(cube, gap, "gap", lambda s, d: f"{int(gap[s, d].sum())} of {cube.slots} intervals "
              "missing or marked missing", "imputed from the same weekday and slot", findings)
     bad |= gap
+    return gap
 
 
 def _runs(x: np.ndarray):
@@ -394,16 +401,28 @@ def _shifted_clocks(cube: Cube, findings: list[dict]) -> None:
                                          "reported; counts kept as recorded"))
 
 
-def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_share: float,
+def _exclude_unusable(cube: Cube, bad: np.ndarray, lost: np.ndarray, max_bad_share: float, max_share: float,
                       present: np.ndarray, district, network, findings: list[dict]) -> np.ndarray:
-    """Series past `max_bad_share` of bad intervals: [S] bool. Each gets a finding with its
-    fallback and its share of the district's volume (estimated for the day after the history);
-    UserError when together they carry more than `max_share` of it."""
+    """Series the model cannot learn from: [S] bool. Lost records are not faults: a series is
+    unusable past `max_bad_share` of faulty intervals (stuck, dead, impossible, outlier), or with
+    too few well-counted days to learn from, or none in its last week. Each gets a finding with
+    its fallback and its share of the district's volume (estimated for the day after the
+    history); UserError when together they carry more than `max_share` of it."""
     from forecasting.fallback import UNUSABLE, fill, unseen_slots
     if not present.any():
         raise UserError("no counts in the history window")
-    share = bad[:, present].reshape(len(cube.keys), -1).mean(axis=1)
-    unusable = share > max_bad_share
+    S = len(cube.keys)
+    faulty = (bad & ~lost)[:, present]
+    fault_share = faulty.reshape(S, -1).mean(axis=1)
+    share = bad[:, present].reshape(S, -1).mean(axis=1)     # faulty or lost: what it lacks
+    counted = ~np.isnan(cube.values[:, present]) & ~faulty
+    good = counted.mean(axis=2) >= MODEL_DAY_SHARE                       # [S, D present]
+    n_days = int(present.sum())
+    need = min(MIN_MODEL_DAYS, max(1, n_days // 2))
+    recent = min(RECENT_DAYS, n_days)
+    few = good.sum(axis=1) < need
+    silent = ~good[:, -recent:].any(axis=1)
+    unusable = (fault_share > max_bad_share) | few | silent
     if not unusable.any():
         return unusable
     clean = np.where(bad, np.nan, cube.values)
@@ -431,8 +450,11 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
         days = [str(cube.days[d]) for d in np.flatnonzero(bad[s].mean(axis=1) > 0.25)]
         span = f"{days[0]}..{days[-1]}" if len(days) > 2 else ", ".join(days) or "scattered"
         unseen = unseen_slots(measured, int(s), target) if served[int(s)] == "own_profile" else 0
+        why = (f"{fault_share[s]:.0%} of intervals faulty" if fault_share[s] > max_bad_share else
+               f"counted well on {int(good[s].sum())} of {n_days} days, fewer than the {need} the model needs"
+               if few[s] else f"no well-counted day in the last {recent}")
         f = _finding(UNUSABLE, key, None, int(bad[s].sum()),
-                     f"{share[s]:.0%} of intervals bad (days {span}); " +
+                     f"{why}; {share[s]:.0%} of intervals faulty or lost (days {span}); " +
                      ("its volume is unknown: no good count in the window" if unknown[s] else
                       f"about {volume[s] / total:.1%} of the district's volume"),
                      (f"excluded from the model; forecast from {SERVED_BY[served[int(s)]]}" +
@@ -443,7 +465,7 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, max_bad_share: float, max_sha
                  volume_share=None if unknown[s] else round(float(volume[s] / total), 4),
                  volume_limit=max_share)
         findings.append(f)
-        names.append(f"{_key_text(key)} ({share[s]:.0%} bad; days {span})")
+        names.append(f"{_key_text(key)} ({why}; days {span})")
     lost = float(volume[unusable].sum() / total)
     if lost > max_share:
         more = f" and {len(names) - 8} more" if len(names) > 8 else ""

@@ -195,14 +195,14 @@ def test_read_table_names_nonexistent_times_with_counts_under_refuse(tmp_path, c
 
 
 def _lossy(tmp_path) -> str:
-    """Three sensors, one losing a fifth of its records, one losing every third day and, every
-    day, its whole 03:00 hour (a scanner that sees too few vehicles at night to report)."""
+    """Three sensors: one losing a third of its records; one dead (zeros) every third day and,
+    every day, without its 03:00 hour (a scanner that sees too few vehicles at night to report)."""
     raw = _scats(dt.date(2024, 5, 1), 24, sensors=("a", "b", "c"))
     rng = np.random.default_rng(9)
     slot = raw.groupby(["sensor", raw["time"].str[:10]]).cumcount()
-    third = pd.to_datetime(raw["time"]).dt.day % 3 == 0
-    lost = (((raw["sensor"] == "b") & (rng.random(len(raw)) < 0.2))
-            | ((raw["sensor"] == "c") & (third | slot.between(12, 15))))
+    c = raw["sensor"] == "c"
+    raw.loc[c & (pd.to_datetime(raw["time"]).dt.day % 3 == 0), "volume"] = 0
+    lost = ((raw["sensor"] == "b") & (rng.random(len(raw)) < 0.33)) | (c & slot.between(12, 15))
     raw["volume"] = raw["volume"].astype(float).where(~lost)
     raw.to_csv(tmp_path / "lossy.csv", index=False)
     return str(tmp_path / "lossy.csv")
@@ -220,3 +220,17 @@ def test_no_library_warning_reaches_the_terminal_what_matters_is_a_finding(tmp_p
     _, findings = check_and_repair(window, PlainLocale(), max_unusable_share=0.9)
     [c] = [f for f in findings if f["check"] == "unusable_series"]
     assert c["intersection_id"] == "c" and "4 of its 96 slots never counted on those days" in c["action"]
+
+
+def test_lost_records_are_not_broken_the_model_forecasts_the_series(tmp_path):
+    from forecasting.fallback import forecast_with_fallbacks
+    from forecasting.model import forecast_day
+    counts = read_table(_lossy(tmp_path), ["sensor"], "time", "volume")
+    window = counts[_local_day(counts, "UTC") < dt.date(2024, 5, 24)]
+    history, findings = check_and_repair(window, PlainLocale(), max_unusable_share=0.5)   # c: a third
+    assert {f["intersection_id"] for f in findings if f["check"] == "unusable_series"} == {"c"}   # c is dead
+    assert sum(f["rows"] for f in findings if f["check"] == "gap" and f["intersection_id"] == "b") > 0.3 * 23 * 96
+    fc = forecast_with_fallbacks(history, findings, dt.date(2024, 5, 24), PlainLocale(), None, forecast_day)
+    assert fc.attrs["fallbacks"] == {"c - -": "own_profile"}
+    b = fc[fc["intersection_id"] == "b"]
+    assert len(b) == 96 and b["p50"].sum() > 0 and (b["p10"] <= b["p90"]).all()
