@@ -26,6 +26,7 @@ MAX_BAD_SHARE = 0.25        # above this share of faulty intervals a series is e
 MIN_MODEL_DAYS = 7          # well-counted days a series needs to be learnt (a week: the weekly lag)
 RECENT_DAYS = 7             # a series with no well-counted day this recent has no lags to read
 MODEL_DAY_SHARE = 0.5       # a day with this share of its intervals counted is one to learn from
+LOST_NOTE_SHARE = 0.1       # a modelled series losing this share of its records gets a finding
 MAX_UNUSABLE_VOLUME_SHARE = 0.2   # excluded series may carry at most this share of the volume
 STUCK_HOURS = 2.0           # the same non-zero count this long is a frozen detector
 DEAD_HOURS = 4.0            # zeros this long where traffic is expected: a dead detector
@@ -423,6 +424,13 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, lost: np.ndarray, max_bad_sha
     few = good.sum(axis=1) < need
     silent = ~good[:, -recent:].any(axis=1)
     unusable = (fault_share > max_bad_share) | few | silent
+    lost_share = lost[:, present].reshape(S, -1).mean(axis=1)
+    for s in np.flatnonzero(~unusable & (lost_share >= LOST_NOTE_SHARE)):
+        f = _finding("lost_records", tuple(cube.keys.iloc[s][KEYS]), None, int(lost[s].sum()),
+                     f"{lost_share[s]:.0%} of its intervals have no record, {fault_share[s]:.0%} are faulty",
+                     "kept in the model: learnt from the counts that exist, the lost ones imputed for its features")
+        f.update(lost_share=round(float(lost_share[s]), 4))
+        findings.append(f)
     if not unusable.any():
         return unusable
     clean = np.where(bad, np.nan, cube.values)
@@ -466,10 +474,10 @@ def _exclude_unusable(cube: Cube, bad: np.ndarray, lost: np.ndarray, max_bad_sha
                  volume_limit=max_share)
         findings.append(f)
         names.append(f"{_key_text(key)} ({why}; days {span})")
-    lost = float(volume[unusable].sum() / total)
-    if lost > max_share:
+    carried = float(volume[unusable].sum() / total)
+    if carried > max_share:
         more = f" and {len(names) - 8} more" if len(names) > 8 else ""
-        raise UserError(f"unusable series carry {lost:.0%} of the district's counted volume, over the "
+        raise UserError(f"unusable series carry {carried:.0%} of the district's counted volume, over the "
                         f"limit of {max_share:.0%} ([data] max_unusable_volume_share): "
                         f"{'; '.join(names[:8])}{more}; repair these detectors or raise the limit")
     return unusable

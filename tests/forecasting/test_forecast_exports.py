@@ -229,7 +229,9 @@ def test_lost_records_are_not_broken_the_model_forecasts_the_series(tmp_path):
     window = counts[_local_day(counts, "UTC") < dt.date(2024, 5, 24)]
     history, findings = check_and_repair(window, PlainLocale(), max_unusable_share=0.5)   # c: a third
     assert {f["intersection_id"] for f in findings if f["check"] == "unusable_series"} == {"c"}   # c is dead
-    assert sum(f["rows"] for f in findings if f["check"] == "gap" and f["intersection_id"] == "b") > 0.3 * 23 * 96
+    [b_lost] = [f for f in findings if f["check"] == "lost_records"]
+    assert b_lost["intersection_id"] == "b" and 0.3 < b_lost["lost_share"] < 0.36
+    assert "kept in the model" in b_lost["action"]
     fc = forecast_with_fallbacks(history, findings, dt.date(2024, 5, 24), PlainLocale(), None, forecast_day)
     assert fc.attrs["fallbacks"] == {"c - -": "own_profile"}
     b = fc[fc["intersection_id"] == "b"]
