@@ -1,11 +1,13 @@
 """`signalplan plan`: plan every signal of any SUMO network for the span of the given demand.
 
 Demand is route files (vehicles, trips, flows; routed with duarouter where they need it), a
-`.sumocfg` given with `--config`, or a Counts parquet file; the incumbent is the network's own
-programs. A network of plain four-leg crosses is planned as the nightly plans (`planner.choose`);
-any other network is planned on each signal's own phases (`planner.keep_or_change`): Webster,
-Webster + tlsCoordinator and a SUMO search from them, validated with the incumbent on the same
-demand and seeds, and never worse than the best of them. The result is written as JSON and as a
+`.sumocfg` given with `--config`, or a Counts parquet file; the incumbent is the program SUMO runs
+there: the last one the scenario's additional files load for a signal, else the network's own. A
+scenario's additional files load in every run, before the plan's programs. A network of plain
+four-leg crosses is planned as the nightly plans (`planner.choose`); any other network is planned
+on each signal's own phases (`planner.keep_or_change`): Webster, Webster + tlsCoordinator and a
+SUMO search from them, validated with the incumbent on the same demand and seeds, and never worse
+than the best of them. The result is written as JSON and as a
 SUMO additional file; when nothing beats the street, it says "keep the current plan" and why.
 """
 
@@ -39,7 +41,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plan", help="plan an arbitrary SUMO network from routes or counts",
                        description="Plan time-of-day programs (fixed-time, or actuated where SUMO measures "
                                    "that better) for the signals of a SUMO network over the span of the "
-                                   "given demand, validate against the network's own programs, and write "
+                                   "given demand, validate against the programs the scenario runs (the "
+                                   "network's own, or those its .sumocfg loads), and write "
                                    "plan JSON and a SUMO additional.")
     p.add_argument("--net", metavar="NET.net.xml", help="SUMO network (default: the --config scenario's)")
     demand = p.add_mutually_exclusive_group()
