@@ -22,7 +22,7 @@ import io
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import cast
 
@@ -69,12 +69,20 @@ def concurrent_conflicts(state: str, sig: SignalConflicts) -> list[tuple[int, in
 
 
 def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Step],
-                  sig: SignalConflicts, signal: SignalSettings) -> list[str]:
-    """Every monitor fault of one program, each a sentence naming the light, program and phase."""
+                  sig: SignalConflicts, signal: SignalSettings, street: Clearances | None = None) -> list[str]:
+    """Every monitor fault of one program, each a sentence naming the light, program and phase.
+
+    A change that passes over skippable greens (a phase named `A>B:...`) is not part of the cycle:
+    the cycle, its longest and the clearances are read on the main sequence, and each passing change
+    on its own yellow. Where the street's own program (`street`) runs a shorter green, yellow or
+    all-red between two links than the district sets, the plan may run as short as the street does:
+    a plan on the incumbent's own phases keeps the street's change intervals."""
     where = f"{tls_id} program {program_id}"
     if not steps:
         return [f"{where}: no phases"]
     out = []
+    passing = [st for st in steps if ">" in st.name]
+    main = [st for st in steps if ">" not in st.name]
     for k, st in enumerate(steps):
         if len(st.state) != sig.n_links:
             return [f"{where} phase {k} {st.name!r}: state has {len(st.state)} signals, the junction has "
@@ -84,58 +92,79 @@ def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Ste
         for i, j in concurrent_conflicts(st.state, sig):
             out.append(f"{where} phase {k} {st.name!r}: {sig.label(i)} and {sig.label(j)} conflict and are "
                        f"green together ({st.state[i]}/{st.state[j]})")
-    cycle = sum(st.duration_s for st in steps)
+    cycle = sum(st.duration_s for st in main)
     if not signal.min_cycle_s <= cycle <= signal.max_cycle_s:
         out.append(f"{where}: cycle {cycle:g} s outside the district's {signal.min_cycle_s}-"
                    f"{signal.max_cycle_s} s")
-    longest = sum(st.longest_s for st in steps)
+    longest = sum(st.longest_s for st in main)
     if longest > max(cycle, signal.max_cycle_s):   # an actuated cycle with every green at its maximum
         out.append(f"{where}: every green at its maximum makes a {longest:g} s cycle, above the district's "
                    f"{signal.max_cycle_s} s")
     if not 0 <= offset_s < cycle:
         out.append(f"{where}: offset {offset_s:g} s outside the cycle (0 to {cycle:g} s)")
-    return out + _clearance_faults(where, steps, sig, signal)
+    for st in passing:
+        short = [i for i, c in enumerate(st.state) if c == YELLOW]
+        need = min((signal.yellow_s, *(street.yellow_s.get(i, signal.yellow_s) for i in short))) if street else \
+            signal.yellow_s
+        if short and st.duration_s < need:
+            out.append(f"{where} phase {st.name!r}: a change over skipped greens of {st.duration_s:g} s of yellow, "
+                       f"the district sets {need:g} s")
+    return out + _clearance_faults(where, main, sig, signal, street)
 
 
-def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signal: SignalSettings) -> list[str]:
-    """Per link: minimum green, then yellow of the set time, then red; foes wait out the all-red."""
-    out = []
+@dataclass
+class Clearances:
+    """What one program gives each link: its shortest green and yellow, and per foe pair (a, b) the
+    shortest wait from a's red to b's green, with the phase index where each was measured."""
+
+    green_s: dict[int, float] = field(default_factory=dict)
+    yellow_s: dict[int, float] = field(default_factory=dict)
+    all_red_s: dict[tuple[int, int], float] = field(default_factory=dict)
+    green_at: dict[int, int] = field(default_factory=dict)
+    yellow_at: dict[int, int] = field(default_factory=dict)
+    all_red_at: dict[tuple[int, int], int] = field(default_factory=dict)
+    back_to_green: dict[int, int] = field(default_factory=dict)   # link -> phase where yellow turns green
+    always_green: list[int] = field(default_factory=list)        # links green all cycle that have foes
+
+
+def clearances(steps: list[Step], sig: SignalConflicts) -> Clearances:
+    """Walk one cycle per link from its first green onset: each green run, its yellow, then red."""
+    out = Clearances()
     starts = [0.0]
     for st in steps:
         starts.append(starts[-1] + st.duration_s)
     cycle, n = starts[-1], len(steps)
     green_starts: dict[int, list[float]] = {}
     yellow_ends: dict[int, list[tuple[float, int]]] = {}
+
+    def least(table: dict, at: dict, key, value: float, k: int) -> None:
+        if key not in table or value < table[key]:
+            table[key], at[key] = value, k
+
     for i in range(sig.n_links):
         chars = [st.state[i] for st in steps]
         if not any(c in GREEN for c in chars):
             continue
         if all(c in GREEN for c in chars):
             if any(i in pair for pair in sig.foes):
-                out.append(f"{where}: {sig.label(i)} is green all cycle and has foes")
+                out.always_green.append(i)
             continue
         first = next(k for k in range(n) if chars[k] in GREEN and chars[k - 1] not in GREEN)
         k = first
-        while True:   # walk one cycle from the first green onset, one green run at a time
+        while True:
             green_starts.setdefault(i, []).append(starts[k % n])
             g = 0.0   # the shortest this green can run: an actuated one may end at its minimum
             while chars[k % n] in GREEN:
                 g += steps[k % n].shortest_s
                 k += 1
-            end_name = steps[(k - 1) % n].name
-            if g < signal.min_green_s:
-                out.append(f"{where} phase {(k - 1) % n} {end_name!r}: {sig.label(i)} green {g:g} s, "
-                           f"below the minimum {signal.min_green_s} s")
+            least(out.green_s, out.green_at, i, g, (k - 1) % n)
             y = 0.0
             while chars[k % n] == YELLOW:
                 y += steps[k % n].duration_s
                 k += 1
-            if y < signal.yellow_s:
-                out.append(f"{where} phase {k % n} {steps[k % n].name!r}: {sig.label(i)} green ends with "
-                           f"{y:g} s of yellow, the district sets {signal.yellow_s} s")
+            least(out.yellow_s, out.yellow_at, i, y, k % n)
             if chars[k % n] in GREEN:
-                out.append(f"{where} phase {k % n} {steps[k % n].name!r}: {sig.label(i)} goes from "
-                           "yellow back to green without red")
+                out.back_to_green.setdefault(i, k % n)
             yellow_ends.setdefault(i, []).append((starts[k % n] + (cycle if k >= n else 0), k % n))
             while chars[k % n] not in GREEN:
                 k += 1
@@ -144,12 +173,52 @@ def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signa
     for i, j in sorted(sig.foes):
         for a, b in ((i, j), (j, i)):
             for t_end, k in yellow_ends.get(a, []):
-                gaps = [(s - t_end) % cycle for s in green_starts.get(b, [])]
-                gap = min(gaps, default=cycle)
-                if gap < signal.all_red_s:
-                    out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(b)} turns green "
-                               f"{gap:g} s after its foe {sig.label(a)} turned red, below the all-red "
-                               f"of {signal.all_red_s} s")
+                gap = min(((s - t_end) % cycle for s in green_starts.get(b, [])), default=cycle)
+                least(out.all_red_s, out.all_red_at, (a, b), gap, k)
+    return out
+
+
+def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signal: SignalSettings,
+                      street: Clearances | None = None) -> list[str]:
+    """Per link: minimum green, then yellow of the set time, then red; foes wait out the all-red
+    (each as short as the street's own program runs it, where that is shorter)."""
+    got = clearances(steps, sig)
+    own = street or Clearances()
+    out = [f"{where}: {sig.label(i)} is green all cycle and has foes" for i in got.always_green]
+    for i, g in sorted(got.green_s.items()):
+        need = min(signal.min_green_s, own.green_s.get(i, signal.min_green_s))
+        if g < need:
+            k = got.green_at[i]
+            out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(i)} green {g:g} s, below the minimum "
+                       f"{need:g} s")
+    for i, y in sorted(got.yellow_s.items()):
+        need = min(signal.yellow_s, own.yellow_s.get(i, signal.yellow_s))
+        if y < need:
+            k = got.yellow_at[i]
+            out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(i)} green ends with {y:g} s of yellow, "
+                       f"the district sets {need:g} s")
+    for i, k in sorted(got.back_to_green.items()):
+        out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(i)} goes from yellow back to green without red")
+    for (a, b), gap in sorted(got.all_red_s.items()):
+        need = min(signal.all_red_s, own.all_red_s.get((a, b), signal.all_red_s))
+        if gap < need:
+            k = got.all_red_at[(a, b)]
+            out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(b)} turns green {gap:g} s after its foe "
+                       f"{sig.label(a)} turned red, below the all-red of {need:g} s")
+    return out
+
+
+def street_clearances(network_file: Path, conflicts: dict[str, SignalConflicts]) -> dict[str, Clearances]:
+    """The clearances of the programs the network itself runs, per light (the street's, for a
+    district whose incumbent is the network's own programs)."""
+    out: dict[str, Clearances] = {}
+    for tl in ET.parse(network_file).getroot().iter("tlLogic"):
+        sig = conflicts.get(tl.get("id", ""))
+        if sig is None or tl.get("id", "") in out:
+            continue
+        steps = [st for st in _steps(tl) if ">" not in st.name]
+        if steps and all(len(st.state) == sig.n_links for st in steps):
+            out[tl.get("id", "")] = clearances(steps, sig)
     return out
 
 
@@ -171,6 +240,7 @@ def check_bytes(data: bytes, network_file: Path, signal: SignalSettings, *, netw
     except ET.ParseError as exc:
         return [f"not readable XML ({exc})"]
     conflicts = network_conflicts(str(Path(network_file).resolve()))
+    street = street_clearances(Path(network_file), conflicts)
     network = network or load_network(Path(network_file))
     out: list[str] = []
     periods: dict[str, list[tuple[str, str]]] = {}
@@ -186,7 +256,7 @@ def check_bytes(data: bytes, network_file: Path, signal: SignalSettings, *, netw
         except ValueError as exc:
             out.append(f"{tls_id} program {program_id}: unreadable number ({exc})")
             continue
-        out += check_program(tls_id, program_id, offset, steps, sig, signal)
+        out += check_program(tls_id, program_id, offset, steps, sig, signal, street.get(tls_id))
         span = cast(str, next((p.get("value") for p in tl.iter("param") if p.get("key") == "period"), "00:00-24:00"))
         periods.setdefault(tls_id, []).append(cast("tuple[str, str]", tuple(span.split("-", 1))))
     for tls_id, spans in sorted(periods.items()):

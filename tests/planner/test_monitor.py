@@ -10,7 +10,7 @@ import pytest
 from pipeline.conflicts import network_conflicts
 from pipeline.district import SignalSettings
 from pipeline.network import PHASES, load_network
-from planner.monitor import SignalConflicts, Step, check_program, concurrent_conflicts
+from planner.monitor import SignalConflicts, Step, check_program, clearances, concurrent_conflicts
 
 SIG = SignalSettings(min_cycle_s=40, max_cycle_s=120, min_green_s=7, yellow_s=3, all_red_s=2)
 FOES = SignalConflicts("J", 2, frozenset({(0, 1)}), frozenset({(1, 0)}), ("N T", "E L"))
@@ -51,6 +51,30 @@ def test_an_actuated_green_is_judged_at_its_shortest_and_its_cycle_at_its_longes
     long = [Step(20, "Gr", "p0", 7, 100), *_program(*GOOD[1:])]
     assert any("every green at its maximum makes a 130 s cycle" in f
                for f in check_program("J", "x", 0, long, FOES, SIG))
+
+
+def test_a_plan_may_clear_as_briefly_as_the_street_does_and_no_more_briefly() -> None:
+    # the street runs its foes 1 s apart and a 2 s yellow (a published program, shorter than the district's)
+    street = clearances(_program((20, "Gr"), (2, "yr"), (1, "rr"), (20, "rG"), (2, "ry"), (1, "rr")), FOES)
+    same = _program((30, "Gr"), (2, "yr"), (1, "rr"), (25, "rG"), (2, "ry"), (1, "rr"))
+    assert check_program("J", "x", 0, same, FOES, SIG, street) == []
+    faults = check_program("J", "x", 0, same, FOES, SIG)     # held to the district without the street's
+    assert any("below the all-red of 2 s" in f for f in faults) and any("the district sets 3 s" in f for f in faults)
+    shorter = _program((30, "Gr"), (2, "yr"), (25, "rG"), (2, "ry"), (1, "rr"))
+    assert any("turns green 0 s after its foe link 0 (N T) turned red, below the all-red of 1 s" in f
+               for f in check_program("J", "x", 0, shorter, FOES, SIG, street))
+
+
+def test_a_change_over_a_skipped_green_is_not_part_of_the_cycle() -> None:
+    # p0 -> p1 -> p2 in sequence, or p0 straight to p2 through its own change when p1 is not called
+    steps = [Step(20, "Grr", "A"), Step(3, "yrr", "A:y"), Step(2, "rrr", "A:r"), Step(10, "rGr", "B"),
+             Step(3, "ryr", "B:y"), Step(2, "rrr", "B:r"), Step(20, "rrG", "C"), Step(3, "rry", "C:y"),
+             Step(2, "rrr", "C:r"), Step(3, "yrr", "A>C:y")]
+    three = SignalConflicts("J", 3, frozenset({(0, 1), (0, 2), (1, 2)}), frozenset(), ("a", "b", "c"))
+    assert check_program("J", "x", 0, steps, three, SIG) == []   # a 65 s cycle, not 68 s
+    short = [*steps[:-1], Step(1, "yrr", "A>C:y")]
+    assert any("'A>C:y': a change over skipped greens of 1 s of yellow" in f
+               for f in check_program("J", "x", 0, short, three, SIG))
 
 
 def test_a_permissive_green_that_yields_is_not_a_conflict() -> None:
