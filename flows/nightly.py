@@ -284,8 +284,9 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     run = rf.run_dir(Path(out), district.name, target.isoformat(), run_id)
     write_state(run, "running", stage="start")
     clock.run = run
+    from flows.reaper import stop_on_signal
     try:
-        with one_api_server():
+        with one_api_server(), stop_on_signal(lambda signum: _stopped(run, signum)):
             summary = _run_stages(district_dir, district, network, target, inputs, run, run_id, seeds, levels,
                                   out, clock)
     except BaseException as exc:
@@ -309,7 +310,30 @@ def _stage_of(run: Path) -> str | None:
     return (read_state(run) or {}).get("stage")
 
 
+def _stopped(run: Path, signum: int) -> None:
+    """A signal stopped the run: its state, its log and the terminal say so in one line each."""
+    import signal
+    import sys
+    stage = _stage_of(run)
+    detail = f"{signal.Signals(signum).name}: stopped by a signal in stage {stage}; a rerun resumes from the " \
+             "finished stages"
+    write_state(run, "interrupted", stage=stage, detail=detail)
+    LOG.warning("%s", detail)
+    print(f"\nsignalplan nightly: {detail} ({run})", file=sys.stderr, flush=True)
+
+
 def _one_line(exc: BaseException) -> str:
+    """The exception in one line; a signal that surfaced wrapped in another error (Prefect raises its
+    TerminationSignal wherever the main thread is, a serializer too) is named as the signal."""
+    from prefect.exceptions import TerminationSignal
+    seen: set[int] = set()
+    cause: BaseException | None = exc
+    while cause is not None and id(cause) not in seen:
+        if isinstance(cause, TerminationSignal):
+            exc = cause
+            break
+        seen.add(id(cause))
+        cause = cause.__cause__ or cause.__context__
     return f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"[:300]
 
 

@@ -7,18 +7,29 @@ when it finishes normally; if the pipe closes without it (SIGKILL, a crash, an u
 signal), the watchdog sends the group SIGTERM, then SIGKILL to whatever is left. SIGTERM and
 SIGHUP to the main process stop its pool workers and become a normal Python exit, so the flow
 marks the run interrupted within seconds rather than after the running tasks finish.
+
+Inside the flow (`stop_on_signal`) the main process does not wait for Prefect's engine: the same
+signal sent to the group has reached the ephemeral Prefect server too, and the engine would spend
+half a minute retrying to report the crash to it. The run is marked interrupted, the workers are
+stopped and the process ends at once; the watchdog then reaps the rest of the group.
 """
 
 from __future__ import annotations
 
+import logging
 import os
 import signal
 import subprocess
 import sys
+import threading
 import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 GRACE_S = 3.0
 DONE = b"done\n"
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+_guarded = False   # this process leads its group and a watchdog reaps the group when it ends
 
 
 def _group_alive(pgid: int) -> bool:
@@ -63,8 +74,10 @@ class Guard:
                                       stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL, start_new_session=True,
                                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
-        for sig in (signal.SIGTERM, signal.SIGHUP):
+        for sig in STOP_SIGNALS:
             signal.signal(sig, _exit_on_signal)
+        global _guarded
+        _guarded = True
 
     def done(self) -> None:
         """The run ended on its own: nothing to reap."""
@@ -83,6 +96,35 @@ def stop_workers() -> None:
     import multiprocessing
     for child in multiprocessing.active_children():
         child.terminate()
+
+
+@contextmanager
+def stop_on_signal(on_stop: Callable[[int], None]) -> Iterator[None]:
+    """In a guarded command's flow, SIGTERM or SIGHUP calls `on_stop(signum)` (it records the run
+    interrupted), stops the pool workers and ends the process now, leaving the group to the watchdog.
+    Elsewhere (a served run, whose runner cancels through Prefect) Prefect's own handling stays."""
+    if not _guarded or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, frame) -> None:
+        # No exception: raised here it can surface inside a serializer as another error, and the way
+        # out through the engine would wait on a Prefect server the same signal has stopped.
+        for sig in STOP_SIGNALS:
+            signal.signal(sig, signal.SIG_IGN)   # a second signal of the group's does not cut this short
+        try:
+            on_stop(signum)
+        finally:
+            stop_workers()
+            logging.shutdown()
+            os._exit(128 + signum)
+
+    previous = {sig: signal.signal(sig, stop) for sig in STOP_SIGNALS}
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def _exit_on_signal(signum: int, frame) -> None:

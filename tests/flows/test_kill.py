@@ -1,6 +1,7 @@
 """Killing a nightly run: SIGKILL of its main process or of its whole process group leaves no
 process of the run alive within 10 s and the folder says `interrupted`; a rerun resumes from the
-cached stages, and SIGTERM stops it the same way."""
+cached stages, and SIGTERM to its group ends its main process within 10 s with the run marked
+interrupted in one clean line."""
 
 from __future__ import annotations
 
@@ -75,9 +76,17 @@ def test_kill_leaves_no_process_and_an_interrupted_run(tmp_path: Path, stage: st
     proc = _start(district, out, env)
     _wait_for_stage(out, "plan", proc)
     assert (run / rf.FORECAST).stat().st_mtime_ns == forecast_mtime
-    proc.send_signal(signal.SIGTERM)
-    assert proc.wait(timeout=60) != 0
+    # A scheduler's stop: SIGTERM to the whole group, the ephemeral Prefect server included. The main
+    # process ends within 10 s (not after the engine's retries to report to that server), and says why.
+    time.sleep(5)                       # screening runs are in flight
+    t0 = time.monotonic()
+    os.killpg(proc.pid, signal.SIGTERM)
+    assert proc.wait(timeout=10) == 128 + signal.SIGTERM
+    ended_s = time.monotonic() - t0
     assert _group_gone_within(proc.pid, 10), "processes of the terminated run still alive after 10 s"
     state = read_state(run)
     assert state["state"] == "interrupted" and state["stage"] == "plan"
-    assert "TerminationSignal" in state["detail"] or "SystemExit" in state["detail"]   # Prefect's own, or ours
+    assert state["detail"].startswith("SIGTERM: stopped by a signal in stage plan"), state["detail"]
+    err = proc.stderr.read().decode()
+    assert "Traceback" not in err and "SIGTERM: stopped by a signal in stage plan" in err, err[-2000:]
+    print(f"main process ended {ended_s:.1f} s after SIGTERM to its group")
