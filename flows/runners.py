@@ -17,6 +17,7 @@ from typing import Any, Literal
 RunnerKind = Literal["threads", "processes", "dask"]
 RUNNER_KINDS: tuple[str, ...] = ("threads", "processes", "dask")
 RESULTS_DIR = ".prefect-results"
+DASK_SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
 _LIBSUMO = threading.Lock()
 
 
@@ -60,6 +61,26 @@ def make_task_runner(kind: RunnerKind = "processes", workers: int | None = None,
                               cluster_kwargs={"n_workers": n, "threads_per_worker": 1, "processes": True,
                                               "host": "127.0.0.1", "dashboard_address": None})
     raise ValueError(f"unknown task runner {kind!r}; expected one of {', '.join(RUNNER_KINDS)}")
+
+
+def check_dask_address(address: str, timeout_s: float = 10.0) -> None:
+    """A Dask scheduler answers at `address`, checked before any stage runs: the flow would otherwise
+    work through its first stages in this process and fail at its first simulation."""
+    from distributed import Client
+
+    from pipeline.errors import UserError
+    scheme = address.split("://", 1)[0] if "://" in address else "tcp"
+    if scheme not in DASK_SCHEMES:   # refused here: a client made for it leaves a traceback at exit
+        raise UserError(f"--dask-address {address}: unknown scheme {scheme!r}; expected a scheduler address "
+                        "such as tcp://127.0.0.1:8786")
+    try:
+        client = Client(address, timeout=timeout_s, set_as_default=False)
+    except (OSError, TimeoutError, ValueError, TypeError) as exc:
+        why = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise UserError(f"--dask-address {address}: no Dask scheduler answered within {timeout_s:.0f} s ({why}); "
+                        "start one (`dask scheduler`, and workers with `--nthreads 1`), or leave --dask-address "
+                        "out for a local cluster") from None
+    client.close()
 
 
 def configured(flow: Any, out: str | Path, kind: RunnerKind = "processes", workers: int | None = None,

@@ -46,6 +46,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--workers {args.workers}: expected at least 1")
     from pipeline.district import load_district
     load_district(args.district)   # a config mistake is one line in the first second, before Prefect loads
+    if args.dask_address:
+        from flows.runners import check_dask_address
+        check_dask_address(args.dask_address)
     quiet_prefect()
     from flows.nightly import nightly, preflight
     from flows.runtime import one_line_user_errors

@@ -87,3 +87,19 @@ def test_help_names_every_command(capsys):
     with pytest.raises(SystemExit):
         main(["--help"])
     assert "nightly" in capsys.readouterr().out
+
+
+def test_dask_address_that_does_not_answer(capsys, district_copy, tmp_path):
+    """A scheduler address nobody listens on is one line within seconds, before any stage runs."""
+    import socket
+    import time
+    with socket.socket() as s:   # a port just freed: nothing listens there
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    t0 = time.perf_counter()
+    err = _nightly(capsys, district_copy, "--out", str(tmp_path / "runs"), "--runner", "dask",
+                   "--dask-address", f"tcp://127.0.0.1:{port}")
+    assert f"--dask-address tcp://127.0.0.1:{port}: no Dask scheduler answered within 10 s" in err, err
+    assert time.perf_counter() - t0 < 30 and not (tmp_path / "runs").exists()
+    err = _nightly(capsys, district_copy, "--runner", "dask", "--dask-address", "tpc://127.0.0.1:8786")
+    assert "unknown scheme 'tpc'" in err, err
