@@ -103,3 +103,12 @@ def test_dask_address_that_does_not_answer(capsys, district_copy, tmp_path):
     assert time.perf_counter() - t0 < 30 and not (tmp_path / "runs").exists()
     err = _nightly(capsys, district_copy, "--runner", "dask", "--dask-address", "tpc://127.0.0.1:8786")
     assert "unknown scheme 'tpc'" in err, err
+
+
+def test_dask_address_of_a_live_scheduler_passes_the_check():
+    from distributed import LocalCluster
+
+    from flows.runners import check_dask_address
+    with LocalCluster(n_workers=0, processes=False, protocol="tcp", host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        check_dask_address(cluster.scheduler_address)
