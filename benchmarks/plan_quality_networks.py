@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 from statistics import mean
@@ -128,6 +129,7 @@ def nightly_plan(cfg, work: Path, seeds: tuple[int, ...]):
     spec = importlib.util.spec_from_file_location("scenario_district", REPO / "tools" / "scenario_district.py")
     assert spec and spec.loader
     tool = importlib.util.module_from_spec(spec)
+    sys.modules["scenario_district"] = tool   # its dataclasses look their module up
     spec.loader.exec_module(tool)
     scenario = tool.Scenario(cfg.net, tuple(cfg.routes), int(cfg.begin_s or 0), int(cfg.end_s or 3600))
     district = work / "district"

@@ -23,6 +23,8 @@ def choice_section(view: RunView) -> dict[str, Any]:
     if not isinstance(data, dict) or not isinstance(data.get("network"), list):
         return {"available": False, "why": view.missing.get(rf.SCREENING, f"{rf.SCREENING} has no screening rows")}
     rows = [r for r in data["network"] if isinstance(r, dict)]
+    if rows and "trial" in rows[0]:
+        return _search_section(rows, data)
     variants = list(dict.fromkeys(str(r.get("variant")) for r in rows))
     per_period = data.get("per_period") or {}
     periods = []
@@ -37,5 +39,30 @@ def choice_section(view: RunView) -> dict[str, Any]:
         periods.append({"period": period, "winner": LABELS.get(winner, winner or "–"), "cells": cells})
     refinements = [r for r in data.get("refinements") or [] if isinstance(r, dict)]
     return {"available": True, "variants": [LABELS.get(v, v) for v in variants], "periods": periods,
-            "refine_runs": len(refinements),
+            "refine_runs": len(refinements), "search": False,
             "refine_periods": sorted({str(r.get("period")) for r in refinements})}
+
+
+def _search_section(rows: list[dict], data: dict) -> dict[str, Any]:
+    """A search on the signals' own phases (`planner.incumbent_search`): per period the incumbent, Webster
+    and the trial with least delay of every design-hour run it made, and the signals it kept."""
+    periods = []
+    for label in dict.fromkeys(str(r.get("period")) for r in rows):
+        mine = [r for r in rows if str(r.get("period")) == label and isinstance(r.get("mean_delay_s"), int | float)]
+        by_trial: dict[str, list[dict]] = {}
+        for r in mine:
+            by_trial.setdefault(str(r.get("trial")), []).append(r)
+        if not by_trial:
+            continue
+        mean = {t: sum(r["mean_delay_s"] for r in rs) / len(rs) for t, rs in by_trial.items()}
+        queue = {t: max(r["queue_max_veh"] for r in rs) for t, rs in by_trial.items()}
+        best = min(mean, key=mean.__getitem__)
+        cells = [{"delay": f"{mean[t]:.1f}" if t in mean else "–", "queue": f"{queue[t]:.0f}" if t in queue else "–",
+                  "won": t == best} for t in ("incumbent", "webster", best)]
+        clock = f"{label[:2]}:{label[2:]}" if len(label) == 4 and label.isdigit() else label
+        periods.append({"period": f"from {clock}", "winner": best, "cells": cells, "runs": len(mine)})
+    kept = data.get("kept") if isinstance(data.get("kept"), dict) else {}
+    return {"available": True, "search": True, "variants": ["Incumbent", "Webster", "Best trial"],
+            "periods": periods, "refine_runs": len(rows), "refine_periods": [],
+            "kept": [f"{s}: {why}" for s, why in sorted(kept.items())],
+            "notes": [str(n) for n in data.get("notes") or []]}

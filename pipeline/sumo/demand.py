@@ -12,6 +12,7 @@ from __future__ import annotations
 import datetime as dt
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import cast
@@ -33,7 +34,8 @@ CHUNK_S = 7200              # seconds of counts per routeSampler call (see sampl
 def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
     """Routes that routeSampler may choose from; built once per network and cached by its hash."""
     # absolute: randomTrips runs inside the temporary folder, so a relative path would point nowhere
-    out = Path(cache_dir).resolve() / f"candidates-{sha256_file(network.path)[:12]}.rou.xml"
+    # v2: every turn of every signal has a candidate (a small network's random trips miss some)
+    out = Path(cache_dir).resolve() / f"candidates-v2-{sha256_file(network.path)[:12]}.rou.xml"
     if out.is_file():
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -46,18 +48,27 @@ def candidate_routes(network: Network, cache_dir: Path, seed: int = 42) -> Path:
             # disturbed edge weights give detours and double turns, not only each pair's shortest path
             "--random-routing-factor", str(RANDOM_ROUTING_FACTOR),
         ], cwd=tmp)
-        _keep_unique_routes(tmp / "routes.rou.xml", tmp / "unique.rou.xml")
+        turns = [(lk.from_edge, lk.to_edge) for sig in network.signals.values() for lk in sig.links
+                 if not lk.crossing_m]
+        _keep_unique_routes(tmp / "routes.rou.xml", tmp / "unique.rou.xml", turns)
         (tmp / "unique.rou.xml").replace(out)
     return out
 
 
-def _keep_unique_routes(src: Path, out: Path) -> None:
-    """One candidate per distinct edge sequence: routeSampler only needs the set of routes."""
+def _keep_unique_routes(src: Path, out: Path, turns: Sequence[tuple[str, str]] = ()) -> None:
+    """One candidate per distinct edge sequence (routeSampler only needs the set of routes), and
+    a route of its two edges for each signal turn that no random trip makes: on a network of a few
+    hundred metres (cologne1's junction) trips of 300 m or more made 8 routes for 16 turns, and the
+    sampled day fell 84 % short of the counts."""
     seen: dict[str, None] = {}
     for _, el in ET.iterparse(src):
         if el.tag == "route" and el.get("edges"):
             seen.setdefault(cast(str, el.get("edges")), None)
         el.clear()
+    made = {pair for edges in seen for pair in zip(edges.split(), edges.split()[1:])}
+    for a, b in dict.fromkeys(turns):
+        if (a, b) not in made:
+            seen.setdefault(f"{a} {b}", None)
     root = ET.Element("routes")
     for k, edges in enumerate(seen):
         ET.SubElement(root, "route", id=f"c{k}", edges=edges)

@@ -45,7 +45,7 @@ def test_the_nightly_plans_a_junction_with_a_u_turn_on_its_own_phases(tmp_path, 
     assert tls in network.skipped and not network.intersections     # the four-leg reading cannot plan it
     district = tmp_path / "cologne1"
     scenario_district.build(scenario, district, tmp_path / "export", days=9, zone="Europe/Berlin", country="DE")
-    printed = capsys.readouterr().out
+    printed = "".join(capsys.readouterr())   # notes on stderr, what a nightly still needs on stdout
     assert "not plain four-leg crosses" in printed and "keeps its current program" not in printed, printed
     _quick(district / "district.toml")
 
@@ -68,3 +68,5 @@ def test_the_nightly_plans_a_junction_with_a_u_turn_on_its_own_phases(tmp_path, 
     assert screening["network"], "the search's design-hour trials are the screening"
     html = (run / rf.REPORT).read_text()
     assert "drove no rollout" in html and tls in html
+    choice = html[html.index('<section id="choice">'):].split("</section>")[0]
+    assert "Every signal searched on its own phases" in choice and "from 00:00" in choice, choice
