@@ -93,7 +93,13 @@ def _detect(cols: list[str]) -> list[str]:
         if m:
             groups.setdefault(m.group(1), []).append(c)
     best = max(groups.values(), key=len, default=[])
-    return sorted(best, key=lambda c: int(_NUMBERED.match(c).group(2))) if len(best) >= MIN_INTERVALS else []  # type: ignore[union-attr]
+    return sorted(best, key=_number) if len(best) >= MIN_INTERVALS else []
+
+
+def _number(c: str) -> int:
+    m = _NUMBERED.match(c)
+    assert m is not None
+    return int(m.group(2))
 
 
 def _clock_s(c: str) -> int:
@@ -118,10 +124,10 @@ def _whole_day(cols: list[str], name: str) -> None:
             raise UserError(f"{name}: interval column {cols[k]!r} is not the start of interval {k + 1} "
                             f"of {n}; expected {n} columns from 00:00 every {step // 60} min, in order")
         return
-    numbers = [int(m.group(2)) if (m := _NUMBERED.match(c)) else None for c in cols]
-    if None not in numbers:
+    if all(_NUMBERED.match(c) for c in cols):
+        numbers = [_number(c) for c in cols]
         first = numbers[0]
-        if first not in (0, 1) or numbers != list(range(first, first + n)):   # type: ignore[arg-type]
+        if first not in (0, 1) or numbers != list(range(first, first + n)):
             raise UserError(f"{name}: {shown} are not numbered in order from 0 or 1; expected one column "
                             f"per interval of the day, {n} of {step // 60} min, each once")
 
