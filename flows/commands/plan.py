@@ -189,12 +189,14 @@ def scenario_notes(scenario, network) -> list[str]:
     every run loads, and which programs the incumbent is."""
     if scenario is None:
         return []
+    unapplied = ([f"scenario: {', '.join(scenario.options)} not applied (runs use SUMO's defaults and "
+                  "300 s to teleport)"] if scenario.options else [])
     if not network.additional:
-        return ["incumbent: the network's own programs (the scenario loads no additional files)"]
+        return [*unapplied, "incumbent: the network's own programs (the scenario loads no additional files)"]
     from pipeline.signals import loaded_programs
     loaded = loaded_programs(network.additional)
     ours = sorted(set(loaded) & set(network.signals))
-    lines = [f"scenario: every run loads {', '.join(a.name for a in network.additional)}"]
+    lines = [*unapplied, f"scenario: every run loads {', '.join(a.name for a in network.additional)}"]
     if not ours:
         return [*lines, "incumbent: the network's own programs (the scenario's files load none)"]
     ids = sorted({loaded[s]._id for s in ours})
@@ -223,13 +225,8 @@ def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, rout
     from planner.keep_or_change import decide
     begin, end = span_s or demand_span(demand, day, district.timezone)
     periods = span_periods(demand, day, district.timezone, begin, end)
-    frozen = {}
-    import sumolib
-    net = sumolib.net.readNet(str(network.path), withPrograms=True)
-    for sid, sig in network.signals.items():
-        conflicts = sig.conflicts(net)
-        if conflicts:
-            frozen[sid] = f"its current program has a conflict: {conflicts[0]}"
+    from planner.keep_or_change import kept_as_is
+    frozen = kept_as_is(network)
     budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
     window = _window(begin, end, day, district.timezone, window_s)
     return decide(network, district, demand, day, periods, routes, window, work, budget_runs=budget,

@@ -30,6 +30,8 @@ class SumoConfig:
     additional: tuple[Path, ...] = field(default=())
     begin_s: int | None = None
     end_s: int | None = None
+    # its other options that change how SUMO runs it ("time-to-teleport=-1"): runs do not apply them
+    options: tuple[str, ...] = ()
 
 
 def read_sumocfg(path: Path) -> SumoConfig:
@@ -63,7 +65,24 @@ def read_sumocfg(path: Path) -> SumoConfig:
         el = root.find(f".//{tag}")
         return int(float(cast(str, el.get("value")))) if el is not None and el.get("value") else None
 
-    return SumoConfig(nets[0], tuple(routes), tuple(values("additional-files")), time("begin"), time("end"))
+    return SumoConfig(nets[0], tuple(routes), tuple(values("additional-files")), time("begin"), time("end"),
+                      _other_options(root))
+
+
+_READ = {"net-file", "route-files", "additional-files", "begin", "end"}
+_NOT_RUN = {"output", "report", "gui_only"}   # sections that name what is written or shown, not what runs
+
+
+def _other_options(root: ET.Element) -> tuple[str, ...]:
+    """The options of a configuration besides the files and span read here, as `name=value`."""
+    out = []
+    for section in root:
+        if section.tag in _NOT_RUN:
+            continue
+        for el in [section] if section.get("value") is not None else list(section):
+            if el.tag not in _READ and el.get("value") is not None:
+                out.append(f"{el.tag}={el.get('value')}")
+    return tuple(out)
 
 
 def check_edges(route_file: Path, net: sumolib.net.Net, net_name: str) -> bool:

@@ -113,3 +113,17 @@ def test_routed_files_are_merged_in_departure_order_without_routing(net, tmp_pat
     assert notes == []
     # the scenario's additional files (vehicle types, stops) alone are no reason to route
     assert routed_demand(net, [cars], [tmp_path / "vtypes.add.xml"], tmp_path / "x.rou.xml") == cars
+
+
+def test_sumocfg_options_that_change_the_run_are_named(net, tmp_path):
+    (tmp_path / "d.rou.xml").write_text("<routes/>")
+    cfg = tmp_path / "s.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="d.rou.xml"/></input>'
+                   '<time><begin value="0"/><step-length value="0.5"/></time>'
+                   '<processing><time-to-teleport value="-1"/></processing>'
+                   '<output><tripinfo-output value="trips.xml"/></output><report><verbose value="true"/></report>'
+                   '</configuration>')
+    assert read_sumocfg(cfg).options == ("step-length=0.5", "time-to-teleport=-1")   # not what it writes
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="d.rou.xml"/></input>'
+                   '<time><begin value="0"/></time></configuration>')
+    assert read_sumocfg(cfg).options == ()
