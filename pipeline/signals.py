@@ -93,6 +93,17 @@ class Signal:
                     if lk.crossing_m and lk.index < len(group.green_state)
                     and group.green_state[lk.index] in "Gg"), default=0.0)
 
+    def untimable(self) -> str | None:
+        """Why no plan can retime the incumbent's program, if none can (the signal then keeps it)."""
+        if not any(is_green(g.green_state) for g in self.groups):
+            return "its program never shows a green"
+        if all(all(c in "Gg" for c in g.green_state) for g in self.groups):
+            return "every link stays green in every phase: there is nothing to time"
+        idle = [g.name for g in self.groups if g.green_s <= 0]
+        if idle:
+            return f"phase {idle[0]} runs 0 s; expected every green phase to run at least 1 s"
+        return None
+
     def conflicts(self, net: sumolib.net.Net) -> list[str]:
         """Through movements from different roads that the incumbent gives priority green together
         although their paths cross: a program no plan should be built on. (Permissive turns given

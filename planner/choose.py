@@ -114,9 +114,11 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
     (`planner.incumbent_search`) on each period's design hour of the forecast demand."""
     from planner.incumbent_search import CANDIDATE, COORDINATED, WEBSTER, search_network
+    from planner.keep_or_change import kept_as_is
     t0 = time.perf_counter()
+    frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
-                            budget_runs=district.planning.refine_budget_runs, map_fn=map_fn)
+                            budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen))
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, len(search.trials))
     found = search.plans[CANDIDATE]
@@ -126,4 +128,4 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     reference = COORDINATED if len(network.signals) > 1 else WEBSTER
     candidates = {k: v for k, v in search.plans.items() if k != CANDIDATE}
     return Choice(plan=plan, candidates=candidates, screening=search.trials, reference=reference,
-                  kept=dict(search.kept), notes=list(search.notes))
+                  kept={**frozen, **search.kept}, notes=list(search.notes))

@@ -67,7 +67,9 @@ def plan_violations(plan: Plan, network: Network, signal: SignalSettings,
 def program_violations(programs: Mapping[str, Sequence[PeriodProgram]], network: Network, signal: SignalSettings,
                        skip: AbstractSet[str] = frozenset()) -> list[str]:
     """Every constraint the programs of each signal break: a program on the four planner phases of a
-    plain cross is held to them, any other to its signal's own phase groups (`planner.retiming`)."""
+    plain cross is held to them, any other to its signal's own phase groups (`planner.retiming`). The
+    street's own program, unchanged, is not: the plan keeps what the street runs today there."""
+    from planner.retiming import incumbent_program
     from planner.retiming import violations as own_phase_violations
     tls_of = {i.id: i.tls_id for i in network.intersections.values()}
     out = []
@@ -77,8 +79,12 @@ def program_violations(programs: Mapping[str, Sequence[PeriodProgram]], network:
         on_four = sid in network.intersections and all(ph.name in (*PHASES, PED_PHASE)
                                                        for prog in progs for ph in prog.phases)
         for prog in progs:
-            out += (violations(prog, network.intersections[sid], signal) if on_four
-                    else own_phase_violations(prog, network.signals[tls_of.get(sid, sid)], signal))
+            if on_four:
+                out += violations(prog, network.intersections[sid], signal)
+                continue
+            sig = network.signals[tls_of.get(sid, sid)]
+            if prog != incumbent_program(sig, prog.start, prog.end):
+                out += own_phase_violations(prog, sig, signal)
     return out
 
 

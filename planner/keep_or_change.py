@@ -47,6 +47,20 @@ class Decision:
     search: Search
 
 
+def kept_as_is(network: Network) -> dict[str, str]:
+    """The signals no plan may retime, each with why: a program that gives crossing through movements
+    green together, or one with nothing to time (`Signal.untimable`)."""
+    import sumolib
+    net = sumolib.net.readNet(str(network.path), withPrograms=True)
+    out = {}
+    for sid, sig in network.signals.items():
+        why = sig.untimable()
+        conflicts = [] if why else sig.conflicts(net)
+        if why or conflicts:
+            out[sid] = why or f"its current program has a conflict: {conflicts[0]}"
+    return out
+
+
 def incumbent_plan(network: Network, district: District, day: dt.date,
                    periods: list[tuple[str, str]]) -> Plan:
     """The programs on the street as a plan: what "keep the current plan" exports."""
@@ -107,7 +121,7 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
         else:
             why = (f"no plan beats the current programs: the best, {best}, measured {delay[best]:.1f} s mean "
                    f"delay against the incumbent's {base:.1f} s")
-        verdict = {"verdict": KEEP, "reasons": [why], "notes": notes}
+        verdict: dict[str, object] = {"verdict": KEEP, "reasons": [why], "notes": notes}
     else:
         verdict = {"verdict": "recommended", "reasons": [
             f"{chosen}: {delay[chosen]:.1f} s mean delay against the incumbent's {base:.1f} s and "

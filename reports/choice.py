@@ -61,7 +61,8 @@ def _search_section(rows: list[dict], data: dict) -> dict[str, Any]:
                   "won": t == best} for t in ("incumbent", "webster", best)]
         clock = f"{label[:2]}:{label[2:]}" if len(label) == 4 and label.isdigit() else label
         periods.append({"period": f"from {clock}", "winner": best, "cells": cells, "runs": len(mine)})
-    kept = data.get("kept") if isinstance(data.get("kept"), dict) else {}
+    kept = data.get("kept")
+    kept = kept if isinstance(kept, dict) else {}
     return {"available": True, "search": True, "variants": ["Incumbent", "Webster", "Best trial"],
             "periods": periods, "refine_runs": len(rows), "refine_periods": [],
             "kept": [f"{s}: {why}" for s, why in sorted(kept.items())],

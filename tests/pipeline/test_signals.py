@@ -202,3 +202,16 @@ def test_a_network_with_the_scenario_programs_reads_as_the_scenario_runs(real_ne
     assert len(read_signals(street)[sid].groups) == len(sig.groups) + 1
     run_binary("sumo", ["-n", str(street), "-e", "1", "--no-step-log"])   # SUMO loads the copy as it is
     assert with_programs(real_net, [], tmp_path / "none.net.xml") == real_net
+
+
+@pytest.mark.parametrize("phases, why", [
+    ([("rrrr", 30), ("yyyy", 3)], "never shows a green"),
+    ([("GGGG", 30), ("gggg", 10)], "every link stays green in every phase"),
+    ([("GGrr", 30), ("yyrr", 3), ("rrGG", 0), ("rryy", 3)], "phase P1 runs 0 s"),
+    ([("GGrr", 30), ("yyrr", 3), ("rrGG", 20), ("rryy", 3)], None),
+])
+def test_a_program_with_nothing_to_time_says_why(phases, why):
+    from pipeline.signals import Signal
+    groups, offset = phase_groups(phases)
+    sig = Signal("J", ("J",), 0.0, 0.0, [], groups, offset)
+    assert (sig.untimable() is None) if why is None else why in sig.untimable()
