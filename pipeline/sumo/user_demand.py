@@ -140,11 +140,26 @@ def routed_demand(net_path: Path, route_files: list[Path], additional: list[Path
         last = str(exc).strip().splitlines()[-1] if str(exc).strip() else str(exc)
         raise UserError(f"{', '.join(f.name for f in route_files)}: duarouter cannot route the demand "
                         f"({last})") from exc
+    _drop_types(out, additional)
     if notes is not None:
         routed = ", ".join(f.name for f, n in zip(route_files, needs) if n)
         notes.append(f"demand: the trips and flows of {routed} given by origin and destination were routed "
                      f"with duarouter ({out}); every vehicle with a route keeps it")
     return within_span(out, span_s, out)
+
+
+def _drop_types(routes: Path, additional: list[Path]) -> None:
+    """Leave out of duarouter's output the vehicle types it copied from the additional files: every
+    run loads those files too, and SUMO refuses a type defined twice."""
+    types = {el.get("id") for a in additional for el in ET.parse(a).getroot().iter()
+             if el.tag in ("vType", "vTypeDistribution")}
+    if not types:
+        return
+    tree = ET.parse(routes)
+    root = tree.getroot()
+    for el in [el for el in root if el.tag in ("vType", "vTypeDistribution") and el.get("id") in types]:
+        root.remove(el)
+    tree.write(routes, encoding="UTF-8", xml_declaration=True)
 
 
 def merge_routes(route_files: list[Path], out: Path) -> Path:

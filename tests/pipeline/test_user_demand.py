@@ -127,3 +127,15 @@ def test_sumocfg_options_that_change_the_run_are_named(net, tmp_path):
     cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files value="d.rou.xml"/></input>'
                    '<time><begin value="0"/></time></configuration>')
     assert read_sumocfg(cfg).options == ()
+
+
+def test_trips_routed_with_the_scenario_types_run_beside_its_additional_files(net, tmp_path):
+    types = tmp_path / "vtypes.add.xml"
+    types.write_text('<additional><vType id="city_bus" vClass="bus"/></additional>')
+    trips = tmp_path / "trips.rou.xml"
+    trips.write_text('<routes><vType id="own" length="4"/><trip id="t" type="city_bus" depart="0" from="left0A0" '
+                     'to="A1top0"/><trip id="u" type="own" depart="1" from="left0A0" to="A1top0"/></routes>')
+    routed = routed_demand(net, [trips], [types], tmp_path / "routed.rou.xml")
+    assert [el.get("id") for el in ET.parse(routed).getroot().iter("vType")] == ["own"]
+    # SUMO refuses a type defined twice: the routes and the scenario's files load together
+    run_binary("sumo", ["-n", str(net), "-r", str(routed), "-a", str(types), "-e", "5", "--no-step-log"])
