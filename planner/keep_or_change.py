@@ -66,7 +66,15 @@ def incumbent_plan(network: Network, district: District, day: dt.date,
     """The programs on the street as a plan: what "keep the current plan" exports."""
     return plan_of({s: [incumbent_program(sig, a, b) for a, b in periods] for s, sig in network.signals.items()},
                    district=district.name, target_date=day.isoformat(), name=INCUMBENT,
-                   notes=("the network's own programs, unchanged",))
+                   notes=(_incumbent_source(network),))
+
+
+def _incumbent_source(network: Network) -> str:
+    """Where the street's programs come from: the scenario's additional files, else the network."""
+    from pipeline.signals import loaded_programs
+    if network.additional and loaded_programs(network.additional):
+        return f"the programs {', '.join(a.name for a in network.additional)} load, unchanged"
+    return "the network's own programs, unchanged"
 
 
 def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.date,

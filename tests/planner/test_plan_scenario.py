@@ -128,3 +128,18 @@ def test_a_scenario_program_sumo_rejects_is_one_line(scenario, tmp_path, capsys)
     err = capsys.readouterr().err
     assert code == 2 and "SUMO rejects the network and grid_vtypes.add.xml" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_keeping_the_current_plan_exports_the_scenario_programs(scenario, tmp_path):
+    import datetime as dt
+
+    from flows.commands.plan import _district
+    from pipeline.sumo.programs import plan_to_additional
+    from planner.keep_or_change import incumbent_plan
+    network = load_network(scenario.parent / "grid.net.xml", [scenario.parent / "grid_tls.add.xml"])
+    plan = incumbent_plan(network, _district(network, None, tmp_path), dt.date(2000, 1, 1), [("00:00", "24:00")])
+    assert plan.notes == ("the programs grid_tls.add.xml load, unchanged",)
+    written = ET.parse(plan_to_additional(plan, network, tmp_path / "keep.add.xml", timezone="UTC")).getroot()
+    for tl in written.iter("tlLogic"):
+        greens = [int(float(ph.get("duration"))) for ph in tl.iter("phase") if "y" not in ph.get("state").lower()]
+        assert greens == list(CITY_GREENS)
