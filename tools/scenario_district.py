@@ -66,7 +66,7 @@ def loop_counts(scenario: Scenario, lanes: list[str], work: Path) -> dict[str, i
         ET.SubElement(root, "inductionLoop", id=f"L{n}", lane=lane, file="loops.xml", period=str(span),
                       pos=f"{max(0.1, snet.getLane(lane).getLength() - 3):.1f}")
     (work / "loops.add.xml").write_text(ET.tostring(root, encoding="unicode"))
-    run_binary("sumo", ["-n", str(scenario.net), "-r", ",".join(str(r) for r in scenario.routes),
+    run_binary("sumo", ["-n", str(scenario.net.resolve()), "-r", ",".join(str(r.resolve()) for r in scenario.routes),
                         "-a", "loops.add.xml", "-b", str(scenario.begin_s), "-e", str(scenario.end_s),
                         "--no-step-log", "--no-warnings", "--ignore-route-errors"], cwd=work)
     intervals = ET.parse(work / "loops.xml").getroot().iter("interval")
