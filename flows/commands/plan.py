@@ -164,10 +164,10 @@ def _config_files(args: argparse.Namespace):
     """The SUMO scenario and the settings file named by --config / --settings."""
     from pipeline.sumo.user_demand import read_sumocfg
     scenario, settings = None, Path(args.settings) if args.settings else None
-    if args.config and args.config.endswith(".sumocfg"):
-        scenario = read_sumocfg(Path(args.config))
-    elif args.config:
+    if args.config and args.config.endswith(".toml"):
         settings = Path(args.config)
+    elif args.config:   # a SUMO configuration, whatever it is named (X.sumocfg, run.sumo.cfg)
+        scenario = read_sumocfg(Path(args.config))
     return scenario, settings
 
 

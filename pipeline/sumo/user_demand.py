@@ -43,8 +43,12 @@ def read_sumocfg(path: Path) -> SumoConfig:
     except ET.ParseError as exc:
         raise UserError(f"--config {path}: not a readable SUMO configuration ({exc})") from exc
 
+    def find(tag: str) -> ET.Element | None:
+        """The option by its name or by a synonym SUMO reads it by (`net` for `net-file`)."""
+        return next((el for name in _SYNONYMS[tag] for el in root.iter(name)), None)
+
     def values(tag: str) -> list[Path]:
-        el = root.find(f".//{tag}")
+        el = find(tag)
         if el is None or not el.get("value"):
             return []
         files = [path.parent / v.strip() for v in cast(str, el.get("value")).split(",") if v.strip()]
@@ -62,14 +66,17 @@ def read_sumocfg(path: Path) -> SumoConfig:
         raise UserError(f"--config {path}: no <route-files>; expected the scenario's demand")
 
     def time(tag: str) -> int | None:
-        el = root.find(f".//{tag}")
+        el = find(tag)
         return int(float(cast(str, el.get("value")))) if el is not None and el.get("value") else None
 
     return SumoConfig(nets[0], tuple(routes), tuple(values("additional-files")), time("begin"), time("end"),
                       _other_options(root))
 
 
-_READ = {"net-file", "route-files", "additional-files", "begin", "end"}
+_SYNONYMS = {"net-file": ("net-file", "net", "n"), "route-files": ("route-files", "routes", "r"),
+             "additional-files": ("additional-files", "additional", "a"), "begin": ("begin", "b"),
+             "end": ("end", "e")}
+_READ = {name for names in _SYNONYMS.values() for name in names}
 _NOT_RUN = {"output", "report", "gui_only"}   # sections that name what is written or shown, not what runs
 
 
@@ -80,9 +87,14 @@ def _other_options(root: ET.Element) -> tuple[str, ...]:
         if section.tag in _NOT_RUN:
             continue
         for el in [section] if section.get("value") is not None else list(section):
-            if el.tag not in _READ and el.get("value") is not None:
+            if el.tag not in _READ and el.get("value") is not None and not _written(el.tag):
                 out.append(f"{el.tag}={el.get('value')}")
     return tuple(out)
+
+
+def _written(option: str) -> bool:
+    """An option that names what SUMO writes or reports (`tripinfo-output`, `log`), not how it runs."""
+    return "output" in option or "log" in option or option in ("verbose", "no-warnings", "precision")
 
 
 def check_edges(route_file: Path, net: sumolib.net.Net, net_name: str) -> bool:

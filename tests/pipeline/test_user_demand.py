@@ -139,3 +139,15 @@ def test_trips_routed_with_the_scenario_types_run_beside_its_additional_files(ne
     assert [el.get("id") for el in ET.parse(routed).getroot().iter("vType")] == ["own"]
     # SUMO refuses a type defined twice: the routes and the scenario's files load together
     run_binary("sumo", ["-n", str(net), "-r", str(routed), "-a", str(types), "-e", "5", "--no-step-log"])
+
+
+def test_sumocfg_read_by_the_synonyms_sumo_reads(net, tmp_path):
+    (tmp_path / "flows.rou.xml").write_text("<routes/>")
+    (tmp_path / "vtypes.add.xml").write_text("<additional/>")
+    cfg = tmp_path / "run.sumo.cfg"   # as SUMO's own RiLSA examples write one
+    cfg.write_text(f'<c><net value="{net}"/><route-files value="flows.rou.xml"/>'
+                   '<additional-files value="vtypes.add.xml"/><log value="sumo_log.txt"/>'
+                   '<tripinfo-output value="tripinfos.xml"/></c>')
+    sc = read_sumocfg(cfg)
+    assert (sc.net, sc.routes, sc.additional) == (net, (tmp_path / "flows.rou.xml",), (tmp_path / "vtypes.add.xml",))
+    assert sc.options == ()   # a log and an output name what SUMO writes, not how it runs
