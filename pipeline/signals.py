@@ -175,17 +175,26 @@ def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProg
 
 def with_programs(net_path: Path, additional: Sequence[Path], out: Path) -> Path:
     """The network with the programs SUMO runs when `additional` loads after it in place of its own
-    (`loaded_programs`), for a tool that reads programs from a network only (tlsCycleAdaptation.py);
-    the network itself where the files load none."""
+    (`loaded_programs`), so that whatever reads programs from a network alone (tlsCycleAdaptation.py,
+    the conflict monitor's street clearances) reads those; the network itself where the files load
+    none. Each keeps the network's own program id, so SUMO may still load the files after it."""
     loaded = loaded_programs(additional)
     if not loaded:
         return net_path
     tree = ET.parse(net_path)
     root = tree.getroot()
-    for k, el in enumerate(list(root)):
-        if el.tag == "tlLogic" and el.get("id") in loaded:
-            tls_id = cast(str, el.get("id"))
-            root[k] = ET.fromstring(loaded[tls_id].toXML(tls_id))
+    children: list[ET.Element] = []
+    replaced: set[str] = set()
+    for el in root:
+        tls_id = el.get("id", "")
+        if el.tag != "tlLogic" or tls_id not in loaded:
+            children.append(el)
+        elif tls_id not in replaced:   # in place of its first program; any other it has is left out
+            replaced.add(tls_id)
+            program = ET.fromstring(loaded[tls_id].toXML(tls_id))
+            program.set("programID", el.get("programID", "0"))
+            children.append(program)
+    root[:] = children
     out.parent.mkdir(parents=True, exist_ok=True)
     tree.write(out, encoding="UTF-8", xml_declaration=True)
     return out

@@ -30,7 +30,7 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
-from pipeline.signals import Signal, with_programs
+from pipeline.signals import Signal
 from pipeline.sumo.programs import MAX_GAP_S, plan_to_additional
 from planner.actuation import lane_flows
 from planner.candidates import design_vehicles
@@ -161,15 +161,13 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     out = Search(plans={})
     how_by_period = []
     per_period_budget = max(0, budget_runs // max(1, len(periods)))
-    # the tool reads programs from the network alone: give it the ones the scenario runs
-    street_net = with_programs(network.path, network.additional, work / "street.net.xml")
     for start, end in periods:
         b, e = design_hour(demand, start, end, local)
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
         probe = _Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label,
                        district.timezone)
-        tool, failed = webster_greens(street_net, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
         for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
             out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
         web = {s: _whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),

@@ -115,6 +115,12 @@ def run(args: argparse.Namespace) -> int:
         tls, why = next(iter(sorted(network.skipped.items())))
         raise UserError(f"--four-phase: {tls} is not a plain four-leg cross ({why}); plan it without --four-phase")
     out.mkdir(parents=True, exist_ok=True)
+    if network.additional:   # planned on a copy whose own programs are the scenario's (`with_programs`)
+        from pipeline.signals import with_programs
+        street = with_programs(network.path, network.additional, out / "scenario" / network.path.name)
+        if street != network.path:
+            network = load_network(street, network.additional)
+            district = _district(network, settings, out)
     # a scenario is measured from its begin to its end, as `sumo -c` runs it
     window = (scenario.begin_s, scenario.end_s) if scenario else (None, None)
     if not args.four_phase:

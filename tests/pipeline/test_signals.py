@@ -200,7 +200,8 @@ def test_a_network_with_the_scenario_programs_reads_as_the_scenario_runs(real_ne
     assert {s: x.groups for s, x in read_signals(street).items()} == \
         {s: x.groups for s, x in read_signals(real_net, [add]).items()}
     assert len(read_signals(street)[sid].groups) == len(sig.groups) + 1
-    run_binary("sumo", ["-n", str(street), "-e", "1", "--no-step-log"])   # SUMO loads the copy as it is
+    # SUMO loads the copy, and the scenario's file after it (the copy keeps the network's program id)
+    run_binary("sumo", ["-n", str(street), "-a", str(add), "-e", "1", "--no-step-log"])
     assert with_programs(real_net, [], tmp_path / "none.net.xml") == real_net
 
 

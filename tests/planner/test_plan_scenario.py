@@ -14,7 +14,7 @@ from flows.cli import main
 from pipeline.network import load_network
 from pipeline.sumo import run_binary
 
-CITY_GREENS = (15, 55)   # the street's programs: clearly not the net's 42/42
+CITY_GREENS = (15, 55)   # the street's programs: clearly not the net's 42/42, and with 2 s all-red
 
 
 @pytest.fixture(scope="module")
@@ -27,11 +27,11 @@ def scenario(tmp_path_factory) -> Path:
                                "-o", str(net)])
     programs = []
     for tls in sumolib.net.readNet(str(net), withPrograms=True).getTrafficLights():
-        phases = next(iter(tls.getPrograms().values())).getPhases()
-        durations = [CITY_GREENS[0], 3, CITY_GREENS[1], 3]
+        green, yellow, cross, cross_yellow = (ph.state for ph in next(iter(tls.getPrograms().values())).getPhases())
+        red = "r" * len(green)
+        steps = [(CITY_GREENS[0], green), (3, yellow), (2, red), (CITY_GREENS[1], cross), (3, cross_yellow), (2, red)]
         programs.append(f'<tlLogic id="{tls.getID()}" type="static" programID="city" offset="7">'
-                        + "".join(f'<phase duration="{t}" state="{ph.state}"/>' for t, ph in zip(durations, phases))
-                        + "</tlLogic>")
+                        + "".join(f'<phase duration="{t}" state="{st}"/>' for t, st in steps) + "</tlLogic>")
     (d / "grid_tls.add.xml").write_text(f"<additional>{''.join(programs)}</additional>\n")
     (d / "grid_vtypes.add.xml").write_text('<additional><vType id="city_bus" vClass="bus" length="12"/></additional>\n')
     (d / "grid_stops.add.xml").write_text(
@@ -65,8 +65,9 @@ def test_the_incumbent_is_the_program_the_scenario_runs(scenario):
     net = load_network(scenario.parent / "grid.net.xml")
     own = load_network(net.path, [scenario.parent / "grid_tls.add.xml"])
     for sid, sig in own.signals.items():
-        assert [g.green_s for g in sig.groups] == list(CITY_GREENS)
-        assert [g.green_s for g in net.signals[sid].groups] == [42, 42]
+        assert [(g.green_s, g.yellow_s, g.all_red_s) for g in sig.groups] == [(CITY_GREENS[0], 3, 2),
+                                                                              (CITY_GREENS[1], 3, 2)]
+        assert [(g.green_s, g.all_red_s) for g in net.signals[sid].groups] == [(42, 0), (42, 0)]
 
 
 @pytest.mark.slow
@@ -93,6 +94,8 @@ def test_plan_config_measures_the_incumbent_as_sumo_c_does(scenario, tmp_path, c
     assert net_own["mean_delay_s"] != next(r["mean_delay_s"] for r in rows if r["seed"] == 1)
     # the plan's programs, loaded after the scenario's, are the ones its runs measured
     summary = json.loads((out / "summary.json").read_text())
+    # and the conflict monitor holds them to the scenario's change intervals (3 + 2 s), not the net's
+    assert not [r for r in summary["reasons"] + summary["notes"] if "conflict monitor" in r]
     if summary["chosen"] != "incumbent":
         chosen = next(r for r in json.loads((out / "validation.json").read_text())["network"]
                       if r["variant"] == summary["chosen"] and r["seed"] == 1)
@@ -141,5 +144,5 @@ def test_keeping_the_current_plan_exports_the_scenario_programs(scenario, tmp_pa
     assert plan.notes == ("the programs grid_tls.add.xml load, unchanged",)
     written = ET.parse(plan_to_additional(plan, network, tmp_path / "keep.add.xml", timezone="UTC")).getroot()
     for tl in written.iter("tlLogic"):
-        greens = [int(float(ph.get("duration"))) for ph in tl.iter("phase") if "y" not in ph.get("state").lower()]
+        greens = [int(float(ph.get("duration"))) for ph in tl.iter("phase") if "G" in ph.get("state")]
         assert greens == list(CITY_GREENS)
