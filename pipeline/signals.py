@@ -201,6 +201,7 @@ def with_programs(net_path: Path, additional: Sequence[Path], out: Path) -> Path
 
 
 def _number(value: str, path: Path) -> float:
+    """A number of a program in an additional file, or one line naming the file."""
     try:
         return float(value)
     except ValueError as exc:
