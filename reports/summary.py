@@ -5,6 +5,10 @@ throughput for the incumbent, this plan and the other variants validated beside 
 comparison approval rests on; the headline at the top of the report repeats its key figures for
 the first demand level. Unfinished and teleported vehicles are always listed, even when not
 reported, because a lower delay means little if vehicles were left unserved.
+
+Below each table, seed by seed: the incumbent's and the plan's figure on each seed (same seed,
+same routes), their difference, and the mean difference with its 95 % interval (Student t over
+the seeds, `pipeline.paired`), which is what the verdict reads.
 """
 
 from __future__ import annotations
@@ -12,6 +16,7 @@ from __future__ import annotations
 from typing import Any
 
 from pipeline import runfolder as rf
+from pipeline.paired import paired
 from reports.format import DEMAND_LABEL, VARIANT_LABEL, change, demand_order, number, seed_mean, variant_order
 from reports.runview import RunView
 
@@ -60,7 +65,8 @@ def summary_section(view: RunView) -> dict[str, Any]:
                               "change": change(base, val, better) if v != "incumbent" else None})
             lines.append({"label": label, "unit": unit, "cells": cells, "always": key in ALWAYS_SHOWN})
         tables.append({"demand": demand, "demand_label": DEMAND_LABEL.get(demand, demand), "seeds": seeds,
-                       "lines": lines})
+                       "lines": lines, "by_seed": _by_seed(sub, demand) if {"incumbent", "candidate"} <= set(variants)
+                       else None})
         if len(tables) == 1:
             headline = _headline(means)
     return {"available": True, "variants": [{"key": v, "label": VARIANT_LABEL.get(v, v)} for v in variants],
@@ -82,3 +88,41 @@ def _headline(means: dict[str, dict[str, float | None]]) -> list[dict[str, Any]]
         out.append({"label": label, "value": value,
                     "change": change(base, new, better) if "incumbent" in means else None})
     return out
+
+
+def _by_seed(rows: list[dict[str, Any]], demand: str) -> dict[str, Any] | None:
+    """Each KPI seed by seed (incumbent, plan, difference) and the paired difference's 95 % interval."""
+    lines = []
+    seeds: list[Any] = []
+    for key, label, unit, better in NETWORK_METRICS:
+        if not better:
+            continue
+        p = paired(rows, key, demand)
+        if not p.pairs:
+            continue
+        seeds = seeds or [pr.seed for pr in p.pairs]
+        count = key in COUNT_METRICS
+        cells = [{"seed": pr.seed, "incumbent": number(pr.incumbent, unit, count),
+                  "candidate": number(pr.candidate, unit, count), "diff": _signed(pr.diff, unit, count),
+                  "cls": _cls(pr.diff, better)} for pr in p.pairs]
+        ci = p.ci95
+        lines.append({"label": label, "unit": unit, "cells": cells,
+                      "mean_diff": _signed(p.mean_diff, unit, count), "cls": _cls(p.mean_diff, better),
+                      "ci": f"[{_signed(ci[0], unit, count)}, {_signed(ci[1], unit, count)}]" if ci else "—"})
+    if not lines:
+        return None
+    return {"seeds": seeds, "lines": lines, "one_seed": len(seeds) == 1}
+
+
+def _signed(value: float | None, unit: str, count: bool) -> str:
+    if value is None:
+        return "—"
+    text = number(abs(value), unit, count)
+    return ("+" if value > 0 else "−" if value < 0 else "±") + text
+
+
+def _cls(diff: float | None, better: int) -> str:
+    """better/worse for the plan: the difference's sign against the direction that is better."""
+    if diff is None or diff == 0 or not better:
+        return ""
+    return "better" if diff * better > 0 else "worse"

@@ -157,3 +157,21 @@ def test_an_actuated_green_shows_its_range(run_folder: Path) -> None:
     html = render_report(run_folder).read_text()
     g = period.phases[0].green_s
     assert f"{period.phases[0].name} {g} s · actuated {g}–{g + 11} s" in html
+
+
+def test_each_seed_and_the_paired_interval_are_shown(run_folder: Path) -> None:
+    """Per KPI: each seed's incumbent and plan figure, their difference, and the mean difference's
+    95 % interval (Student t over the three seeds), as computed from validation.json."""
+    from scipy import stats
+    rows = rf.read_json(run_folder / rf.VALIDATION)["network"]
+    html = render_report(run_folder).read_text()
+    table = html[html.index('<table class="by-seed">'):].split("</table>")[0]
+    assert [f"<th class=\"num\">Seed {s}</th>" in table for s in (1, 2, 3)] == [True] * 3
+    assert "95 % interval" in table and "Mean delay" in table and "Teleported vehicles" in table
+    delay = {(r["variant"], r["seed"]): r["mean_delay_s"] for r in rows if r["demand"] == "p50"}
+    diffs = [delay[("candidate", s)] - delay[("incumbent", s)] for s in (1, 2, 3)]
+    mean, half = sum(diffs) / 3, stats.t.ppf(0.975, 2) * stats.tstd(diffs) / 3 ** 0.5
+    line = table[table.index("Mean delay"):].split("</tr>")[0]
+    assert f"{delay[('incumbent', 1)]:.1f} → {delay[('candidate', 1)]:.1f}" in line
+    assert f"[−{abs(mean - half):.2f}, −{abs(mean + half):.2f}]" in line, line
+    assert "One seed:" not in html
