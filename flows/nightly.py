@@ -470,8 +470,9 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
 
 
 def _render(run: Path) -> Path | None:
+    """The run's own report, rendered in its report stage: it shows the verdict the run has just written."""
     from reports.render import render_report
-    return render_report(run)
+    return render_report(run, final=True)
 
 
 def _versions() -> dict[str, str]:

@@ -48,8 +48,10 @@ def environment() -> jinja2.Environment:
                               undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True)
 
 
-def render_report(run_dir: Path) -> Path:
-    """Write run_dir/report.html (and report.json with the plan hash it shows); return the HTML path."""
+def render_report(run_dir: Path, final: bool = False) -> Path:
+    """Write run_dir/report.html (and report.json with the plan hash it shows); return the HTML path.
+
+    `final`: the run renders its own report in its last stage, with the verdict it has just written."""
     run_dir = Path(run_dir)
     view = load_run(run_dir)
     chartset = charts.ChartSet()
@@ -58,7 +60,7 @@ def render_report(run_dir: Path) -> Path:
         "district": view.district, "target_date": view.target_date, "run_id": view.run_id,
         "generated": generated.isoformat().replace("+00:00", "Z"),
         "plan_name": view.plan.name if view.plan else None,
-        "verdict": _safe("verdict", lambda: verdict_section(view), state="unknown", title="No verdict",
+        "verdict": _safe("verdict", lambda: verdict_section(view, final), state="unknown", title="No verdict",
                          reasons=[], notes=[], stale=False),
         "policy": _safe("policy", lambda: policy_section(view)),
         "summary": _safe("summary", lambda: summary_section(view)),

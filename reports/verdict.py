@@ -16,9 +16,16 @@ from reports import approval
 from reports.runview import RunView
 
 
-def verdict_section(view: RunView) -> dict[str, Any]:
+def verdict_section(view: RunView, final: bool = False) -> dict[str, Any]:
+    """The verdict box: the run's verdict once it is complete, else why there is none yet.
+
+    `final`: rendered by the run itself in its report stage, after it wrote its verdict, so the
+    verdict shows though the state still says running (it says complete once the report is written).
+    """
     run_state = read_state(view.run_dir)
-    if run_state is not None and run_state.get("state") != "complete":
+    deciding = final and run_state is not None and run_state.get("state") == "running" \
+        and run_state.get("stage") == "report"
+    if run_state is not None and run_state.get("state") != "complete" and not deciding:
         at = f" in stage {run_state['stage']}" if run_state.get("stage") else ""
         title = "Run interrupted" if run_state.get("state") == "interrupted" else "Run still running"
         return {"state": "unknown", "title": f"{title}{at}: no verdict", "reasons": [], "notes": [],

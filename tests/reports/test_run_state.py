@@ -40,3 +40,15 @@ def test_a_rerun_sets_the_earlier_outputs_aside(run_folder: Path) -> None:
     assert (run_folder / PREVIOUS / rf.VERDICT).read_bytes() == verdict
     assert (run_folder / rf.FINDINGS).is_file() and (run_folder / rf.FORECAST).is_file()   # stage caches' files stay
     assert set_aside_previous(run_folder) == []
+
+
+def test_the_run_s_own_report_stage_shows_its_verdict(run_folder: Path) -> None:
+    """The nightly renders its report while its state still says running in stage report: that
+    rendering (final) shows the verdict it has just written; anyone else's says the run is running."""
+    write_state(run_folder, "running", stage="report")
+    html = render_report(run_folder, final=True).read_text()
+    assert '<div class="title">Recommended</div>' in html and "no verdict" not in html
+    html = render_report(run_folder).read_text()
+    assert "Run still running in stage report: no verdict" in html
+    write_state(run_folder, "running", stage="validate")   # before its verdict: none, even from the run
+    assert "Run still running in stage validate: no verdict" in render_report(run_folder, final=True).read_text()
