@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import pyarrow.parquet as pq
+import pytest
 
 from pipeline import runfolder as rf
 from pipeline.plan import Plan
@@ -46,3 +48,21 @@ def assert_complete_run(run: Path, periods: set[str]) -> dict:
     seal = rf.plan_seal(run, plan.plan_id)
     assert {k: validation[k] for k in seal} == seal == {k: verdict[k] for k in seal}
     return verdict
+
+
+def verdict_in_chromium(report: Path) -> str:
+    """The verdict title of a report as headless Chromium shows it (playwright drives the system
+    Chromium; skipped where it is not installed, as the browser tests are)."""
+    chromium = shutil.which("chromium") or "/usr/bin/chromium"
+    if not Path(chromium).exists():
+        pytest.skip("Chromium is not installed (apt-get install chromium)")
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, headless=True,
+                                    args=["--headless", "--no-sandbox", "--disable-gpu"])
+        try:
+            page = browser.new_page()
+            page.goto(report.resolve().as_uri(), wait_until="load")
+            return page.locator(".verdict .title").inner_text()
+        finally:
+            browser.close()

@@ -4,8 +4,9 @@ The flow runs as `signalplan nightly` in a subprocess (ephemeral Prefect, its ow
 It is killed once the forecast task's result is in the result storage under the runs root; the
 rerun lands in the same run folder, reports the load and forecast tasks Cached, leaves
 forecast.parquet untouched and completes the plan. The completed folder is then checked file by
-file (the nightly's whole chain: LightGBM, routeSampler, libsumo, the report) and its plan approved:
-one nightly proves both, at the cost of one.
+file (the nightly's whole chain: LightGBM, routeSampler, libsumo, the report), the report it wrote
+is opened in Chromium and shows the verdict, and its plan is approved: one nightly proves all of
+it, at the cost of one.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import time
 from pathlib import Path
 
 import pytest
-from complete_run import assert_complete_run
+from complete_run import assert_complete_run, verdict_in_chromium
 from conftest import quick_district
 
 from pipeline import runfolder as rf
@@ -84,6 +85,10 @@ def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_
     assert summary["plan_id"] == rf.read_json(run / rf.PLAN)["plan_id"]
     assert run.parent.name == "2026-10-19"            # the day after the history's last day
     verdict = assert_complete_run(run, {"00:00-12:00", "12:00-24:00"})
+    # the report the nightly itself wrote opens with the verdict it printed, not "still running"
+    assert f"verdict: {verdict['verdict']}" in second.stdout
+    assert verdict_in_chromium(run / rf.REPORT) == {"recommended": "Recommended",
+                                                    "not recommended": "Not recommended"}[verdict["verdict"]]
     # the gate approves the real plan (or refuses it only for its verdict, never for its programs)
     assert read_state(run)["state"] == "complete"
     rec = approval.approve(run, "tester", "nightly test", override=verdict["verdict"] != "recommended")
