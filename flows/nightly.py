@@ -76,9 +76,6 @@ def preflight(district_dir: str | None, target_date: str | None) -> dt.date:
     """Every check of the user's inputs, before Prefect starts: a mistake is one line, not a traceback."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    if not network.intersections:
-        raise UserError(f"{district.network_file}: no signal the planner can handle: " +
-                        "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
     if not district.incumbent_file.is_file():
         raise UserError(f"{district.incumbent_file}: incumbent plan not found ([district] incumbent)")
     check_policy_config(district)
@@ -265,9 +262,6 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
     clock = StageClock(echo)
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    if not network.intersections:
-        raise UserError(f"{district.network_file}: no signal the planner can handle: " +
-                        "; ".join(f"{k}: {v}" for k, v in network.skipped.items()))
     target = dt.date.fromisoformat(target_date) if target_date else default_target_date(district)
     seeds = list(district.planning.seeds)
     levels: list[str] = list(district.planning.demand_levels)
@@ -365,7 +359,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.start("forecast")
     fc_path, movement_fc_path = forecast_task(district_dir, history, target, run)
     fc = pd.read_parquet(movement_fc_path)   # what the planner designs for
-    clock.stop("forecast", f"({fc['p50'].sum():,.0f} movement-vehicles at P50)")
+    counted = pd.read_parquet(fc_path)["p50"].sum()
+    clock.stop("forecast", f"({counted:,.0f} {district.counts_kind}-vehicles at P50)")
 
     clock.start("demand")
     cache = Path(out) / ".cache"
@@ -376,38 +371,29 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.stop("demand", f"({len(routes)} route sets)")
 
     clock.start("plan")
-    from planner.distill import design_hour
     from planner.periods import periods_from_forecast
-    day = district.local_day(target)
-    periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
+    routes_p50 = Path(routes[("p50", seeds[0])])
     policy = _policy(district)
-    rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})
-    spans = []
-    for start, end in periods:
-        b, e = design_hour(fc, start, end, day)
-        spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
-    args = [(district_dir, routes[("p50", seeds[0])], b, e, seeds[0], name, policy) for b, e, name in spans]
-    t_rollouts = time.perf_counter()
-    if _in_flow_process(policy):
-        try:
-            rollouts = [rollout_task(*a) for a in args]
-        finally:
-            close = getattr(getattr(policy, "generator", None), "close", None)
-            if close:
-                close()
+    if network.skipped:   # a signal that is not a plain four-leg cross: every signal on its own phases
+        from flows.commands.plan import counts_from_routes
+        from planner.choose import choose_on_own_phases
+        # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
+        demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
+        periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
+        identity = {**policy.identity(), "note": _no_rollout_note(policy, network)}
+        rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": identity})
+        rollouts: list[dict] = []
+        open(run / rf.DECISIONS, "w").close()
+        rf.write_json(run / rf.ROLLOUTS, rollouts)
+        choice = choose_on_own_phases(network, district, demand, target, periods, routes_p50, inputs=inputs,
+                                      policy=identity, work_dir=run / "candidates", map_fn=_prefect_map)
     else:
-        rollouts = [f.result() for f in [rollout_task.submit(*a) for a in args]]
-    LOG.info("policy rollouts: %.1f s (%d periods)", time.perf_counter() - t_rollouts, len(rollouts))
-    with open(run / rf.DECISIONS, "w") as f:
-        for ro in rollouts:
-            ro["n_decisions"] = len(ro["decisions"])
-            for d in ro.pop("decisions"):
-                f.write(json.dumps(d, default=str) + "\n")
-    rf.write_json(run / rf.ROLLOUTS, rollouts)
-    from planner.choose import choose_plan
-    choice = choose_plan(network, district, fc, target, periods, Path(routes[("p50", seeds[0])]),
-                         {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
-                         policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map)
+        periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
+        rollouts = _rollouts(district_dir, district, fc, target, periods, routes_p50, seeds[0], policy, run)
+        from planner.choose import choose_plan
+        choice = choose_plan(network, district, fc, target, periods, routes_p50,
+                             {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
+                             policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map)
     plan = choice.plan
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=district.timezone)
@@ -421,24 +407,30 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         cand.write(run / "candidates" / f"{name}.json")
     rf.write_json(run / rf.SCREENING, {
         "per_period": choice.per_period, "reasons": choice.reasons, "network": choice.screening,
-        "refinements": choice.refinements})
-    incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
-                                     target_date=target.isoformat(), name="incumbent")
+        "refinements": choice.refinements, "kept": choice.kept, "notes": choice.notes})
+    if network.skipped:   # the street's programs as the search read them, every signal included
+        from planner.keep_or_change import incumbent_plan
+        incumbent = incumbent_plan(network, district, target, periods)
+    else:
+        incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
+                                         target_date=target.isoformat(), name="incumbent")
     incumbent.write(run / rf.INCUMBENT)
     n_decisions = sum(ro["n_decisions"] for ro in rollouts)
-    clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, "
-                       f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions)")
+    driven = (f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions" if rollouts
+              else f"every signal searched on its own phases, {len(choice.kept)} kept on its current program")
+    clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, {driven})")
 
     clock.start("validate")
-    webster = choice.candidates.get("webster+offsets")
+    reference = choice.reference
+    webster = choice.candidates.get(reference) if reference else None
     # the street's WAUT switches at this day's local hours (a file of its own only on a 23- or 25-hour day)
     street = on_day(district.incumbent_file, district.local_day(target), run / "candidates" / "incumbent.add.xml")
     variants = {"incumbent": str(street), "candidate": str(run / rf.PLAN_SUMO)}
     jobs = [(v, add, lvl, s) for v, add in variants.items() for lvl in levels for s in seeds]
     if webster is not None:  # the textbook reference beside the plan, at P50
-        add = plan_to_additional(webster, network, run / "candidates" / "webster+offsets.add.xml",
+        add = plan_to_additional(webster, network, run / "candidates" / f"{reference}.add.xml",
                                  timezone=district.timezone)
-        jobs += [("webster+offsets", str(add), "p50", s) for s in seeds]
+        jobs += [(str(reference), str(add), "p50", s) for s in seeds]
     sims = [simulate_task.submit(district_dir, v, add, routes[(lvl, s)], lvl, s, target) for v, add, lvl, s in jobs]
     net_rows, app_rows = [], []
     for fut in sims:
@@ -449,6 +441,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     rf.write_json(run / rf.VALIDATION, {"network": net_rows, "approaches": app_rows, **seal})
     from planner.verdict import judge
     verdict = judge(plan, network, district, net_rows, app_rows, programs=run / rf.PLAN_SUMO)
+    verdict["notes"] = [*verdict["notes"], *choice.notes,
+                        *(f"{s}: runs its current program ({why})" for s, why in sorted(choice.kept.items()))]
     rf.write_json(run / rf.VERDICT, {**verdict, **seal})
     clock.stop("validate", f"({verdict['verdict']})")
 
@@ -467,6 +461,44 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.run = None
     write_state(run, "complete", stage="report")   # before a served run pauses for the decision
     return summary
+
+
+def _rollouts(district_dir: str | None, district: District, fc: pd.DataFrame, target: dt.date,
+              periods: list[tuple[str, str]], routes_p50: Path, seed: int, policy: Policy, run: Path) -> list[dict]:
+    """The policy's closed-loop runs of each period's design hour; decisions and green seconds written."""
+    from planner.distill import design_hour
+    day = district.local_day(target)
+    spans = []
+    for start, end in periods:
+        b, e = design_hour(fc, start, end, day)
+        spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
+    args = [(district_dir, str(routes_p50), b, e, seed, name, policy) for b, e, name in spans]
+    t_rollouts = time.perf_counter()
+    if _in_flow_process(policy):
+        try:
+            rollouts = [rollout_task(*a) for a in args]
+        finally:
+            close = getattr(getattr(policy, "generator", None), "close", None)
+            if close:
+                close()
+    else:
+        rollouts = [f.result() for f in [rollout_task.submit(*a) for a in args]]
+    LOG.info("policy rollouts: %.1f s (%d periods)", time.perf_counter() - t_rollouts, len(rollouts))
+    with open(run / rf.DECISIONS, "w") as f:
+        for ro in rollouts:
+            ro["n_decisions"] = len(ro["decisions"])
+            for d in ro.pop("decisions"):
+                f.write(json.dumps(d, default=str) + "\n")
+    rf.write_json(run / rf.ROLLOUTS, rollouts)
+    return rollouts
+
+
+def _no_rollout_note(policy: Policy, network) -> str:
+    """Why the policy drove no rollout: it reads the paper's four phases, which a signal of another shape lacks."""
+    others = ", ".join(sorted(network.skipped)[:3]) + (" ..." if len(network.skipped) > 3 else "")
+    return (f"{policy.name} drove no rollout: {len(network.skipped)} of {len(network.signals)} signals are not plain "
+            f"four-leg crosses ({others}), and the policy reads four-leg crosses only; every signal was planned "
+            "by the search on its own phases")
 
 
 def _render(run: Path) -> Path | None:

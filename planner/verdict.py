@@ -16,7 +16,7 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.paired import Paired, paired
 from pipeline.plan import Plan
-from planner.constraints import violations
+from planner.constraints import plan_violations
 from planner.monitor import check_file
 from planner.selection import stranded
 
@@ -38,9 +38,7 @@ def judge(plan: Plan, network: Network, district: District, network_rows: list[d
     faults = check_file(programs, network.path, district.signal) if programs is not None else []
     reasons += [f"conflict monitor: {f}" for f in faults]
     margin = district.planning.delay_margin
-    for ip in plan.intersections:
-        for prog in ip.periods:
-            reasons += violations(prog, network.intersections[ip.intersection_id], district.signal)
+    reasons += plan_violations(plan, network, district.signal)
     p50 = paired(network_rows, "mean_delay_s", "p50", candidate, baseline)
     seeds = [pr.seed for pr in p50.pairs]
     failed: list[dict[str, Any]] = []
