@@ -76,7 +76,9 @@ def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Ste
     the cycle, its longest and the clearances are read on the main sequence, and each passing change
     on its own yellow. Where the street's own program (`street`) runs a shorter green, yellow or
     all-red between two links than the district sets, the plan may run as short as the street does:
-    a plan on the incumbent's own phases keeps the street's change intervals."""
+    a plan on the incumbent's own phases keeps the street's change intervals. Likewise foes the street
+    gives green together (SUMO's right of way settles them there), a link it keeps green all cycle,
+    and a cycle as short or as long as the street's are the street's own, not the plan's faults."""
     where = f"{tls_id} program {program_id}"
     if not steps:
         return [f"{where}: no phases"]
@@ -90,14 +92,20 @@ def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Ste
         if st.duration_s <= 0:
             out.append(f"{where} phase {k} {st.name!r}: duration {st.duration_s:g} s")
         for i, j in concurrent_conflicts(st.state, sig):
+            if street is not None and (i, j) in street.together:
+                continue   # the street's own program gives them green together: SUMO's right of way as it runs
             out.append(f"{where} phase {k} {st.name!r}: {sig.label(i)} and {sig.label(j)} conflict and are "
                        f"green together ({st.state[i]}/{st.state[j]})")
     cycle = sum(st.duration_s for st in main)
-    if not signal.min_cycle_s <= cycle <= signal.max_cycle_s:
+    own = street.cycle_s if street is not None and street.cycle_s else None
+    low, high = (min(signal.min_cycle_s, own), max(signal.max_cycle_s, own)) if own else \
+        (signal.min_cycle_s, signal.max_cycle_s)
+    if not low <= cycle <= high:
         out.append(f"{where}: cycle {cycle:g} s outside the district's {signal.min_cycle_s}-"
                    f"{signal.max_cycle_s} s")
     longest = sum(st.longest_s for st in main)
-    if longest > max(cycle, signal.max_cycle_s):   # an actuated cycle with every green at its maximum
+    # an actuated cycle with every green at its maximum, as long as the street's at most
+    if longest > max(cycle, signal.max_cycle_s, street.longest_s if street is not None else 0.0):
         out.append(f"{where}: every green at its maximum makes a {longest:g} s cycle, above the district's "
                    f"{signal.max_cycle_s} s")
     if not 0 <= offset_s < cycle:
@@ -125,6 +133,9 @@ class Clearances:
     all_red_at: dict[tuple[int, int], int] = field(default_factory=dict)
     back_to_green: dict[int, int] = field(default_factory=dict)   # link -> phase where yellow turns green
     always_green: list[int] = field(default_factory=list)        # links green all cycle that have foes
+    together: frozenset[tuple[int, int]] = frozenset()          # foe pairs some phase gives green together
+    cycle_s: float = 0.0
+    longest_s: float = 0.0                                       # the cycle with every green at its maximum
 
 
 def clearances(steps: list[Step], sig: SignalConflicts) -> Clearances:
@@ -134,6 +145,10 @@ def clearances(steps: list[Step], sig: SignalConflicts) -> Clearances:
     for st in steps:
         starts.append(starts[-1] + st.duration_s)
     cycle, n = starts[-1], len(steps)
+    out.cycle_s = cycle
+    out.longest_s = sum(st.longest_s for st in steps)
+    out.together = frozenset(pair for st in steps if len(st.state) == sig.n_links
+                             for pair in concurrent_conflicts(st.state, sig))
     green_starts: dict[int, list[float]] = {}
     yellow_ends: dict[int, list[tuple[float, int]]] = {}
 
@@ -184,7 +199,8 @@ def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signa
     (each as short as the street's own program runs it, where that is shorter)."""
     got = clearances(steps, sig)
     own = street or Clearances()
-    out = [f"{where}: {sig.label(i)} is green all cycle and has foes" for i in got.always_green]
+    out = [f"{where}: {sig.label(i)} is green all cycle and has foes" for i in got.always_green
+           if i not in own.always_green]
     for i, g in sorted(got.green_s.items()):
         need = min(signal.min_green_s, own.green_s.get(i, signal.min_green_s))
         if g < need:

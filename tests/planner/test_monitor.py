@@ -65,6 +65,17 @@ def test_a_plan_may_clear_as_briefly_as_the_street_does_and_no_more_briefly() ->
                for f in check_program("J", "x", 0, shorter, FOES, SIG, street))
 
 
+def test_foes_the_street_gives_green_together_are_its_own_and_no_others() -> None:
+    together = _program((20, "GG"), (3, "yy"), (2, "rr"), (20, "rr"), (3, "rr"), (2, "rr"))
+    street = clearances(together, FOES)
+    assert not any("green together" in f for f in check_program("J", "x", 0, together, FOES, SIG, street))
+    assert any("green together" in f for f in check_program("J", "x", 0, together, FOES, SIG))
+    three = SignalConflicts("J", 3, frozenset({(0, 1), (0, 2)}), frozenset(), ("a", "b", "c"))
+    own = clearances(_program((20, "GGr"), (3, "yyr"), (2, "rrr"), (20, "rrG"), (3, "rry"), (2, "rrr")), three)
+    other = _program((20, "GrG"), (3, "yry"), (2, "rrr"), (20, "rGr"), (3, "ryr"), (2, "rrr"))
+    assert any("link 0 (a) and link 2 (c) conflict" in f for f in check_program("J", "x", 0, other, three, SIG, own))
+
+
 def test_a_change_over_a_skipped_green_is_not_part_of_the_cycle() -> None:
     # p0 -> p1 -> p2 in sequence, or p0 straight to p2 through its own change when p1 is not called
     steps = [Step(20, "Grr", "A"), Step(3, "yrr", "A:y"), Step(2, "rrr", "A:r"), Step(10, "rGr", "B"),
