@@ -143,6 +143,7 @@ def _write_outputs(out: Path, network, timezone: str, outcome, findings: list[st
     plan_to_additional(plan, network, out / "plan.add.xml", timezone=timezone)
     summary = {"chosen": outcome.chosen, "plan_id": plan.plan_id, "verdict": outcome.verdict["verdict"],
                "reasons": outcome.verdict["reasons"], "notes": outcome.verdict["notes"],
+               "monitor": outcome.verdict.get("monitor"),
                "selection": outcome.reasons, "findings": findings,
                "plan": str(out / "plan.json"), "sumo": str(out / "plan.add.xml"),
                "wall_s": round(time.perf_counter() - t0, 1)}

@@ -71,8 +71,8 @@ def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, caps
     mean = {v: sum(x) / len(x) for v, x in delay.items()}
     # never worse than the street or the tools on the same demand and seeds (within the queue guard)
     assert summary["verdict"] in ("recommended", "keep the current plan") and summary["reasons"]
-    if summary["verdict"] == "recommended":
-        assert mean[summary["chosen"]] <= mean["incumbent"]
+    if summary["verdict"] == "recommended":   # the nightly's judge: its conflict monitor passed the export
+        assert mean[summary["chosen"]] <= mean["incumbent"] and summary["monitor"] == []
     else:
         assert summary["chosen"] == "incumbent"
 
