@@ -9,10 +9,6 @@ two foes; the conflict monitor uses it to tell a permissive green from a conflic
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-from pathlib import Path
-
-import sumolib
 
 
 @dataclass(frozen=True)
@@ -48,28 +44,6 @@ def link_conflicts(tls) -> tuple[int, frozenset[tuple[int, int]], frozenset[tupl
             if all(a.getJunction().forbids(b, a) for a, b in pairs):
                 yields.add((i, j))
     return max(conns, default=-1) + 1, frozenset(foes), frozenset(yields)
-
-
-def network_conflicts(network_file: str) -> dict[str, SignalConflicts]:
-    """Every traffic light's link foes and yields, from the network's junction requests."""
-    from pipeline.runfolder import sha256_file
-    return _conflicts(network_file, sha256_file(Path(network_file)))
-
-
-@lru_cache(maxsize=8)
-def _conflicts(network_file: str, sha256: str) -> dict[str, SignalConflicts]:
-    """Read once per network content: an edited file at the same path is read again."""
-    from pipeline.network import load_network
-    net = sumolib.net.readNet(network_file, withFoes=True, withPrograms=False)
-    network = load_network(Path(network_file))
-    labels = {inter.tls_id: {lk.index: f"{lk.approach} {lk.movement}" for lk in inter.links}
-              for inter in network.intersections.values()}
-    out: dict[str, SignalConflicts] = {}
-    for tls in net.getTrafficLights():
-        n, foes, yields = link_conflicts(tls)
-        names = labels.get(tls.getID(), {})
-        out[tls.getID()] = SignalConflicts(tls.getID(), n, foes, yields, tuple(names.get(i, "") for i in range(n)))
-    return out
 
 
 def _are_foes(a, b) -> bool:

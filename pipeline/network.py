@@ -11,12 +11,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import sumolib
 
-from pipeline.conflicts import link_conflicts
+from pipeline.approaches import approach_of, approach_of_reverse, chain_back, direction_from
+from pipeline.conflicts import SignalConflicts, link_conflicts
 from pipeline.errors import UserError
 
 APPROACHES = ("N", "E", "S", "W")
@@ -158,24 +159,9 @@ class Network:
         inter = self.intersections[intersection_id]
         for other in self.neighbours(intersection_id):
             o = self.intersections[other]
-            if _direction_from(inter.x, inter.y, o.x, o.y) == approach:
+            if direction_from(inter.x, inter.y, o.x, o.y) == approach:
                 return other
         return None
-
-
-def _direction_from(x: float, y: float, ox: float, oy: float) -> str:
-    """Compass side (N/E/S/W) on which point (ox, oy) lies, seen from (x, y)."""
-    dx, dy = ox - x, oy - y
-    if abs(dx) >= abs(dy):
-        return "E" if dx > 0 else "W"
-    return "N" if dy > 0 else "S"
-
-
-def _approach_of(edge: sumolib.net.edge.Edge) -> str:
-    """Side an incoming edge arrives from, from the heading of its last shape segment."""
-    shape = edge.getShape()
-    (x0, y0), (x1, y1) = shape[-2], shape[-1]
-    return _direction_from(x1, y1, x0, y0)
 
 
 def load_network(path: Path, additional: Sequence[Path] = ()) -> Network:
@@ -203,6 +189,27 @@ def load_network(path: Path, additional: Sequence[Path] = ()) -> Network:
                    additional=tuple(Path(a).resolve() for a in additional))
 
 
+def network_conflicts(network_file: str) -> dict[str, SignalConflicts]:
+    """Every traffic light's link foes and yields, from the network's junction requests."""
+    from pipeline.runfolder import sha256_file
+    return _conflicts(network_file, sha256_file(Path(network_file)))
+
+
+@lru_cache(maxsize=8)
+def _conflicts(network_file: str, sha256: str) -> dict[str, SignalConflicts]:
+    """Read once per network content: an edited file at the same path is read again."""
+    net = sumolib.net.readNet(network_file, withFoes=True, withPrograms=False)
+    network = load_network(Path(network_file))
+    labels = {inter.tls_id: {lk.index: f"{lk.approach} {lk.movement}" for lk in inter.links}
+              for inter in network.intersections.values()}
+    out: dict[str, SignalConflicts] = {}
+    for tls in net.getTrafficLights():
+        n, foes, yields = link_conflicts(tls)
+        names = labels.get(tls.getID(), {})
+        out[tls.getID()] = SignalConflicts(tls.getID(), n, foes, yields, tuple(names.get(i, "") for i in range(n)))
+    return out
+
+
 def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:
     conns = tls.getConnections()  # [inLane, outLane, linkIndex]
     nodes = {c[0].getEdge().getToNode() for c in conns}
@@ -214,7 +221,7 @@ def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:
     exit_edges: dict[tuple[str, str], str] = {}
     for in_lane, out_lane, idx in sorted(conns, key=lambda c: c[2]):
         in_edge, out_edge = in_lane.getEdge(), out_lane.getEdge()
-        app = _approach_of(in_edge)
+        app = approach_of(in_edge)
         if approach_edges.setdefault(app, in_edge.getID()) != in_edge.getID():
             return None, f"two incoming roads from the {app}"
         direction = None
@@ -233,7 +240,7 @@ def _intersection_from_tls(net, tls) -> tuple[Intersection | None, str]:
             if (app, mov) not in exit_edges:
                 return None, f"approach {app} has no {'left' if mov == 'L' else 'through'} movement"
     x, y = node.getCoord()
-    chains = {app: _chain_back(net.getEdge(e)) for app, e in approach_edges.items()}
+    chains = {app: chain_back(net.getEdge(e)) for app, e in approach_edges.items()}
     crossing = {app: _leg_width(net.getEdge(e), node) for app, e in approach_edges.items()}
     travel = {app: round(sum(net.getEdge(e).getLength() / net.getEdge(e).getSpeed() for e in chain), 1)
               for app, chain in chains.items()}
@@ -248,30 +255,7 @@ def _leg_width(in_edge, node) -> float:
     width = sum(lane.getWidth() for lane in in_edge.getLanes())
     back = in_edge.getFromNode()
     for out in node.getOutgoing():
-        if out.getToNode() == back or _approach_of_reverse(out) == _approach_of(in_edge):
+        if out.getToNode() == back or approach_of_reverse(out) == approach_of(in_edge):
             width += sum(lane.getWidth() for lane in out.getLanes())
             break
     return round(width, 1)
-
-
-def _approach_of_reverse(out_edge) -> str:
-    """Side an outgoing edge leaves towards, from the heading of its first shape segment."""
-    (x0, y0), (x1, y1) = out_edge.getShape()[0], out_edge.getShape()[1]
-    return _direction_from(x0, y0, x1, y1)
-
-
-def _chain_back(edge) -> list[str]:
-    """The approach edge and the edges before it up to the previous junction: where a queue can grow.
-
-    A turn-lane pocket splits a road into two edges at a plain node; queues spill back past it.
-    """
-    chain = [edge.getID()]
-    start = edge.getToNode()
-    node = edge.getFromNode()
-    while len(node.getIncoming()) == 1 and len(node.getOutgoing()) == 1 and len(chain) < 10:
-        edge = node.getIncoming()[0]
-        if edge.getFromNode() == start:
-            break  # a dead-end fringe: the only way in is out of this same junction
-        chain.append(edge.getID())
-        node = edge.getFromNode()
-    return chain

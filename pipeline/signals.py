@@ -21,8 +21,8 @@ from typing import cast
 
 import sumolib
 
+from pipeline.approaches import chain_back
 from pipeline.errors import UserError
-from pipeline.network import _chain_back
 
 
 @dataclass(frozen=True)
@@ -227,7 +227,7 @@ def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None 
         node = in_edge.getToNode()
         nodes[node.getID()] = node.getCoord()
         if in_edge.getID() not in incoming:
-            incoming[in_edge.getID()] = _chain_back(in_edge)
+            incoming[in_edge.getID()] = chain_back(in_edge)
             if sum(1 for ln in in_edge.getLanes() if _motorized(ln)) == 1:
                 one_lane.add(in_edge.getID())
     program = program or next(iter(tls.getPrograms().values()))

@@ -10,11 +10,14 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from collections.abc import Set as AbstractSet
+from typing import TYPE_CHECKING
 
-from pipeline.district import SignalSettings
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import PeriodProgram, Plan, minutes
+
+if TYPE_CHECKING:   # the district's loader checks its settings here: no import back at run time
+    from pipeline.district import SignalSettings
 
 PED_PHASE = "PED"
 # Pedestrians walking beside a through phase cross the two legs of the other road.

@@ -26,10 +26,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import cast
 
-from pipeline.conflicts import SignalConflicts, network_conflicts
+from pipeline.conflicts import SignalConflicts
 from pipeline.district import SignalSettings
 from pipeline.errors import UserError
-from pipeline.network import Network, load_network
+from pipeline.network import Network, load_network, network_conflicts
 from pipeline.plan import minutes
 
 GREEN = "Gg"

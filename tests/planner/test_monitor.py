@@ -7,9 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.conflicts import network_conflicts
 from pipeline.district import SignalSettings
-from pipeline.network import PHASES, load_network
+from pipeline.network import PHASES, load_network, network_conflicts
 from planner.monitor import SignalConflicts, Step, check_program, clearances, concurrent_conflicts
 
 SIG = SignalSettings(min_cycle_s=40, max_cycle_s=120, min_green_s=7, yellow_s=3, all_red_s=2)
