@@ -40,6 +40,8 @@ class SignalSettings:
     pedestrian_walk_s: Seconds = 7
     pedestrian_speed_mps: Annotated[float, Field(gt=0.3, le=3.0)] = 1.07
     pedestrian_phase_hours: tuple[Window, ...] = ()   # "HH:MM-HH:MM" windows with a mandatory ped phase
+    # the point of the reference phase a timing sheet's offset refers to: its green's start or its yellow's
+    offset_reference: Literal["green_start", "yellow_start"] = "green_start"
 
 
 @dataclass(frozen=True, config=_STRICT)

@@ -11,6 +11,8 @@ Files (each written by one stage, read by the later ones and by the report):
 - `forecast-movements.parquet`  a detector district's forecast as movement volumes (turns.csv
                      ratios or the lanes' split), what the planner designs for
 - `plan.json`        the candidate plan (Plan contract); `plan.add.xml` the same as SUMO programs
+- `timing-sheets/`   the candidate as timing sheets (phases.csv, patterns.csv, schedule.csv,
+                     actuation.csv; pipeline/timing_sheets.py): what an engineer keys into a controller
 - `incumbent.json`   the plan on the street today, as a Plan
 - `rollouts.json`    green time the policy gave each phase, per period and intersection
 - `decisions.jsonl`  one policy decision per line: {period, time_s, intersection_id, phase,
@@ -43,6 +45,7 @@ FORECAST = "forecast.parquet"
 MOVEMENT_FORECAST = "forecast-movements.parquet"
 PLAN = "plan.json"
 PLAN_SUMO = "plan.add.xml"
+TIMING_SHEETS = "timing-sheets"
 INCUMBENT = "incumbent.json"
 ROLLOUTS = "rollouts.json"
 DECISIONS = "decisions.jsonl"

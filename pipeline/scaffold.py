@@ -39,6 +39,8 @@ COMMENTS = {   # one line per setting: what it means to the engineer
     "pedestrian_walk_s": "walk interval of a pedestrian phase, s",
     "pedestrian_speed_mps": "design walking speed for the clearance, m/s",
     "pedestrian_phase_hours": "\"HH:MM-HH:MM\" windows with a mandatory pedestrian phase",
+    "offset_reference": "a timing sheet's offset refers to the start of its reference phase's green "
+                        "(\"green_start\") or yellow (\"yellow_start\")",
     "policy": "\"max-pressure\", or \"llm\" with backend and model",
     "backend": "for policy = \"llm\": \"transformers\", \"vllm\" or \"openai\"",
     "model": "for policy = \"llm\": a local folder, GGUF file or served model name",
