@@ -397,6 +397,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     plan = choice.plan
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=district.timezone)
+    from pipeline.timing_sheets import write_plan_sheets
+    write_plan_sheets(plan, network, district, run / rf.TIMING_SHEETS)   # what an engineer keys into a controller
     from planner.monitor import check_file
     faults = check_file(run / rf.PLAN_SUMO, district.network_file, district.signal, network=network)
     rf.write_json(run / rf.MONITOR, {"plan_id": plan.plan_id, "sumo_sha256": rf.sha256_file(run / rf.PLAN_SUMO),

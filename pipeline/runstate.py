@@ -26,8 +26,8 @@ PREVIOUS = "previous"
 RunState = Literal["running", "interrupted", "complete"]
 # What the flow itself writes from the plan stage on. The cached stages' files (findings,
 # forecast, demand) stay: a cached task hands back their paths without writing them again.
-LATER_OUTPUTS = (rf.PLAN, rf.PLAN_SUMO, rf.INCUMBENT, rf.ROLLOUTS, rf.DECISIONS, "candidates", rf.VALIDATION,
-                 rf.VERDICT, rf.SUMMARY, rf.REPORT, "report.json", "monitor.json")
+LATER_OUTPUTS = (rf.PLAN, rf.PLAN_SUMO, rf.TIMING_SHEETS, rf.INCUMBENT, rf.ROLLOUTS, rf.DECISIONS, "candidates",
+                 rf.VALIDATION, rf.VERDICT, rf.SUMMARY, rf.REPORT, "report.json", "monitor.json")
 
 
 def write_state(run: Path, state: RunState, stage: str | None = None, detail: str | None = None) -> Path:
