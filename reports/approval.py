@@ -3,9 +3,10 @@
 Layout, per district under the runs root (three levels above a run folder):
 
 - `approvals.jsonl`      one JSON record per decision; only ever appended to, each write fsynced
-- `active/`              the approved plan the controllers load: plan.json, plan.add.xml,
-                         active.json (plan_id, sha256, approved_by, time, run); it is written only
-                         after its approval is in the log, so it never exists without one
+- `active/`              the approved plan the controllers load: plan.json, plan.add.xml, its
+                         timing sheets (timing-sheets/*.csv), active.json (plan_id, sha256,
+                         approved_by, time, run); it is written only after its approval is in
+                         the log, so it never exists without one
 - `expert_samples.jsonl` rejections that say what the engineer would have done instead: the
                          policy's observation for that intersection and period, and the expert's action
 
@@ -15,11 +16,11 @@ rejected, and a rejected plan is never approved (a new run makes a new plan).
 
 An approval publishes only what was checked: the run is `complete`; the conflict monitor passes
 the exact bytes of plan.add.xml that are then written to `active/`; those bytes are what
-plan.json exports to, byte for byte; validation.json and verdict.json are for this plan id and
-carry the sha256 of both files as they are now; and the verdict is "recommended", or the
-reviewer overrides it with `--override` and a note, which the log records. Approving a second
-plan for the same district and date appends a `superseded` record for the earlier one, and
-active.json names what it superseded.
+plan.json exports to, byte for byte, and so are the timing sheets; validation.json and
+verdict.json are for this plan id and carry the sha256 of both files as they are now; and the
+verdict is "recommended", or the reviewer overrides it with `--override` and a note, which the
+log records. Approving a second plan for the same district and date appends a `superseded`
+record for the earlier one, and active.json names what it superseded.
 """
 
 from __future__ import annotations
@@ -241,6 +242,32 @@ def programs_to_publish(run: RunUnderReview) -> bytes:
     return data
 
 
+def sheets_to_publish(run: RunUnderReview) -> dict[str, bytes]:
+    """The bytes of each timing sheet, once they are exactly the sheets plan.json exports to
+    (regenerated against the district's network and incumbent); the same bytes are then published."""
+    from pipeline import timing_sheets
+    folder = run.run_dir / rf.TIMING_SHEETS
+    if not folder.is_dir():
+        raise UserError(f"{run.run_dir}: no {rf.TIMING_SHEETS}/, so there are no timing sheets for the controllers; "
+                        "rerun the nightly")
+    district = run_district(run)
+    expected = timing_sheets.district_sheets(run.plan, load_network(district.network_file), district).files()
+    out: dict[str, bytes] = {}
+    for name, ours in expected.items():
+        path = folder / name
+        try:
+            data = path.read_bytes()
+        except OSError as exc:
+            raise UserError(f"{path}: not readable ({exc}); the timing sheets are incomplete") from exc
+        if data != ours:
+            mine, theirs = ours.decode().splitlines(), data.decode(errors="replace").splitlines()
+            line = next((k for k, (a, b) in enumerate(zip(mine, theirs)) if a != b), min(len(mine), len(theirs)))
+            raise UserError(f"{path} is not the timing sheet of {rf.PLAN} (plan {run.plan.plan_id}): they differ "
+                            f"from line {line + 1}")
+        out[name] = data
+    return out
+
+
 def _read_record(run: RunUnderReview, name: str) -> dict[str, Any]:
     path = run.run_dir / name
     if not path.is_file():
@@ -308,6 +335,7 @@ def check_decision(run: RunUnderReview, decision: Decision, reviewer: str | None
     _check_complete(run)
     data = programs_to_publish(run)
     _check_validated(run, data, override, note)
+    sheets_to_publish(run)
     return data
 
 
@@ -348,15 +376,20 @@ def _atomic_write(data: bytes, dst: Path) -> None:
 
 
 def export_active(run: RunUnderReview, record: dict[str, Any], programs: bytes,
-                  superseded: Sequence[dict[str, Any]] = ()) -> Path:
-    """Write the approved plan (the bytes that were checked) as the district's active plan;
-    active.json goes last, names it and the earlier approvals for its date that it supersedes."""
+                  superseded: Sequence[dict[str, Any]] = (), sheets: dict[str, bytes] | None = None) -> Path:
+    """Write the approved plan (the bytes that were checked) as the district's active plan, with its
+    timing sheets; active.json goes last, names it and the earlier approvals for its date that it supersedes."""
     folder = run.district_dir / ACTIVE
     folder.mkdir(parents=True, exist_ok=True)
     _atomic_write(run.plan_bytes, folder / rf.PLAN)
     _atomic_write(programs, folder / rf.PLAN_SUMO)
+    if sheets:
+        (folder / rf.TIMING_SHEETS).mkdir(exist_ok=True)
+        for name, data in sheets.items():
+            _atomic_write(data, folder / rf.TIMING_SHEETS / name)
     rf.write_json(folder / ACTIVE_JSON, {
         "plan_id": run.plan.plan_id, "sha256": run.plan_sha256,
+        "timing_sheets_sha256": {name: hashlib.sha256(data).hexdigest() for name, data in (sheets or {}).items()},
         "sumo_sha256": hashlib.sha256(programs).hexdigest(), "approved_by": record["reviewer"],
         "time": record["time"], "run": str(run.run_dir), "target_date": run.target_date,
         "override": record.get("override", False),
@@ -476,16 +509,19 @@ def decide(run_dir: Path | str, decision: Decision, reviewer: str | None, note: 
         log = read_log(folder)
         # Again under the lock: a racing reviewer, or a file changed since the command's first check.
         programs = check_decision(run, decision, reviewer, note, log=log, override=override)
+        sheets = sheets_to_publish(run) if programs is not None else None   # the bytes checked are published
         reviewer, note = str(reviewer).strip(), (note or "").strip() or None
         time = utc_now()
         sample = expert_sample(run, expert, reviewer, note or "", time) if expert else None
-        record = {"run": str(run.run_dir), "run_id": run.run_id, "district": run.district,
+        record: dict[str, Any] = {"run": str(run.run_dir), "run_id": run.run_id, "district": run.district,
                   "target_date": run.target_date, "plan_id": run.plan.plan_id, "plan_sha256": run.plan_sha256,
                   "decision": decision, "reviewer": reviewer, "time": time, "note": note,
                   "verdict": run.verdict, "via": via, "expert_sample": sample is not None,
                   "override": override}
         if programs is not None:
             record["sumo_sha256"] = hashlib.sha256(programs).hexdigest()
+        if sheets is not None:
+            record["timing_sheets_sha256"] = {n: hashlib.sha256(d).hexdigest() for n, d in sheets.items()}
         _append(folder / APPROVALS, record)
         if sample is not None:
             _append(folder / EXPERT_SAMPLES, sample)
@@ -494,7 +530,7 @@ def decide(run_dir: Path | str, decision: Decision, reviewer: str | None, note: 
             for rec in superseded:
                 _append(folder / APPROVALS, rec)
             assert programs is not None   # check_decision returns the checked bytes for an approval
-            export_active(run, record, programs, superseded)
+            export_active(run, record, programs, superseded, sheets)
     return record
 
 

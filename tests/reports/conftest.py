@@ -30,6 +30,7 @@ from pipeline.runstate import write_state
 from pipeline.schema import COUNTS, FORECAST
 from pipeline.sumo.demand import DemandFit
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
+from pipeline.timing_sheets import write_plan_sheets
 from planner.constraints import PED_PHASE, minimum_greens, needs_ped_phase, ped_phase_green_s
 
 DISTRICT = "sample"
@@ -210,6 +211,7 @@ def build_run(out_root: Path, *, reasoning: str | None = None, plan_note: str | 
                 notes=tuple(n for n in (plan_note,) if n))
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=load_district(SAMPLE_DISTRICT).timezone)
+    write_plan_sheets(plan, network, load_district(SAMPLE_DISTRICT), run / rf.TIMING_SHEETS)
 
     rf.write_json(run / rf.INPUTS, {
         "run_id": run_id, "district": DISTRICT, "target_date": TARGET_DATE.isoformat(),
