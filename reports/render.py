@@ -25,6 +25,7 @@ from reports.intersections import intersections_section
 from reports.reasoning import reasoning_section
 from reports.runview import load_run
 from reports.summary import summary_section
+from reports.timing_sheets import timing_sheets_section
 from reports.verdict import decisions_log_section, verdict_section
 from reports.whatran import policy_section, reproducibility_section
 
@@ -67,6 +68,7 @@ def render_report(run_dir: Path, final: bool = False) -> Path:
         "choice": _safe("choice", lambda: choice_section(view)),
         "demand_fit": _safe("demand_fit", lambda: demand_fit_section(view)),
         "intersections": _safe("intersections", lambda: intersections_section(view, chartset)),
+        "timing_sheets": _safe("timing_sheets", lambda: timing_sheets_section(view)),
         "forecast": _safe("forecast", lambda: forecast_section(view, chartset)),
         "quality": _safe("quality", lambda: quality_section(view)),
         "reasoning": _safe("reasoning", lambda: reasoning_section(view)),

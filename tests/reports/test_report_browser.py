@@ -97,3 +97,53 @@ def test_injected_reasoning_and_note_stay_text(browser, tmp_path: Path) -> None:
     # the only scripts are plotly's own: its config and library once, then one per chart
     assert page.page.evaluate("document.scripts.length") == 2 + page.page.locator(".plotly-graph-div").count()
     page.page.close()
+
+
+def test_the_printable_timing_sheet_matches_the_csv(browser, run_folder: Path) -> None:
+    """Each signal's sheet in the report shows its CSV rows cell for cell; changed values are marked
+    with the incumbent's; printed, each sheet starts a page."""
+    import csv
+
+    from pipeline import runfolder as rf
+    from pipeline import timing_sheets as ts
+    report = render_report(run_folder)
+    page = _open(browser, report)
+    folder = run_folder / rf.TIMING_SHEETS
+
+    def rows(name: str) -> list[dict[str, str]]:
+        with open(folder / name, newline="") as f:
+            return list(csv.DictReader(f))
+
+    sheets = page.page.locator("#timing-sheets .sheet")
+    assert sheets.count() == 10
+    sheet = page.page.locator('#timing-sheets .sheet[data-signal="C1"]')
+    assert sheet.locator("h3").inner_text() == "Timing sheet: signal C1"
+    phase_cells = sheet.locator("table.sheet-phases tbody tr").evaluate_all(
+        "trs => trs.map(tr => [...tr.cells].map(td => td.innerText))")
+    fields = [f for f in ts.PHASE_FIELDS if f != "signal"]
+    assert phase_cells == [[r[f] for f in fields] for r in rows(ts.PHASES_CSV) if r["signal"] == "C1"]
+    head = sheet.locator("table.sheet-patterns thead th").all_inner_texts()
+    pattern_cells = sheet.locator("table.sheet-patterns tbody tr").evaluate_all(
+        "trs => trs.map(tr => [...tr.cells].map(td => td.innerText))")
+    mine = [r for r in rows(ts.PATTERNS_CSV) if r["signal"] == "C1"]
+    assert "split_9" in head and "cycle_s" in head and "offset_reference" in head
+    assert pattern_cells == [[r[f] for f in head] for r in mine]
+    # every change against the incumbent is marked on its cell, with the incumbent's value
+    marked = sheet.locator("table.sheet-patterns td.changed").evaluate_all(
+        "tds => tds.map(td => [td.closest('tr').rowIndex - 1, td.cellIndex, td.dataset.was])")
+    expected = [[k, head.index(m.split(" ")[0]), m.split(" ")[1]] for k, r in enumerate(mine)
+                for m in r["changed_from_incumbent"].split("; ") if m and m.split(" ")[0] in head]
+    assert sorted(marked) == sorted(expected) and expected
+    after = sheet.locator("table.sheet-patterns td.changed").first.evaluate(
+        "td => getComputedStyle(td, '::after').content")
+    assert after.startswith('" (was ')
+    schedule = sheet.locator("table.sheet-schedule tbody tr").evaluate_all(
+        "trs => trs.map(tr => [...tr.cells].map(td => td.innerText))")
+    assert schedule == [[r["day_type"], r["start"], r["pattern"]] for r in rows(ts.SCHEDULE_CSV) if r["signal"] == "C1"]
+    page.page.emulate_media(media="print")
+    assert sheet.evaluate("el => getComputedStyle(el).breakBefore") == "page"
+    sheet.scroll_into_view_if_needed()
+    ARTIFACTS.mkdir(exist_ok=True)
+    sheet.screenshot(path=str(ARTIFACTS / "report-timing-sheet.png"))
+    assert page.console == [] and page.errors == []
+    page.page.close()
