@@ -21,8 +21,11 @@ from typing import cast
 
 import sumolib
 
-from pipeline.approaches import chain_back
+from pipeline.approaches import approach_of, chain_back
 from pipeline.errors import UserError
+
+# SUMO's turn directions as movements; a partial turn (`L`, `R`) is its turn, a U-turn (`t`) its own
+_MOVEMENT_OF = {"s": "T", "l": "L", "L": "L", "r": "R", "R": "R", "t": "U"}
 
 
 @dataclass(frozen=True)
@@ -36,6 +39,11 @@ class SignalLink:
     to_lane: str
     direction: str             # SUMO's turn direction: s, l, r, t, L, R (or "" for a crossing)
     crossing_m: float = 0.0    # length of the crosswalk when the link is a pedestrian crossing
+
+    @property
+    def movement(self) -> str:
+        """T, L, R or U (a U-turn) for a vehicle link; "" for a pedestrian crossing."""
+        return _MOVEMENT_OF.get(self.direction, "T" if self.direction else "")
 
 
 @dataclass(frozen=True)
@@ -71,6 +79,8 @@ class Signal:
     incoming: dict[str, list[str]] = field(default_factory=dict)  # incoming edge -> edges back to the last junction
     detector_gap_s: float | None = None   # an actuated incumbent's `detector-gap`, where it sets one
     one_lane_edges: frozenset[str] = frozenset()   # incoming edges with a single lane for motor vehicles
+    approaches: dict[str, str] = field(default_factory=dict)   # incoming edge -> side it arrives from (N/E/S/W)
+    travel_s: dict[str, float] = field(default_factory=dict)   # incoming edge -> free-flow time along its chain
 
     @property
     def n_links(self) -> int:
@@ -214,6 +224,8 @@ def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None 
     nodes: dict[str, tuple[float, float]] = {}
     incoming: dict[str, list[str]] = {}
     one_lane: set[str] = set()
+    approaches: dict[str, str] = {}
+    travel: dict[str, float] = {}
     for in_lane, out_lane, idx in tls.getConnections():
         in_edge, out_edge = in_lane.getEdge(), out_lane.getEdge()
         if "crossing" in (in_edge.getFunction(), out_edge.getFunction()):   # walking area -> crosswalk
@@ -228,6 +240,9 @@ def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None 
         nodes[node.getID()] = node.getCoord()
         if in_edge.getID() not in incoming:
             incoming[in_edge.getID()] = chain_back(in_edge)
+            approaches[in_edge.getID()] = approach_of(in_edge)
+            travel[in_edge.getID()] = round(sum(net.getEdge(e).getLength() / net.getEdge(e).getSpeed()
+                                                for e in incoming[in_edge.getID()]), 1)
             if sum(1 for ln in in_edge.getLanes() if _motorized(ln)) == 1:
                 one_lane.add(in_edge.getID())
     program = program or next(iter(tls.getPrograms().values()))
@@ -242,7 +257,8 @@ def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None 
     ys = [c[1] for c in nodes.values()] or [0.0]
     return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),
                   links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming,
-                  detector_gap_s=_positive(gap), one_lane_edges=frozenset(one_lane))
+                  detector_gap_s=_positive(gap), one_lane_edges=frozenset(one_lane), approaches=approaches,
+                  travel_s=travel)
 
 
 def _motorized(lane) -> bool:

@@ -1,13 +1,16 @@
 """Reading a model's answer: the `<think>` text, the last `\\boxed{}` phase, and any messages.
 
-Only the four phases are legal. An answer that is over-long, has no `\\boxed{}`, boxes something
-other than exactly one phase (another word, two phases, markup), is unusable: the caller falls back
-to max-pressure for that decision and counts it. Reasoning kept for reports is plain, bounded text.
+Only the signal's own phases are legal: the paper's four on a four-phase cross, the phase list of any
+other signal (`planner.phases`). An answer that is over-long, has no `\\boxed{}`, boxes something
+other than exactly one of them (another word, two phases, markup, a phase this signal does not have),
+is unusable: the caller falls back to max-pressure for that decision and counts it. Reasoning kept
+for reports is plain, bounded text.
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from pipeline.network import PHASES
@@ -33,8 +36,8 @@ class ParsedAnswer:
 
 
 def parse_answer(text: str, sender: str = "", recipients: tuple[str, ...] = (),
-                 time_s: float = 0.0) -> ParsedAnswer:
-    """Parse one answer; never raises on any input text."""
+                 time_s: float = 0.0, phases: Sequence[str] = PHASES) -> ParsedAnswer:
+    """Parse one answer against the signal's `phases`; never raises on any input text."""
     if not isinstance(text, str) or not text.strip():
         return ParsedAnswer(None, "", "empty answer")
     if len(text) > MAX_ANSWER_CHARS:
@@ -50,8 +53,9 @@ def parse_answer(text: str, sender: str = "", recipients: tuple[str, ...] = (),
     if wrapped:
         content = wrapped.group(1).strip()
     phase = content.upper()
-    if phase not in PHASES:
-        return ParsedAnswer(None, reasoning, f"illegal phase {content[:40]!r}")
+    if phase not in phases:
+        return ParsedAnswer(None, reasoning, f"illegal phase {content[:40]!r}: this signal's phases are "
+                                             f"{', '.join(phases)}")
     msgs = parse_messages(text[last.end():], sender, recipients, time_s) if sender else []
     return ParsedAnswer(phase, reasoning, "", msgs)
 

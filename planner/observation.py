@@ -14,7 +14,6 @@ vehicles on its movements' incoming lanes minus those on their outgoing lanes.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
-from typing import cast
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 
@@ -23,10 +22,9 @@ import libsumo
 
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Intersection, Network
+from planner.phases import PROMPT_PHASES, PhaseList, paper_phases, phase_list
 
 HALT_SPEED_MPS = 0.1
-# Prompt order of the paper's template.
-PROMPT_PHASES = ("ETWT", "ELWL", "NTST", "NLSL")
 
 
 @dataclass(frozen=True)
@@ -44,12 +42,22 @@ class PhaseObservation:
     """One phase's block of the prompt, plus its max pressure."""
 
     phase: str
-    directions: tuple[str, str]                 # approaches, e.g. ("E", "W")
-    counts: tuple[DirectionCounts, DirectionCounts]
+    directions: tuple[str, ...]                 # approaches, e.g. ("E", "W")
+    counts: tuple[DirectionCounts, ...]         # one per direction
     pressure: int                               # queued in minus queued out
+    label: str = ""                             # what it serves, where it is no paper phase
+    serves: tuple[tuple[str, str], ...] = ()    # (approach, movement) it gives a green
 
     def total(self, name: str) -> int:
         return sum(getattr(c, name) for c in self.counts)
+
+    @property
+    def served(self) -> tuple[tuple[str, str], ...]:
+        """(approach, movement) the phase serves; a paper phase's own movements where none are given."""
+        if self.serves or self.phase not in PHASE_MOVEMENTS:
+            return self.serves
+        apps, mov = PHASE_MOVEMENTS[self.phase]
+        return tuple((a, m) for a in apps for m in ((mov, "R") if mov == "T" else (mov,)))
 
 
 @dataclass(frozen=True)
@@ -63,38 +71,57 @@ class Observation:
     incident: str = ""
     neighbours: tuple[str, ...] = field(default=())  # who it may write messages to
 
+    @property
+    def paper(self) -> bool:
+        """The paper's four phases (a four-leg cross), not a signal's own."""
+        return set(self.phases) == set(PHASES)
+
+    @property
+    def phase_names(self) -> tuple[str, ...]:
+        """The phases in prompt order: the paper's order on a cross, the signal's own elsewhere."""
+        return PROMPT_PHASES if self.paper else tuple(self.phases)
+
     def to_dict(self) -> dict:
         """A JSON-ready record of the observation for decision logs."""
         return {
             "intersection_id": self.intersection_id, "time_s": self.time_s,
             "current_phase": self.current_phase, "incident": self.incident,
             "phases": {p: {"directions": list(o.directions), "pressure": o.pressure,
-                           "counts": [asdict(c) for c in o.counts]} for p, o in self.phases.items()},
+                           "counts": [asdict(c) for c in o.counts],
+                           **({"label": o.label, "serves": [list(x) for x in o.serves]} if o.label else {})}
+                       for p, o in self.phases.items()},
         }
 
 
 class Observer:
-    """Reads one intersection's observation from libsumo; lanes are resolved once."""
+    """Reads one signal's observation from libsumo on its phase list; lanes are resolved once."""
 
-    def __init__(self, intersection: Intersection):
-        self.intersection = intersection
-        self._in: dict[tuple[str, str], list[str]] = {}
-        self._out: dict[tuple[str, str], list[str]] = {}
-        for phase, (apps, mov) in PHASE_MOVEMENTS.items():
-            for app in apps:
-                lanes = intersection.movement_lanes(app, mov)
-                if not lanes:
-                    kind = "left" if mov == "L" else "through"
-                    raise UserError(f"intersection {intersection.id}: approach {app} has no {kind} "
-                                    f"lane, so phase {phase} cannot be observed")
-                self._in[(app, mov)] = lanes
-                self._out[(app, mov)] = sorted({lk.to_lane for lk in intersection.links
-                                                if lk.approach == app and lk.movement == mov})
+    def __init__(self, phases: PhaseList | Intersection):
+        self.phases = phases if isinstance(phases, PhaseList) else paper_phases(phases)
+        pl = self.phases
+        self._in: dict[tuple[str, tuple[str, ...]], list[str]] = {}    # column -> its incoming lanes
+        self._by_edge: dict[tuple[str, tuple[str, ...]], dict[str, list[str]]] = {}   # ... by stop-line edge
+        self._out: dict[tuple[str, tuple[str, ...]], list[str]] = {}
+        for ph in pl.phases:
+            for side, movs in ph.columns:
+                streams = [s for s in pl.streams if s.side == side and s.movement in movs]
+                if not streams:
+                    kind = " or ".join("left" if m == "L" else "through" for m in movs)
+                    raise UserError(f"intersection {pl.signal_id}: approach {side} has no {kind} "
+                                    f"lane, so phase {ph.name} cannot be observed")
+                lanes: dict[str, list[str]] = {}
+                for s in streams:
+                    lanes.setdefault(s.from_edge, [])
+                    if s.from_lane not in lanes[s.from_edge]:
+                        lanes[s.from_edge].append(s.from_lane)
+                self._by_edge[(side, movs)] = {e: sorted(ls) for e, ls in sorted(lanes.items())}
+                self._in[(side, movs)] = sorted(ln for ls in lanes.values() for ln in ls)
+                self._out[(side, movs)] = sorted({s.to_lane for s in streams})
         self._length: dict[str, float] = {}
-        # Upstream edges of each approach (nearest first) and which movement each exit edge is.
-        self._upstream = {app: list(chain[1:]) for app, chain in intersection.approach_chains.items()}
-        self._movement_of = {app: {to: mov for (a, mov), to in intersection.exit_edges.items() if a == app}
-                             for app in intersection.approach_edges}
+        # Upstream edges of each stop-line edge (nearest first) and which movement each exit edge is.
+        edges = sorted({s.from_edge for s in pl.streams})
+        self._upstream = {e: list(pl.chains.get(e, [e])[1:]) for e in edges}
+        self._movement_of = {e: {s.to_edge: s.movement for s in pl.streams if s.from_edge == e} for e in edges}
         self._geometry: dict[str, tuple[float, list[tuple[str, float, float]]]] = {}
 
     def _lane_length(self, lane: str) -> float:
@@ -102,28 +129,27 @@ class Observer:
             self._length[lane] = libsumo.lane.getLength(lane)
         return self._length[lane]
 
-    def _approach_geometry(self, app: str) -> tuple[float, list[tuple[str, float, float]]]:
+    def _approach_geometry(self, edge: str) -> tuple[float, list[tuple[str, float, float]]]:
         """Observed length of an approach, and its upstream edges as (edge, offset from stop line, length)."""
-        if app not in self._geometry:
-            offset = self._lane_length(f"{self.intersection.approach_edges[app]}_0")
+        if edge not in self._geometry:
+            offset = self._lane_length(f"{edge}_0")
             edges = []
-            for e in self._upstream.get(app, []):
+            for e in self._upstream.get(edge, []):
                 n = self._lane_length(f"{e}_0")
                 edges.append((e, offset, n))
                 offset += n
-            self._geometry[app] = (offset, edges)
-        return self._geometry[app]
+            self._geometry[edge] = (offset, edges)
+        return self._geometry[edge]
 
-    def _upstream_vehicles(self, app: str) -> dict[str, list[tuple[float, bool]]]:
+    def _upstream_vehicles(self, approach_edge: str) -> dict[str, list[tuple[float, bool]]]:
         """Vehicles upstream of the stop-line edge by the movement they will make: (distance, halted)."""
-        out: dict[str, list[tuple[float, bool]]] = {"L": [], "T": []}
-        approach_edge = self.intersection.approach_edges[app]
-        for edge, offset, length in self._approach_geometry(app)[1]:
+        out: dict[str, list[tuple[float, bool]]] = {m: [] for m in ("T", "L", "R", "U")}
+        for edge, offset, length in self._approach_geometry(approach_edge)[1]:
             for veh in libsumo.edge.getLastStepVehicleIDs(edge):
                 route = libsumo.vehicle.getRoute(veh)
                 try:
                     k = route.index(approach_edge, libsumo.vehicle.getRouteIndex(veh))
-                    mov = self._movement_of[app].get(route[k + 1])
+                    mov = self._movement_of[approach_edge].get(route[k + 1])
                 except (ValueError, IndexError):
                     continue   # ends before the junction, or leaves the chain
                 if mov in out:
@@ -131,53 +157,51 @@ class Observer:
                     out[mov].append((d, libsumo.vehicle.getSpeed(veh) < HALT_SPEED_MPS))
         return out
 
-    def _direction(self, app: str, mov: str, upstream: list[tuple[float, bool]]) -> DirectionCounts:
-        total = self._approach_geometry(app)[0]
+    def _direction(self, column: tuple[str, tuple[str, ...]],
+                   upstream: dict[str, dict[str, list[tuple[float, bool]]]]) -> DirectionCounts:
+        """One column's counts: the lanes of its movements on each stop-line edge from its side, and the
+        vehicles upstream that will make them."""
         q = s1 = s2 = s3 = 0
-        vehicles = list(upstream)
-        for lane in self._in[(app, mov)]:
-            length = self._lane_length(lane)
-            for veh in libsumo.lane.getLastStepVehicleIDs(lane):
-                vehicles.append((length - libsumo.vehicle.getLanePosition(veh),
-                                 libsumo.vehicle.getSpeed(veh) < HALT_SPEED_MPS))
-        for d, halted in vehicles:
-            if halted:
-                q += 1
-            elif d <= total / 3:
-                s1 += 1
-            elif d <= 2 * total / 3:
-                s2 += 1
-            else:
-                s3 += 1
+        for edge, lanes in self._by_edge[column].items():
+            total = self._approach_geometry(edge)[0]
+            vehicles = [v for m in column[1] for v in upstream[edge][m]]
+            for lane in lanes:
+                length = self._lane_length(lane)
+                for veh in libsumo.lane.getLastStepVehicleIDs(lane):
+                    vehicles.append((length - libsumo.vehicle.getLanePosition(veh),
+                                     libsumo.vehicle.getSpeed(veh) < HALT_SPEED_MPS))
+            for d, halted in vehicles:
+                if halted:
+                    q += 1
+                elif d <= total / 3:
+                    s1 += 1
+                elif d <= 2 * total / 3:
+                    s2 += 1
+                else:
+                    s3 += 1
         return DirectionCounts(q, s1, s2, s3)
 
     def observe(self, time_s: float, current_phase: str | None = None, incident: str = "",
                 neighbours: tuple[str, ...] = ()) -> Observation:
         """The observation now; called between simulation steps."""
         halting = libsumo.lane.getLastStepHaltingNumber
-        upstream = {app: self._upstream_vehicles(app) for app in self.intersection.approach_edges}
+        upstream = {e: self._upstream_vehicles(e) for e in self._upstream}
+        pl = self.phases
         phases = {}
-        for phase in PROMPT_PHASES:
-            apps, mov = PHASE_MOVEMENTS[phase]
-            counts = tuple(self._direction(a, mov, upstream[a][mov]) for a in apps)
+        for ph in pl.phases:
+            counts = tuple(self._direction(col, upstream) for col in ph.columns)
             # queued in (the whole approach, as observed) minus queued on the exit lanes
             pressure = sum(c.early_queued for c in counts) - sum(
-                halting(ln) for a in apps for ln in self._out[(a, mov)])
-            phases[phase] = PhaseObservation(phase, cast("tuple[str, str]", apps),
-                                             cast("tuple[DirectionCounts, DirectionCounts]", counts), int(pressure))
-        return Observation(self.intersection.id, float(time_s), phases, current_phase, incident,
-                           neighbours)
+                halting(ln) for col in ph.columns for ln in self._out[col])
+            phases[ph.name] = PhaseObservation(ph.name, tuple(side for side, _ in ph.columns), counts,
+                                               int(pressure), "" if pl.paper else ph.label,
+                                               () if pl.paper else ph.serves)
+        return Observation(pl.signal_id, float(time_s), phases, current_phase, incident, neighbours)
 
 
 def observer_for(network: Network, intersection_id: str) -> Observer:
-    """An Observer for a network's intersection; a junction the planner cannot observe is a user error."""
-    if intersection_id in network.intersections:
-        return Observer(network.intersections[intersection_id])
-    if intersection_id in network.skipped:
-        raise UserError(f"{network.path}: signal {intersection_id} cannot be observed: "
-                        f"{network.skipped[intersection_id]}")
-    raise UserError(f"{network.path}: no signalised intersection {intersection_id!r}; known: "
-                    f"{', '.join(sorted(network.intersections)) or 'none'}")
+    """An Observer for a network's signal; a signal no policy can observe is a user error."""
+    return Observer(phase_list(network, intersection_id))
 
 
 assert set(PROMPT_PHASES) == set(PHASES)

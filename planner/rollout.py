@@ -4,6 +4,11 @@ Each decision gives the chosen phase 15 s of green. When the next decision picks
 the old one shows 3 s yellow and 2 s all-red before the new green; keeping the phase extends its
 green by another 15 s. Decisions are batched per half-step of the two-group message network
 (planner.messaging), so an LLM backend answers all due intersections of a group in one call.
+
+A four-leg cross is driven on the paper's four phases. With `every_signal`, every other signal (a
+T-junction, a cluster, five legs) is driven too, on its incumbent's own phases (`planner.phases`) with
+the same timing; it is not on the two-group message network, so it neither sends nor reads messages.
+Without it, such a signal runs its incumbent program.
 """
 
 from __future__ import annotations
@@ -19,11 +24,12 @@ import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 # isort: split
 import libsumo
 
-from pipeline.network import PHASES, Intersection, Network, load_network
+from pipeline.network import Network, load_network
 from pipeline.sumo.simulation import Simulation, SimulationResult
 from planner.emergency_notice import emergency_notices as notices_of
 from planner.messaging import MessageBoard
 from planner.observation import Observer
+from planner.phases import PhaseList, paper_phases, phase_lists
 from planner.policies.base import Decision, Policy
 from planner.policies.max_pressure import max_pressure_phase
 
@@ -49,25 +55,27 @@ class RolloutResult:
 
 
 class _SignalController:
-    """One intersection's light: the current phase and the yellow/all-red/green timeline."""
+    """One signal's light: the current phase and the yellow/all-red/green timeline."""
 
-    def __init__(self, inter: Intersection, end_s: int):
-        self.inter, self.end_s = inter, end_s
+    def __init__(self, phases: PhaseList, end_s: int):
+        self.phases, self.end_s = phases, end_s
+        self.tls_id = phases.tls_id
         self.phase: str | None = None
         self.next_decision_s = 0.0
         self._pending: list[tuple[float, str]] = []   # (time, state) still to be set
-        self.green_s = {p: 0.0 for p in PHASES}
+        self.green_s = {p: 0.0 for p in phases.names}
 
     def apply(self, phase: str, now: float) -> None:
         """Start the timeline for a decision taken at `now`."""
+        pl = self.phases
         if self.phase is None or phase == self.phase:
             if self.phase is None:
-                libsumo.trafficlight.setRedYellowGreenState(self.inter.tls_id, self.inter.green_state(phase))
+                libsumo.trafficlight.setRedYellowGreenState(self.tls_id, pl.phase(phase).green_state)
             green_from = now
         else:
-            libsumo.trafficlight.setRedYellowGreenState(self.inter.tls_id, self.inter.yellow_state(self.phase))
-            self._pending = [(now + YELLOW_S, self.inter.red_state()),
-                             (now + YELLOW_S + ALL_RED_S, self.inter.green_state(phase))]
+            libsumo.trafficlight.setRedYellowGreenState(self.tls_id, pl.phase(self.phase).yellow_state)
+            self._pending = [(now + YELLOW_S, pl.red_state),
+                             (now + YELLOW_S + ALL_RED_S, pl.phase(phase).green_state)]
             green_from = now + YELLOW_S + ALL_RED_S
         self.phase = phase
         self.next_decision_s = green_from + GREEN_S
@@ -80,7 +88,7 @@ class _SignalController:
         """Set the states whose time has come."""
         while self._pending and self._pending[0][0] <= now:
             _, state = self._pending.pop(0)
-            libsumo.trafficlight.setRedYellowGreenState(self.inter.tls_id, state)
+            libsumo.trafficlight.setRedYellowGreenState(self.tls_id, state)
 
 
 @dataclass(frozen=True)
@@ -103,15 +111,18 @@ def rollout_job(job: RolloutJob) -> RolloutResult:
 
 def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy: Policy, seed: int,
                 period: str = "", incidents: Mapping[str, str] | None = None,
-                emergency_notices: bool = False, notice_within_m: float | None = None) -> RolloutResult:
+                emergency_notices: bool = False, notice_within_m: float | None = None,
+                every_signal: bool = False) -> RolloutResult:
     """Drive the network with `policy` from begin_s to end_s and measure the run; with
     `emergency_notices`, a signal's observation names an emergency vehicle on its approaches
-    (within `notice_within_m` of the stop line when given)."""
+    (within `notice_within_m` of the stop line when given); with `every_signal`, the signals that are
+    no four-leg cross too, on their own phases."""
     incidents = dict(incidents or {})
     board = MessageBoard(network)
-    ids = sorted(network.intersections)
-    observers = {i: Observer(network.intersections[i]) for i in ids}
-    ctrl = {i: _SignalController(network.intersections[i], end_s) for i in ids}
+    lists = phase_lists(network) if every_signal else {i: paper_phases(x) for i, x in network.intersections.items()}
+    ids = sorted(lists)
+    observers = {i: Observer(lists[i]) for i in ids}
+    ctrl = {i: _SignalController(lists[i], end_s) for i in ids}
     identity = policy.identity()
     decisions: list[dict] = []
     reasons: dict[str, int] = {}
@@ -125,14 +136,14 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
             due = [i for i in ids if ctrl[i].next_decision_s <= now]
             notices = notices_of(network, notice_within_m) if emergency_notices and due else {}
             for group in (0, 1):   # the two half-steps of Algorithm 1
-                members = [i for i in due if board.group[i] == group]
+                members = [i for i in due if board.group.get(i, 0) == group]
                 if not members:
                     continue
                 obs = [observers[i].observe(now, ctrl[i].phase,
                                             " ".join(t for t in (incidents.get(i, ""), notices.get(i, "")) if t),
-                                            board.recipients[i])
+                                            board.recipients.get(i, ()))
                        for i in members]
-                inboxes = [board.read(i) for i in members]
+                inboxes = [board.read(i) if i in board.recipients else [] for i in members]
                 chosen = policy.decide(obs, inboxes)
                 if len(chosen) != len(obs):
                     raise RuntimeError(f"policy {policy.name} returned {len(chosen)} decisions for "
@@ -153,7 +164,7 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
                         "messages_out": [{"to": m.recipient, "text": m.text} for m in d.messages_out],
                         "policy": identity,
                     })
-            sim.step(min(c.next_event_s() for c in ctrl.values()))
+            sim.step(min((c.next_event_s() for c in ctrl.values()), default=end_s))
             for c in ctrl.values():
                 c.advance(sim.time_s)
         metrics = sim.result()
@@ -167,8 +178,8 @@ def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy
 
 
 def _legal(d: Decision, obs) -> Decision:
-    """A policy bug must not reach the signal: an illegal phase is replaced by max-pressure."""
-    if d.phase in PHASES:
+    """A policy bug must not reach the signal: a phase the signal does not have is replaced by max-pressure."""
+    if d.phase in obs.phases:
         return d
     return Decision(max_pressure_phase(obs), fallback=True, reasoning=d.reasoning,
                     prompt_sha256=d.prompt_sha256, output_tokens=d.output_tokens,

@@ -112,6 +112,22 @@ def random_routes(out_dir: Path, end_s: int, period_s: float, seed: int) -> Path
     return out
 
 
+def t_junction(d: Path) -> Path:
+    """A signalised T-junction "C" (legs west, east and south, two lanes each way) whose program gives each
+    incoming road a phase of its own (netconvert's `incoming` layout): three phases, no four-leg cross."""
+    from pipeline.sumo import run_binary
+    (d / "t.nod.xml").write_text(
+        '<nodes><node id="C" x="0" y="0" type="traffic_light"/><node id="W" x="-250" y="0"/>'
+        '<node id="E" x="250" y="0"/><node id="S" x="0" y="-250"/></nodes>')
+    edges = "".join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="2" speed="13.9"/>'
+                    for a, b in (("W", "C"), ("C", "W"), ("E", "C"), ("C", "E"), ("S", "C"), ("C", "S")))
+    (d / "t.edg.xml").write_text(f"<edges>{edges}</edges>")
+    net = d / "t.net.xml"
+    run_binary("netconvert", ["-n", str(d / "t.nod.xml"), "-e", str(d / "t.edg.xml"), "--tls.layout", "incoming",
+                              "--no-turnarounds", "true", "-o", str(net)])
+    return net
+
+
 def _tool(name: str):
     """A script of `tools/`, loaded as a module: the tools are run by path, not installed."""
     import importlib.util

@@ -23,7 +23,8 @@ RULES = "rules"
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "evaluate", help="compare signal-control policies in closed-loop SUMO runs",
-        description="Drive every four-leg signal of a SUMO network with each policy (15 s green, 3 s "
+        description="Drive every signal of a SUMO network with each policy (a four-leg cross on the paper's "
+                    "four phases, any other signal on its own; 15 s green, 3 s "
                     "yellow, 2 s all-red) and report ATT, AWT, delay and fallbacks; with "
                     "--emergency-every, the emergency vehicles' AETT and AEWT too.")
     p.add_argument("--net", required=True, type=Path, help="SUMO .net.xml")
@@ -81,10 +82,14 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--notice-within {args.notice_within:g}: needs --emergency-every, and metres above 0")
     if args.end <= args.begin:
         raise UserError(f"--end ({args.end}) must be after --begin ({args.begin})")
+    from planner.phases import phase_lists
     network = load_network(args.net)
-    if not network.intersections:
-        raise UserError(f"{args.net}: no four-leg signalised intersection to control: "
-                        + "; ".join(f"{k}: {v}" for k, v in sorted(network.skipped.items())))
+    if not phase_lists(network):
+        raise UserError(f"{args.net}: no signal a policy can drive: "
+                        + "; ".join(f"{k}: {v.untimable()}" for k, v in sorted(network.signals.items())))
+    if LOOKAHEAD in names and not network.intersections:
+        raise UserError(f"{args.net}: the {LOOKAHEAD} teacher drives four-leg crosses on the paper's phases, "
+                        "and this network has none")
     sampling = Sampling(max_new_tokens=args.max_new_tokens, temperature=args.temperature, seed=args.seed)
     rows: list[dict[str, Any]] = []
     work = tempfile.TemporaryDirectory(prefix="signalplan-evaluate-")
@@ -110,8 +115,10 @@ def run(args: argparse.Namespace) -> int:
                 # measuring a model its card calls not usable is what evaluation is for; the row says so
                 policy = make_policy(name, args.backend, args.model, sampling, args.server, args.timeout,
                                      require_usable=False)
+            # every signal on its own phases; the lookahead teacher knows the paper's four only
             r = run_rollout(network, routes, args.begin, args.end, policy, args.seed,
-                            emergency_notices=bool(emergency_ids), notice_within_m=args.notice_within)
+                            emergency_notices=bool(emergency_ids), notice_within_m=args.notice_within,
+                            every_signal=name != LOOKAHEAD)
             if log:
                 for d in r.decisions:
                     log.write(json.dumps(d) + "\n")

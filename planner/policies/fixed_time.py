@@ -15,7 +15,7 @@ class FixedTimePolicy:
     name = "fixed-time"
 
     def __init__(self, order: Sequence[str] = PROMPT_PHASES):
-        self.order = tuple(order)
+        self.order = tuple(order)      # on a signal that is no four-phase cross: its own phases in order
 
     def identity(self) -> dict:
         return {"policy": self.name, "backend": "fixed-time", "model": None, "order": list(self.order)}
@@ -24,9 +24,10 @@ class FixedTimePolicy:
                messages: Sequence[Sequence[Message]] = ()) -> list[Decision]:
         out = []
         for obs in observations:
-            if obs.current_phase in self.order:
-                phase = self.order[(self.order.index(obs.current_phase) + 1) % len(self.order)]
+            order = self.order if obs.paper else obs.phase_names
+            if obs.current_phase in order:
+                phase = order[(order.index(obs.current_phase) + 1) % len(order)]
             else:
-                phase = self.order[0]
+                phase = order[0]
             out.append(Decision(phase, reasoning="next phase of the fixed cycle"))
         return out

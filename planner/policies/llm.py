@@ -59,15 +59,15 @@ class Generator(Protocol):
 MAX_THINK_CHARS = 800   # a bounded repetition is compiled into states: longer costs seconds per engine
 
 
-def answer_regex(max_new_tokens: int, with_message: bool = True) -> str:
+def answer_regex(max_new_tokens: int, with_message: bool = True, phases: Sequence[str] = PHASES) -> str:
     """The answer format as a regex, for constrained decoding: think text, one legal phase, an optional message.
 
     The think text is bounded in characters so that the answer closes within the token budget. The
-    pattern is the same for every intersection (a message's address is checked when it is parsed),
-    so the engine compiles it once.
+    pattern is the same for every signal with the same phases (a message's address is checked when it
+    is parsed), so the engine compiles it once per phase list: the paper's four on a four-phase cross.
     """
     think = min(MAX_THINK_CHARS, max(16, 2 * (max_new_tokens - 48)))
-    rx = r"<think>[^<>\\]{1," + str(think) + r"}</think>\n?\\boxed\{(" + "|".join(PHASES) + r")\}"
+    rx = r"<think>[^<>\\]{1," + str(think) + r"}</think>\n?\\boxed\{(" + "|".join(phases) + r")\}"
     if with_message:
         rx += (r'(\n<message to="[A-Za-z0-9_.:#-]{1,64}">[^<>\\\n]{1,' + str(min(MAX_MESSAGE_CHARS, 200))
                + r'}</message>)?')
@@ -207,7 +207,7 @@ class LLMPolicy:
         gens, cached = self._generate(prompts)
         out = []
         for obs, prompt, gen, hit in zip(observations, prompts, gens, cached):
-            parsed = parse_answer(gen.text, obs.intersection_id, prompt.recipients, obs.time_s)
+            parsed = parse_answer(gen.text, obs.intersection_id, prompt.recipients, obs.time_s, obs.phase_names)
             if parsed.phase is None:
                 reason = parsed.error if gen.finish_reason != "length" else f"{parsed.error} (token budget reached)"
                 out.append(Decision(max_pressure_phase(obs), fallback=True, reasoning=parsed.reasoning,

@@ -70,7 +70,8 @@ class OpenAIGenerator:
         body = {"model": self.model, "messages": prompt.chat(), "max_tokens": s.max_new_tokens,
                 "temperature": s.temperature, "top_p": s.top_p, "seed": s.seed}
         if self.structured:
-            body["structured_outputs"] = {"regex": answer_regex(s.max_new_tokens, bool(prompt.recipients))}
+            body["structured_outputs"] = {
+                "regex": answer_regex(s.max_new_tokens, bool(prompt.recipients), prompt.phases)}
         try:
             r = self._client.post(self.base_url + "/chat/completions", json=body)
         except httpx.TimeoutException as exc:

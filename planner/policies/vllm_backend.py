@@ -112,7 +112,7 @@ class VllmGenerator:
         s = self.sampling
         reqs = [{"messages": p.chat(), "max_tokens": s.max_new_tokens, "temperature": s.temperature,
                  "top_p": s.top_p, "seed": s.seed,
-                 "regex": answer_regex(s.max_new_tokens, bool(p.recipients)) if self.structured else None}
+                 "regex": answer_regex(s.max_new_tokens, bool(p.recipients), p.phases) if self.structured else None}
                 for p in prompts]
         if not reqs:
             return []

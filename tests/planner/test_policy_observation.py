@@ -75,13 +75,15 @@ def test_right_turn_only_lanes_are_not_observed(network):
     assert observed and not (observed & right_only)
 
 
-def test_a_three_leg_junction_is_a_clear_error(tmp_path):
+def test_a_three_leg_junction_is_observed_on_its_own_phases_and_an_unknown_one_is_a_clear_error(tmp_path):
     net = tmp_path / "t.net.xml"
     run_binary("netgenerate", ["--grid", "--grid.number", "3", "--grid.length", "200", "--grid.attach-length", "0",
                                "--default-junction-type", "traffic_light", "--no-turnarounds", "true", "-o", str(net)])
     n = load_network(net)
     three_leg = next(i for i, why in n.skipped.items() if "3-leg" in why)
-    with pytest.raises(UserError, match="3-leg junction"):
-        observer_for(n, three_leg)
+    observer = observer_for(n, three_leg)
+    assert not observer.phases.paper and len(observer.phases.sides) == 3
+    assert observer.phases.names == tuple(g.name for g in n.signals[three_leg].groups)
+    assert observer_for(n, next(iter(n.intersections))).phases.paper     # the centre cross: the paper's four
     with pytest.raises(UserError, match="no signalised intersection"):
         observer_for(n, "nowhere")
