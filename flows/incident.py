@@ -31,6 +31,7 @@ from planner.incident.scenario import scenario_for
 from planner.incident.snapshot import load_snapshot
 from planner.incident.state import WARMUP_S, active_plan_file, incident_day, incident_demand, simulated_state
 from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, hhmm, parse_at
+from planner.phases import phase_list
 from reports import incident_card
 from reports.approval import utc_now
 
@@ -128,7 +129,7 @@ def check(req: IncidentRequest, routes: str, plan_file: str, at_s: int, decision
     """The SUMO check of the action against keeping the plan."""
     _, network = _context(req)
     reading = read_incident(req.text)
-    scenario = scenario_for(network.intersections[req.intersection_id], reading)
+    scenario = scenario_for(phase_list(network, req.intersection_id), reading)
     result = check_action(network, Path(routes), Path(plan_file), at_s, req.intersection_id,
                           decision.action.phase, decision.action.hold_s, affected_approaches(req.text), req.seed,
                           scenario, clock=_clock(req))

@@ -5,11 +5,12 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
-from pipeline.network import PHASE_MOVEMENTS, PHASES, Network
+from pipeline.network import Network
 from planner.incident.rules import IncidentReading, rule_decision
 from planner.incident.text import hhmm
 from planner.messaging import MAX_MESSAGE_CHARS, Message, MessageBoard
 from planner.observation import Observation
+from planner.phases import phase_list
 from planner.policies.base import Decision, Policy
 from planner.policies.max_pressure import max_pressure_phase
 from planner.rollout import GREEN_S
@@ -52,7 +53,7 @@ class IncidentDecision:
 
 def hold_seconds(obs: Observation, phase: str) -> int:
     """Green to hold: long enough to discharge the longer queue of the phase, in 15 s decision units."""
-    queue = max(c.early_queued + c.segment_1 for c in obs.phases[phase].counts)
+    queue = max((c.early_queued + c.segment_1 for c in obs.phases[phase].counts), default=0)
     need = START_UP_LOST_S + SATURATION_HEADWAY_S * queue
     units = max(1, -(-int(need) // GREEN_S))
     return int(min(MAX_HOLD_S, units * GREEN_S))
@@ -64,15 +65,15 @@ def path_hold_seconds(obs: Observation, phase: str, travel_s: float) -> int:
 
     Sized on the queue alone, the hold could end before the vehicle arrives and stop it at red.
     """
-    queue = max(c.early_queued + c.segment_1 for c in obs.phases[phase].counts)
+    queue = max((c.early_queued + c.segment_1 for c in obs.phases[phase].counts), default=0)
     need = START_UP_LOST_S + SATURATION_HEADWAY_S * queue + travel_s
     units = max(1, -(-int(need) // GREEN_S))
     return int(min(MAX_HOLD_S, units * GREEN_S))
 
 
 def _legal(d: Decision, obs: Observation) -> Decision:
-    """A phase outside the four never reaches a signal, whatever the text or the model said."""
-    if d.phase in PHASES:
+    """A phase outside the signal's own never reaches it, whatever the text or the model said."""
+    if d.phase in obs.phases:
         return d
     return Decision(max_pressure_phase(obs), fallback=True, reasoning=d.reasoning, prompt_sha256=d.prompt_sha256,
                     output_tokens=d.output_tokens, fallback_reason="illegal phase from policy")
@@ -103,7 +104,7 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
                     intersection_id: str, text: str, clock: Callable[[int], str] = hhmm) -> IncidentDecision:
     """Half-step 1: the reported intersection decides with the incident; half-step 2: its neighbours."""
     board = MessageBoard(network)
-    recipients = board.recipients[intersection_id]
+    recipients = board.recipients.get(intersection_id, ())   # a signal off the message network tells no one
     obs = replace(observations[intersection_id], incident=text, neighbours=recipients)
     d = _legal(policy.decide([obs], [[]])[0], obs)
     rule, reading = rule_decision(obs)
@@ -129,10 +130,10 @@ def decide_incident(policy: Policy, network: Network, observations: dict[str, Ob
 def _action_hold(network: Network, obs: Observation, phase: str, reading: IncidentReading) -> int:
     """The reported intersection's hold: up to the vehicle's arrival where the phase serves the path an
     emergency vehicle or a procession comes in on, else the queue's discharge."""
-    inter = network.intersections[obs.intersection_id]
-    served = PHASE_MOVEMENTS[phase][0]
+    pl = phase_list(network, obs.intersection_id)
+    served = pl.phase(phase).sides
     if reading.category in PATH_CATEGORIES:
-        travel = [inter.approach_travel_s.get(a, 0.0) for a in reading.approaches if a in served]
+        travel = [pl.travel_s.get(e, 0.0) for a in reading.approaches if a in served for e in pl.edges_of(a)]
         if travel:
             return path_hold_seconds(obs, phase, max(travel))
     return hold_seconds(obs, phase)

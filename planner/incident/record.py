@@ -27,7 +27,9 @@ def decision_record(*, district: str, intersection_id: str, text: str, at_s: int
     """The JSON record an operator confirms or dismisses: request, state source, action, neighbours, check."""
     from dataclasses import asdict
     action = asdict(decision.action)
-    action["phase_label"] = PHASE_LABELS[action["phase"]]
+    # a signal's own phase is labelled by the movements it serves, as its prompt names it
+    action["phase_label"] = PHASE_LABELS.get(action["phase"]) or \
+        action["observation"].get("phases", {}).get(action["phase"], {}).get("label", action["phase"])
     return {"schema": 1, "incident_id": incident_id(intersection_id, text, created_utc), "district": district,
             "intersection_id": intersection_id, "text": text, "at": at, "at_s": at_s,
             "created_utc": created_utc, "affected_approaches": affected_approaches(text),

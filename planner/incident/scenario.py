@@ -6,16 +6,21 @@ action is judged under the incident and not under normal traffic:
 - *blocked lane* (and pedestrians in a crosswalk): the through lane nearest the kerb on each named
   approach, at the stop line, is closed to every vehicle class (libsumo lane permissions); vehicles
   already on it may leave, no new one enters;
+- *road closed* in both directions: every lane of both approaches of the road, at the stop line;
 - *emergency vehicle*: one vehicle of SUMO's class `emergency` departs at the incident time from the
-  far end of the named approach and drives straight through; its travel and waiting time to the
+  far end of the named approach and drives straight through (where the approach has no through
+  movement, a T-junction's stem, it takes the first turn it has); its travel and waiting time to the
   exit edge are measured (the paper's AETT/AEWT for one vehicle).
+
+The approaches are the signal's own (`planner.phases`): a side with two stop-line edges (a cluster)
+has each of them closed.
 
 Other categories (congestion, processions) change demand, not the road: no scenario is applied.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 
@@ -24,6 +29,7 @@ import libsumo
 
 from pipeline.network import Intersection
 from planner.incident.rules import IncidentReading
+from planner.phases import PhaseList, paper_phases
 
 EV_ID = "incident-emergency-vehicle"
 EV_TYPE = "incident-emergency"
@@ -37,13 +43,22 @@ class Scenario:
     closed_on: tuple[str, ...] = ()          # approaches whose kerbside through lane is closed
     emergency_from: str | None = None         # approach the emergency vehicle arrives on
     label: str = "no change to the road (the category changes demand, not the network)"
+    all_lanes: bool = False                   # every lane of the closed approaches, not the kerbside one
 
     def to_dict(self) -> dict:
-        return {"closed_on": list(self.closed_on), "emergency_from": self.emergency_from, "label": self.label}
+        return {"closed_on": list(self.closed_on), "emergency_from": self.emergency_from, "label": self.label,
+                "all_lanes": self.all_lanes}
 
 
-def scenario_for(inter: Intersection, reading: IncidentReading) -> Scenario:
-    """The scenario the incident's reading implies at this intersection."""
+def scenario_for(signal: Intersection | PhaseList, reading: IncidentReading) -> Scenario:
+    """The scenario the incident's reading implies at this signal (approaches it does not have are left out)."""
+    pl = signal if isinstance(signal, PhaseList) else paper_phases(signal)
+    here = tuple(a for a in reading.approaches if pl.edges_of(a))
+    if reading.category == "road closed" and here:
+        return Scenario(closed_on=here, all_lanes=True,
+                        label=f"road closed: every lane of the {'/'.join(here)} approach"
+                              f"{'es' if len(here) > 1 else ''} closed at the stop line")
+    reading = replace(reading, approaches=here)
     if reading.category in CLOSES_LANE and reading.approaches:
         return Scenario(closed_on=reading.approaches,
                         label=f"{reading.category}: the kerbside through lane of the {'/'.join(reading.approaches)} "
@@ -55,9 +70,16 @@ def scenario_for(inter: Intersection, reading: IncidentReading) -> Scenario:
     return Scenario()
 
 
-def _through_lane(inter: Intersection, approach: str) -> int:
-    """Index of the kerbside lane of the approach's stop-line edge that leads straight on (0 if none does)."""
-    edge, exit_edge = inter.approach_edges[approach], inter.exit_edges.get((approach, "T"))
+def _exit_of(pl: PhaseList, edge: str) -> str:
+    """Where traffic from a stop-line edge goes straight on, else its first turn."""
+    streams = [s for s in pl.streams if s.from_edge == edge]
+    ahead = [s for s in streams if s.movement == "T"] or streams
+    return ahead[0].to_edge if ahead else ""
+
+
+def _through_lane(pl: PhaseList, edge: str) -> int:
+    """Index of the kerbside lane of a stop-line edge that leads straight on (0 if none does)."""
+    exit_edge = _exit_of(pl, edge)
     for k in range(libsumo.edge.getLaneNumber(edge)):
         if any(link[0].rsplit("_", 1)[0] == exit_edge for link in libsumo.lane.getLinks(f"{edge}_{k}")):
             return k
@@ -69,7 +91,7 @@ class ScenarioRun:
     """The scenario applied in one running simulation, and the emergency vehicle's measures."""
 
     scenario: Scenario
-    inter: Intersection
+    signal: Intersection | PhaseList
     depart_s: float = 0.0
     ev_exit_s: float | None = None
     ev_waiting_s: float = 0.0
@@ -79,15 +101,20 @@ class ScenarioRun:
 
     def apply(self, now_s: float) -> None:
         """Close the lanes and insert the emergency vehicle, at the incident time."""
+        pl = self.signal if isinstance(self.signal, PhaseList) else paper_phases(self.signal)
         for app in self.scenario.closed_on:
-            lane = f"{self.inter.approach_edges[app]}_{_through_lane(self.inter, app)}"
-            libsumo.lane.setDisallowed(lane, ["all"])
-            self.closed_lanes.append(lane)
+            for edge in pl.edges_of(app):
+                lanes = range(libsumo.edge.getLaneNumber(edge)) if self.scenario.all_lanes \
+                    else [_through_lane(pl, edge)]
+                for k in lanes:
+                    libsumo.lane.setDisallowed(f"{edge}_{k}", ["all"])
+                    self.closed_lanes.append(f"{edge}_{k}")
         origin = self.scenario.emergency_from
-        if origin is None:
+        if origin is None or not pl.edges_of(origin):
             return
-        chain = self.inter.approach_chains.get(origin) or [self.inter.approach_edges[origin]]
-        exit_edge = self.inter.exit_edges[(origin, "T")]
+        edge = pl.edges_of(origin)[0]
+        chain = pl.chains.get(edge) or [edge]
+        exit_edge = _exit_of(pl, edge)
         self._route = list(libsumo.simulation.findRoute(chain[-1], exit_edge).edges)
         libsumo.route.add(f"{EV_ID}-route", self._route)
         if EV_TYPE not in libsumo.vehicletype.getIDList():

@@ -18,11 +18,12 @@ from pipeline.detectors import district_detectors
 from pipeline.district import District
 from pipeline.errors import UserError
 from pipeline.history import partition_dates, read_counts
-from pipeline.network import PHASES, Network
+from pipeline.network import Network
 from pipeline.sumo.demand import candidate_routes, routes_from_counts
 from pipeline.sumo.simulation import Simulation
 from planner.incident.decision import MAX_HOLD_S
-from planner.observation import Observation, observer_for
+from planner.observation import Observation, Observer
+from planner.phases import PhaseList, phase_list, phase_lists
 
 # The simulated window around the incident: the state and the check both start WARMUP_S before it,
 # and the demand must cover the check's horizon after it.
@@ -96,24 +97,21 @@ def incident_demand(runs_root: Path, district: District, network: Network, at_s:
     return out.resolve(), label
 
 
-def current_phase(network: Network, intersection_id: str) -> str | None:
-    """The phase whose protected movements are green now, read from the running signal (None in a change)."""
-    inter = network.intersections[intersection_id]
-    state = libsumo.trafficlight.getRedYellowGreenState(inter.tls_id)
-    for phase in PHASES:
-        want = inter.green_state(phase)
-        if len(state) == len(want) and all(s in "Gg" for s, w in zip(state, want) if w == "G"):
-            return phase
-    return None
+def current_phase(network: Network, intersection_id: str, phases: PhaseList | None = None) -> str | None:
+    """The phase whose protected movements are green now, read from the running signal (None in a change):
+    one of the paper's four on a four-phase cross, one of the signal's own elsewhere."""
+    pl = phases or phase_list(network, intersection_id)
+    return pl.current(libsumo.trafficlight.getRedYellowGreenState(pl.tls_id))
 
 
 def simulated_state(network: Network, routes: Path, plan_file: Path, at_s: int,
                     seed: int = 1) -> dict[str, Observation]:
     """Every signal's observation at the incident time, from SUMO under the active plan."""
     begin = max(0, at_s - WARMUP_S)
+    lists = phase_lists(network)
     with Simulation(network, routes, [plan_file], begin, at_s + 1, seed) as sim:
         sim.step(at_s)
         out = {}
-        for iid in sorted(network.intersections):
-            out[iid] = observer_for(network, iid).observe(sim.time_s, current_phase(network, iid))
+        for iid in sorted(lists):
+            out[iid] = Observer(lists[iid]).observe(sim.time_s, current_phase(network, iid, lists[iid]))
     return out

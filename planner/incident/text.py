@@ -33,7 +33,13 @@ _BOUND = {"northbound": "S", "southbound": "N", "eastbound": "W", "westbound": "
 _BOUND_OF = {app: word for word, app in _BOUND.items()}
 _SIDE = re.compile(r"\b(north|south|east|west)(ern)?\s+(approach|leg|arm|side|crosswalk|lanes?)\b"
                    r"|\bintersection\s+to\s+the\s+(north|south|east|west)\b|\bto\s+the\s+(north|south|east|west)\b"
-                   r"|\bnearby\s+(north|south|east|west)(ern)?\b", re.IGNORECASE)
+                   r"|\bnearby\s+(north|south|east|west)(ern)?\b"
+                   r"|\b(north|south|east|west)\s+of\s+(the\s+|this\s+)?(junction|intersection|signal|lights?)\b",
+                   re.IGNORECASE)
+# A road named by its axis ("the north-south road", "east-west avenue"): both its approaches.
+_AXIS = re.compile(r"\b(north|south|east|west)[\s-]*(south|north|west|east)\s+(road|street|avenue|artery|arterial|"
+                   r"route|corridor|highway|boulevard)\b", re.IGNORECASE)
+_AXIS_SIDES = {frozenset("ns"): ("N", "S"), frozenset("ew"): ("E", "W")}
 
 
 def clean_incident_text(text: str | None) -> str:
@@ -59,18 +65,21 @@ def clean_incident_text(text: str | None) -> str:
     hit = _INSTRUCTION.search(text)
     if hit:
         raise UserError(f"the incident text reads as an instruction to the model ({hit.group().strip()[:40]!r}); "
-                        "describe the incident only: the answer is always one of "
-                        f"{', '.join(PHASE_NAMES)}, chosen from the traffic")
+                        "describe the incident only: the answer is always one of the signal's own phases "
+                        f"({', '.join(PHASE_NAMES)} on a four-phase cross), chosen from the traffic")
     return " ".join(text.split())      # line breaks and tabs become single spaces
 
 
 def affected_approaches(text: str) -> list[str]:
-    """Approaches the report names (eastbound -> W, "to the north" -> N), in N/E/S/W order."""
+    """Approaches the report names (eastbound -> W, "to the north" -> N, "north of the junction" -> N,
+    "the east-west road" -> E and W), in N/E/S/W order."""
     low = text.lower()
     found = {app for word, app in _BOUND.items() if word in low}
     for m in _SIDE.finditer(text):
         side = next(g for g in m.groups() if g and g.lower() in ("north", "south", "east", "west"))
         found.add(side[0].upper())
+    for m in _AXIS.finditer(text):
+        found.update(_AXIS_SIDES.get(frozenset((m.group(1)[0].lower(), m.group(2)[0].lower())), ()))
     return [a for a in APPROACHES if a in found]
 
 
@@ -93,7 +102,7 @@ def hhmm(seconds: float) -> str:
 
 
 def check_intersection(network: Network, intersection_id: str) -> None:
-    """The reported intersection must be a signal the planner controls (UserError otherwise)."""
+    """The reported intersection must be a signal a policy can drive, of any shape (UserError otherwise)."""
     if intersection_id not in network.intersections:
-        from planner.observation import observer_for
-        observer_for(network, intersection_id)    # raises the network's own clear message
+        from planner.phases import phase_list
+        phase_list(network, intersection_id)      # raises the network's own clear message
