@@ -66,7 +66,8 @@ def district_copy(tmp_path) -> Path:
 # start at once and the two workers finish together instead of one running the last nightly alone.
 # The files that load torch into their worker go last: a forecast trained in a process that holds
 # torch's OpenMP runtime took over 20 min instead of ~1 (see flows/nightly.py).
-FIRST = ("flows/test_nightly_any_signal.py", "flows/test_resume.py", "flows/test_serve.py", "flows/test_kill.py", "planner/test_plan_cli.py",
+FIRST = ("flows/test_nightly_any_signal.py", "flows/test_resume.py", "flows/test_serve.py", "flows/test_kill.py",
+         "planner/test_plan_cli.py",
          "flows/test_one_server.py", "pipeline/test_simulation.py", "planner/test_plan_candidates.py",
          "flows/test_user_errors_in_flow.py", "flows/test_nightly_detectors.py", "flows/test_dask_runner.py",
          "flows/test_incident_flow.py", "reports/test_report_browser.py", "planner/test_incident_scenario.py")
