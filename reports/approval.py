@@ -4,9 +4,9 @@ Layout, per district under the runs root (three levels above a run folder):
 
 - `approvals.jsonl`      one JSON record per decision; only ever appended to, each write fsynced
 - `active/`              the approved plan the controllers load: plan.json, plan.add.xml, its
-                         timing sheets (timing-sheets/*.csv), active.json (plan_id, sha256,
-                         approved_by, time, run); it is written only after its approval is in
-                         the log, so it never exists without one
+                         timing sheets (phases.csv, patterns.csv, schedule.csv, actuation.csv),
+                         active.json (plan_id, sha256, approved_by, time, run); it is written
+                         only after its approval is in the log, so it never exists without one
 - `expert_samples.jsonl` rejections that say what the engineer would have done instead: the
                          policy's observation for that intersection and period, and the expert's action
 
@@ -383,10 +383,8 @@ def export_active(run: RunUnderReview, record: dict[str, Any], programs: bytes,
     folder.mkdir(parents=True, exist_ok=True)
     _atomic_write(run.plan_bytes, folder / rf.PLAN)
     _atomic_write(programs, folder / rf.PLAN_SUMO)
-    if sheets:
-        (folder / rf.TIMING_SHEETS).mkdir(exist_ok=True)
-        for name, data in sheets.items():
-            _atomic_write(data, folder / rf.TIMING_SHEETS / name)
+    for name, data in (sheets or {}).items():   # beside plan.json, as the controllers' files
+        _atomic_write(data, folder / name)
     rf.write_json(folder / ACTIVE_JSON, {
         "plan_id": run.plan.plan_id, "sha256": run.plan_sha256,
         "timing_sheets_sha256": {name: hashlib.sha256(data).hexdigest() for name, data in (sheets or {}).items()},

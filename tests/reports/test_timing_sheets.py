@@ -189,9 +189,9 @@ def test_approve_publishes_the_sheets_as_exported(run_folder: Path, capsys) -> N
     active = run_folder.parents[1] / approval.ACTIVE
     record = rf.read_json(active / approval.ACTIVE_JSON)
     for name in ts.FILES:
-        data = (active / rf.TIMING_SHEETS / name).read_bytes()
+        data = (active / name).read_bytes()
         assert data == (run_folder / rf.TIMING_SHEETS / name).read_bytes() and data
-        assert record["timing_sheets_sha256"][name] == rf.sha256_file(active / rf.TIMING_SHEETS / name)
+        assert record["timing_sheets_sha256"][name] == rf.sha256_file(active / name)
     [rec] = approval.read_log(run_folder.parents[1])
     assert rec["timing_sheets_sha256"] == record["timing_sheets_sha256"]
 
