@@ -29,10 +29,13 @@ class Locale(Protocol):
 
 @dataclass(frozen=True)
 class PlainLocale:
-    """A locale for tables that come without a district (generic count tables)."""
+    """A locale for tables that come without a district (generic count tables); `neighbours`
+    are pairs of series ids whose roads connect (an export's adjacency list), for the model's
+    neighbour features where there is no road network to read them from."""
 
     timezone: str = "UTC"
     country: str = ""
+    neighbours: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass

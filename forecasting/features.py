@@ -10,7 +10,7 @@ from __future__ import annotations
 import datetime as dt
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import holidays as holidays_lib
 import numpy as np
@@ -32,6 +32,8 @@ class DayContext:
     group: np.ndarray           # [S] intersection index of each series
     upstream: np.ndarray        # [S] intersection index feeding the series' approach, -1 if none
     n_groups: int
+    near: np.ndarray = field(default_factory=lambda: np.zeros((2, 0), dtype=np.int64))
+    # [2, E] (series, neighbour series) pairs: the roads each series connects to
 
     def lag(self, k: int) -> np.ndarray:
         """The same slot k days before the target (NaN when the history is shorter)."""
@@ -71,6 +73,16 @@ class DayContext:
         itself) is known too: two district totals compared this way cover the same detectors."""
         known = ~np.isnan(plane) if like is None else ~np.isnan(plane) & ~np.isnan(like)
         return np.where(known, plane, 0.0).sum(axis=0)
+
+    def near_sum(self, plane: np.ndarray) -> np.ndarray:
+        """Each series gets the sum of a [S, T] plane over its neighbours (NaN counts as 0)."""
+        out = np.zeros(plane.shape)
+        np.add.at(out, self.near[0], np.nan_to_num(plane[self.near[1]]))
+        return out
+
+    def has_near(self) -> np.ndarray:
+        """[S] bool: the series has a neighbour."""
+        return np.bincount(self.near[0], minlength=self.past.shape[0]) > 0
 
     def upstream_of(self, plane: np.ndarray) -> np.ndarray:
         """Each series gets its upstream intersection's total of a [S, T] plane (NaN if none)."""
@@ -234,6 +246,50 @@ def _group_lag_1d_vs_usual(c: DayContext) -> np.ndarray:
     return _ratio(_smooth(a, k), _smooth(b, k))[c.group]
 
 
+def _near_ratio(c: DayContext, last: np.ndarray, usual: np.ndarray, per_slot: bool) -> np.ndarray:
+    """The neighbours' counts over their usual counts, on the cells both know: per series and
+    slot (15 minutes either side), or per series over the whole day; NaN without neighbours."""
+    known = ~np.isnan(last) & ~np.isnan(usual)
+    a, b = c.near_sum(np.where(known, last, 0.0)), c.near_sum(np.where(known, usual, 0.0))
+    if per_slot:
+        k = max(_quarter_hour(c), 1)
+        ratio = _ratio(_smooth(a, k), _smooth(b, k))
+        return np.where(c.has_near()[:, None], ratio, np.nan)
+    return np.where(c.has_near(), _ratio(a.sum(axis=1), b.sum(axis=1)), np.nan)
+
+
+def _near_day_vs_usual(c: DayContext, back: int) -> np.ndarray:
+    """The neighbours' total on the day `back` days before the target over their usual total:
+    whether the roads around the series ran busy or slow (a closure, an event, a diversion).
+    A neighbour's deviation is its own and the series' noise is not in it. NaN on a holiday."""
+    S = c.past.shape[0]
+    if c.past.shape[1] <= back or c.past_days[-back] in c.calendar.holidays:
+        return np.full(S, np.nan)
+    return _near_ratio(c, c.past[:, -back], _usual_of(c, back), per_slot=False)
+
+
+def _near_lag_1d_vs_usual(c: DayContext) -> np.ndarray:
+    """The neighbours' slot the day before over their usual slot: where in the day they ran off."""
+    if c.past.shape[1] < 2:
+        return np.full((c.past.shape[0], c.past.shape[2]), np.nan)
+    return _near_ratio(c, c.past[:, -1], _usual_of(c, 1), per_slot=True)
+
+
+def _near_recent_vs_profile(c: DayContext, days: int = 7) -> np.ndarray:
+    """The neighbours' last `days` days against what their weekdays' usual expected: a level that
+    drifted on the roads around the series (roadworks, a diversion onto or off them)."""
+    S = c.past.shape[0]
+    got, expected = np.zeros(S), np.zeros(S)
+    for back in range(1, min(days, c.past.shape[1] - 1) + 1):
+        if c.past_days[-back] in c.calendar.holidays:
+            continue
+        last, usual = c.past[:, -back], _usual_of(c, back)
+        known = ~np.isnan(last) & ~np.isnan(usual)
+        got += c.near_sum(np.where(known, last, 0.0)).sum(axis=1)
+        expected += c.near_sum(np.where(known, usual, 0.0)).sum(axis=1)
+    return np.where(c.has_near(), _ratio(got, expected), np.nan)
+
+
 def _last_k_weekdays(c: DayContext, k: int) -> np.ndarray:
     """Mean of the slot over the last k past days of the target's type and weekday."""
     mask = c.daytype_mask(same_weekday=True)
@@ -342,6 +398,14 @@ TRANSFORMS: tuple[Transform, ...] = (
               "the district's slot the day before against its usual slot", "slot"),
     Transform("group_lag_1d_vs_usual", _group_lag_1d_vs_usual,
               "the series' intersection's slot the day before against its usual: the neighbours' yesterday"),
+    Transform("near_yesterday_vs_usual", lambda c: _near_day_vs_usual(c, 1),
+              "the neighbouring roads' day before against their usual total", "series"),
+    Transform("near_lastweek_vs_usual", lambda c: _near_day_vs_usual(c, 7),
+              "the neighbouring roads' same weekday last week against their usual total", "series"),
+    Transform("near_lag_1d_vs_usual", _near_lag_1d_vs_usual,
+              "the neighbouring roads' slot the day before against their usual slot"),
+    Transform("near_recent_vs_profile", _near_recent_vs_profile,
+              "the neighbouring roads' last 7 days against their weekdays' usual: a drifted level", "series"),
     Transform("slot", lambda c: np.arange(c.past.shape[2], dtype=float), "time of day (slot index)", "slot"),
     Transform("weekday", lambda c: np.array([c.target.weekday()], dtype=float), "day of week of the target", "day"),
     Transform("day_type", lambda c: np.array([float(c.calendar.day_type(c.target))]),
@@ -390,14 +454,19 @@ def holiday_calendar(country: str, days: list[dt.date]) -> Calendar:
 
 @dataclass
 class Graph:
-    """Series-to-intersection and upstream links; empty when the table has no road network."""
+    """Series-to-intersection and upstream links, and neighbour pairs; empty when the table has
+    no road network and no adjacency list."""
 
     group: np.ndarray
     upstream: np.ndarray
     n_groups: int
+    near: np.ndarray = field(default_factory=lambda: np.zeros((2, 0), dtype=np.int64))
 
     @classmethod
-    def of(cls, keys: pd.DataFrame, network=None) -> Graph:
+    def of(cls, keys: pd.DataFrame, network=None, neighbours: tuple[tuple[str, str], ...] = ()) -> Graph:
+        """`neighbours` pairs intersection (series) ids whose roads connect, in either direction:
+        every series of one is a neighbour of every series of the other; ids not in the table
+        are left out."""
         ids = sorted(keys["intersection_id"].unique())
         index = {i: n for n, i in enumerate(ids)}
         group = keys["intersection_id"].map(index).to_numpy()
@@ -406,14 +475,20 @@ class Graph:
             for n, (i, a) in enumerate(zip(keys["intersection_id"], keys["approach"])):
                 u = network.upstream(i, a) if i in network.intersections else None
                 upstream[n] = index.get(u, -1) if u else -1
-        return cls(group, upstream, len(ids))
+        members: dict[str, list[int]] = {}
+        for n, i in enumerate(keys["intersection_id"].astype(str)):
+            members.setdefault(i, []).append(n)
+        pairs = {(s, t) for a, b in neighbours if a != b for x, y in ((a, b), (b, a))
+                 for s in members.get(str(x), []) for t in members.get(str(y), [])}
+        near = np.array(sorted(pairs), dtype=np.int64).T.reshape(2, -1)
+        return cls(group, upstream, len(ids), near)
 
 
 def day_features(cube: Cube, day_pos: int, target: dt.date, hol: Calendar,
                  graph: Graph, categories: dict[str, list[str]]) -> pd.DataFrame:
     """Feature rows [S*T] for `target`, reading only the cube's days before position `day_pos`."""
     ctx = DayContext(cube.values[:, :day_pos], cube.days[:day_pos], target, hol,
-                     graph.group, graph.upstream, graph.n_groups)
+                     graph.group, graph.upstream, graph.n_groups, graph.near)
     S, T = cube.values.shape[0], cube.slots
     cols: dict[str, np.ndarray] = {}
     with np.errstate(all="ignore"), warnings.catch_warnings():

@@ -68,8 +68,8 @@ class History:
         days = [first + dt.timedelta(days=i) for i in range((target - first).days)]
         cube = to_cube(history, loc.timezone, days=days)
         categories = {k: sorted(cube.keys[k].astype(str).unique()) for k in KEYS}
-        return cls(cube, Graph.of(cube.keys, network), holiday_calendar(loc.country, days + [target]),
-                   categories, target)
+        graph = Graph.of(cube.keys, network, getattr(loc, "neighbours", ()))
+        return cls(cube, graph, holiday_calendar(loc.country, days + [target]), categories, target)
 
     def features(self, day_pos: int) -> pd.DataFrame:
         day = self.cube.days[day_pos] if day_pos < len(self.cube.days) else self.target

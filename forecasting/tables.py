@@ -269,3 +269,37 @@ def _full_days(counts: pd.DataFrame, interval_s: int, timezone: str) -> pd.DataF
     full = per_day >= 0.5 * n_series * 86400 // interval_s
     keep = per_day.index[full.cummax() & full[::-1].cummax()[::-1]]
     return counts[pd.Series(day).isin(keep).to_numpy()].reset_index(drop=True)
+
+
+NEIGHBOUR_COLUMNS = (("from_detector", "to_detector"), ("from", "to"))
+
+
+def read_neighbours(path: Path | str, series: set[str]) -> tuple[tuple[str, str], ...]:
+    """An adjacency list (CSV or parquet: a row per pair of connected series, columns
+    from_detector and to_detector, or from and to) as pairs of the table's series ids; the
+    model reads each pair in both directions. Pairs naming a series the table lacks are left
+    out; UserError when the file has neither column pair or names none of the series."""
+    path = Path(path)
+    raw = read_raw(path)
+    cols = next(((a, b) for a, b in NEIGHBOUR_COLUMNS if a in raw.columns and b in raw.columns), None)
+    if cols is None:
+        raise UserError(f"{path}: no neighbour columns; expected " +
+                        " or ".join(f"{a!r} and {b!r}" for a, b in NEIGHBOUR_COLUMNS) +
+                        f" (columns: {', '.join(raw.columns)})")
+    ends = raw[list(cols)].dropna()
+    ids = [_ids(ends[c]) for c in cols]
+    pairs = sorted({(a, b) for a, b in zip(*ids) if a != b})
+    known = tuple((a, b) for a, b in pairs if a in series and b in series)
+    if not known:
+        named = sorted({i for p in pairs for i in p})
+        raise UserError(f"{path}: none of its {len(pairs)} pair(s) joins two series of the counts "
+                        f"(it names e.g. {', '.join(named[:3]) or 'nothing'}; the counts have e.g. "
+                        f"{', '.join(sorted(series)[:3])}); expected the counts' key values")
+    return known
+
+
+def _ids(col: pd.Series) -> list[str]:
+    """Ids as the counts' keys read them: whole numbers without a trailing '.0'."""
+    if pd.api.types.is_float_dtype(col) and bool((col == col.round()).all()):
+        col = col.astype("int64")
+    return col.astype(str).str.strip().tolist()

@@ -2,7 +2,8 @@
 
 Runs on a district's history (network and holidays included) or on any long count table
 (`--counts`: key columns, a timestamp, a value, at one regular interval), where the model does
-without road-graph features. Prints a table, or one JSON object with `--json`.
+without the network's upstream features and reads the series' neighbours from `--adjacency`
+where given. Prints a table, or one JSON object with `--json`.
 """
 
 from __future__ import annotations
@@ -45,6 +46,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--max-unusable-share", type=float, default=None, metavar="SHARE",
                    help="stop when unusable series carry more than this share of the volume "
                         "(default: the district's [data] max_unusable_volume_share, else 0.2)")
+    p.add_argument("--adjacency", metavar="FILE",
+                   help="for --counts: which series connect (CSV or parquet, a row per pair, columns "
+                        "from_detector and to_detector, or from and to, holding the key values): the model "
+                        "then reads the neighbouring roads' recent days against their usual")
     p.add_argument("--country", default="", help="for --counts: public-holiday calendar, ISO code e.g. US")
     p.add_argument("--days", type=int, default=7, metavar="N", help="days to backtest (default 7)")
     p.add_argument("--history-days", type=int, default=None, metavar="N",
@@ -62,8 +67,16 @@ def _run(args: argparse.Namespace) -> int:
         counts = read_export(args, args.off_grid or "refuse")
         for note in counts.attrs.get("notes", []):
             print(note, file=sys.stderr)
-        district, network, history_days = PlainLocale(args.timezone, args.country), None, args.history_days or 30
+        neighbours: tuple[tuple[str, str], ...] = ()
+        if args.adjacency:
+            from forecasting.tables import read_neighbours
+            neighbours = read_neighbours(args.adjacency, set(counts["intersection_id"].astype(str)))
+        district = PlainLocale(args.timezone, args.country, neighbours)
+        network, history_days = None, args.history_days or 30
     else:
+        if args.adjacency:
+            raise UserError("--adjacency names which series of a --counts table connect; a district's "
+                            "come from its network")
         given = export_options_given(args)
         if given:
             raise UserError(f"{', '.join(given)} describe a --counts table; a district's history has the "

@@ -117,3 +117,58 @@ def test_too_short_table_is_a_user_error(tmp_path):
     counts = read_table(_crafted_csv(tmp_path / "c.csv", days=3), ["sensor"], "time", "volume")
     with pytest.raises(UserError, match="needs at least"):
         backtest(counts, days=7)
+
+
+def _lossy_segments(path: Path, days: int = 24) -> Path:
+    """Five road segments at 15 minutes that lose records as Bluetooth scanners do: 20 to 37 % of
+    the slots scattered, one segment a whole day and a six-hour block besides."""
+    rng = np.random.default_rng(11)
+    ts = pd.date_range("2024-05-06", periods=days * 96, freq="15min")
+    h = (ts.hour + ts.minute / 60).to_numpy()
+    shape = np.where(ts.day_of_week < 5, 0.3 + 2 * np.exp(-0.5 * (h - 8) ** 2) + 1.6 * np.exp(-0.5 * (h - 17) ** 2),
+                     0.3 + np.exp(-0.5 * ((h - 14) / 3) ** 2)) * (h > 5)
+    rows = []
+    for k, lost in enumerate((0.2, 0.26, 0.3, 0.33, 0.37)):
+        volume = rng.poisson(12 * (1 + k / 2) * shape + 1).astype(float)
+        gone = rng.random(len(ts)) < lost
+        if k == 4:
+            gone |= (ts.normalize() == ts[0].normalize() + pd.Timedelta(days=5)) | (
+                (ts.normalize() == ts[0].normalize() + pd.Timedelta(days=9)) & (ts.hour >= 6) & (ts.hour < 12))
+        rows.append(pd.DataFrame({"segment": f"s{k}", "ts": ts[~gone], "count": volume[~gone]}))
+    pd.concat(rows).to_csv(path, index=False)
+    return path
+
+
+def test_an_export_that_lost_a_third_of_its_records_runs_under_the_default_limit(tmp_path, capsys):
+    """Lost is not broken: every segment has two weeks of well-counted days, so every one is
+    forecast by the model (none excluded, none by a fallback) under the default volume limit,
+    with the segments' neighbours read from an adjacency list."""
+    path = _lossy_segments(tmp_path / "segments.csv")
+    pd.DataFrame({"from_detector": ["s0", "s1", "s2", "s3", "s4"],
+                  "to_detector": ["s1", "s2", "s3", "s4", "x9"]}).to_csv(tmp_path / "adj.csv", index=False)
+    rc = main(["backtest", "--counts", str(path), "--key", "segment", "--time", "ts", "--value", "count",
+               "--adjacency", str(tmp_path / "adj.csv"), "--days", "2", "--history-days", "21", "--json"])
+    out = capsys.readouterr()
+    assert rc == 0, out.err
+    r = json.loads(out.out)
+    assert r["excluded"] == {} and r["fallback"] is None
+    assert r["series"] == 5 and r["metrics_cover"]["series"] == 5
+    m = r["models"]["model"]
+    assert m["wape"] < r["models"]["seasonal_naive"]["wape"] and m["rows"] > 0.6 * 5 * 2 * 96
+
+
+def test_cli_adjacency_errors_are_one_line(tmp_path, capsys):
+    path = _crafted_csv(tmp_path / "c.csv", days=10)
+    base = ["backtest", "--counts", str(path), "--key", "sensor", "--time", "time", "--value", "volume",
+            "--days", "1", "--adjacency"]
+    pd.DataFrame({"a": ["a"], "b": ["b"]}).to_csv(tmp_path / "cols.csv", index=False)
+    pd.DataFrame({"from": ["x"], "to": ["y"]}).to_csv(tmp_path / "none.csv", index=False)
+    for name, expect in (("cols.csv", "no neighbour columns; expected 'from_detector' and 'to_detector'"),
+                         ("none.csv", "none of its 1 pair(s) joins two series of the counts"),
+                         ("absent.csv", "file not found")):
+        assert main([*base, str(tmp_path / name)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert expect in err and name in err and len(err.splitlines()) == 1, err
+    assert main(["backtest", "--adjacency", str(tmp_path / "none.csv"), "--days", "1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--adjacency" in err and len(err.splitlines()) == 1

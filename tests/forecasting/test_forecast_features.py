@@ -129,3 +129,47 @@ def test_profile_smoothing_follows_the_resolution(slots, spread):
     assert np.allclose(out[12 - half:13 + half], spread)
     assert out.sum() == pytest.approx(1.0) and np.count_nonzero(out) == len(spread)
 
+
+
+
+NEAR = ["near_yesterday_vs_usual", "near_lastweek_vs_usual", "near_lag_1d_vs_usual", "near_recent_vs_profile"]
+CHAIN = (("d0", "d1"), ("d2", "d1"), ("d9", "d0"))     # d0 - d1 - d2; d3 alone; d9 is not in the table
+
+
+def _detectors() -> pd.DataFrame:
+    """Four detectors, one series each, as a table without movements reads them."""
+    keys = pd.DataFrame({"intersection_id": ["d0", "d1", "d2", "d3"], "approach": "N", "movement": "T"})
+    return synthetic_counts(keys, FIRST, 30, LOC.timezone, seed=4).assign(approach="-", movement="-")
+
+
+def _near(counts: pd.DataFrame, pos: int = TARGET_POS, chain=CHAIN) -> pd.DataFrame:
+    loc = PlainLocale("UTC", "", chain)
+    x = History.build(counts, FIRST + dt.timedelta(days=29), loc).features(pos)
+    return x.groupby("intersection_id", observed=True)[NEAR].median()
+
+
+def test_neighbour_features_read_the_neighbours_day_before_not_the_series_own():
+    c = _detectors()
+    target = FIRST + dt.timedelta(days=TARGET_POS)
+    base = _near(c)
+    assert base.loc["d3"].isna().all()                          # no neighbour: unknown, not 1
+    assert base.loc[["d0", "d1", "d2"]].notna().all().all()
+    d1 = (c["intersection_id"] == "d1").to_numpy()
+    busy = _near(_scaled(c, target - dt.timedelta(days=1), 1.4, d1))
+    # d1 ran 40 % over its usual yesterday: its neighbours d0 and d2 see it, d1 itself does not
+    for s in ("d0", "d2"):
+        assert busy.loc[s, "near_yesterday_vs_usual"] == pytest.approx(1.4 * base.loc[s, "near_yesterday_vs_usual"],
+                                                                       rel=0.03)
+        assert busy.loc[s, "near_lag_1d_vs_usual"] > 1.25 * base.loc[s, "near_lag_1d_vs_usual"]
+        assert busy.loc[s, "near_recent_vs_profile"] > 1.01 * base.loc[s, "near_recent_vs_profile"]
+        assert busy.loc[s, "near_lastweek_vs_usual"] == pytest.approx(base.loc[s, "near_lastweek_vs_usual"])
+    pd.testing.assert_series_equal(busy.loc["d1"], base.loc["d1"])
+    # the same day a week back is last week's factor
+    week = _near(_scaled(c, target - dt.timedelta(days=7), 1.4, d1))
+    assert week.loc["d0", "near_lastweek_vs_usual"] == pytest.approx(1.4 * base.loc["d0", "near_lastweek_vs_usual"],
+                                                                     rel=0.03)
+    # the target day and after are never read
+    later = _scaled(_scaled(c, target, 3.0), target + dt.timedelta(days=1), 3.0)
+    pd.testing.assert_frame_equal(base, _near(later))
+    # without an adjacency list every series is alone
+    assert _near(c, chain=()).isna().all().all()
