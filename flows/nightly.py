@@ -347,7 +347,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         "run_id": run_id, "district": district.name, "target_date": target.isoformat(),
         "inputs": inputs, "versions": _versions(), "policy": configured, "seeds": seeds,
         "demand_levels": levels, "history": str(district.history_dir.resolve()),
-        "counts_kind": district.counts_kind,
+        "counts_kind": district.counts_kind, "incumbent_source": district.incumbent_provenance,
         "district_dir": str(district.root.resolve()), "network_file": str(district.network_file.resolve()),
         "created_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "flow_run_id": _flow_run_id()})

@@ -91,6 +91,11 @@ class DistrictSection:
     actual: str | None = None
     detectors: str | None = None   # detectors.csv: the history is counted per detector, not per movement
     turns: str | None = None       # turns.csv: a survey's turning ratios for a detector district
+    # where the incumbent's programs came from: "network" (the network's own tlLogic, exported by
+    # `district init`) or "timing-sheets" (built from the city's timing sheets, copied to incumbent_sheets)
+    incumbent_source: Literal["network", "timing-sheets"] | None = None
+    incumbent_sheets: str | None = None
+    incumbent_sheets_sha256: Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")] | None = None
 
 
 @dataclass(frozen=True, config=_STRICT)
@@ -116,6 +121,16 @@ class District:
     data: DataSettings = field(default_factory=DataSettings)
     detectors_file: Path | None = None
     turns_file: Path | None = None
+    incumbent_source: str | None = None          # "network", "timing-sheets", or None: not recorded
+    incumbent_sheets_dir: Path | None = None
+    incumbent_sheets_sha256: str | None = None
+
+    @property
+    def incumbent_provenance(self) -> dict[str, str | None]:
+        """Where the incumbent's programs came from, as a run records it (`inputs.json`)."""
+        return {"source": self.incumbent_source or "not recorded", "file": self.incumbent_file.name,
+                "sheets": str(self.incumbent_sheets_dir.resolve()) if self.incumbent_sheets_dir else None,
+                "sheets_sha256": self.incumbent_sheets_sha256}
 
     @property
     def counts_kind(self) -> str:
@@ -224,9 +239,16 @@ def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan
     if d.turns and not d.detectors:
         raise UserError(f"{cfg}: [district] turns = {_toml(d.turns)}: turning ratios divide detector counts; "
                         "expected detectors = \"detectors.csv\" beside it")
+    if (d.incumbent_source == "timing-sheets") != bool(d.incumbent_sheets and d.incumbent_sheets_sha256):
+        raise UserError(f"{cfg}: [district] incumbent_source = {_toml(d.incumbent_source or '')}: an incumbent "
+                        "built from timing sheets names them, expected incumbent_source = \"timing-sheets\" with "
+                        "incumbent_sheets (the folder) and incumbent_sheets_sha256 (`signalplan district timings`)")
     for key, name in (("detectors", d.detectors), ("turns", d.turns)):
         if name and not (cfg.parent / name).is_file():
             raise UserError(f"{cfg}: [district] {key} = {_toml(name)}: file not found in {cfg.parent}")
+    if d.incumbent_sheets and not (cfg.parent / d.incumbent_sheets).is_dir():
+        raise UserError(f"{cfg}: [district] incumbent_sheets = {_toml(d.incumbent_sheets)}: folder not found in "
+                        f"{cfg.parent}")
     if plan.server is not None and not plan.server.startswith(("http://", "https://")):
         raise UserError(f"{cfg}: [planning] server {plan.server!r}: expected an http(s):// base URL, e.g. "
                         "http://127.0.0.1:8000/v1")
@@ -276,4 +298,7 @@ def load_district(root: Path | str | None = None) -> District:
         network_file=root / d.network, incumbent_file=root / d.incumbent,
         history_dir=root / d.history, actual_dir=(root / d.actual) if d.actual else None,
         signal=signal, planning=planning, schedule_cron=schedule.cron, data=data,
-        detectors_file=(root / d.detectors) if d.detectors else None, turns_file=(root / d.turns) if d.turns else None)
+        detectors_file=(root / d.detectors) if d.detectors else None, turns_file=(root / d.turns) if d.turns else None,
+        incumbent_source=d.incumbent_source,
+        incumbent_sheets_dir=(root / d.incumbent_sheets) if d.incumbent_sheets else None,
+        incumbent_sheets_sha256=d.incumbent_sheets_sha256)

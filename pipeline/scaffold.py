@@ -26,6 +26,7 @@ from pipeline.turns import read_turns
 
 NETWORK = "network.net.xml"
 INCUMBENT = "incumbent.add.xml"
+INCUMBENT_SHEETS = "incumbent-sheets"
 HISTORY = "history"
 DETECTORS = "detectors.csv"
 TURNS = "turns.csv"
@@ -82,15 +83,72 @@ def settings_defaults(cls) -> dict[str, object]:
             for f in dataclasses.fields(cls)}
 
 
+def incumbent_source_lines(sheets: tuple[Path, str] | None) -> list[str]:
+    """The [district] keys that say where the incumbent came from: the network's own programs, or
+    the timing sheets (`sheets`: the folder they were read from and their sha256, copied to
+    `INCUMBENT_SHEETS`)."""
+    if sheets is None:
+        return ['incumbent_source = "network"   # the network\'s own programs, not a timing the city gave; '
+                'import the city\'s with `signalplan district timings`']
+    folder, sha = sheets
+    return ['incumbent_source = "timing-sheets"   # built from the city\'s timing sheets',
+            f'incumbent_sheets = "{INCUMBENT_SHEETS}"   # copied from {folder.resolve()}',
+            f'incumbent_sheets_sha256 = "{sha}"']
+
+
+INCUMBENT_KEYS = ("incumbent_source", "incumbent_sheets", "incumbent_sheets_sha256")
+
+
+def with_incumbent_source(text: str, sheets: tuple[Path, str] | None) -> str:
+    """A district.toml's text with its incumbent-source keys set (`incumbent_source_lines`), placed
+    after its `incumbent` key; every other line kept as it is."""
+    lines = text.splitlines()
+    out: list[str] = []
+    section, placed = "", False
+    for line in lines:
+        bare = line.strip()
+        if bare.startswith("[") and bare.endswith("]"):
+            if section == "district" and not placed:
+                while out and not out[-1].strip():
+                    out.pop()
+                out += [*incumbent_source_lines(sheets), ""]
+                placed = True
+            section = bare.strip("[]").strip()
+        key = bare.split("=", 1)[0].strip() if "=" in bare and not bare.startswith("#") else ""
+        if section == "district" and key in INCUMBENT_KEYS:
+            continue
+        out.append(line)
+        if section == "district" and key == "incumbent" and not placed:
+            out += incumbent_source_lines(sheets)
+            placed = True
+    if not placed:
+        out += incumbent_source_lines(sheets)
+    return "\n".join(out) + "\n"
+
+
+def copy_sheets(folder: Path, dest: Path) -> str:
+    """The timing-sheet files of `folder` copied into `dest` (a new folder); their sha256."""
+    from pipeline.runfolder import sha256_tree
+    from pipeline.timing_sheets import FILES
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in FILES:
+        if (Path(folder) / name).is_file():
+            shutil.copyfile(Path(folder) / name, dest / name)
+    return sha256_tree(dest)
+
+
 def district_toml(name: str, timezone: str, country: str, detectors: bool = False, turns: bool = False,
-                  data: dict[str, object] | None = None) -> str:
+                  data: dict[str, object] | None = None, sheets: tuple[Path, str] | None = None) -> str:
     """The config text: the [district] keys, then every setting at its default, commented; `data`
-    holds the [data] settings the counts were read with, written instead of their defaults."""
+    holds the [data] settings the counts were read with, written instead of their defaults; `sheets`
+    (the folder and sha256 of the timing sheets the incumbent was built from) says where the
+    incumbent came from."""
     lines = [f"# District {name}, written by `signalplan district init`. Paths are relative to this folder.",
              "", "[district]", f"name = {_toml_value(name)}",
              f"timezone = {_toml_value(timezone)}          # IANA zone: naive count times are local time here",
              f"country = {_toml_value(country)}                    # public-holiday calendar (ISO code)",
              f'network = "{NETWORK}"', f'incumbent = "{INCUMBENT}"   # the programs on the street today',
+             *incumbent_source_lines(sheets),
              f'history = "{HISTORY}"                   # Counts parquet dataset, one partition per local date']
     if detectors:
         lines.append(f'detectors = "{DETECTORS}"         # the history counts these detectors, not movements')
@@ -189,10 +247,13 @@ def detector_series(counts: pd.DataFrame, dmap: DetectorMap, where: str, notes: 
 def init_district(net: Path, out: Path, name: str | None = None, timezone: str = "UTC", country: str = "",
                   counts: pd.DataFrame | None = None, detectors: Path | None = None,
                   counts_name: str = "counts", turns: Path | None = None,
-                  data: dict[str, object] | None = None) -> list[str]:
+                  data: dict[str, object] | None = None,
+                  incumbent: tuple[Path, Path] | None = None) -> list[str]:
     """Write a district folder; returns notes on what was assumed or converted. With `detectors`
     the district is counted per detector: the map (and a survey's `turns`) are checked against the
-    network and copied, and the history keeps one series per detector."""
+    network and copied, and the history keeps one series per detector. `incumbent` is (the
+    programs file built from timing sheets and checked, the sheets' folder): the file is moved
+    in as the incumbent and the sheets copied beside it, in place of the network's own programs."""
     from pipeline.history import write_counts
     net, out = Path(net), Path(out)
     if (out / "district.toml").exists():
@@ -210,9 +271,16 @@ def init_district(net: Path, out: Path, name: str | None = None, timezone: str =
     out.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(net, out / NETWORK)
     network = load_network(out / NETWORK)
+    sheets = None
+    if incumbent is None:
+        _, notes = export_incumbent(network, out / INCUMBENT)
+    else:
+        programs, folder = incumbent
+        sheets = (folder, copy_sheets(folder, out / INCUMBENT_SHEETS))
+        shutil.move(programs, out / INCUMBENT)
+        notes = [f"{out / INCUMBENT}: the incumbent built from the timing sheets in {folder}"]
     (out / "district.toml").write_text(district_toml(name or out.name, timezone, country,
-                                                     detectors is not None, turns is not None, data))
-    _, notes = export_incumbent(network, out / INCUMBENT)
+                                                     detectors is not None, turns is not None, data, sheets))
     if network.skipped:
         tls, why = next(iter(sorted(network.skipped.items())))
         notes.append(f"{len(network.skipped)} of {len(network.signals)} signals are not plain four-leg crosses "

@@ -27,7 +27,7 @@ from reports.runview import load_run
 from reports.summary import summary_section
 from reports.timing_sheets import timing_sheets_section
 from reports.verdict import decisions_log_section, verdict_section
-from reports.whatran import policy_section, reproducibility_section
+from reports.whatran import incumbent_source_section, policy_section, reproducibility_section
 
 log = logging.getLogger(__name__)
 
@@ -64,6 +64,8 @@ def render_report(run_dir: Path, final: bool = False) -> Path:
         "verdict": _safe("verdict", lambda: verdict_section(view, final), state="unknown", title="No verdict",
                          reasons=[], notes=[], stale=False),
         "policy": _safe("policy", lambda: policy_section(view)),
+        "incumbent_source": _safe("incumbent_source", lambda: incumbent_source_section(view), given=False,
+                                  text="The run does not record where its incumbent came from."),
         "summary": _safe("summary", lambda: summary_section(view)),
         "choice": _safe("choice", lambda: choice_section(view)),
         "demand_fit": _safe("demand_fit", lambda: demand_fit_section(view)),

@@ -74,3 +74,23 @@ def reproducibility_section(view: RunView) -> dict[str, Any]:
             "reject": f"signalplan reject {run} --reviewer NAME --note 'why'",
             "reject_expert": f"signalplan reject {run} --reviewer NAME --note 'why' "
                              "--period HH:MM-HH:MM --intersection ID --action PHASE"}
+
+
+def incumbent_source_section(view: RunView) -> dict[str, Any]:
+    """Where the incumbent the plan is compared with came from, as the run recorded it: the city's
+    timing sheets (folder and sha256), or the network's own programs, which no one vouches the
+    street runs."""
+    src = (view.inputs or {}).get("incumbent_source")
+    if not isinstance(src, dict):
+        return {"given": False, "text": "The run does not record where its incumbent came from: it is not known "
+                "to be a timing the city gave."}
+    if src.get("source") == "timing-sheets":
+        return {"given": True, "text": f"The incumbent was built from the city's timing sheets in {src.get('sheets')} "
+                f"(sha256 {src.get('sheets_sha256')}): the plan is compared with the timing the city gave."}
+    if src.get("source") == "network":
+        return {"given": False, "text": f"The incumbent ({src.get('file')}) is the network's own signal program, not "
+                "a timing the city gave: every change against it is against what the SUMO network holds, which "
+                "the street may not run. Import the city's timing sheets with `signalplan district timings`."}
+    return {"given": False, "text": f"The incumbent ({src.get('file')}) is as the district gives it, not from timing "
+            "sheets: the district does not record where its programs came from, so it is not known to be a "
+            "timing the city gave."}
