@@ -16,6 +16,7 @@ from flows.cli import main
 from pipeline import runfolder as rf
 from pipeline import timing_sheets as ts
 from pipeline.district import SignalSettings, load_district
+from pipeline.errors import UserError
 from pipeline.network import load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
@@ -200,3 +201,12 @@ def test_timings_are_refused_on_a_network_of_other_signals(tmp_path: Path, sheet
                         str(sheets))
     assert code != 0 and not out.exists()
     assert "not plain four-leg crosses" in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_source_of_sheets_must_name_them(tmp_path: Path, capsys) -> None:
+    out = tmp_path / "d"
+    assert _cli(capsys, "district", "init", "--net", str(NET), "--out", str(out))[0] == 0
+    cfg = out / "district.toml"
+    cfg.write_text(cfg.read_text().replace('incumbent_source = "network"', 'incumbent_source = "timing-sheets"'))
+    with pytest.raises(UserError, match="incumbent_sheets"):
+        load_district(out)
