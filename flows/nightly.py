@@ -205,13 +205,14 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
 
 @task(name="policy-rollout", cache_policy=STAGE_CACHE, **RETRY)
 def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
-                 period: str, policy: Policy) -> dict:
-    """Closed-loop policy run of one period's design hour: green seconds per phase and decisions."""
+                 period: str, policy: Policy, every_signal: bool = False) -> dict:
+    """Closed-loop policy run of one period's design hour: green seconds per phase and decisions
+    (with `every_signal`, every signal on its own phases, four-leg crosses on the paper's)."""
     from planner.policies.fixed_time import FixedTimePolicy
     from planner.policies.max_pressure import MaxPressurePolicy
     from planner.rollout import RolloutJob, rollout_job
     district = load_district(district_dir)
-    job = RolloutJob(str(district.network_file), routes, begin_s, end_s, policy, seed, period)
+    job = RolloutJob(str(district.network_file), routes, begin_s, end_s, policy, seed, period, every_signal)
     with simulation_slot():
         # a rule policy travels to a fresh process like a fixed-time run; a model stays where it is loaded
         rule = isinstance(policy, (MaxPressurePolicy, FixedTimePolicy))
@@ -380,13 +381,12 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
         demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
         periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
-        identity = {**policy.identity(), "note": _no_rollout_note(policy, network)}
-        rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": identity})
-        rollouts: list[dict] = []
-        open(run / rf.DECISIONS, "w").close()
-        rf.write_json(run / rf.ROLLOUTS, rollouts)
+        # the policy drives every signal on its own phases; its greens are one start of the search
+        rollouts = _rollouts(district_dir, district, demand, target, periods, routes_p50, seeds[0], policy, run,
+                             every_signal=True)
         choice = choose_on_own_phases(network, district, demand, target, periods, routes_p50, inputs=inputs,
-                                      policy=identity, work_dir=run / "candidates", map_fn=_prefect_map)
+                                      policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map,
+                                      policy_greens={ro["period"]: ro["green_s"] for ro in rollouts})
     else:
         periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
         rollouts = _rollouts(district_dir, district, fc, target, periods, routes_p50, seeds[0], policy, run)
@@ -409,7 +409,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         cand.write(run / "candidates" / f"{name}.json")
     rf.write_json(run / rf.SCREENING, {
         "per_period": choice.per_period, "reasons": choice.reasons, "network": choice.screening,
-        "refinements": choice.refinements, "kept": choice.kept, "notes": choice.notes})
+        "refinements": choice.refinements, "kept": choice.kept, "notes": choice.notes,
+        **({"policy_start": choice.policy_start} if choice.policy_start else {})})
     if network.skipped:   # the street's programs as the search read them, every signal included
         from planner.keep_or_change import incumbent_plan
         incumbent = incumbent_plan(network, district, target, periods)
@@ -418,8 +419,9 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
                                          target_date=target.isoformat(), name="incumbent")
     incumbent.write(run / rf.INCUMBENT)
     n_decisions = sum(ro["n_decisions"] for ro in rollouts)
-    driven = (f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions" if rollouts
-              else f"every signal searched on its own phases, {len(choice.kept)} kept on its current program")
+    driven = f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions"
+    if network.skipped:
+        driven += f", every signal searched on its own phases, {len(choice.kept)} kept on its current program"
     clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, {driven})")
 
     clock.start("validate")
@@ -466,15 +468,17 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
 
 
 def _rollouts(district_dir: str | None, district: District, fc: pd.DataFrame, target: dt.date,
-              periods: list[tuple[str, str]], routes_p50: Path, seed: int, policy: Policy, run: Path) -> list[dict]:
-    """The policy's closed-loop runs of each period's design hour; decisions and green seconds written."""
+              periods: list[tuple[str, str]], routes_p50: Path, seed: int, policy: Policy, run: Path,
+              every_signal: bool = False) -> list[dict]:
+    """The policy's closed-loop runs of each period's design hour (`fc`'s busiest hour in the period);
+    decisions and green seconds written."""
     from planner.distill import design_hour
     day = district.local_day(target)
     spans = []
     for start, end in periods:
         b, e = design_hour(fc, start, end, day)
         spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
-    args = [(district_dir, str(routes_p50), b, e, seed, name, policy) for b, e, name in spans]
+    args = [(district_dir, str(routes_p50), b, e, seed, name, policy, every_signal) for b, e, name in spans]
     t_rollouts = time.perf_counter()
     if _in_flow_process(policy):
         try:
@@ -493,14 +497,6 @@ def _rollouts(district_dir: str | None, district: District, fc: pd.DataFrame, ta
                 f.write(json.dumps(d, default=str) + "\n")
     rf.write_json(run / rf.ROLLOUTS, rollouts)
     return rollouts
-
-
-def _no_rollout_note(policy: Policy, network) -> str:
-    """Why the policy drove no rollout: it reads the paper's four phases, which a signal of another shape lacks."""
-    others = ", ".join(sorted(network.skipped)[:3]) + (" ..." if len(network.skipped) > 3 else "")
-    return (f"{policy.name} drove no rollout: {len(network.skipped)} of {len(network.signals)} signals are not plain "
-            f"four-leg crosses ({others}), and the policy reads four-leg crosses only; every signal was planned "
-            "by the search on its own phases")
 
 
 def _render(run: Path) -> Path | None:

@@ -284,7 +284,7 @@ def init_district(net: Path, out: Path, name: str | None = None, timezone: str =
     if network.skipped:
         tls, why = next(iter(sorted(network.skipped.items())))
         notes.append(f"{len(network.skipped)} of {len(network.signals)} signals are not plain four-leg crosses "
-                     f"({tls}: {why}): the nightly plans every signal on its own phases, without policy rollouts")
+                     f"({tls}: {why}): the nightly plans every signal on its own phases")
     if dmap is None:
         detector_template(network, out / DETECTORS)
         notes.append(f"{out / DETECTORS}: a template of every signalised lane; put each detector's id "

@@ -14,6 +14,7 @@ from __future__ import annotations
 import datetime as dt
 import logging
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -45,6 +46,7 @@ class Choice:
     reference: str | None = "webster+offsets"   # the textbook plan validated beside the chosen one
     kept: dict[str, str] = field(default_factory=dict)    # signal -> why it runs its current program
     notes: list[str] = field(default_factory=list)
+    policy_start: str | None = None   # the search's trial that is the policy's rollout greens, if it had one
 
 
 def compose(candidates: dict[str, Plan], per_period: dict[str, str], periods: list[tuple[str, str]],
@@ -110,15 +112,18 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
 
 def choose_on_own_phases(network: Network, district: District, demand: pd.DataFrame, target_date: dt.date,
                          periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
-                         policy: dict, work_dir: Path, map_fn: MapFn | None = None) -> Choice:
+                         policy: dict, work_dir: Path, map_fn: MapFn | None = None,
+                         policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None) -> Choice:
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
-    (`planner.incumbent_search`) on each period's design hour of the forecast demand."""
-    from planner.incumbent_search import CANDIDATE, COORDINATED, WEBSTER, search_network
+    (`planner.incumbent_search`) on each period's design hour of the forecast demand; the policy's
+    rollout greens per period (`policy_greens`) are one of the search's starts."""
+    from planner.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
     from planner.keep_or_change import kept_as_is
     t0 = time.perf_counter()
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
-                            budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen))
+                            budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
+                            policy_greens=policy_greens)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, len(search.trials))
     found = search.plans[CANDIDATE]
@@ -127,5 +132,7 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     assert_safe(plan, network, district)
     reference = COORDINATED if len(network.signals) > 1 else WEBSTER
     candidates = {k: v for k, v in search.plans.items() if k != CANDIDATE}
+    started = any(t["trial"] == POLICY_GREENS for t in search.trials)
     return Choice(plan=plan, candidates=candidates, screening=search.trials, reference=reference,
-                  kept={**frozen, **search.kept}, notes=list(search.notes))
+                  kept={**frozen, **search.kept}, notes=list(search.notes),
+                  policy_start=POLICY_GREENS if started else None)

@@ -18,7 +18,7 @@ better, it is kept, and why.
 from __future__ import annotations
 
 import datetime as dt
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -57,6 +57,7 @@ from planner.tpe_search import Cycles, Splits, tpe_search
 WEBSTER = "webster"
 COORDINATED = "webster+tlsCoordinator"
 CANDIDATE = "candidate"
+POLICY_GREENS = "policy greens"        # the policy's rollout greens on Webster's cycle: a start of the search
 BY_TOOL = "tlsCoordinator.py offsets"
 BY_CORRIDOR = "a common cycle and green waves on each corridor"
 BY_ACTUATION = "none: actuated greens, each signal running free"
@@ -146,10 +147,13 @@ def _whole_day(prog: PeriodProgram) -> PeriodProgram:
 
 def search_network(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
                    periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
-                   map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset()) -> Search:
+                   map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset(),
+                   policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
+    `policy_greens` ("HH:MM-HH:MM" period -> signal -> phase group -> green seconds a policy gave it
+    in its rollout of the period's design hour) adds the policy's split as a start of the search.
     """
     work.mkdir(parents=True, exist_ok=True)
     signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
@@ -176,8 +180,9 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
                      if len(signals) > 1 else [])
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+        distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals)
         best, kept, how = _search_period(network, district, signals, web, coord, corridors, veh, flows, probe,
-                                         per_period_budget, work, label)
+                                         per_period_budget, work, label, distilled)
         how_by_period.append(f"{start}-{end}: {how}" + (
             f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
         for s in frozen:
@@ -230,6 +235,18 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str,
                f"{', '.join(rests_at)}",) if rests_at else ()))
 
 
+def _own_phase_greens(green_s: Mapping[str, Mapping[str, float]], signals: dict[str, Signal]
+                      ) -> dict[str, dict[str, float]]:
+    """A rollout's green seconds where they are a signal's own phase groups (a four-leg cross inside
+    the network is driven on the paper's four phases, which name no group), with some green."""
+    out = {}
+    for s, by_phase in green_s.items():
+        names = {g.name for g in signals[s].groups} if s in signals else set()
+        if names and set(by_phase) <= names and sum(by_phase.values()) > 0:
+            out[s] = {g: float(by_phase.get(g, 0.0)) for g in names}
+    return out
+
+
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:
     return replace(prog, start=start, end=end)
 
@@ -246,10 +263,13 @@ def _coordinate(network: Network, progs: Programs, vehicles: Path, stem: Path, t
 
 def _search_period(network: Network, district: District, signals: dict[str, Signal], web: Programs,
                    coord: Programs, corridors: list[Corridor], vehicles: Path, flows: dict[str, float],
-                   probe: _Probe, budget: int, work: Path, label: str) -> tuple[Programs, dict[str, str], str]:
+                   probe: _Probe, budget: int, work: Path, label: str,
+                   policy_splits: Mapping[str, dict[str, float]] | None = None
+                   ) -> tuple[Programs, dict[str, str], str]:
     """The period's best programs found within `budget` design-hour runs, the signals kept, and how
     the offsets were set: by `tlsCoordinator.py`, or per corridor where the screen measured that better.
-    `flows` are the design hour's vehicles per hour on each incoming lane."""
+    `flows` are the design hour's vehicles per hour on each incoming lane; `policy_splits` a policy's
+    greens per signal, screened on Webster's cycles (a signal without them keeps Webster's split)."""
     settings = district.signal
     several = len(signals) > 1
     n = iter(range(10 ** 6))
@@ -285,6 +305,9 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
         screen.append((COORDINATED, coord))
     if corridors:
         screen.append(("corridors", build(base_cycles, base_splits, BY_CORRIDOR)))
+    if policy_splits:
+        screen.append((POLICY_GREENS, build(base_cycles, {s: dict(policy_splits.get(s, sp))
+                                                          for s, sp in base_splits.items()})))
     for f in CYCLE_FACTORS:
         cyc = {s: round(c * f) for s, c in base_cycles.items()}
         screen.append((f"cycle x{f}", build(cyc, base_splits)))

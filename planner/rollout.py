@@ -102,11 +102,12 @@ class RolloutJob:
     policy: Policy
     seed: int
     period: str = ""
+    every_signal: bool = False   # the signals that are no four-leg cross too, on their own phases
 
 
 def rollout_job(job: RolloutJob) -> RolloutResult:
     return run_rollout(load_network(Path(job.net)), Path(job.routes), job.begin_s, job.end_s, job.policy,
-                       job.seed, period=job.period)
+                       job.seed, period=job.period, every_signal=job.every_signal)
 
 
 def run_rollout(network: Network, routes: Path, begin_s: int, end_s: int, policy: Policy, seed: int,

@@ -44,8 +44,11 @@ def choice_section(view: RunView) -> dict[str, Any]:
 
 
 def _search_section(rows: list[dict], data: dict) -> dict[str, Any]:
-    """A search on the signals' own phases (`planner.incumbent_search`): per period the incumbent, Webster
-    and the trial with least delay of every design-hour run it made, and the signals it kept."""
+    """A search on the signals' own phases (`planner.incumbent_search`): per period the incumbent, Webster,
+    the policy's greens where its rollouts started the search, and the trial with least delay of every
+    design-hour run it made, and the signals it kept."""
+    policy = data.get("policy_start")
+    shown = ("incumbent", "webster", *([str(policy)] if policy else []))
     periods = []
     for label in dict.fromkeys(str(r.get("period")) for r in rows):
         mine = [r for r in rows if str(r.get("period")) == label and isinstance(r.get("mean_delay_s"), int | float)]
@@ -58,12 +61,13 @@ def _search_section(rows: list[dict], data: dict) -> dict[str, Any]:
         queue = {t: max(r["queue_max_veh"] for r in rs) for t, rs in by_trial.items()}
         best = min(mean, key=mean.__getitem__)
         cells = [{"delay": f"{mean[t]:.1f}" if t in mean else "–", "queue": f"{queue[t]:.0f}" if t in queue else "–",
-                  "won": t == best} for t in ("incumbent", "webster", best)]
+                  "won": t == best} for t in (*shown, best)]
         clock = f"{label[:2]}:{label[2:]}" if len(label) == 4 and label.isdigit() else label
         periods.append({"period": f"from {clock}", "winner": best, "cells": cells, "runs": len(mine)})
     kept = data.get("kept")
     kept = kept if isinstance(kept, dict) else {}
-    return {"available": True, "search": True, "variants": ["Incumbent", "Webster", "Best trial"],
+    labels = ["Incumbent", "Webster", *([f"The policy's greens ({policy})"] if policy else []), "Best trial"]
+    return {"available": True, "search": True, "variants": labels,
             "periods": periods, "refine_runs": len(rows), "refine_periods": [],
             "kept": [f"{s}: {why}" for s, why in sorted(kept.items())],
             "notes": [str(n) for n in data.get("notes") or []]}

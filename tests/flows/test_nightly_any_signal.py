@@ -1,11 +1,12 @@
 """The nightly on a real junction that is no plain four-leg cross: TAPAS Cologne's joined cluster with
 its U-turn link, as `district init` builds it from detector counts its own routes produce at loops on
 every signalised lane. Every signal is planned (none kept for its shape) by the search on its own
-phases, the conflict monitor passes the exported programs, the verdict is the one judge's, and the
-report says that the policy drove no rollout there and why."""
+phases, the policy drives its rollouts on the signal's own phases and its greens are a start of that
+search, the conflict monitor passes the exported programs, and the verdict is the one judge's."""
 
 from __future__ import annotations
 
+import json
 import os
 import re
 from pathlib import Path
@@ -17,6 +18,7 @@ from pipeline import runfolder as rf
 from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.runstate import read_state
+from planner.incumbent_search import POLICY_GREENS
 
 REPO = Path(__file__).resolve().parents[2]
 SHARED = Path(os.environ.get("SIGNALPLAN_SHARED", REPO.parent / "shared"))
@@ -61,12 +63,39 @@ def test_the_nightly_plans_a_junction_with_a_u_turn_on_its_own_phases(tmp_path, 
     assert verdict["verdict"] in ("recommended", "not recommended") and verdict["monitor"] == []
     rows = rf.read_json(run / rf.VALIDATION)["network"]
     assert {r["variant"] for r in rows} == {"incumbent", "candidate", "webster"}
-    inputs = rf.read_json(run / rf.INPUTS)
-    assert "drove no rollout" in inputs["policy"]["note"], inputs["policy"]
-    assert rf.read_json(run / rf.ROLLOUTS) == []
+    rollouts = rf.read_json(run / rf.ROLLOUTS)    # max-pressure on the cluster's own phases P0, P1, ...
+    groups = {g.name for g in network.signals[tls].groups}
+    assert len(rollouts) == 2 and all(set(ro["green_s"][tls]) == groups for ro in rollouts), rollouts
+    assert sum(ro["n_decisions"] for ro in rollouts) > 0
+    decided = {d["phase"] for d in map(json.loads, (run / rf.DECISIONS).read_text().splitlines())}
+    assert decided and decided <= groups, decided
     screening = rf.read_json(run / rf.SCREENING)
-    assert screening["network"], "the search's design-hour trials are the screening"
+    assert any(t["trial"] == POLICY_GREENS for t in screening["network"]), "the policy's greens start the search"
     html = (run / rf.REPORT).read_text()
-    assert "drove no rollout" in html and tls in html
+    assert POLICY_GREENS in html and tls in html
     choice = html[html.index('<section id="choice">'):].split("</section>")[0]
     assert "Every signal searched on its own phases" in choice and "from 00:00" in choice, choice
+
+
+def test_the_nightly_plans_a_t_junction_beside_a_cross_and_a_six_approach_junction(tmp_path, scenario_district,
+                                                                                   random_scenario):
+    """A road network nobody designed (netgenerate --rand, netconvert's guessed signals): every signal is
+    planned on its own phases, three-leg and six-approach junctions included, and the report names them."""
+    cfg = random_scenario.write_scenario(tmp_path / "scenario", seed=7, iterations=12)
+    scenario = scenario_district.Scenario.from_config(cfg)
+    network = load_network(scenario.net)
+    legs = {sid: len(sig.incoming) for sid, sig in network.signals.items()}
+    assert sorted(legs.values()) == [3, 4, 6], legs
+    district = tmp_path / "random"
+    scenario_district.build(scenario, district, tmp_path / "export", days=9)
+    _quick(district / "district.toml")
+    assert main(["nightly", "--district", str(district), "--out", str(tmp_path / "runs")]) == 0
+    [run] = (tmp_path / "runs").glob("*/*/*")
+    plan = Plan.read(run / rf.PLAN)
+    assert {ip.intersection_id for ip in plan.intersections} == set(legs)      # none kept for its shape
+    assert rf.read_json(run / rf.MONITOR)["faults"] == []
+    kept = rf.read_json(run / rf.SCREENING)["kept"]
+    html = (run / rf.REPORT).read_text()
+    for sid, why in kept.items():   # a signal left on its program is named with why
+        assert sid in html and why.split(":")[0] in html
+    assert rf.read_json(run / rf.VERDICT)["verdict"] in ("recommended", "not recommended")
