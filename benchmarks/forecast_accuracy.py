@@ -23,6 +23,11 @@ future included) reads 0.921 x the same-weekday mean, where the model reads 0.91
 day's own total, the same profile reads 0.859. What is left is the day itself (its level and
 shape), which the counts before it do not tell. A scored day's stuck and dead intervals are
 faults and are not scored.
+`aarhus` is the real Aarhus district of 92 Bluetooth road segments (19 % of the slots lost),
+read as exported with its adjacency list, scored on its last 14 days (2014-09-17..30);
+`aarhus_val` is the same district cut before them (origins 2014-09-03..16), where its
+neighbour features were chosen. `benchmarks/forecast_bound.py --data aarhus` says how far its
+counts (a sample of the traffic, a few dozen a quarter hour) can take any forecast.
 """
 
 from __future__ import annotations
@@ -118,14 +123,42 @@ def pems_detectors():
     return (c[~drop].reset_index(drop=True), PlainLocale("UTC", "US"), None), None
 
 
+AARHUS = REAL / "aarhus_bluetooth_2014"
+AARHUS_TEST_DAYS = 14        # the backtest's last two weeks: 2014-09-17..30
+
+
+def aarhus():
+    """92 Bluetooth road segments of Aarhus, 19 % of their slots lost, with their adjacency list."""
+    from forecasting.tables import read_neighbours
+    path = AARHUS / "counts.parquet"
+    if not path.is_file():
+        return None, f"{path} absent"
+    counts = read_table(path, ["detector"], "ts", "count", timezone="Europe/Copenhagen")
+    neighbours = read_neighbours(AARHUS / "adjacency.csv", set(counts["intersection_id"]))
+    return (counts, PlainLocale("Europe/Copenhagen", "DK", neighbours), None), None
+
+
+def aarhus_val():
+    """Aarhus cut before its test fortnight: origins 2014-09-03..16, where its features were chosen."""
+    import pandas as pd
+    loaded, why = aarhus()
+    if loaded is None:
+        return None, why
+    c, locale, network = loaded
+    cut = pd.Timestamp("2014-09-17", tz="Europe/Copenhagen")
+    return (c[c["interval_start"] < cut].reset_index(drop=True), locale, network), None
+
+
 DATASETS = {"sample": sample_district, "i94_hourly": i94, "pems_5min": pems, "i94_hourly_year": i94,
-            "pems_detectors": pems_detectors, "pems_detectors_val": pems_detectors_val}
+            "pems_detectors": pems_detectors, "pems_detectors_val": pems_detectors_val,
+            "aarhus": aarhus, "aarhus_val": aarhus_val}
 # One week is 168 hours of I-94: a single weekend event moves its ratio by a few points. The
 # last year, each day forecast from its own 30 days, says what the model is worth there. The
 # PeMS district is scored on every day of its test file (15 weekdays of March 2016), the month
 # the goal speaks of: its last 7 days alone read 0.906 x the weekday mean where the month read
 # 0.92 (both before faulty counts were left out of the score), so a week there is luck.
-BACKTEST_DAYS = {"i94_hourly_year": 365, "pems_detectors_val": 10, "pems_detectors": 15}
+BACKTEST_DAYS = {"i94_hourly_year": 365, "pems_detectors_val": 10, "pems_detectors": 15,
+                 "aarhus": AARHUS_TEST_DAYS, "aarhus_val": AARHUS_TEST_DAYS}
 
 
 def peak_mib() -> float:
@@ -146,6 +179,8 @@ def report(name: str, r: dict, wall_s: float) -> list[str]:
               f"AM {x['wape_am_peak']:.3f}  PM {x['wape_pm_peak']:.3f}")
     ratios = r["ratios"]["model"]
     print("  model WAPE ratio: " + ", ".join(f"{k} {v:.3f}" for k, v in ratios.items()))
+    print(f"  series: {r['series'] - len(r['excluded'])} of {r['series']} forecast by the model at every origin, "
+          f"{len(r['excluded'])} served by a fallback at one or more")
     if r["unscored"]["rows"]:
         print(f"  not scored, flagged faulty: {r['unscored']['rows']} measured intervals "
               f"({', '.join(r['unscored']['checks'])})")

@@ -98,7 +98,9 @@ LEVEL_CANDIDATES = ("daytype_weekday_smooth", "daytype_weekday_median", "daytype
                     "daytype_midweek_median", "median_mix", "district_profile",
                     "district_daytype_profile", "district_mix")
 PERSISTENCE = (0.0, 0.2, 0.4, 0.6)   # candidate exponents of yesterday's busy-or-slow factor
-FACTORS = ("yesterday_vs_usual", "district_yesterday_vs_usual")
+# the series' own, the district's (less noisy) and the neighbouring roads' (without the series'
+# own count noise): yesterday's, or the last week's drift from the usual
+FACTORS = ("yesterday_vs_usual", "district_yesterday_vs_usual", "near_yesterday_vs_usual", "near_recent_vs_profile")
 ANOMALY_CLIP = (0.75, 1.35)          # a day far off its usual (an outage, a storm) moves the level no further
 
 
@@ -109,7 +111,7 @@ class Level:
 
     base: str = LEVEL_FEATURES[0]
     persistence: float = 0.0
-    factor: str = "yesterday_vs_usual"   # the series' own factor, or the district's (less noisy)
+    factor: str = "yesterday_vs_usual"   # one of FACTORS
 
 
 def level(x: pd.DataFrame, how: Level = Level()) -> np.ndarray:
