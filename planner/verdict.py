@@ -119,7 +119,9 @@ def _p90_holds(p90: Paired, notes: list[str], failed: list[dict[str, Any]]) -> l
 
 
 def _gridlocks(rows: list[dict], candidate: str, baseline: str, failed: list[dict[str, Any]]) -> list[str]:
-    """Each seed and demand on which the plan strands vehicles the incumbent's run of it does not."""
+    """Each seed and demand on which the plan strands vehicles the incumbent's run of it does not: it
+    teleports more while stranding more in all (a teleport where the street leaves 40 vehicles
+    unfinished is the street's jam eased, not the plan's), or leaves unfinished more than the share."""
     runs = {(r["variant"], r["demand"], r.get("seed")): r for r in rows}
     out = []
     for (variant, demand, seed), c in sorted(runs.items(), key=lambda kv: str(kv[0])):
@@ -128,7 +130,8 @@ def _gridlocks(rows: list[dict], candidate: str, baseline: str, failed: list[dic
             continue
         teleports = int(c.get("teleports", 0)) - int(b.get("teleports", 0))
         unfinished = int(c.get("unfinished", 0)) - int(b.get("unfinished", 0))
-        if teleports > 0 or unfinished > GRIDLOCK_UNFINISHED_SHARE * max(int(c.get("vehicles_loaded", 0)), 1):
+        if (teleports > 0 and teleports + unfinished > 0) or \
+                unfinished > GRIDLOCK_UNFINISHED_SHARE * max(int(c.get("vehicles_loaded", 0)), 1):
             why = (f"{c.get('teleports', 0)} teleported and {c.get('unfinished', 0)} unfinished vehicles "
                    f"(incumbent {b.get('teleports', 0)} and {b.get('unfinished', 0)})")
             failed.append({"seed": seed, "demand": demand, "why": f"gridlock: {why}"})

@@ -99,6 +99,20 @@ def test_p90_must_hold_and_unfinished_vehicles_beyond_the_incumbent_s_gridlock(s
     assert _judge(setting, rows, seeds=(1, 2, 3), single_seed=False)["verdict"] == "recommended"
 
 
+def test_a_teleport_where_the_street_strands_more_is_no_gridlock(setting) -> None:
+    """hangzhou sb-sx: the plan teleported 1 vehicle on seed 3, where the street's run left 40 unfinished
+    and teleported none: the plan strands fewer, so the seed is not a gridlock (the notes still count it)."""
+    rows = _rows({"incumbent": {"p50": [180, 185, 187]}, "candidate": {"p50": [26, 27, 27]}},
+                 teleports={("candidate", 3): 1}, unfinished={("incumbent", 3): 40, ("candidate", 3): 0})
+    v = _judge(setting, rows, seeds=(1, 2, 3), single_seed=False)
+    assert v["verdict"] == "recommended", v["reasons"]
+    # the same teleport where the street strands none is the plan's
+    rows = _rows({"incumbent": {"p50": [180, 185, 187]}, "candidate": {"p50": [26, 27, 27]}},
+                 teleports={("candidate", 3): 1}, unfinished={("incumbent", 3): 0, ("candidate", 3): 0})
+    v = _judge(setting, rows, seeds=(1, 2, 3), single_seed=False)
+    assert any(r.startswith("seed 3, P50: the plan gridlocks: 1 teleported") for r in v["reasons"])
+
+
 def test_one_seed_is_refused_unless_allowed_and_then_said(setting) -> None:
     rows = _rows({"incumbent": {"p50": [100]}, "candidate": {"p50": [90]}})
     refused = _judge(setting, rows, seeds=(1,), single_seed=False)
