@@ -128,9 +128,12 @@ def _profile_smooth(c: DayContext, plane: np.ndarray) -> np.ndarray:
 
 
 def quarter_neighbours(plane: np.ndarray) -> np.ndarray:
-    """Each 15-minute slot as half itself and a quarter of each neighbour ([S, T], NaN-tolerant)."""
+    """Each 15-minute slot as half itself and a quarter of each neighbour ([S, T], NaN-tolerant:
+    a slot unknown with both its neighbours stays NaN, without a warning)."""
     padded = np.pad(plane, ((0, 0), (1, 1)), mode="edge")
-    return np.nanmean(np.stack([plane, plane, padded[:, :-2], padded[:, 2:]]), axis=0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanmean(np.stack([plane, plane, padded[:, :-2], padded[:, 2:]]), axis=0)
 
 
 def _daily_total(c: DayContext, days_back: range) -> np.ndarray:

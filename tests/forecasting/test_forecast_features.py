@@ -173,3 +173,11 @@ def test_neighbour_features_read_the_neighbours_day_before_not_the_series_own():
     pd.testing.assert_frame_equal(base, _near(later))
     # without an adjacency list every series is alone
     assert _near(c, chain=()).isna().all().all()
+
+
+@pytest.mark.filterwarnings("error")
+def test_quarter_smoothing_of_a_lost_stretch_is_unknown_without_a_warning():
+    from forecasting.features import quarter_neighbours
+    plane = np.array([[1.0, np.nan, np.nan, np.nan, 4.0]])
+    out = quarter_neighbours(plane)
+    assert np.isnan(out[0, 2]) and out[0, 1] == pytest.approx(1.0) and out[0, 3] == pytest.approx(4.0)
