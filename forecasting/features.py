@@ -281,16 +281,7 @@ def _near_lag_1d_vs_usual(c: DayContext) -> np.ndarray:
 def _near_recent_vs_profile(c: DayContext, days: int = 7) -> np.ndarray:
     """The neighbours' last `days` days against what their weekdays' usual expected: a level that
     drifted on the roads around the series (roadworks, a diversion onto or off them)."""
-    S = c.past.shape[0]
-    got, expected = np.zeros(S), np.zeros(S)
-    for back in range(1, min(days, c.past.shape[1] - 1) + 1):
-        if c.past_days[-back] in c.calendar.holidays:
-            continue
-        last, usual = c.past[:, -back], _usual_of(c, back)
-        known = ~np.isnan(last) & ~np.isnan(usual)
-        got += c.near_sum(np.where(known, last, 0.0)).sum(axis=1)
-        expected += c.near_sum(np.where(known, usual, 0.0)).sum(axis=1)
-    return np.where(c.has_near(), _ratio(got, expected), np.nan)
+    return np.where(c.has_near(), _ratio(*_recent_and_usual(c, days, c.near_sum)), np.nan)
 
 
 def _last_k_weekdays(c: DayContext, k: int) -> np.ndarray:
@@ -320,6 +311,13 @@ def _district_profile(c: DayContext, same_weekday: bool = True) -> np.ndarray:
 def _recent_vs_profile(c: DayContext, days: int = 7) -> np.ndarray:
     """The series' total over its last `days` past days against what their weekdays' usual
     slots expected, on the cells both know: a level that has drifted (roadworks, a season)."""
+    return _ratio(*_recent_and_usual(c, days))
+
+
+def _recent_and_usual(c: DayContext, days: int, over=None) -> tuple[np.ndarray, np.ndarray]:
+    """Per series, the counts of its last `days` past days (holidays left out) and what their
+    weekdays' usual slots expected, on the cells both know; `over` sums them over other series
+    first (the neighbours)."""
     S = c.past.shape[0]
     got, expected = np.zeros(S), np.zeros(S)
     for back in range(1, min(days, c.past.shape[1] - 1) + 1):
@@ -327,9 +325,12 @@ def _recent_vs_profile(c: DayContext, days: int = 7) -> np.ndarray:
             continue
         last, usual = c.past[:, -back], _usual_of(c, back)
         known = ~np.isnan(last) & ~np.isnan(usual)
-        got += np.where(known, last, 0).sum(axis=1)
-        expected += np.where(known, usual, 0).sum(axis=1)
-    return _ratio(got, expected)
+        seen, wanted = np.where(known, last, 0.0), np.where(known, usual, 0.0)
+        if over is not None:
+            seen, wanted = over(seen), over(wanted)
+        got += seen.sum(axis=1)
+        expected += wanted.sum(axis=1)
+    return got, expected
 
 
 def _recent(c: DayContext, days: int) -> np.ndarray:
