@@ -375,6 +375,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     from planner.periods import periods_from_forecast
     routes_p50 = Path(routes[("p50", seeds[0])])
     policy = _policy(district)
+    rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})   # what ran
     if network.skipped:   # a signal that is not a plain four-leg cross: every signal on its own phases
         from flows.commands.plan import counts_from_routes
         from planner.choose import choose_on_own_phases

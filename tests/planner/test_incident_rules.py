@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pytest
+from conftest import t_junction  # at import, as every test module does: a fixture runs after other conftests load
 
 from planner.incident.examples import DEFAULT_EVAL_OBSERVATION
 from planner.incident.rules import IncidentRulePolicy, read_incident, rule_decision
@@ -102,8 +103,6 @@ def test_a_queue_is_no_longer_read_as_a_blocked_lane():
 
 @pytest.fixture(scope="module")
 def tee(tmp_path_factory):
-    from conftest import t_junction
-
     from pipeline.network import load_network
     from planner.phases import phase_list
     return phase_list(load_network(t_junction(tmp_path_factory.mktemp("tee"))), "C")
