@@ -26,7 +26,8 @@ from pipeline.plan import IntersectionPlan, Plan
 from pipeline.sumo.programs import on_day
 from planner.candidates import assert_safe, build_candidates, is_coordinated, is_screened
 from planner.distill import design_hour
-from planner.refine import WARMUP_S, refine
+from planner.refine import refine
+from planner.rules import WARMUP_S
 from planner.selection import MapFn, by_variant, evaluate_windows, select_plan
 
 CHOSEN = "candidate"

@@ -51,6 +51,7 @@ from planner.retiming import (
     violations,
     webster_greens,
 )
+from planner.rules import WARMUP_S, Score, better, boldest, mean_of, no_worse, queue_guard, rank
 from planner.selection import MapFn, SimJob, loads, parallel_map, simulate_job
 from planner.tpe_search import Cycles, Splits, tpe_search
 
@@ -72,9 +73,6 @@ ACTUATED = "actuated"
 IDLE = "idle phases skipped"           # a green whose links all keep a green in another phase may be passed over
 EVERY = "every phase skippable"        # any actuated green may be, a road's only green too
 RESTING = "resting in green"           # a green stays on while no other green's detectors call
-WARMUP_S = 600
-MIN_GAIN = 0.005                       # a move must cut mean delay by this share to be kept
-QUEUE_SLACK = 0.10                     # and may not raise the worst queue by more than this share
 MOVED_SIGNALS_MAX = 4                  # a walk round moves the cycles of the signals with most delay, at most this many
 PER_SIGNAL_TRIALS_MAX = 12             # networks up to this size try each signal's incumbent in a run of its own
 # Above it a signal's own approaches decide, and they also feel the neighbours' programs: on the
@@ -106,8 +104,8 @@ class _Probe:
         self.rows: dict[tuple, tuple[dict, list[dict]]] = {}   # (programs' key, seed) -> that run's rows
 
     def __call__(self, trials: Sequence[tuple[str, Programs | None]], seed: int | None = None
-                 ) -> list[tuple[float, float]]:
-        return [(r["mean_delay_s"], r["queue_max_veh"]) for r, _ in self.run(trials, seed)]
+                 ) -> list[Score]:
+        return [Score(r["mean_delay_s"], r["queue_max_veh"]) for r, _ in self.run(trials, seed)]
 
     def run(self, trials: Sequence[tuple[str, Programs | None]], seed: int | None = None
             ) -> list[tuple[dict, list[dict]]]:
@@ -332,10 +330,10 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     # The verdict refuses a plan whose worst queue is over the incumbent's by more than the slack, so
     # the search keeps to that guard first and cuts delay second (on atlanta_1x5 Webster's -17 % came
     # with one approach's queue at 62 veh against the street's 38, and the plan was refused).
-    guard = incumbent_score[1] * (1 + QUEUE_SLACK)
+    guard = queue_guard(incumbent_score[1])
 
-    def key(score: tuple[float, float]) -> tuple[float, float]:
-        return (max(0.0, score[1] - guard), score[0])
+    def key(score: Score) -> tuple[float, float]:
+        return rank(score, guard)
 
     (delay, queue), start_name, best = min(starts, key=lambda x: key(x[0]))
     if start_name == "corridors":   # the walk and the sampler go on from the corridors' coordination
@@ -353,20 +351,20 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
                 forms.append((f"{start_name}, {ACTUATED} up to x{f}" + (f", {skip}" if skip else ""), progs))
                 shapes.append((f, skip))
     scored = list(zip(probe(forms), shapes, forms))
-    better = [(r, shape, form) for r, shape, form in scored if _better(r, (delay, queue), guard)]
+    improved = [(r, shape, form) for r, shape, form in scored if better(r, (delay, queue), guard)]
     so_far = start_name
-    if better:
-        (delay, queue), (max_factor, skip_mode), (so_far, best) = min(better, key=lambda x: key(x[0]))
+    if improved:
+        (delay, queue), (max_factor, skip_mode), (so_far, best) = min(improved, key=lambda x: key(x[0]))
         how = BY_ACTUATION
     # A form is a new controller, not a step: its worst queue may grow past a step's slack and stay
     # within the verdict's guard. One run's worst queue is a noisy count, so such a form is kept
     # when a second seed agrees (on RESCO's arterial4x4 every phase skippable measured 245 s with
     # a worst queue of 47 against the guard's 48, the form kept 269 s at 40).
-    bold = _bolder([r for r, _, _ in scored], delay, guard)
+    bold = boldest([r for r, _, _ in scored], delay, guard)
     if bold is not None:
         r, shape, (name, progs) = scored[bold]
         r2, now2 = probe([(name, progs), (so_far, best)], seed=probe.seed + 1)
-        if _bolder([_mean2(r, r2)], _mean2((delay, queue), now2)[0], guard) == 0:
+        if boldest([mean_of(r, r2)], mean_of((delay, queue), now2)[0], guard) == 0:
             (delay, queue), (max_factor, skip_mode), best = r, shape, progs
             how = BY_ACTUATION
     if how == BY_ACTUATION:
@@ -380,7 +378,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             forms.append((f"{start_name}, {ACTUATED}, {RESTING}", rested))
             (r,) = probe([forms[-1]])
             r2, now2 = probe([forms[-1], (f"{start_name}, {ACTUATED}", best)], seed=probe.seed + 1)
-            if _better(_mean2(r, r2), _mean2((delay, queue), now2), guard):
+            if better(mean_of(r, r2), mean_of((delay, queue), now2), guard):
                 (delay, queue), best, rest = r, rested, True
     cycles = {s: p.cycle_s for s, p in best.items()}
     splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in best.items()}
@@ -433,7 +431,7 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
             break
         results = probe([(name, progs) for name, progs, _ in built])
         left -= len(built)
-        good = [(r, b) for r, b in zip(results, built) if _better(r, (delay, queue), guard)]
+        good = [(r, b) for r, b in zip(results, built) if better(r, (delay, queue), guard)]
         if good:
             (delay, queue), (_, best, max_factor) = min(good, key=lambda x: key(x[0]))
             cycles = {s: p.cycle_s for s, p in best.items()}
@@ -448,47 +446,23 @@ def _search_period(network: Network, district: District, signals: dict[str, Sign
     if left > 0:
         tried: dict[str, Programs] = {}
 
-        def evaluate(trials: Sequence[tuple[str, Cycles, Splits]]) -> list[tuple[float, float]]:
+        def evaluate(trials: Sequence[tuple[str, Cycles, Splits]]) -> list[Score]:
             for name, cyc, spl in trials:
                 tried[name] = build(cyc, spl)
             return probe([(name, tried[name]) for name, _, _ in trials])
 
-        found = tpe_search(signals, cycles, splits, (delay, queue), evaluate, settings, budget=left,
+        found = tpe_search(signals, cycles, splits, Score(delay, queue), evaluate, settings, budget=left,
                            seed=district.planning.seeds[0], batch=2)
         if found.name is not None:
             (delay, queue), best = found.score, tried[found.name]
-    kept = _keep_where_better(signals, best, (delay, queue), incumbent_score, probe, network)
+    kept = _keep_where_better(signals, best, Score(delay, queue), incumbent_score, probe, network)
     for s in kept:
         best[s] = _street(signals[s])
     return best, kept, how
 
 
-def _bolder(scores: list[tuple[float, float]], delay: float, guard: float) -> int | None:
-    """The score with the least delay among those within the guard that cut `delay` by `MIN_GAIN`,
-    whatever the queue they started from."""
-    ok = [k for k, (d, q) in enumerate(scores) if q <= guard and d < delay * (1 - MIN_GAIN)]
-    return min(ok, key=lambda k: scores[k][0]) if ok else None
-
-
-def _mean2(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:
-    """Two runs' (mean delay, max queue), averaged."""
-    return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
-
-
-def _better(trial: tuple[float, float], current: tuple[float, float], guard: float) -> bool:
-    """Over the guard, a move is kept when it brings the worst queue down at no more than the slack
-    in added delay, or cuts delay by `MIN_GAIN` without raising the queue. Within the guard, when it
-    cuts delay by `MIN_GAIN` and lets the worst queue grow by no more than the slack (or one vehicle),
-    never over the guard."""
-    (delay, queue), (d0, q0) = trial, current
-    if q0 > guard:
-        return (queue < q0 - 0.5 and delay <= d0 * (1 + QUEUE_SLACK)) or (queue <= q0 and delay < d0 * (1 - MIN_GAIN))
-    # a queue is a count: on a junction whose worst queue is 9 vehicles, 10 % is less than one more car
-    return delay < d0 * (1 - MIN_GAIN) and queue <= min(max(q0 * (1 + QUEUE_SLACK), q0 + 1), guard)
-
-
-def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
-                       incumbent: tuple[float, float], probe: _Probe, network: Network,
+def _keep_where_better(signals: dict[str, Signal], best: Programs, score: Score,
+                       incumbent: Score, probe: _Probe, network: Network,
                        per_signal_max: int = PER_SIGNAL_TRIALS_MAX) -> dict[str, str]:
     """Signals whose incumbent program, put back into the plan, measures better than its retiming:
     one run per signal on networks of up to `per_signal_max` signals, else from each signal's own
@@ -503,23 +477,23 @@ def _keep_where_better(signals: dict[str, Signal], best: Programs, score: tuple[
         return _kept_by_approach_delay(signals, best, score, probe, network)
     trials = [(f"{s} on its incumbent", {**best, s: _street(signals[s])}) for s in signals]
     results = probe(trials)
-    better = {s: r for s, r in zip(signals, results) if r[0] < score[0] and r[1] <= score[1] * (1 + QUEUE_SLACK)}
-    if not better:
+    kept_back = {s: r for s, r in zip(signals, results) if no_worse(r, score)}
+    if not kept_back:
         return {}
-    together = {**best, **{s: _street(signals[s]) for s in better}}
+    together = {**best, **{s: _street(signals[s]) for s in kept_back}}
     (both,) = probe([("kept together", together)])
-    if both[0] >= score[0] and len(better) > 1:   # together they do not help: keep only the best one
-        s = min(better, key=lambda k: better[k][0])
-        better = {s: better[s]}
+    if both[0] >= score[0] and len(kept_back) > 1:   # together they do not help: keep only the best one
+        s = min(kept_back, key=lambda k: kept_back[k][0])
+        kept_back = {s: kept_back[s]}
     return {s: f"with its current program the network measured {r[0]:.1f} s mean delay, with its "
-               f"retiming {score[0]:.1f} s" for s, r in better.items()}
+               f"retiming {score[0]:.1f} s" for s, r in kept_back.items()}
 
 
 def _street(sig: Signal) -> PeriodProgram:
     return _whole_day(incumbent_program(sig, "00:00", "24:00"))
 
 
-def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: tuple[float, float],
+def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: Score,
                             probe: _Probe, network: Network) -> dict[str, str]:
     """The signals whose own approaches ran with less control delay on the street's programs than
     on the plan, put back together, where that run measures better than the plan: at most three
@@ -531,7 +505,7 @@ def _kept_by_approach_delay(signals: dict[str, Signal], best: Programs, score: t
     if not better:
         return {}
     (both,) = probe([(f"{len(better)} signals kept together", {**best, **{s: _street(signals[s]) for s in better}})])
-    if not (both[0] < score[0] and both[1] <= score[1] * (1 + QUEUE_SLACK)):
+    if not no_worse(both, score):
         return {}
     return {s: f"its approaches measured {street[s]:.1f} s mean control delay on its current program "
                f"against {plan[s]:.1f} s retimed, and the network {both[0]:.1f} s mean delay with the "

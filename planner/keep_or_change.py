@@ -28,6 +28,7 @@ from planner.incumbent_search import (
     search_network,
 )
 from planner.retiming import incumbent_program, plan_of
+from planner.rules import QUEUE_SLACK
 from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan, stranded
 from planner.verdict import judge
 
@@ -125,7 +126,7 @@ def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.d
             queue = {v: mean(r["queue_max_veh"] for r in rows) for v, rows in by_variant(net_rows).items()}
             why = (f"{best} measured {delay[best]:.1f} s mean delay against the incumbent's {base:.1f} s, but "
                    f"its worst queue ({queue[best]:.0f} veh) is above the max-queue guard (the incumbent's "
-                   f"{queue[INCUMBENT]:.0f} veh + 10 %)")
+                   f"{queue[INCUMBENT]:.0f} veh + {QUEUE_SLACK:.0%})")
         else:
             why = (f"no plan beats the current programs: the best, {best}, measured {delay[best]:.1f} s mean "
                    f"delay against the incumbent's {base:.1f} s")

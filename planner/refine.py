@@ -28,12 +28,10 @@ from planner.constraints import program_minimum_greens
 from planner.distill import design_hour
 from planner.offsets import align_arterials, arterials, coordinate_period
 from planner.progression import cross_flows, through_flows
+from planner.rules import WARMUP_S, cuts_delay
 from planner.selection import MapFn, SimJob, loads, parallel_map, scratch_dir, simulate_job
 from planner.synthesis import DesignFlows, design_flows, greens_of, program_from_greens
 
-WARMUP_S = 600
-MIN_GAIN = 0.005            # a move must cut mean delay by this share to be kept
-QUEUE_SLACK = 0.10          # and may not raise the period's worst queue by more than this share
 MIN_SHARE_OF_DELAY = 0.05   # periods with less of the day's total delay are left as they are
 
 
@@ -188,7 +186,7 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
         for k in list(active):
             mine = [(r, m) for (kk, m), r in zip(trials, results) if kk == k]
             d0, q0, _ = scores[k]
-            good = [(r, m) for r, m in mine if r[0] < d0 * (1 - MIN_GAIN) and r[1] <= q0 * (1 + QUEUE_SLACK)]
+            good = [(r, m) for r, m in mine if cuts_delay((r[0], r[1]), (d0, q0))]
             if good:
                 r, m = min(good, key=lambda x: x[0][0])
                 best[k], scores[k] = m, r

@@ -19,10 +19,10 @@ from pipeline.plan import Plan
 from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
+from planner.rules import queue_guard
 
 MapFn = Callable[[Callable, Iterable], Iterable]
 INCUMBENT = "incumbent"
-QUEUE_TOLERANCE = 0.10     # a plan may not raise the worst queue by more than this share
 
 
 @dataclass(frozen=True)
@@ -131,8 +131,8 @@ def by_variant(rows: Iterable[dict], demand: str = "p50") -> dict[str, list[dict
 
 def select_plan(results_by_variant: Mapping[str, Sequence[Mapping]], exclude: Iterable[str] = (INCUMBENT,)
                 ) -> tuple[str, list[str]]:
-    """The variant with the least mean delay among those whose worst queue stays within
-    QUEUE_TOLERANCE of the incumbent's (of the best queue when there is no incumbent)."""
+    """The variant with the least mean delay among those within the max-queue guard
+    (`rules.queue_guard`) of the incumbent's worst queue (of the best queue when there is no incumbent)."""
     excluded = set(exclude)
     stats = {v: (mean(r["mean_delay_s"] for r in rows), mean(r["queue_max_veh"] for r in rows))
              for v, rows in results_by_variant.items() if rows}
@@ -140,7 +140,7 @@ def select_plan(results_by_variant: Mapping[str, Sequence[Mapping]], exclude: It
     if not plans:
         raise ValueError("no candidate plan among the results")
     ref_queue = stats[INCUMBENT][1] if INCUMBENT in stats else min(q for _, q in plans.values())
-    limit = ref_queue * (1 + QUEUE_TOLERANCE)
+    limit = queue_guard(ref_queue)
     ok = {v: s for v, s in plans.items() if s[1] <= limit}
     reasons = [f"{v}: mean delay {d:.1f} s, max queue {q:.0f} veh" + ("" if v in ok else
                f" (above the queue guard {limit:.0f} veh)") for v, (d, q) in sorted(plans.items())]

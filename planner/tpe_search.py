@@ -14,10 +14,10 @@ from dataclasses import dataclass
 from pipeline.district import SignalSettings
 from pipeline.signals import Signal
 from planner.retiming import min_greens
+from planner.rules import MIN_GAIN, QUEUE_SLACK, Score
 
 Cycles = dict[str, int]
 Splits = dict[str, dict[str, float]]
-Score = tuple[float, float]            # (mean delay s, worst queue veh) of one design-hour run
 SPREAD_S = 100.0                       # a green's weight 1.0 asks for this much above its minimum
 
 
@@ -42,13 +42,12 @@ def _start_weights(sig: Signal, greens: Mapping[str, float], settings: SignalSet
 
 def tpe_search(signals: Mapping[str, Signal], cycles: Cycles, splits: Splits, score: Score,
                evaluate: Callable[[Sequence[tuple[str, Cycles, Splits]]], list[Score]],
-               settings: SignalSettings, *, budget: int, seed: int, batch: int = 2,
-               queue_slack: float = 0.10, min_gain: float = 0.005) -> Found:
+               settings: SignalSettings, *, budget: int, seed: int, batch: int = 2) -> Found:
     """Spend up to `budget` runs on TPE trials around and beyond (`cycles`, `splits`), measured `score`.
 
     `evaluate` runs a batch of named trials and returns their scores in order (a batch is what the
-    workers run at once). A trial replaces the start only if it cuts mean delay by `min_gain` and
-    keeps the worst queue within `queue_slack` of the start's, the rule the pattern search keeps.
+    workers run at once). A trial replaces the start only if it cuts mean delay by `rules.MIN_GAIN` and
+    keeps the worst queue within `rules.QUEUE_SLACK` of the start's.
     """
     import optuna
 
@@ -71,10 +70,10 @@ def tpe_search(signals: Mapping[str, Signal], cycles: Cycles, splits: Splits, sc
         results = evaluate(trials)
         runs += len(trials)
         for t, (name, cyc, spl), (delay, queue) in zip(asked, trials, results):
-            guarded = queue <= score[1] * (1 + queue_slack)
+            guarded = queue <= score[1] * (1 + QUEUE_SLACK)
             study.tell(t, delay if guarded else delay * 2)   # a queue over the guard is a poor trial
-            if guarded and delay < best_score[0] * (1 - min_gain):
-                best_name, best_score, best_cycles, best_splits = name, (delay, queue), cyc, spl
+            if guarded and delay < best_score[0] * (1 - MIN_GAIN):
+                best_name, best_score, best_cycles, best_splits = name, Score(delay, queue), cyc, spl
     return Found(best_name, best_score, best_cycles, best_splits, runs)
 
 

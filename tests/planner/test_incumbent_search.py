@@ -1,5 +1,4 @@
-"""The search's rule for keeping a move (the verdict's max-queue guard first, delay second), and
-which signals keep the street's program."""
+"""Which signals keep the street's program in a searched plan."""
 
 from __future__ import annotations
 
@@ -7,34 +6,8 @@ import pytest
 from conftest import random_routes
 
 from pipeline.district import SignalSettings
-from planner.incumbent_search import _better, _bolder, _keep_where_better, _Probe, _street
+from planner.incumbent_search import _keep_where_better, _Probe, _street
 from planner.retiming import program
-
-GUARD = 41.8   # an incumbent's worst queue of 38 veh, plus the 10 % slack
-
-
-def test_within_the_guard_a_move_must_cut_delay_and_stay_within_it():
-    assert _better((190.0, 36), (200.0, 35), GUARD)
-    assert not _better((199.5, 35), (200.0, 35), GUARD)      # under the 0.5 % least gain
-    assert not _better((150.0, 45), (200.0, 40), GUARD)      # much less delay, but over the guard: refused
-    assert _better((24.2, 10), (27.6, 9), GUARD)             # one more car on a queue of 9 is within the slack
-    assert not _better((24.2, 11), (27.6, 9), GUARD)         # two more is not
-
-
-def test_over_the_guard_a_move_that_brings_the_queue_down_is_kept_at_a_small_delay_cost():
-    assert _better((175.0, 55), (170.0, 62), GUARD)          # the queue falls, delay rises 3 %
-    assert not _better((200.0, 50), (170.0, 62), GUARD)      # delay up 18 %: not worth it
-    assert _better((160.0, 62), (170.0, 62), GUARD)          # less delay, the queue no higher
-    assert not _better((160.0, 64), (170.0, 62), GUARD)      # less delay, but further over the guard
-
-
-def test_a_new_controller_form_may_use_the_guard_whatever_queue_the_start_had():
-    # the start ran 319.6 s at a worst queue of 37: a step could raise it to 40.7 at most
-    forms = [(268.6, 40), (266.2, 43), (244.8, 47), (230.0, 49)]
-    assert not _better(forms[2], (319.6, 37), 48.4)
-    assert _bolder(forms, 268.6, 48.4) == 2          # the least delay within the guard (49 is over it)
-    assert _bolder(forms, 244.0, 48.4) is None       # none cuts the delay of the form kept
-    assert _bolder([(244.8, 48.5)], 268.6, 48.4) is None
 
 
 @pytest.mark.slow

@@ -131,7 +131,8 @@ def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     from pipeline.daytime import LocalDay
     from pipeline.sumo.programs import plan_to_additional
     from planner.distill import design_hour
-    from planner.refine import MIN_GAIN, QUEUE_SLACK, WARMUP_S, refine
+    from planner.refine import refine
+    from planner.rules import MIN_GAIN, QUEUE_SLACK, WARMUP_S
     from planner.selection import SimJob, simulate_job
     net, routes = grid
     network, district = load_network(net), _district(net, tmp_path)
