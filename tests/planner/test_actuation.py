@@ -278,7 +278,7 @@ def test_an_actuated_greens_nominal_length_changes_nothing_sumo_runs_and_the_sea
     """The same ranges with every nominal green moved within them: SUMO gives every trip the same
     time loss, and the search's key calls it the same program; a moved maximum, a moved fixed
     green, or another phase set is a different one."""
-    from planner.incumbent_search import _key
+    from planner.probe import program_key
     sig = left_cross.signals["B1"]
     prog = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
     phases = tuple(replace(ph, green_s=ph.min_green_s if k % 2 else ph.max_green_s) if ph.actuated else ph
@@ -299,17 +299,17 @@ def test_an_actuated_greens_nominal_length_changes_nothing_sumo_runs_and_the_sea
                             str(trips), "--no-step-log", "--no-warnings", "--seed", "1"])
         losses.append({t.get("id"): t.get("timeLoss") for t in ET.parse(trips).getroot().iter("tripinfo")})
     assert losses[0] and losses[0] == losses[1]
-    assert _key({"B1": moved}) == _key({"B1": prog})
+    assert program_key({"B1": moved}) == program_key({"B1": prog})
     first = next(k for k, ph in enumerate(prog.phases) if ph.actuated)
     longer = list(prog.phases)
     longer[first] = replace(longer[first], max_green_s=cast(int, longer[first].max_green_s) + 5)
-    assert _key({"B1": replace(prog, phases=tuple(longer))}) != _key({"B1": prog})
+    assert program_key({"B1": replace(prog, phases=tuple(longer))}) != program_key({"B1": prog})
     fixed_prog = fixed(prog)
     shifted = replace(fixed_prog, cycle_s=fixed_prog.cycle_s + 3, phases=(
         replace(fixed_prog.phases[0], green_s=fixed_prog.phases[0].green_s + 3), *fixed_prog.phases[1:]))
-    assert _key({"B1": shifted}) != _key({"B1": fixed_prog})
+    assert program_key({"B1": shifted}) != program_key({"B1": fixed_prog})
     renamed = replace(fixed_prog, phases=(replace(fixed_prog.phases[0], name="PX"), *fixed_prog.phases[1:]))
-    assert _key({"B1": renamed}) != _key({"B1": fixed_prog})
+    assert program_key({"B1": renamed}) != program_key({"B1": fixed_prog})
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,8 @@ import pytest
 from conftest import random_routes
 
 from pipeline.district import SignalSettings
-from planner.incumbent_search import _keep_where_better, _Probe, _street
+from planner.period_search import keep_where_better, street_program
+from planner.probe import Probe
 from planner.retiming import program
 
 
@@ -16,19 +17,19 @@ def test_a_large_network_puts_back_the_signals_its_approaches_name_in_three_runs
     retiming starves all but its first phase is put back, after one run, not one per signal: the
     street and the plan were measured on the probe's seed already, and are not run again."""
     signals = dict(sample_network.signals)
-    street = {s: _street(sig) for s, sig in signals.items()}
+    street = {s: street_program(sig) for s, sig in signals.items()}
     bad = sorted(signals)[0]
     first = signals[bad].groups[0].name
     starved = program(signals[bad], "00:00", "24:00",
                       {g.name: 90.0 if g.name == first else 0.0 for g in signals[bad].groups},
                       SignalSettings(), cycle_s=150)
     plan = {**street, bad: starved}
-    probe = _Probe(sample_network, random_routes(tmp_path, 900, 1.2, 3), (0, 900), 1, tmp_path, None, [],
+    probe = Probe(sample_network, random_routes(tmp_path, 900, 1.2, 3), (0, 900), 1, tmp_path, None, [],
                    "t", "UTC")
     on_plan, on_street = probe([("plan", plan), ("street", None)])
     assert on_street[0] < on_plan[0]          # the starved signal costs the network delay
     probe.runs = 0
-    kept = _keep_where_better(signals, plan, on_plan, on_street, probe, sample_network,
+    kept = keep_where_better(signals, plan, on_plan, on_street, probe, sample_network,
                               per_signal_max=len(signals) - 1)
     assert probe.runs == 1
     assert [t["trial"] for t in probe.log] == ["plan", "street", "1 signals kept together"]
