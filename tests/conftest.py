@@ -70,6 +70,7 @@ FIRST = ("flows/test_nightly_any_signal.py", "flows/test_resume.py", "flows/test
          "planner/test_plan_cli.py",
          "flows/test_one_server.py", "pipeline/test_simulation.py", "planner/test_plan_candidates.py",
          "flows/test_user_errors_in_flow.py", "flows/test_nightly_detectors.py", "flows/test_dask_runner.py",
+         "flows/test_dask_worker_dies.py",
          "flows/test_incident_flow.py", "reports/test_report_browser.py", "planner/test_incident_scenario.py")
 # A worker takes its next file while its current one still runs, so the LLM nightly's worker also
 # gets the file after it: the short SmolLM2 rollout, not the vLLM tests.
