@@ -30,7 +30,7 @@ from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import load_network
 from pipeline.runstate import set_aside_previous, write_state
-from pipeline.schema import FORECAST
+from pipeline.schema import FORECAST, arrow_table
 from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
 from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import on_day, plan_from_additional, plan_to_additional
@@ -175,10 +175,8 @@ def forecast_task(district_dir: str | None, history: str, target: dt.date, run: 
 
 def _write_forecast(fc: pd.DataFrame, out: Path) -> str:
     """A forecast as the Forecast contract's parquet file, replaced atomically."""
-    import pyarrow as pa
     import pyarrow.parquet as pq
-    pq.write_table(pa.Table.from_pandas(fc[FORECAST.names], schema=FORECAST, preserve_index=False),
-                   out.with_suffix(".tmp"))
+    pq.write_table(arrow_table(fc, FORECAST), out.with_suffix(".tmp"))
     out.with_suffix(".tmp").replace(out)
     return str(out)
 

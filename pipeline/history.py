@@ -21,7 +21,7 @@ import pyarrow.parquet as pq
 
 from pipeline.errors import UserError
 from pipeline.network import APPROACHES, MOVEMENTS, Network
-from pipeline.schema import COUNTS, INTERVAL_S, NO_KEY, QUALITY
+from pipeline.schema import COUNTS, INTERVAL_S, NO_KEY, QUALITY, arrow_table
 
 PART_FILE = "part-0.parquet"
 _PARTITION_RE = re.compile(r"^date=(\d{4}-\d{2}-\d{2})$")
@@ -52,7 +52,7 @@ def write_counts(df: pd.DataFrame, dataset_dir: Path | str, timezone: str | None
     for midnight, part in df.groupby(dates.to_numpy(), sort=True):
         day = pd.Timestamp(midnight).strftime("%Y-%m-%d")
         try:
-            table = pa.Table.from_arrays([_arrow_column(part[f.name], f) for f in COUNTS], schema=COUNTS)
+            table = arrow_table(part, COUNTS)
         except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError, ValueError, TypeError) as exc:
             raise UserError(f"counts to write for {day}: do not fit the Counts schema ({exc}); "
                             f"expected types {_schema_text()}") from None
@@ -62,17 +62,6 @@ def write_counts(df: pd.DataFrame, dataset_dir: Path | str, timezone: str | None
         pq.write_table(table, path, compression=_COMPRESSION)
         written.append(path)
     return written
-
-
-def _arrow_column(values: pd.Series, f: pa.Field) -> pa.Array:
-    """One pandas column as the Counts field's arrow type; categoricals become plain strings."""
-    if f.name == "interval_start":
-        secs = values.dt.tz_convert("UTC").dt.tz_localize(None).to_numpy(dtype="datetime64[s]")
-        return pa.array(secs).cast(f.type)
-    if values.isna().any():
-        raise ValueError(f"field '{f.name}' has empty values")
-    arr = pa.array(values.to_numpy() if not isinstance(values.dtype, pd.CategoricalDtype) else values)
-    return arr.cast(f.type, safe=True)
 
 
 def partition_dates(dataset_dir: Path | str) -> list[dt.date]:
