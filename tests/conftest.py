@@ -22,6 +22,10 @@ REPO = Path(__file__).resolve().parents[1]
 SAMPLE = REPO / "districts" / "sample"
 ARTIFACTS = REPO / "tests" / "artifacts"
 
+# The report pages' run-folder fixtures, as a plugin: a second conftest.py would be a second module named
+# `conftest`, and the tests' `from conftest import ...` would read whichever pytest loaded last.
+pytest_plugins = ("report_pages.report_runs",)
+
 
 @pytest.fixture(scope="session")
 def prefect_harness():
@@ -71,7 +75,7 @@ FIRST = ("flows/test_nightly_any_signal.py", "flows/test_resume.py", "flows/test
          "flows/test_one_server.py", "pipeline/test_simulation.py", "planner/test_plan_candidates.py",
          "flows/test_user_errors_in_flow.py", "flows/test_nightly_detectors.py", "flows/test_dask_runner.py",
          "flows/test_dask_worker_dies.py",
-         "flows/test_incident_flow.py", "reports/test_report_browser.py", "planner/test_incident_scenario.py")
+         "flows/test_incident_flow.py", "report_pages/test_report_browser.py", "planner/test_incident_scenario.py")
 # A worker takes its next file while its current one still runs, so the LLM nightly's worker also
 # gets the file after it: the short SmolLM2 rollout, not the vLLM tests.
 LAST = ("flows/test_nightly_llm.py", "planner/test_rollout_llm.py", "planner/test_policy_llm.py",

@@ -79,7 +79,7 @@ def test_report_draws_offline_and_first_screen_is_saved(browser, run_folder: Pat
 
 
 def test_injected_reasoning_and_note_stay_text(browser, tmp_path: Path) -> None:
-    from conftest import build_run
+    from report_pages.report_runs import build_run
 
     run = build_run(tmp_path, reasoning=INJECTION, plan_note=INJECTION)
     render_report(run)

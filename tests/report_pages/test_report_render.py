@@ -130,7 +130,7 @@ def test_malformed_files_cost_only_their_section(run_folder: Path) -> None:
 
 
 def test_text_from_the_run_is_escaped(tmp_path: Path) -> None:
-    from conftest import build_run  # the fixture builder, with hostile reasoning and plan note
+    from report_pages.report_runs import build_run  # the fixture builder, with hostile reasoning and plan note
 
     run = build_run(tmp_path, reasoning=INJECTION, plan_note=INJECTION)
     html = render_report(run).read_text()
