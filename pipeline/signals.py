@@ -26,6 +26,11 @@ from pipeline.errors import UserError
 
 # SUMO's turn directions as movements; a partial turn (`L`, `R`) is its turn, a U-turn (`t`) its own
 _MOVEMENT_OF = {"s": "T", "l": "L", "L": "L", "r": "R", "R": "R", "t": "U"}
+PED_PHASE = "PED"   # the exclusive pedestrian interval: every vehicle link red while pedestrians cross
+# A red-for-every-vehicle phase this long is no clearance (those run 1-6 s; hangzhou's all-red
+# phases are 5 s): it is a walk for pedestrians whose crosswalks the network may not model (the
+# sample district's 22 s "PED"), and a plan may leave it out where the district does not need it.
+PED_INTERVAL_MIN_S = 10
 
 
 @dataclass(frozen=True)
@@ -55,6 +60,11 @@ class PhaseGroup:
     green_s: int
     change: tuple[tuple[str, int], ...]   # (state, seconds) of the yellow and red-only phases after it
     green_range_s: tuple[int, int] | None = None   # an actuated incumbent's minDur and maxDur
+
+    @property
+    def is_walk(self) -> bool:
+        """The exclusive pedestrian interval: it serves no vehicle, and stays as long as the street runs it."""
+        return self.name == PED_PHASE
 
     @property
     def yellow_s(self) -> int:
@@ -297,7 +307,9 @@ def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0,
     `ranges` (one per phase) are an actuated program's green ranges.
 
     A program that opens with its change interval is rotated so that a group starts the cycle; the
-    offset moves with it, so the program runs exactly as before.
+    offset moves with it, so the program runs exactly as before. The first phase red for every link
+    and at least `PED_INTERVAL_MIN_S` long after a change interval is a group of its own, `PED`
+    (the exclusive pedestrian interval), not part of the change before it.
     """
     first = next((k for k, (s, _) in enumerate(phases) if is_green(s)), None)
     if first is None:   # no phase ever green: one group that keeps the program as it is
@@ -308,13 +320,19 @@ def phase_groups(phases: list[tuple[str, int]], offset_s: int = 0,
     groups: list[PhaseGroup] = []
     for (state, dur), span in rotated:
         if is_green(state):
-            groups.append(PhaseGroup(f"P{len(groups)}", state, dur, (), span))
+            groups.append(PhaseGroup(f"P{sum(not g.is_walk for g in groups)}", state, dur, (), span))
+        elif _is_walk(state, dur) and not any(g.is_walk for g in groups):
+            groups.append(PhaseGroup(PED_PHASE, state, dur, ()))
         else:
             g = groups[-1]
             groups[-1] = replace(g, change=(*g.change, (state, dur)))
     # SUMO runs a program at (time - offset) into its cycle; with the change interval moved to the
     # end, the same instants need an offset `lead` larger (checked in libsumo against the original)
     return tuple(groups), offset_s + lead
+
+
+def _is_walk(state: str, seconds: int) -> bool:
+    return seconds >= PED_INTERVAL_MIN_S and set(state) == {"r"}
 
 
 def crossing_seconds(crossing_m: float, walk_s: int, speed_mps: float) -> int:

@@ -42,7 +42,7 @@ from pipeline.district import District, SignalSettings
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
-from pipeline.signals import Signal
+from pipeline.signals import PED_PHASE, Signal
 
 PHASES_CSV = "phases.csv"
 PATTERNS_CSV = "patterns.csv"
@@ -50,7 +50,7 @@ SCHEDULE_CSV = "schedule.csv"
 ACTUATION_CSV = "actuation.csv"
 FILES = (PHASES_CSV, PATTERNS_CSV, SCHEDULE_CSV, ACTUATION_CSV)
 
-PED = "PED"
+PED = PED_PHASE
 GREEN_START, YELLOW_START = "green_start", "yellow_start"
 # NEMA number -> (the product's phase, the approach it serves, ring, the leg its pedestrians cross)
 NEMA: dict[int, tuple[str, str, str, str]] = {

@@ -23,9 +23,9 @@ from dataclasses import replace
 from pathlib import Path
 
 from pipeline.plan import PeriodProgram
-from pipeline.signals import Signal
+from pipeline.signals import PED_PHASE, Signal
 
-FIXED_PHASES = ("PED",)   # an exclusive walk has no vehicle detector to end it: it stays fixed
+FIXED_PHASES = (PED_PHASE,)   # an exclusive walk has no vehicle detector to end it: it stays fixed
 
 
 def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, factor: float,

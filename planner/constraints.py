@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import PeriodProgram, Plan, minutes
+from pipeline.signals import PED_PHASE
 
 if TYPE_CHECKING:   # the district's loader checks its settings here: no import back at run time
     from pipeline.district import SignalSettings
 
-PED_PHASE = "PED"
 # Pedestrians walking beside a through phase cross the two legs of the other road.
 _CROSSED_LEGS = {"NTST": ("E", "W"), "ETWT": ("N", "S")}
 

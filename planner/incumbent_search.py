@@ -37,7 +37,15 @@ from planner.corridors import corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
 from planner.period_search import BY_CORRIDOR, COORDINATED, POLICY_GREENS, WEBSTER, search_period
 from planner.probe import Probe, coordinated, whole_day
-from planner.retiming import greens, incumbent_program, plan_of, program, sole_greens, webster_greens
+from planner.retiming import (
+    greens,
+    incumbent_program,
+    plan_of,
+    program,
+    sole_greens,
+    walk_left_out,
+    webster_greens,
+)
 from planner.rules import WARMUP_S
 from planner.selection import MapFn
 
@@ -86,14 +94,15 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
             out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
         web = {s: whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
-                                     settings)) for s, sig in signals.items()}
+                                     settings, skip=walk_left_out(sig, settings, start, end)))
+               for s, sig in signals.items()}
         coord = coordinated(network, web, veh, work / f"coord-{label}", district.timezone)
         corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
                      if len(signals) > 1 else [])
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
         distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals)
         best, kept, how = search_period(network, district, signals, web, coord, corridors, veh, flows, probe,
-                                         per_period_budget, work, label, distilled)
+                                         per_period_budget, work, label, distilled, (start, end))
         how_by_period.append(f"{start}-{end}: {how}" + (
             f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
         for s in frozen:

@@ -31,6 +31,7 @@ from planner.retiming import (
     resting,
     skipping,
     violations,
+    walk_left_out,
 )
 from planner.rules import Score, better, boldest, mean_of, no_worse, queue_guard, rank
 from planner.tpe_search import Cycles, Splits, tpe_search
@@ -92,10 +93,13 @@ class PeriodSearch:
 
     def __init__(self, network: Network, district: District, signals: dict[str, Signal],
                  corridors: list[Corridor], vehicles: Path, flows: dict[str, float], probe: Probe,
-                 work: Path, label: str):
+                 work: Path, label: str, window: tuple[str, str] = ("00:00", "24:00")):
         self.network, self.district, self.signals, self.corridors = network, district, signals, corridors
         self.vehicles, self.flows, self.probe, self.work, self.label = vehicles, flows, probe, work, label
         self.settings = district.signal
+        # the period's exclusive pedestrian intervals: left out where `walk_left_out` says, else always run
+        self.walks = {s: (frozenset(g.name for g in sig.groups if g.is_walk),
+                          walk_left_out(sig, self.settings, *window)) for s, sig in signals.items()}
         self.several = len(signals) > 1
         self.form = Form()
         self.guard = 0.0            # the max-queue guard, once the incumbent has run
@@ -109,6 +113,7 @@ class PeriodSearch:
         if by == BY_CORRIDOR:
             cycles = common_cycles(self.corridors, cycles)
         signals = self.signals
+        splits = {s: self._with_walks(s, sp) for s, sp in splits.items()}
         progs = {s: program(signals[s], "00:00", "24:00", splits[s], self.settings, cycle_s=cycles[s],
                             skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
         if factor:
@@ -122,6 +127,12 @@ class PeriodSearch:
             return coordinate(self.corridors, signals, progs)
         return coordinated(self.network, progs, self.vehicles, self.work / f"coord-{self.label}-{next(self._n)}",
                            self.district.timezone)
+
+    def _with_walks(self, signal_id: str, split: dict[str, float]) -> dict[str, float]:
+        """A signal's greens with its walk as the period needs it: no move or start decides that."""
+        walks, left_out = self.walks[signal_id]
+        return {**{g: v for g, v in split.items() if g not in left_out},
+                **{w: split.get(w, 0.0) for w in walks - left_out}}
 
     def key(self, score: Score) -> tuple[float, float]:
         return rank(score, self.guard)
@@ -311,13 +322,13 @@ class PeriodSearch:
 def search_period(network: Network, district: District, signals: dict[str, Signal], web: Programs,
                   coord: Programs, corridors: list[Corridor], vehicles: Path, flows: dict[str, float],
                   probe: Probe, budget: int, work: Path, label: str,
-                  policy_splits: Mapping[str, dict[str, float]] | None = None
-                  ) -> tuple[Programs, dict[str, str], str]:
+                  policy_splits: Mapping[str, dict[str, float]] | None = None,
+                  window: tuple[str, str] = ("00:00", "24:00")) -> tuple[Programs, dict[str, str], str]:
     """The period's best programs found within `budget` design-hour runs, the signals kept, and how
     the offsets were set: by `tlsCoordinator.py`, or per corridor where the screen measured that better.
     `flows` are the design hour's vehicles per hour on each incoming lane; `policy_splits` a policy's
-    greens per signal, screened on Webster's cycles."""
-    search = PeriodSearch(network, district, signals, corridors, vehicles, flows, probe, work, label)
+    greens per signal, screened on Webster's cycles; `window` the period, for its pedestrian interval."""
+    search = PeriodSearch(network, district, signals, corridors, vehicles, flows, probe, work, label, window)
     incumbent, start = search.screen(web, coord, policy_splits)
     best, forms = search.actuate(start)
     if search.form.how == BY_ACTUATION:

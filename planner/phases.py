@@ -138,7 +138,7 @@ def signal_phases(sig: Signal) -> PhaseList:
     pedestrian = {lk.index for lk in sig.links if not lk.movement}
     red = "".join(c if i in always else "r" for i, c in enumerate(sig.groups[0].green_state))
     phases = []
-    for g in sig.groups:
+    for g in (g for g in sig.groups if not g.is_walk):   # an all-red walk serves no vehicle a policy could call
         own = [s for s in streams if g.green_state[s.index] in "Gg" and s.index not in always]
         serves = tuple(sorted({(s.side, s.movement) for s in own}))
         walk = any(g.green_state[i] in "Gg" for i in pedestrian if i < len(g.green_state))

@@ -21,17 +21,32 @@ from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
 from planner.actuation import blind_lanes, with_ranges, with_skipping
+from planner.constraints import needs_ped_phase
 
 
 def min_greens(sig: Signal, settings: SignalSettings) -> dict[str, int]:
     """Least green per group: the district's minimum, or the incumbent's own green where the street
     already runs a shorter one (a short leading or clearing phase), raised to the pedestrian time
-    of any crosswalk the group gives a green."""
+    of any crosswalk the group gives a green. The exclusive pedestrian interval runs what the street
+    gives it: the network may not model the crosswalks it is timed for."""
     out = {}
     for g in sig.groups:
+        if g.is_walk:
+            out[g.name] = g.green_s
+            continue
         ped = crossing_seconds(sig.crossing_time_m(g), settings.pedestrian_walk_s, settings.pedestrian_speed_mps)
         out[g.name] = max(min(settings.min_green_s, max(g.green_s, 1)), ped)
     return out
+
+
+def walk_left_out(sig: Signal, settings: SignalSettings, start: str, end: str) -> frozenset[str]:
+    """The exclusive pedestrian interval where a period's programs leave it out: outside the
+    district's pedestrian-phase hours, as the four-phase synthesis does. A district that names no
+    such hours keeps the street's interval all day: nothing says when its pedestrians may go without."""
+    walks = frozenset(g.name for g in sig.groups if g.is_walk)
+    if not walks or not settings.pedestrian_phase_hours or needs_ped_phase(start, end, settings):
+        return frozenset()
+    return walks
 
 
 def _change_s(g: PhaseGroup) -> int:
@@ -57,7 +72,8 @@ def can_skip(sig: Signal, skip: frozenset[str]) -> bool:
     keeps a green in a group that stays, and every change interval that now leads into another group
     still ends each green it does not carry on (no green straight to red)."""
     kept = [g for g in sig.groups if g.name not in skip]
-    if len(kept) < min(2, len(sig.groups)):   # a signal always on one phase would stop no one
+    timed = [g for g in sig.groups if not g.is_walk]
+    if sum(not g.is_walk for g in kept) < min(2, len(timed)):   # a signal always on one phase would stop no one
         return False
     every = set().union(*(_served(g.green_state) for g in sig.groups))
     if not every <= set().union(*(_served(g.green_state) for g in kept)):
@@ -82,14 +98,15 @@ def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], sett
     mins = {k: v for k, v in min_greens(sig, settings).items() if k not in skip}
     change = sum(_change_s(g) for g in groups)
     floor = sum(mins.values()) + change
-    wanted = {g.name: max(float(greens.get(g.name, 0.0)), float(mins[g.name])) for g in groups}
+    wanted = {g.name: float(mins[g.name]) if g.is_walk else max(float(greens.get(g.name, 0.0)), float(mins[g.name]))
+              for g in groups}
     cycle = cycle_s if cycle_s is not None else round(sum(wanted.values())) + change
     cycle = int(max(floor, min(settings.max_cycle_s, max(cycle, settings.min_cycle_s))))
-    extra = {k: wanted[k] - mins[k] for k in wanted}
+    extra = {g.name: wanted[g.name] - mins[g.name] for g in groups if not g.is_walk}   # the walk stays as it is
     total_extra = sum(extra.values())
     spare = cycle - floor
     raw = {k: spare * (extra[k] / total_extra if total_extra > 0 else 1 / len(extra)) for k in extra}
-    split = {k: mins[k] + math.floor(raw[k]) for k in raw}
+    split = {**mins, **{k: mins[k] + math.floor(raw[k]) for k in raw}}
     left = cycle - change - sum(split.values())
     for k in sorted(raw, key=lambda k: raw[k] - math.floor(raw[k]), reverse=True)[:left]:
         split[k] += 1
@@ -181,7 +198,7 @@ def lean_structures(sig: Signal, by_green: dict[str, float], n: int = 2) -> list
     """Up to `n` sets of groups to leave out: the fewest phases that still serve every movement
     (`can_skip`), those keeping the most of Webster's green first. Searched exhaustively for up to
     12 groups, greedily (least green first) above that."""
-    names = [g.name for g in sig.groups]
+    names = [g.name for g in sig.groups if not g.is_walk]   # the walk goes by the hour (`walk_left_out`)
     if len(names) > 12:
         skip: frozenset[str] = frozenset()
         for name in sorted(by_green, key=lambda k: (by_green[k], k)):
@@ -227,6 +244,10 @@ def violations(prog: PeriodProgram, sig: Signal, settings: SignalSettings) -> li
         if (ph.yellow_s, ph.all_red_s) != (g.yellow_s, g.all_red_s):
             out.append(f"{where}: change interval {ph.yellow_s}+{ph.all_red_s} s, the incumbent runs "
                        f"{g.yellow_s}+{g.all_red_s} s")
+    walk = skip & {g.name for g in sig.groups if g.is_walk}
+    if walk and walk - walk_left_out(sig, settings, prog.start, prog.end):
+        out.append(f"{sig.id} {prog.start}-{prog.end}: the exclusive pedestrian interval {sorted(walk)[0]} is left out "
+                   "in the district's pedestrian-phase hours (or a district that names none)")
     if prog.cycle_s > max(settings.max_cycle_s, floor_cycle_s(sig, settings, skip)):
         out.append(f"{sig.id} {prog.start}-{prog.end}: cycle {prog.cycle_s} s above the maximum "
                    f"{settings.max_cycle_s} s")
@@ -279,8 +300,9 @@ def webster_greens(net: Path, signals: dict[str, Signal], vehicles: Path, begin_
                 continue
             green_phases = [round(float(cast(str, ph.get("duration")))) for ph in tl.iter("phase")
                             if is_green(cast(str, ph.get("state")))]
-            if len(green_phases) == len(sig.groups):
-                result[sig.id] = {g.name: d for g, d in zip(sig.groups, green_phases)}
+            timed = [g for g in sig.groups if not g.is_walk]   # an all-red walk is no green to the tool
+            if len(green_phases) == len(timed):
+                result[sig.id] = {g.name: d for g, d in zip(timed, green_phases)}
     return result, failed
 
 

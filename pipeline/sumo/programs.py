@@ -20,7 +20,7 @@ from pipeline.daytime import WALL_DAY_S, LocalDay, local_day
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
-from pipeline.signals import Signal
+from pipeline.signals import PED_PHASE, Signal
 
 MAX_GAP_S = 3.0   # SUMO's default gap, written out so that the file says what the plan means
 
@@ -51,7 +51,7 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
                                  "on the incumbent's phases only, not on the four phases")
             tl = _tl_logic(root, inter.tls_id, period, program_id(plan.name, period))
             for ph in period.phases:
-                if ph.name == "PED":  # exclusive walk: no right turn on red across the crosswalks
+                if ph.name == PED_PHASE:  # exclusive walk: no right turn on red across the crosswalks
                     green = yellow = "r" * inter.n_links
                 else:
                     green, yellow = inter.green_state(ph.name), inter.yellow_state(ph.name)
@@ -90,7 +90,7 @@ def _green_phase(tl: ET.Element, ph: PhaseTiming, state: str) -> None:
 
 def _four_phase(ip: IntersectionPlan) -> bool:
     """Whether a junction's plan is on the product's four phases (else on the incumbent's groups)."""
-    return all(ph.name in (*PHASES, "PED") for period in ip.periods for ph in period.phases)
+    return all(ph.name in (*PHASES, PED_PHASE) for period in ip.periods for ph in period.phases)
 
 
 def _write_waut(root: ET.Element, plan: Plan, ip: IntersectionPlan, tls_id: str, timezone: str) -> None:

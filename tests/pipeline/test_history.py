@@ -57,7 +57,7 @@ def test_round_trip_keeps_schema_and_values(tmp_path, network):
     local_days = {t.astimezone(pd.Timestamp(0, tz=TZ).tzinfo).date() for t in part.column("interval_start").to_pylist()}
     assert local_days == {dt.date(2026, 9, 2)}
     back = read_counts(tmp_path / "h", network)
-    assert pa.Schema.from_pandas(back, preserve_index=False).names == COUNTS.names
+    assert list(back.columns) == COUNTS.names   # (pa.Schema.from_pandas reads Series.values: Pandas4Warning)
     assert str(back["interval_start"].dtype) == "datetime64[s, UTC]"
     assert back["count"].dtype == "int32" and back["interval_s"].dtype == "int32"
     key = ["intersection_id", "approach", "movement", "interval_start"]
