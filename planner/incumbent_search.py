@@ -36,6 +36,7 @@ from planner.candidates import design_vehicles
 from planner.corridors import corridor_links, count_vehicles, find_corridors
 from planner.distill import design_hour
 from planner.period_search import BY_CORRIDOR, COORDINATED, POLICY_GREENS, WEBSTER, search_period
+from planner.phases import paper_groups
 from planner.probe import Probe, coordinated, whole_day
 from planner.retiming import (
     greens,
@@ -100,7 +101,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
                      if len(signals) > 1 else [])
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-        distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals)
+        distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, network)
         best, kept, how = search_period(network, district, signals, web, coord, corridors, veh, flows, probe,
                                          per_period_budget, work, label, distilled, (start, end))
         how_by_period.append(f"{start}-{end}: {how}" + (
@@ -155,14 +156,22 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str,
                f"{', '.join(rests_at)}",) if rests_at else ()))
 
 
-def _own_phase_greens(green_s: Mapping[str, Mapping[str, float]], signals: dict[str, Signal]
-                      ) -> dict[str, dict[str, float]]:
-    """A rollout's green seconds where they are a signal's own phase groups (a four-leg cross inside
-    the network is driven on the paper's four phases, which name no group), with some green."""
+def _own_phase_greens(green_s: Mapping[str, Mapping[str, float]], signals: dict[str, Signal],
+                      network: Network) -> dict[str, dict[str, float]]:
+    """A rollout's green seconds as each signal's own phase groups, with some green: a plain cross is
+    driven on the paper's four phases, read as the groups that serve the same movements
+    (`planner.phases.paper_groups`); elsewhere the rollout's phases are the groups."""
     out = {}
-    for s, by_phase in green_s.items():
-        names = {g.name for g in signals[s].groups} if s in signals else set()
-        if names and set(by_phase) <= names and sum(by_phase.values()) > 0:
+    for sid, by_phase in green_s.items():
+        inter = network.intersections.get(sid)
+        s = inter.tls_id if inter is not None else sid
+        if s not in signals or sum(by_phase.values()) <= 0:
+            continue
+        names = {g.name for g in signals[s].groups}
+        if inter is not None and not set(by_phase) <= names:
+            as_group = paper_groups(inter, signals[s])
+            by_phase = {as_group[p]: v for p, v in by_phase.items() if p in as_group}
+        if by_phase and set(by_phase) <= names:
             out[s] = {g: float(by_phase.get(g, 0.0)) for g in names}
     return out
 

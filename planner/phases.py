@@ -118,6 +118,28 @@ def paper_phases(inter: Intersection) -> PhaseList:
     return PhaseList(inter.id, inter.tls_id, tuple(phases), inter.red_state(), streams, chains, travel, True)
 
 
+def paper_groups(inter: Intersection, sig: Signal) -> dict[str, str]:
+    """Each of the paper's four phases as the incumbent's own phase group that gives the same
+    through and left links a green (right turns aside: the paper lets them go on red), where every
+    one of the four has exactly one such group; else nothing. A policy's greens on the paper's phases
+    are then greens of the street's own program."""
+    rights = {lk.index for lk in inter.links if lk.movement == "R"}
+
+    def served(state: str) -> frozenset[int]:
+        return frozenset(i for i, c in enumerate(state) if c in "Gg" and i not in rights)
+
+    by_links: dict[frozenset[int], list[str]] = {}
+    for g in sig.groups:
+        by_links.setdefault(served(g.green_state), []).append(g.name)
+    out = {}
+    for name in PROMPT_PHASES:
+        found = by_links.get(served(inter.green_state(name)), [])
+        if len(found) != 1:
+            return {}
+        out[name] = found[0]
+    return out
+
+
 PAPER_LABELS = {
     "ETWT": "Eastern and western through lanes",
     "ELWL": "Eastern and western left lanes",
