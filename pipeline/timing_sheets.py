@@ -248,8 +248,9 @@ def _group_phases(sig: Signal, signal: SignalSettings) -> list[SheetPhase]:
     for k, g in enumerate(sig.groups):
         movements, crossings, longest = _group_movements(sig, g.green_state)
         walk, clear = walk_and_clearance(longest, signal)
+        least = g.green_s if g.is_walk else min(signal.min_green_s, max(g.green_s, 1))   # a walk: the street's
         rows.append(SheetPhase(sig.id, k + 1, g.name, "", movements, crossings, longest,
-                               min(signal.min_green_s, max(g.green_s, 1)), g.yellow_s, g.all_red_s, walk, clear))
+                               least, g.yellow_s, g.all_red_s, walk, clear))
     return rows
 
 
@@ -467,6 +468,8 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
 
     # phases
     table: dict[str, dict[int, SheetPhase]] = {}
+    # a sheet on the street's own groups may have its walk (PED) too, numbered in the street's order
+    nema_named = {rec["signal"] for _, rec in phase_rows if rec["name"] in PHASES}
     for row, rec in phase_rows:
         sid = rec["signal"]
         inter = network.intersections.get(sid)
@@ -480,7 +483,8 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
         if number is None or any(v is None for v in nums.values()):
             continue
         pname = rec["name"]
-        if inter is not None and pname in (*PHASES, PED):
+        on_nema = inter is not None and (pname in PHASES or (pname == PED and sid in nema_named))
+        if on_nema:
             if NEMA.get(number, ("",))[0] != pname:
                 errors.add(PHASES_CSV, row, "phase", f"phase {number} named {pname}; NEMA numbering gives {pname} "
                            f"phase {'+'.join(map(str, NEMA_PAIR.get(pname, ())))}")
@@ -490,7 +494,7 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
                        f"{', '.join([*PHASES, PED] if inter is not None else [])}"
                        f"{', ' if inter is not None else ''}{', '.join(g.name for g in sig.groups)})")
             continue
-        have = _movement_set(inter, sig) if inter is not None and pname in (*PHASES, PED) else _movement_set(None, sig)
+        have = _movement_set(inter, sig) if on_nema else _movement_set(None, sig)
         for mv in (m.strip() for m in rec["movements"].split(";") if m.strip()):
             if mv.removesuffix(" (permissive)") not in have:
                 errors.add(PHASES_CSV, row, "movements", f"{mv!r}: signal {rec['signal']} has no such movement "

@@ -72,3 +72,29 @@ def test_a_plan_without_the_walk_writes_and_reads_back_and_the_walk_is_all_red(t
     text = add.read_text()
     assert text.count(f'name="{PED_PHASE}"') == 1
     assert f'duration="22" state="{sig.group(PED_PHASE).green_state}"' in text
+
+
+def test_timing_sheets_of_a_plan_on_the_street_groups_carry_the_walk_and_read_back(tmp_path):
+    import shutil
+
+    from pipeline.district import load_district
+    from pipeline.network import load_network
+    from pipeline.timing_sheets import plan_from_sheets, write_plan_sheets
+    d = tmp_path / "district"
+    d.mkdir()
+    shutil.copy(SAMPLE / "district.toml", d)
+    shutil.copy(SAMPLE / "incumbent.add.xml", d)
+    (d / "history").symlink_to(SAMPLE / "history")
+    with_programs(SAMPLE / "network.net.xml", [SAMPLE / "incumbent.add.xml"], d / "network.net.xml")
+    district = load_district(d)
+    network = load_network(district.network_file)
+    settings = district.signal   # the sample's pedestrian-phase hours: 07:00-09:00 and 17:00-19:00
+    periods = {s: (program(sig, "00:00", "07:00", {}, settings, skip=walk_left_out(sig, settings, "00:00", "07:00")),
+                   program(sig, "07:00", "24:00", {}, settings)) for s, sig in network.signals.items()}
+    plan = Plan(district="sample", target_date="2026-10-19", name="walk", inputs={}, policy={},
+                intersections=tuple(IntersectionPlan(s, ps) for s, ps in sorted(periods.items())))
+    write_plan_sheets(plan, network, district, tmp_path / "sheets")
+    rows = (tmp_path / "sheets" / "phases.csv").read_text().splitlines()
+    assert "A0,5,PED,,,,0,22,0,2,0,0" in rows   # numbered in the street's order, its least green the street's walk
+    back = plan_from_sheets(tmp_path / "sheets", network, settings, district="sample", target_date="2026-10-19")
+    assert {ip.intersection_id: ip.periods for ip in back.intersections} == periods
