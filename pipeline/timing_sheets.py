@@ -319,6 +319,10 @@ def sheets_from_plan(plan: Plan, network: Network, signal: SignalSettings,
             numbers = {r.name: (r.number,) for r in rows}
         phases += rows
         theirs = list((incumbent or {}).get(sid, ()))
+        if not nema and any(ph.name not in numbers for prog in theirs for ph in prog.phases):
+            # an incumbent file on the four NEMA phases, against a plan on the street's groups: the street
+            # program those groups come from is the one to mark changes against
+            theirs = [street] if sig is not None and (street := _street_program(sig)) is not None else []
         for k, period in enumerate(ip.periods, start=1):
             ref = _reference(period, nema)
             seq = _groups_of(period, numbers)
@@ -374,12 +378,18 @@ def street_incumbent(network: Network, incumbent_file: Path | None) -> dict[str,
         sid = ids.get(tls, tls)
         if sid in out or not sig.groups or sig.cycle_s <= 0:
             continue
-        phases = tuple(PhaseTiming(g.name, g.green_s, g.yellow_s, g.all_red_s) for g in sig.groups)
-        try:
-            out[sid] = [PeriodProgram("00:00", "24:00", sig.cycle_s, sig.offset_s % sig.cycle_s, phases)]
-        except ValueError:
-            continue
+        if (street := _street_program(sig)) is not None:
+            out[sid] = [street]
     return out
+
+
+def _street_program(sig: Signal) -> PeriodProgram | None:
+    """The program a signal runs, on its own groups, all day (None where it cannot be one)."""
+    phases = tuple(PhaseTiming(g.name, g.green_s, g.yellow_s, g.all_red_s) for g in sig.groups)
+    try:
+        return PeriodProgram("00:00", "24:00", sig.cycle_s, sig.offset_s % sig.cycle_s, phases)
+    except ValueError:
+        return None
 
 
 def district_sheets(plan: Plan, network: Network, district: District) -> TimingSheets:

@@ -96,5 +96,8 @@ def test_timing_sheets_of_a_plan_on_the_street_groups_carry_the_walk_and_read_ba
     write_plan_sheets(plan, network, district, tmp_path / "sheets")
     rows = (tmp_path / "sheets" / "phases.csv").read_text().splitlines()
     assert "A0,5,PED,,,,0,22,0,2,0,0" in rows   # numbered in the street's order, its least green the street's walk
+    # changes are marked against the street program the groups come from (the incumbent file names NEMA phases)
+    first = next(r for r in (tmp_path / "sheets" / "patterns.csv").read_text().splitlines() if r.startswith("A0,1,"))
+    assert "split_1 43" in first and "split_5 24" in first   # ETWT's 38 + 3 + 2 s; the walk left out at night
     back = plan_from_sheets(tmp_path / "sheets", network, settings, district="sample", target_date="2026-10-19")
     assert {ip.intersection_id: ip.periods for ip in back.intersections} == periods
