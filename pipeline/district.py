@@ -14,6 +14,7 @@ from pydantic import ConfigDict, Field, ValidationError
 from pydantic.dataclasses import dataclass
 
 from pipeline.errors import UserError
+from pipeline.plan import minutes
 
 if TYPE_CHECKING:
     from pipeline.daytime import LocalDay
@@ -199,19 +200,35 @@ def _toml(value: Any) -> str:
     return repr(list(value)) if isinstance(value, tuple) else repr(value)
 
 
+def check_signal_settings(signal: SignalSettings) -> None:
+    """Refuse [signal] settings no plan can satisfy on a four-phase cross, naming the setting."""
+    lost = 4 * (signal.yellow_s + signal.all_red_s)
+    if signal.min_cycle_s > signal.max_cycle_s:
+        raise UserError(f"[signal] min_cycle_s={signal.min_cycle_s} is above max_cycle_s={signal.max_cycle_s}")
+    if 4 * signal.min_green_s + lost > signal.max_cycle_s:
+        raise UserError(f"[signal] min_green_s={signal.min_green_s}: four phases at that green plus "
+                        f"{lost} s of yellow and all-red exceed max_cycle_s={signal.max_cycle_s}")
+    for window in signal.pedestrian_phase_hours:
+        try:
+            ws, we = (minutes(t) for t in window.split("-"))
+        except ValueError:
+            raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: expected 'HH:MM-HH:MM'") from None
+        if not 0 <= ws < we <= 24 * 60:
+            raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: start must be before end")
+
+
 def _check_cross_fields(cfg: Path, d: DistrictSection, sig: SignalSettings, plan: PlanningSettings,
                         cron: str) -> None:
     """Rules that span keys: the constraints module's limits, the zone, the cron, the policy."""
     from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
-    from planner.constraints import check_settings
     try:
         ZoneInfo(d.timezone)
     except (ZoneInfoNotFoundError, ValueError):
         raise UserError(f"{cfg}: [district] timezone {d.timezone!r} is not an IANA zone name "
                         "(e.g. 'Asia/Shanghai')") from None
     try:
-        check_settings(sig)
+        check_signal_settings(sig)
     except UserError as exc:
         raise UserError(f"{cfg}: {exc}") from None
     from cronsim import CronSim, CronSimError

@@ -19,6 +19,7 @@ import sumolib
 from pipeline.approaches import approach_of, approach_of_reverse, chain_back, direction_from
 from pipeline.conflicts import SignalConflicts, link_conflicts
 from pipeline.errors import UserError
+from pipeline.signals import Signal, read_signals
 
 APPROACHES = ("N", "E", "S", "W")
 MOVEMENTS = ("L", "T", "R")
@@ -110,9 +111,8 @@ class Network:
     additional: tuple[Path, ...] = ()
 
     @cached_property
-    def signals(self) -> dict:
+    def signals(self) -> dict[str, Signal]:
         """Every signal of the network, of any shape, on its incumbent's phase groups (`pipeline.signals`)."""
-        from pipeline.signals import read_signals
         return read_signals(self.path, self.additional)
 
     @cached_property

@@ -10,15 +10,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from collections.abc import Set as AbstractSet
-from typing import TYPE_CHECKING
 
+from pipeline.district import SignalSettings, check_signal_settings
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import PeriodProgram, Plan, minutes
 from pipeline.signals import PED_PHASE
-
-if TYPE_CHECKING:   # the district's loader checks its settings here: no import back at run time
-    from pipeline.district import SignalSettings
 
 # Pedestrians walking beside a through phase cross the two legs of the other road.
 _CROSSED_LEGS = {"NTST": ("E", "W"), "ETWT": ("N", "S")}
@@ -125,20 +122,10 @@ def violations(program: PeriodProgram, inter: Intersection, signal: SignalSettin
 
 
 def check_settings(signal: SignalSettings, inter: Intersection | None = None) -> None:
-    """Refuse settings no plan can satisfy, naming the setting."""
+    """Refuse settings no plan can satisfy, naming the setting: the settings' own limits
+    (`pipeline.district.check_signal_settings`), and at `inter` its pedestrian phase with them."""
+    check_signal_settings(signal)
     lost = 4 * (signal.yellow_s + signal.all_red_s)
-    if signal.min_cycle_s > signal.max_cycle_s:
-        raise UserError(f"[signal] min_cycle_s={signal.min_cycle_s} is above max_cycle_s={signal.max_cycle_s}")
-    if 4 * signal.min_green_s + lost > signal.max_cycle_s:
-        raise UserError(f"[signal] min_green_s={signal.min_green_s}: four phases at that green plus "
-                        f"{lost} s of yellow and all-red exceed max_cycle_s={signal.max_cycle_s}")
-    for window in signal.pedestrian_phase_hours:
-        try:
-            ws, we = (minutes(t) for t in window.split("-"))
-        except ValueError:
-            raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: expected 'HH:MM-HH:MM'") from None
-        if not 0 <= ws < we <= 24 * 60:
-            raise UserError(f"[signal] pedestrian_phase_hours entry {window!r}: start must be before end")
     if inter is not None and signal.pedestrian_phase_hours:
         need = 4 * signal.min_green_s + lost + ped_phase_green_s(inter, signal) + signal.all_red_s
         if need > signal.max_cycle_s:

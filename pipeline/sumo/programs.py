@@ -210,7 +210,7 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
     by_tls.update({i.tls_id: i.id for i in network.intersections.values()})
     out: dict[str, list[PeriodProgram]] = {}
     for tl in root.iter("tlLogic"):
-        iid = by_tls.get(tl.get("id"))
+        iid = by_tls.get(tl.get("id", ""))
         if iid is None:
             continue
         params = {p.get("key"): p.get("value") for p in tl.iter("param")}
