@@ -26,15 +26,15 @@ from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
 from pipeline.sumo.programs import on_day, plan_to_additional
-from planner.selection import SimJob, simulate_job
+from planner.search.selection import SimJob, simulate_job
 
 
 def _adaptive(net: str, routes: str, seed: int, end_s: int) -> dict:
     """The whole day under adaptive max-pressure control, in the network metrics' shape."""
     from dataclasses import asdict
 
+    from planner.control.rollout import run_rollout
     from planner.policies.max_pressure import MaxPressurePolicy
-    from planner.rollout import run_rollout
     res = run_rollout(load_network(Path(net)), Path(routes), 0, end_s, MaxPressurePolicy(), seed, period="day")
     return {"variant": "max-pressure (adaptive)", **asdict(res.metrics.network)}
 

@@ -33,8 +33,8 @@ def _rollout(job: tuple) -> dict:
 
 def _rollout_here(job: tuple) -> dict:
     net, routes, begin, end, label = job
+    from planner.control.rollout import run_rollout
     from planner.policies.max_pressure import MaxPressurePolicy
-    from planner.rollout import run_rollout
     res = run_rollout(load_network(Path(net)), Path(routes), begin, end, MaxPressurePolicy(), 1, period=label)
     return {"label": label, "green_s": res.green_s, "mean_delay_s": res.metrics.network.mean_delay_s,
             "queue_max_veh": res.metrics.network.queue_max_veh}
@@ -50,8 +50,8 @@ def main(argv: list[str] | None = None) -> int:
     import pandas as pd
 
     from flows.commands.plan import CLEARANCE_S, plan_network, span_periods
-    from planner.distill import design_hour
-    from planner.selection import by_variant, evaluate, parallel_map
+    from planner.design.distill import design_hour
+    from planner.search.selection import by_variant, evaluate, parallel_map
 
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)

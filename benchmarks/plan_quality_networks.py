@@ -53,7 +53,7 @@ def max_pressure(job: tuple) -> dict:
 
     from pipeline.district import SignalSettings
     from pipeline.sumo.simulation import Simulation
-    from planner.retiming import min_greens
+    from planner.design.retiming import min_greens
     net, routes, begin, end, seed = job
     network = load_network(Path(net))
     signals = network.signals
@@ -157,7 +157,7 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...], 
     from dataclasses import replace
 
     from flows.commands.plan import _district
-    from planner.selection import parallel_map
+    from planner.search.selection import parallel_map
     cfg = read_sumocfg(next(folder.glob("*.sumocfg")))
     network = load_network(cfg.net)
     routes = routed_demand(network.path, list(cfg.routes), list(cfg.additional), work / "routed.rou.xml",
@@ -175,7 +175,7 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...], 
     rows = decision.network_rows + mp
     extra = {}
     if nightly:
-        from planner.selection import evaluate
+        from planner.search.selection import evaluate
         plan, verdict, wall = nightly_plan(cfg, work / "nightly", seeds)
         rows += evaluate({NIGHTLY: plan}, network, {"p50": routes}, seeds, *window, work / "nightly-eval",
                          timezone=district.timezone)[0]

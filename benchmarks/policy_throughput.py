@@ -34,8 +34,8 @@ def district_observations(tmp: Path) -> tuple[list, float]:
     from pipeline.network import load_network
     from pipeline.sumo import run_tool
     from pipeline.sumo.simulation import Simulation
-    from planner.messaging import MessageBoard
-    from planner.observation import Observer
+    from planner.control.messaging import MessageBoard
+    from planner.control.observation import Observer
 
     routes = tmp / "demand.rou.xml"
     run_tool("randomTrips.py", ["-n", str(NET), "-r", str(routes), "-o", str(tmp / "t.xml"), "-b", "0", "-e", "900",

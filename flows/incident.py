@@ -22,6 +22,7 @@ from prefect import flow, task
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.network import Network, load_network
+from planner.control.phases import phase_list
 from planner.incident.check import check_action
 from planner.incident.decision import IncidentDecision, decide_incident
 from planner.incident.policy import INCIDENT_BACKENDS, incident_policy
@@ -31,7 +32,6 @@ from planner.incident.scenario import scenario_for
 from planner.incident.snapshot import load_snapshot
 from planner.incident.state import WARMUP_S, active_plan_file, incident_day, incident_demand, simulated_state
 from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, hhmm, parse_at
-from planner.phases import phase_list
 from reports import incident_card
 from reports.approval import utc_now
 

@@ -206,9 +206,9 @@ def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int
                  period: str, policy: Policy, every_signal: bool = False) -> dict:
     """Closed-loop policy run of one period's design hour: green seconds per phase and decisions
     (with `every_signal`, every signal on its own phases, four-leg crosses on the paper's)."""
+    from planner.control.rollout import RolloutJob, rollout_job
     from planner.policies.fixed_time import FixedTimePolicy
     from planner.policies.max_pressure import MaxPressurePolicy
-    from planner.rollout import RolloutJob, rollout_job
     district = load_district(district_dir)
     job = RolloutJob(str(district.network_file), routes, begin_s, end_s, policy, seed, period, every_signal)
     with simulation_slot():
@@ -226,7 +226,7 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
                   seed: int, target: dt.date) -> tuple[dict, list[dict]]:
     """One fixed-time simulation of a plan variant over the district's validation span, local time
     on the target day (00:00-24:00 is 23 or 25 hours on a clock-change day)."""
-    from planner.selection import SimJob, simulate_job
+    from planner.search.selection import SimJob, simulate_job
     district = load_district(district_dir)
     begin, end = district.local_day(target).span_s(*district.planning.validation_span)
     job = SimJob(str(district.network_file), routes, (additional,), begin, end, seed,
@@ -238,15 +238,15 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
 # Not cached: screening files are rewritten in place, so a path is no key for their content.
 @task(name="simulate-candidate", cache_policy=NO_CACHE, **RETRY)
 def simulate_job_task(job) -> tuple[dict, list[dict]]:
-    """One screening or refinement run of a candidate plan (a planner.selection.SimJob)."""
-    from planner.selection import simulate_job
+    """One screening or refinement run of a candidate plan (a planner.search.selection.SimJob)."""
+    from planner.search.selection import simulate_job
     with simulation_slot():
         return simulate_job(job)
 
 
 def _prefect_map(fn, items) -> list:
     """The planner's parallel map, through this flow's task runner (threads, processes or Dask)."""
-    from planner.selection import simulate_job
+    from planner.search.selection import simulate_job
     assert fn is simulate_job, "the flow's map runs planner simulation jobs only"
     futures = [simulate_job_task.submit(item) for item in items]
     return [f.result() for f in futures]
@@ -370,13 +370,13 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.stop("demand", f"({len(routes)} route sets)")
 
     clock.start("plan")
-    from planner.periods import periods_from_forecast
+    from planner.design.periods import periods_from_forecast
     routes_p50 = Path(routes[("p50", seeds[0])])
     policy = _policy(district)
     rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})   # what ran
     if network.skipped:   # a signal that is not a plain four-leg cross: every signal on its own phases
         from flows.commands.plan import counts_from_routes
-        from planner.choose import choose_on_own_phases
+        from planner.search.choose import choose_on_own_phases
         # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
         demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
         periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
@@ -389,7 +389,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     else:
         periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
         rollouts = _rollouts(district_dir, district, fc, target, periods, routes_p50, seeds[0], policy, run)
-        from planner.choose import choose_plan
+        from planner.search.choose import choose_plan
         choice = choose_plan(network, district, fc, target, periods, routes_p50,
                              {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
                              policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map)
@@ -398,7 +398,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=district.timezone)
     from pipeline.timing_sheets import write_plan_sheets
     write_plan_sheets(plan, network, district, run / rf.TIMING_SHEETS)   # what an engineer keys into a controller
-    from planner.monitor import check_file
+    from planner.judge.monitor import check_file
     faults = check_file(run / rf.PLAN_SUMO, district.network_file, district.signal, network=network)
     rf.write_json(run / rf.MONITOR, {"plan_id": plan.plan_id, "sumo_sha256": rf.sha256_file(run / rf.PLAN_SUMO),
                                      "faults": faults})
@@ -411,7 +411,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         "refinements": choice.refinements, "kept": choice.kept, "notes": choice.notes,
         **({"policy_start": choice.policy_start} if choice.policy_start else {})})
     if network.skipped:   # the street's programs as the search read them, every signal included
-        from planner.keep_or_change import incumbent_plan
+        from planner.judge.keep_or_change import incumbent_plan
         incumbent = incumbent_plan(network, district, target, periods)
     else:
         incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
@@ -442,7 +442,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         app_rows += a
     seal = rf.plan_seal(run, plan.plan_id)   # what was simulated: approve checks it again
     rf.write_json(run / rf.VALIDATION, {"network": net_rows, "approaches": app_rows, **seal})
-    from planner.verdict import judge
+    from planner.judge.verdict import judge
     verdict = judge(plan, network, district, net_rows, app_rows, programs=run / rf.PLAN_SUMO)
     verdict["notes"] = [*verdict["notes"], *choice.notes,
                         *(f"{s}: runs its current program ({why})" for s, why in sorted(choice.kept.items()))]
@@ -471,7 +471,7 @@ def _rollouts(district_dir: str | None, district: District, fc: pd.DataFrame, ta
               every_signal: bool = False) -> list[dict]:
     """The policy's closed-loop runs of each period's design hour (`fc`'s busiest hour in the period);
     decisions and green seconds written."""
-    from planner.distill import design_hour
+    from planner.design.distill import design_hour
     day = district.local_day(target)
     spans = []
     for start, end in periods:

@@ -37,7 +37,7 @@ class PhaseTiming:
     all_red_s: int
     min_green_s: int | None = None   # both set: an actuated green, ended by a detector gap in between
     max_green_s: int | None = None
-    skippable: bool = False          # an actuated green the controller may pass over (planner.actuation)
+    skippable: bool = False          # an actuated green the controller may pass over (planner.design.actuation)
 
     def __post_init__(self):
         if (self.min_green_s is None) != (self.max_green_s is None):

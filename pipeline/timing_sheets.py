@@ -190,7 +190,7 @@ def is_nema(ip: IntersectionPlan, network: Network) -> bool:
 
 def walk_and_clearance(crossing_m: float, signal: SignalSettings) -> tuple[int, int]:
     """Walk interval and pedestrian clearance over a crosswalk of `crossing_m` (none: 0 and 0);
-    together they are `planner.constraints.pedestrian_time_s`."""
+    together they are `planner.judge.constraints.pedestrian_time_s`."""
     if not crossing_m:
         return 0, 0
     return signal.pedestrian_walk_s, math.ceil(crossing_m / signal.pedestrian_speed_mps)

@@ -220,7 +220,7 @@ def programs_to_publish(run: RunUnderReview) -> bytes:
     """The bytes of plan.add.xml, once the conflict monitor passes them and they are exactly what
     plan.json exports to; the same bytes are then published."""
     from pipeline.sumo.programs import plan_to_additional
-    from planner import monitor
+    from planner.judge import monitor
     path = run.run_dir / rf.PLAN_SUMO
     if not path.is_file():
         raise UserError(f"{run.run_dir}: no {rf.PLAN_SUMO}, so there is nothing to export to the controllers")

@@ -1,6 +1,6 @@
 """How the plan was chosen: each period's screening in SUMO and the refinement that followed.
 
-The nightly choice is made per period on the period's design hour (`planner.choose`); an engineer
+The nightly choice is made per period on the period's design hour (`planner.search.choose`); an engineer
 approving the plan should see which candidate won each period, by how much, and what the
 refinement tried, not only the day's totals.
 """
@@ -44,7 +44,7 @@ def choice_section(view: RunView) -> dict[str, Any]:
 
 
 def _search_section(rows: list[dict], data: dict) -> dict[str, Any]:
-    """A search on the signals' own phases (`planner.incumbent_search`): per period the incumbent, Webster,
+    """A search on the signals' own phases (`planner.search.incumbent_search`): per period the incumbent, Webster,
     the policy's greens where its rollouts started the search, and the trial with least delay of every
     design-hour run it made, and the signals it kept."""
     policy = data.get("policy_start")

@@ -69,7 +69,7 @@ def incumbent_from_sheets(folder: Path, net_file: Path, signal: SignalSettings, 
     from pipeline.network import load_network
     from pipeline.sumo.programs import plan_to_additional
     from pipeline.timing_sheets import FILES, plan_from_sheets
-    from planner.monitor import check_file
+    from planner.judge.monitor import check_file
     folder = Path(folder)
     if not folder.is_dir():
         raise UserError(f"--timings {folder}: folder not found; expected the timing sheets' folder "

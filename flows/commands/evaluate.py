@@ -67,9 +67,9 @@ def _card_usable(policy: str, backend: str | None, model: str | None) -> bool | 
 
 def run(args: argparse.Namespace) -> int:
     from pipeline.network import load_network
+    from planner.control.rollout import run_rollout
     from planner.policies.llm import Sampling
     from planner.policies.registry import POLICIES, make_policy
-    from planner.rollout import run_rollout
 
     names = [n.strip() for n in args.policy.split(",") if n.strip()]
     known = (*POLICIES, LOOKAHEAD, RULES)
@@ -82,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--notice-within {args.notice_within:g}: needs --emergency-every, and metres above 0")
     if args.end <= args.begin:
         raise UserError(f"--end ({args.end}) must be after --begin ({args.begin})")
-    from planner.phases import phase_lists
+    from planner.control.phases import phase_lists
     network = load_network(args.net)
     if not phase_lists(network):
         raise UserError(f"{args.net}: no signal a policy can drive: "

@@ -4,8 +4,8 @@ Demand is route files (vehicles, trips, flows; routed with duarouter where they 
 `.sumocfg` given with `--config`, or a Counts parquet file; the incumbent is the program SUMO runs
 there: the last one the scenario's additional files load for a signal, else the network's own. A
 scenario's additional files load in every run, before the plan's programs. A network of plain
-four-leg crosses is planned as the nightly plans (`planner.choose`); any other network is planned
-on each signal's own phases (`planner.keep_or_change`): Webster, Webster + tlsCoordinator and a
+four-leg crosses is planned as the nightly plans (`planner.search.choose`); any other network is planned
+on each signal's own phases (`planner.judge.keep_or_change`): Webster, Webster + tlsCoordinator and a
 SUMO search from them, validated with the incumbent on the same demand and seeds, and never worse
 than the best of them. The result is written as JSON and as a
 SUMO additional file; when nothing beats the street, it says "keep the current plan" and why.
@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     import pandas as pd
 
     from pipeline.daytime import LocalDay
-    from planner.choose import Choice
+    from planner.search.choose import Choice
 
 INTERVAL_S = 900
 CLEARANCE_S = 900         # simulate past the demand so late trips are measured, not cut off
@@ -89,7 +89,7 @@ def run(args: argparse.Namespace) -> int:
     check_programs(network.path, network.additional)
     notes = scenario_notes(scenario, network)   # reads the scenario's programs: a refused file leaves nothing
     district = _district(network, settings, Path(args.out))
-    from planner.constraints import check_settings
+    from planner.judge.constraints import check_settings
     check_settings(district.signal)
     for inter in network.intersections.values():
         check_settings(district.signal, inter)
@@ -226,13 +226,13 @@ def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: P
 def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
                      budget_runs: int | None = None, map_fn=None, span_s: tuple[int, int] | None = None,
                      window_s: tuple[int | None, int | None] = (None, None)):
-    """Every signal planned on its incumbent's phases; the never-worse choice (`planner.keep_or_change`).
+    """Every signal planned on its incumbent's phases; the never-worse choice (`planner.judge.keep_or_change`).
     `window_s` is the span to validate over where the scenario sets it (default: the demand's span
     and then CLEARANCE_S)."""
-    from planner.keep_or_change import decide
+    from planner.judge.keep_or_change import decide
     begin, end = span_s or demand_span(demand, day, district.timezone)
     periods = span_periods(demand, day, district.timezone, begin, end)
-    from planner.keep_or_change import kept_as_is
+    from planner.judge.keep_or_change import kept_as_is
     frozen = kept_as_is(network)
     budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
     window = _window(begin, end, day, district.timezone, window_s)
@@ -249,9 +249,9 @@ def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: 
     from dataclasses import replace
 
     from pipeline.sumo.programs import on_day
-    from planner.choose import CHOSEN, choose_plan
-    from planner.selection import by_variant, evaluate, select_plan
-    from planner.verdict import judge
+    from planner.judge.verdict import judge
+    from planner.search.choose import CHOSEN, choose_plan
+    from planner.search.selection import by_variant, evaluate, select_plan
     t0 = time.perf_counter()
     work.mkdir(parents=True, exist_ok=True)
     begin, end = span_s or demand_span(demand, day, district.timezone)
@@ -293,7 +293,7 @@ def span_periods(demand: pd.DataFrame, day: dt.date, timezone: str, begin_s: int
 
     A cut is the local clock time of its interval (on a clock-change day too); one inside the
     repeated hour of a fall-back day, which no clock time names, is dropped."""
-    from planner.periods import segment, volume_matrix
+    from planner.design.periods import segment, volume_matrix
     local = _local_day(day, timezone)
     t = (demand["interval_start"] - local.midnight).dt.total_seconds()
     part = demand[(t >= begin_s) & (t < end_s)]

@@ -25,7 +25,8 @@ from typing import TypeVar
 LOG = logging.getLogger(__name__)
 # the main module too: a child then finds it loaded instead of running it again (it must keep its
 # `if __name__ == "__main__"` guard, as multiprocessing requires)
-PRELOAD = ["__main__", "pipeline.sumo.simulation", "pipeline.network", "planner.selection", "planner.rollout"]
+PRELOAD = ["__main__", "pipeline.sumo.simulation", "pipeline.network", "planner.search.selection",
+           "planner.control.rollout"]
 
 _started = False
 _warned = False

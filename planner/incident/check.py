@@ -1,6 +1,6 @@
 """The SUMO check of the action: two runs from one seed, holding the proposed phase or keeping the plan.
 
-The signal is any the policy drives (`planner.phases`): a four-phase cross on the paper's phases, a
+The signal is any the policy drives (`planner.control.phases`): a four-phase cross on the paper's phases, a
 T-junction or a cluster on its own; queues and delay are measured per approach side of every signal."""
 
 from __future__ import annotations
@@ -16,11 +16,11 @@ import libsumo
 
 from pipeline.network import APPROACHES, PHASE_MOVEMENTS, Network
 from pipeline.sumo.simulation import Simulation
+from planner.control.phases import PhaseList, phase_list, phase_lists
+from planner.control.rollout import ALL_RED_S, YELLOW_S
 from planner.incident.scenario import Scenario, ScenarioRun
 from planner.incident.state import CHECK_S, WARMUP_S, current_phase
 from planner.incident.text import hhmm
-from planner.phases import PhaseList, phase_list, phase_lists
-from planner.rollout import ALL_RED_S, YELLOW_S
 
 SAMPLE_S = 5                     # queue and delay sampling step of the check
 PHASE_APPROACHES = {p: apps for p, (apps, _) in PHASE_MOVEMENTS.items()}

@@ -6,14 +6,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
 from pipeline.network import Network
+from planner.control.messaging import MAX_MESSAGE_CHARS, Message, MessageBoard
+from planner.control.observation import Observation
+from planner.control.phases import phase_list
+from planner.control.rollout import GREEN_S
 from planner.incident.rules import IncidentReading, rule_decision
 from planner.incident.text import hhmm
-from planner.messaging import MAX_MESSAGE_CHARS, Message, MessageBoard
-from planner.observation import Observation
-from planner.phases import phase_list
 from planner.policies.base import Decision, Policy
 from planner.policies.max_pressure import max_pressure_phase
-from planner.rollout import GREEN_S
 
 SATURATION_HEADWAY_S = 2.0       # 1,800 veh/h per lane: time for one queued vehicle to clear
 START_UP_LOST_S = 4.0

@@ -20,7 +20,7 @@ The first category that matches, in that order, decides; a crash that has traffi
 congestion to discharge, as in the paper's first example. The text gives the road (and the movement
 when it names a left or right turn); the observation chooses among the phases that serve it (or, for a
 blocked or closed road, among the phases that stop it and serve the other road) by pressure. The
-phases are the signal's own (`planner.phases`): the paper's four on a four-phase cross, a T-junction's
+phases are the signal's own (`planner.control.phases`): the paper's four on a four-phase cross, a T-junction's
 or a cluster's own elsewhere, each with the approaches and movements it serves. With no category, no
 approach named, or no phase of the signal that does what the text implies, the observation alone
 decides (max-pressure), and the reasoning says why.
@@ -33,9 +33,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from pipeline.network import APPROACHES
+from planner.control.messaging import Message
+from planner.control.observation import Observation
 from planner.incident.text import affected_approaches
-from planner.messaging import Message
-from planner.observation import Observation
 from planner.policies.base import Decision
 from planner.policies.max_pressure import max_pressure_phase
 

@@ -12,7 +12,7 @@ action is judged under the incident and not under normal traffic:
   movement, a T-junction's stem, it takes the first turn it has); its travel and waiting time to the
   exit edge are measured (the paper's AETT/AEWT for one vehicle).
 
-The approaches are the signal's own (`planner.phases`): a side with two stop-line edges (a cluster)
+The approaches are the signal's own (`planner.control.phases`): a side with two stop-line edges (a cluster)
 has each of them closed.
 
 Other categories (congestion, processions) change demand, not the road: no scenario is applied.
@@ -28,8 +28,8 @@ import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 import libsumo
 
 from pipeline.network import Intersection
+from planner.control.phases import PhaseList, paper_phases
 from planner.incident.rules import IncidentReading
-from planner.phases import PhaseList, paper_phases
 
 EV_ID = "incident-emergency-vehicle"
 EV_TYPE = "incident-emergency"

@@ -13,7 +13,7 @@ first). Pressure is the queued count (a feed has no exit-lane queues):
        "A0": {...}}}                                     # neighbours optional: those present also decide
 
 At a signal that is no four-phase cross the same cells (movements T, L, R, U per approach) are read
-for its own phases (`planner.phases`): each phase's count per approach sums the movements it serves
+for its own phases (`planner.control.phases`): each phase's count per approach sums the movements it serves
 there, and `current_phase` is one of its phases (P0, P1, ...).
 """
 
@@ -25,9 +25,9 @@ from typing import Any, cast
 
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Network
+from planner.control.observation import PROMPT_PHASES, DirectionCounts, Observation, PhaseObservation
+from planner.control.phases import PhaseList, phase_lists
 from planner.incident.text import parse_at
-from planner.observation import PROMPT_PHASES, DirectionCounts, Observation, PhaseObservation
-from planner.phases import PhaseList, phase_lists
 
 
 def _count(value: Any, where: str) -> int:

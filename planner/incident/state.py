@@ -21,9 +21,9 @@ from pipeline.history import partition_dates, read_counts
 from pipeline.network import Network
 from pipeline.sumo.demand import candidate_routes, routes_from_counts
 from pipeline.sumo.simulation import Simulation
+from planner.control.observation import Observation, Observer
+from planner.control.phases import PhaseList, phase_list, phase_lists
 from planner.incident.decision import MAX_HOLD_S
-from planner.observation import Observation, Observer
-from planner.phases import PhaseList, phase_list, phase_lists
 
 # The simulated window around the incident: the state and the check both start WARMUP_S before it,
 # and the demand must cover the check's horizon after it.

@@ -104,5 +104,5 @@ def hhmm(seconds: float) -> str:
 def check_intersection(network: Network, intersection_id: str) -> None:
     """The reported intersection must be a signal a policy can drive, of any shape (UserError otherwise)."""
     if intersection_id not in network.intersections:
-        from planner.phases import phase_list
+        from planner.control.phases import phase_list
         phase_list(network, intersection_id)      # raises the network's own clear message

@@ -6,8 +6,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
-from planner.messaging import Message
-from planner.observation import Observation
+from planner.control.messaging import Message
+from planner.control.observation import Observation
 
 
 @dataclass

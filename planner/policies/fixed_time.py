@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from planner.messaging import Message
-from planner.observation import PROMPT_PHASES, Observation
+from planner.control.messaging import Message
+from planner.control.observation import PROMPT_PHASES, Observation
 from planner.policies.base import Decision
 
 

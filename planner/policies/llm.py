@@ -15,12 +15,12 @@ from pathlib import Path
 from typing import Protocol
 
 from pipeline.network import PHASES
-from planner.answer import parse_answer
-from planner.messaging import MAX_MESSAGE_CHARS, Message
-from planner.observation import Observation
+from planner.control.answer import parse_answer
+from planner.control.messaging import MAX_MESSAGE_CHARS, Message
+from planner.control.observation import Observation
+from planner.control.prompt import Prompt, build_prompt
 from planner.policies.base import Decision
 from planner.policies.max_pressure import max_pressure_phase
-from planner.prompt import Prompt, build_prompt
 from planner.training.card import card_summary, read_card
 
 TRAFFIC_R1_NAMES = ("traffic-r1",)

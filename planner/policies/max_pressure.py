@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from planner.messaging import Message
-from planner.observation import Observation
+from planner.control.messaging import Message
+from planner.control.observation import Observation
 from planner.policies.base import Decision
 
 

@@ -16,8 +16,8 @@ from pathlib import Path
 import httpx
 
 from pipeline.errors import UserError
+from planner.control.prompt import Prompt
 from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, answer_regex, model_identity
-from planner.prompt import Prompt
 
 
 class OpenAIGenerator:

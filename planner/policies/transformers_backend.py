@@ -9,9 +9,9 @@ from pathlib import Path
 from typing import Any, cast
 
 from pipeline.errors import UserError
+from planner.control.prompt import Prompt
 from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, model_identity, offline_hub
 from planner.policies.precision import cpu_dtype
-from planner.prompt import Prompt
 
 
 class TransformersGenerator:

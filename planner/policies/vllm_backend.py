@@ -17,9 +17,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from pipeline.errors import UserError
+from planner.control.prompt import Prompt
 from planner.policies.llm import DEFAULT_SAMPLING, Generation, Sampling, answer_regex, model_identity
 from planner.policies.precision import cpu_dtype
-from planner.prompt import Prompt
 
 WORKER = Path(__file__).with_name("vllm_worker.py")
 ROOT = Path(__file__).resolve().parents[2]

@@ -20,10 +20,10 @@ from typing import Any, cast
 
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
-from planner.observation import PROMPT_PHASES, DirectionCounts, Observation, PhaseObservation
+from planner.control.observation import PROMPT_PHASES, DirectionCounts, Observation, PhaseObservation
+from planner.control.prompt import Prompt, build_prompt
+from planner.control.rollout import run_rollout
 from planner.policies.max_pressure import max_pressure_phase
-from planner.prompt import Prompt, build_prompt
-from planner.rollout import run_rollout
 from planner.training.design_hours import DesignHour
 from planner.training.incident_prompts import evaluation_overlap, incident_prompts
 from planner.training.teacher import Label, LookaheadTeacher

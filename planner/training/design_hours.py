@@ -21,9 +21,9 @@ from pipeline.district import District
 from pipeline.history import partition_dates, read_counts
 from pipeline.network import Network
 from pipeline.sumo.demand import candidate_routes, routes_from_counts
-from planner.distill import design_hour
+from planner.design.distill import design_hour
+from planner.design.periods import periods_from_forecast
 from planner.incident.state import latest_nightly_routes
-from planner.periods import periods_from_forecast
 
 BUSIEST_OF_DAYS = 7
 

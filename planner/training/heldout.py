@@ -9,10 +9,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from planner.answer import parse_answer
+from planner.control.answer import parse_answer
+from planner.control.prompt import Prompt
 from planner.incident.examples import evaluate_set, load_examples
 from planner.policies.llm import LLMPolicy, Sampling
-from planner.prompt import Prompt
 from planner.training.incident_prompts import EVAL_SETS
 from planner.training.rewards import outcome_score
 

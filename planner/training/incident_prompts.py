@@ -19,10 +19,10 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
+from planner.control.observation import Observation
 from planner.incident.rules import read_incident, rule_decision
 from planner.incident.snapshot import observation_from_entry
 from planner.incident.text import clean_incident_text
-from planner.observation import Observation
 
 EVAL_SETS = Path(__file__).resolve().parents[2] / "data" / "incidents"
 NEAR_RATIO = 0.8                 # normalised texts this similar count as the same text

@@ -1,6 +1,6 @@
 """Stage-2 rewards, each in [0, 1], read from the answer text and the columns stored with each prompt.
 
-- `legal_answer`: the answer parses (planner.answer) to one of the four phases;
+- `legal_answer`: the answer parses (planner.control.answer) to one of the four phases;
 - `traffic_outcome` (rollout prompts): where the chosen phase's queue over the next step lies between
   the worst and the best phase of the teacher's lookahead (1: the best, 0: the worst), so no SUMO run
   is needed inside the reward;
@@ -15,7 +15,7 @@ import json
 from collections.abc import Sequence
 from typing import Any
 
-from planner.answer import parse_answer
+from planner.control.answer import parse_answer
 
 
 def _text(completion: Any) -> str:

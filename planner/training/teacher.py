@@ -24,11 +24,11 @@ import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
 import libsumo
 
 from pipeline.network import Network
-from planner.messaging import Message
-from planner.observation import PROMPT_PHASES, Observation
+from planner.control.messaging import Message
+from planner.control.observation import PROMPT_PHASES, Observation
+from planner.control.rollout import ALL_RED_S, GREEN_S, YELLOW_S
 from planner.policies.base import Decision
 from planner.policies.max_pressure import max_pressure_phase
-from planner.rollout import ALL_RED_S, GREEN_S, YELLOW_S
 
 HORIZON_S = YELLOW_S + ALL_RED_S + GREEN_S     # one decision of the paper's control loop: 20 s
 

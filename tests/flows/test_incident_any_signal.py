@@ -13,7 +13,7 @@ from conftest import t_junction
 from flows.cli import main
 from pipeline.network import load_network
 from pipeline.sumo import run_tool
-from planner.phases import phase_list
+from planner.control.phases import phase_list
 
 pytestmark = pytest.mark.slow
 

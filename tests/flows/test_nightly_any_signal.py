@@ -18,7 +18,7 @@ from pipeline import runfolder as rf
 from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.runstate import read_state
-from planner.incumbent_search import POLICY_GREENS
+from planner.search.incumbent_search import POLICY_GREENS
 
 REPO = Path(__file__).resolve().parents[2]
 SHARED = Path(os.environ.get("SIGNALPLAN_SHARED", REPO.parent / "shared"))

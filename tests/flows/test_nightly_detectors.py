@@ -167,7 +167,7 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys, zone
     assert sampled == fit["counted"]          # one signal: no vehicle meets two counts by turning back
     geh = peak_movement_geh(run, network, target, zone)     # the turns SUMO will drive, against the movement forecast
     assert max(geh.values()) < 5, geh
-    from planner.periods import periods_from_forecast
+    from planner.design.periods import periods_from_forecast
     periods = periods_from_forecast(movements, timezone=zone)        # the planner reads movement volumes
     assert periods[0][0] == "00:00" and periods[-1][1] == "24:00" and len(periods) > 1
     from reports.demand_fit import demand_fit_section

@@ -183,7 +183,7 @@ def test_off_grid_partition_row_is_named(tmp_path):
 
 @pytest.mark.parametrize("zone,spring,fall", DST)
 def test_plan_periods_are_local_clock_time_on_clock_change_days(zone, spring, fall):
-    from planner.periods import periods_from_forecast
+    from planner.design.periods import periods_from_forecast
     for day, n in ((spring, 92), (fall, 100)):
         c = synthetic_counts(movement_keys(1).head(3), day - dt.timedelta(days=14), 14, zone)
         loc = PlainLocale(zone)

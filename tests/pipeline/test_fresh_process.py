@@ -8,7 +8,7 @@ import os
 from pathlib import Path
 
 from pipeline.sumo import fresh, run_tool
-from planner.selection import SimJob, simulate_job
+from planner.search.selection import SimJob, simulate_job
 
 
 def random_routes(out_dir: Path, end_s: int, period_s: float, seed: int) -> Path:
@@ -42,8 +42,8 @@ def test_repeated_simulations_in_one_process_give_the_same_figures(sample_networ
 
 def test_a_rule_policy_rollout_runs_in_a_fresh_child_with_the_same_result(sample_network, tmp_path, monkeypatch):
 
+    from planner.control.rollout import RolloutJob, rollout_job
     from planner.policies.max_pressure import MaxPressurePolicy
-    from planner.rollout import RolloutJob, rollout_job
     routes = random_routes(tmp_path, 240, 1.0, seed=5)
     job = RolloutJob(str(sample_network.path), str(routes), 0, 300, MaxPressurePolicy(), 1, "test")
     monkeypatch.setattr(fresh, "_started", True)
@@ -53,7 +53,7 @@ def test_a_rule_policy_rollout_runs_in_a_fresh_child_with_the_same_result(sample
 
 
 def test_forked_workers_of_a_process_that_has_simulated_start_their_own_fork_server(sample_network, tmp_path):
-    from planner.selection import parallel_map
+    from planner.search.selection import parallel_map
     routes = random_routes(tmp_path, 120, 1.0, seed=6)
     job = SimJob(str(sample_network.path), str(routes), (), 0, 180, 1)
     here = [simulate_job(job)[0] for _ in range(2)]   # the second one starts this process's fork server

@@ -74,7 +74,7 @@ def test_an_actuated_plan_round_trips_and_passes_the_monitor(tmp_path):
     from dataclasses import replace
 
     from pipeline.district import load_district
-    from planner import monitor
+    from planner.judge import monitor
     district = load_district()
     network = load_network(SAMPLE / "network.net.xml")
     plan = _plan(network)

@@ -13,7 +13,7 @@ from pipeline.signals import phase_groups
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import additional_to_periods, plan_to_additional
 from pipeline.sumo.simulation import run_fixed_time
-from planner.retiming import incumbent_program, min_greens, program, violations
+from planner.design.retiming import incumbent_program, min_greens, program, violations
 
 
 @pytest.fixture(scope="module")
@@ -89,7 +89,7 @@ def test_a_short_incumbent_phase_is_its_own_minimum_and_crosswalks_raise_it(real
 
 def test_a_phase_is_left_out_only_where_every_movement_keeps_a_green_and_no_green_ends_abruptly():
     from pipeline.signals import Signal
-    from planner.retiming import can_skip, lean_structures
+    from planner.design.retiming import can_skip, lean_structures
     # paired phases (N+S through, E+W through) and single-approach phases that repeat them
     groups, _ = phase_groups([("GGrr", 20), ("rrrr", 3), ("rrGG", 20), ("rrrr", 3),
                               ("Grrr", 10), ("rrrr", 3), ("rGrr", 5), ("rrrr", 3)])

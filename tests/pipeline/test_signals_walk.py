@@ -10,8 +10,8 @@ from pipeline.district import SignalSettings
 from pipeline.plan import IntersectionPlan, Plan
 from pipeline.signals import PED_PHASE, read_signals, with_programs
 from pipeline.sumo.programs import additional_to_periods, plan_to_additional
-from planner.phases import signal_phases
-from planner.retiming import can_skip, lean_structures, min_greens, program, violations, walk_left_out
+from planner.control.phases import signal_phases
+from planner.design.retiming import can_skip, lean_structures, min_greens, program, violations, walk_left_out
 
 SAMPLE = Path(__file__).resolve().parents[2] / "districts" / "sample"
 HOURS = SignalSettings(pedestrian_phase_hours=("07:00-09:00",))

@@ -17,8 +17,8 @@ from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming, Plan
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional, skips
-from planner.actuation import fixed
-from planner.retiming import actuated, incumbent_program, plan_of, skipping, violations
+from planner.design.actuation import fixed
+from planner.design.retiming import actuated, incumbent_program, plan_of, skipping, violations
 
 
 @pytest.fixture(scope="module")
@@ -278,7 +278,7 @@ def test_an_actuated_greens_nominal_length_changes_nothing_sumo_runs_and_the_sea
     """The same ranges with every nominal green moved within them: SUMO gives every trip the same
     time loss, and the search's key calls it the same program; a moved maximum, a moved fixed
     green, or another phase set is a different one."""
-    from planner.probe import program_key
+    from planner.search.probe import program_key
     sig = left_cross.signals["B1"]
     prog = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
     phases = tuple(replace(ph, green_s=ph.min_green_s if k % 2 else ph.max_green_s) if ph.actuated else ph
@@ -369,7 +369,7 @@ def _ranges(prog: PeriodProgram, sig) -> list[tuple[str, int, int | None, int | 
 def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_planner_holds_those_greens(
         two_lane_cross, tmp_path):
     from pipeline.signals import phase_groups
-    from planner.actuation import blind_lanes
+    from planner.design.actuation import blind_lanes
     sig = two_lane_cross.signals["B1"]
     four = replace(sig, groups=phase_groups(PROTECTED_LEFTS)[0])
     blind = blind_lanes(four, [g.name for g in four.groups])
@@ -396,7 +396,7 @@ def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_pl
     every = {p.name: p.skippable for p in skipping(four, held, every=True).phases}
     assert every == {"P0": False, "P1": True, "P2": False, "P3": True}, every
     # nor does it rest in green, which would hold that lane until another lane called
-    from planner.retiming import resting
+    from planner.design.retiming import resting
     assert not resting(four, held).rests and resting(sig, two).rests
 
 
@@ -406,7 +406,7 @@ def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_sti
     vehicle still gets through, within the 180 s a waiting detector is made to wait at most."""
     import libsumo
 
-    from planner.retiming import sole_greens
+    from planner.design.retiming import sole_greens
     sig = left_cross.signals["B1"]
     plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
     every = skipping(sig, plain, every=True)
@@ -513,7 +513,7 @@ def test_a_resting_program_round_trips_and_sumo_keeps_the_busy_road_green_while_
 
 def test_the_plan_and_its_report_say_which_greens_rest_and_which_roads_only_green_may_be_passed_over(left_cross):
     from pipeline.plan import IntersectionPlan
-    from planner.incumbent_search import _actuation_note
+    from planner.search.incumbent_search import _actuation_note
     from reports.intersections import _period_rows
     sig = left_cross.signals["B1"]
     prog = replace(skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0),

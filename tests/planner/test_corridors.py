@@ -9,10 +9,17 @@ import pytest
 from pipeline.network import load_network
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_to_additional
-from planner.candidates import design_vehicles
-from planner.corridors import common_cycles, coordinate, corridor_links, count_vehicles, find_corridors, green_wave
-from planner.retiming import incumbent_program, plan_of
-from planner.selection import SimJob, simulate_job
+from planner.design.candidates import design_vehicles
+from planner.design.corridors import (
+    common_cycles,
+    coordinate,
+    corridor_links,
+    count_vehicles,
+    find_corridors,
+    green_wave,
+)
+from planner.design.retiming import incumbent_program, plan_of
+from planner.search.selection import SimJob, simulate_job
 
 HOUR = 3600
 

@@ -6,7 +6,7 @@ import re
 
 from pipeline.sumo.emergency import EMERGENCY_TYPE
 from pipeline.sumo.simulation import Simulation
-from planner.emergency_notice import emergency_notices
+from planner.control.emergency_notice import emergency_notices
 
 
 def test_a_signal_is_told_the_approach_distance_and_turn(sample_network, tmp_path):

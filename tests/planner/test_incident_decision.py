@@ -154,7 +154,7 @@ class _EchoModel:
         return {"policy": "llm", "backend": "canned", "model": "echo"}
 
     def decide(self, observations, messages):
-        from planner.messaging import Message
+        from planner.control.messaging import Message
         from planner.policies.base import Decision
         return [Decision("ETWT", reasoning="obeying the report", prompt_sha256="0" * 64,
                          messages_out=[Message(o.intersection_id, r, o.incident, o.time_s) for r in o.neighbours]

@@ -104,7 +104,7 @@ def test_a_queue_is_no_longer_read_as_a_blocked_lane():
 @pytest.fixture(scope="module")
 def tee(tmp_path_factory):
     from pipeline.network import load_network
-    from planner.phases import phase_list
+    from planner.control.phases import phase_list
     return phase_list(load_network(t_junction(tmp_path_factory.mktemp("tee"))), "C")
 
 

@@ -6,9 +6,9 @@ import pytest
 from conftest import random_routes
 
 from pipeline.district import SignalSettings
-from planner.period_search import keep_where_better, street_program
-from planner.probe import Probe
-from planner.retiming import program
+from planner.design.retiming import program
+from planner.search.period_search import keep_where_better, street_program
+from planner.search.probe import Probe
 
 
 @pytest.mark.slow

@@ -9,7 +9,7 @@ import pytest
 
 from pipeline.district import SignalSettings
 from pipeline.network import PHASES, load_network, network_conflicts
-from planner.monitor import SignalConflicts, Step, check_program, clearances, concurrent_conflicts
+from planner.judge.monitor import SignalConflicts, Step, check_program, clearances, concurrent_conflicts
 
 SIG = SignalSettings(min_cycle_s=40, max_cycle_s=120, min_green_s=7, yellow_s=3, all_red_s=2)
 FOES = SignalConflicts("J", 2, frozenset({(0, 1)}), frozenset({(1, 0)}), ("N T", "E L"))
@@ -99,7 +99,7 @@ def test_a_permissive_green_that_yields_is_not_a_conflict() -> None:
 
 def test_unknown_phase_names_are_a_fault_not_a_crash() -> None:
     from pipeline.plan import PeriodProgram, PhaseTiming
-    from planner.constraints import violations
+    from planner.judge.constraints import violations
 
     class _Inter:
         id, crossing_m = "J", {}

@@ -8,8 +8,8 @@ import pytest
 
 from pipeline.network import load_network
 from pipeline.signals import PED_PHASE, with_programs
-from planner.incumbent_search import _own_phase_greens
-from planner.phases import paper_groups
+from planner.control.phases import paper_groups
+from planner.search.incumbent_search import _own_phase_greens
 
 REPO = Path(__file__).resolve().parents[2]
 SAMPLE = REPO / "districts" / "sample"

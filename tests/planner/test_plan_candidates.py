@@ -11,7 +11,7 @@ import pytest
 from pipeline.district import District, SignalSettings
 from pipeline.network import PHASES, load_network
 from pipeline.sumo import run_binary, run_tool
-from planner.candidates import (
+from planner.design.candidates import (
     WEBSTER,
     WEBSTER_ACTUATED,
     WEBSTER_OFFSETS,
@@ -23,7 +23,7 @@ from planner.candidates import (
     run_cycle_adaptation,
     with_actuation,
 )
-from planner.selection import select_plan
+from planner.search.selection import select_plan
 
 DAY = dt.date(2000, 1, 1)
 
@@ -130,10 +130,10 @@ def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     from flows.commands.plan import counts_from_routes
     from pipeline.daytime import LocalDay
     from pipeline.sumo.programs import plan_to_additional
-    from planner.distill import design_hour
-    from planner.refine import refine
-    from planner.rules import MIN_GAIN, QUEUE_SLACK, WARMUP_S
-    from planner.selection import SimJob, simulate_job
+    from planner.design.distill import design_hour
+    from planner.search.refine import refine
+    from planner.search.rules import MIN_GAIN, QUEUE_SLACK, WARMUP_S
+    from planner.search.selection import SimJob, simulate_job
     net, routes = grid
     network, district = load_network(net), _district(net, tmp_path)
     demand = counts_from_routes(routes, network, DAY, "UTC")

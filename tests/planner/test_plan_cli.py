@@ -46,7 +46,7 @@ def test_plan_command_plans_every_signal_on_its_own_phases(grid3, tmp_path, caps
     assert plan.plan_id == summary["plan_id"] and plan.name == summary["chosen"]
     assert {ip.intersection_id for ip in plan.intersections} == set(network.signals)
     from pipeline.district import SignalSettings
-    from planner.retiming import violations as limits
+    from planner.design.retiming import violations as limits
     if plan.name != "incumbent":
         for ip in plan.intersections:
             for prog in ip.periods:

@@ -11,8 +11,8 @@ from pipeline.district import SignalSettings
 from pipeline.errors import UserError
 from pipeline.network import load_network
 from pipeline.plan import PeriodProgram, PhaseTiming
-from planner.constraints import check_settings, minimum_greens, pedestrian_time_s, violations
-from planner.synthesis import program_from_greens, retime
+from planner.design.synthesis import program_from_greens, retime
+from planner.judge.constraints import check_settings, minimum_greens, pedestrian_time_s, violations
 
 SIG = SignalSettings(pedestrian_phase_hours=("07:00-09:00",))
 

@@ -16,8 +16,8 @@ from pipeline.daytime import LocalDay
 from pipeline.district import load_district
 from pipeline.network import load_network
 from pipeline.sumo.demand import write_turn_counts
-from planner.distill import design_hour, distill_plan
-from planner.synthesis import design_flows
+from planner.design.distill import design_hour, distill_plan
+from planner.design.synthesis import design_flows
 
 H = 3600
 NEW_YORK, MELBOURNE = "America/New_York", "Australia/Melbourne"

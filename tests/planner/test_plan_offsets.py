@@ -13,8 +13,8 @@ from pipeline.district import SignalSettings
 from pipeline.network import load_network
 from pipeline.plan import IntersectionPlan, Plan
 from pipeline.sumo.programs import plan_to_additional, program_id
-from planner.offsets import START_UP_S, arterial_links, arterials, coordinate_period, green_wave, pair_offset
-from planner.synthesis import program_from_greens
+from planner.design.offsets import START_UP_S, arterial_links, arterials, coordinate_period, green_wave, pair_offset
+from planner.design.synthesis import program_from_greens
 
 SIG = SignalSettings()
 
@@ -58,7 +58,7 @@ def test_two_way_wave_favours_the_heavier_direction(network):
 
 
 def test_coordinated_period_shares_one_cycle_per_arterial_and_stays_safe(network):
-    from planner.constraints import violations
+    from planner.judge.constraints import violations
     progs = {i: program_from_greens(inter, "07:00", "09:00", {"ETWT": 20 + k, "NTST": 10}, SIG)
              for k, (i, inter) in enumerate(sorted(network.intersections.items()))}
     out = coordinate_period(network, progs, SIG, {})
@@ -90,7 +90,7 @@ def test_sumo_starts_the_program_at_its_offset(network, tmp_path):
 
 
 def test_arterials_are_aligned_along_their_cross_streets_without_losing_their_own_wave(network):
-    from planner.offsets import align_arterials, cross_links, green_start
+    from planner.design.offsets import align_arterials, cross_links, green_start
     chains = arterials(network)
     progs = {}
     for chain in chains:

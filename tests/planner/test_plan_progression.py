@@ -8,9 +8,8 @@ from conftest import SAMPLE
 from pipeline.district import SignalSettings
 from pipeline.network import load_network
 from pipeline.plan import PeriodProgram
-from planner.constraints import violations
-from planner.offsets import arterial_links, arterials, coordinate_chain
-from planner.progression import (
+from planner.design.offsets import arterial_links, arterials, coordinate_chain
+from planner.design.progression import (
     arterial_delay,
     movement_delay_s,
     progress_period,
@@ -18,7 +17,8 @@ from planner.progression import (
     through_flows,
     with_slack,
 )
-from planner.synthesis import DesignFlows, greens_of, program_from_greens
+from planner.design.synthesis import DesignFlows, greens_of, program_from_greens
+from planner.judge.constraints import violations
 
 SIG = SignalSettings()
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pipeline.network import load_network
 from pipeline.sumo import run_binary, run_tool
 from pipeline.sumo.programs import plan_to_additional
-from planner.candidates import design_vehicles
-from planner.retiming import coordinator_offsets, incumbent_program, plan_of
+from planner.design.candidates import design_vehicles
+from planner.design.retiming import coordinator_offsets, incumbent_program, plan_of
 
 
 def test_tls_coordinator_sees_every_vehicle_of_the_design_hour(tmp_path):

@@ -138,7 +138,7 @@ def test_keeping_the_current_plan_exports_the_scenario_programs(scenario, tmp_pa
 
     from flows.commands.plan import _district
     from pipeline.sumo.programs import plan_to_additional
-    from planner.keep_or_change import incumbent_plan
+    from planner.judge.keep_or_change import incumbent_plan
     network = load_network(scenario.parent / "grid.net.xml", [scenario.parent / "grid_tls.add.xml"])
     plan = incumbent_plan(network, _district(network, None, tmp_path), dt.date(2000, 1, 1), [("00:00", "24:00")])
     assert plan.notes == ("the programs grid_tls.add.xml load, unchanged",)

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from planner.answer import MAX_ANSWER_CHARS, MAX_REASONING_CHARS, parse_answer
-from planner.observation import DirectionCounts, Observation, PhaseObservation
+from planner.control.answer import MAX_ANSWER_CHARS, MAX_REASONING_CHARS, parse_answer
+from planner.control.observation import DirectionCounts, Observation, PhaseObservation
 from planner.policies.llm import Generation, LLMPolicy, Sampling
 
 

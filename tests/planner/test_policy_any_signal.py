@@ -21,14 +21,14 @@ from conftest import t_junction
 from pipeline.network import load_network
 from pipeline.sumo import run_tool
 from pipeline.sumo.simulation import Simulation
-from planner.answer import parse_answer
-from planner.observation import Observer, observer_for
-from planner.phases import phase_list, phase_lists
+from planner.control.answer import parse_answer
+from planner.control.observation import Observer, observer_for
+from planner.control.phases import phase_list, phase_lists
+from planner.control.prompt import TASK, build_prompt
+from planner.control.rollout import run_rollout
 from planner.policies.fixed_time import FixedTimePolicy
 from planner.policies.llm import LLMPolicy, Sampling
 from planner.policies.max_pressure import MaxPressurePolicy, max_pressure_phase
-from planner.prompt import TASK, build_prompt
-from planner.rollout import run_rollout
 
 ROOT = Path(__file__).resolve().parents[2]
 CACHE = Path(os.environ.get("SIGNALPLAN_MODEL_CACHE", ROOT / ".cache" / "models"))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from planner.observation import DirectionCounts, Observation, PhaseObservation
+from planner.control.observation import DirectionCounts, Observation, PhaseObservation
 from planner.policies.llm import DecisionCache, Generation, LLMPolicy, Sampling
 
 

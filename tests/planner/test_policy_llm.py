@@ -20,7 +20,7 @@ import pytest
 
 from pipeline.errors import UserError
 from pipeline.network import PHASES
-from planner.observation import DirectionCounts, Observation, PhaseObservation
+from planner.control.observation import DirectionCounts, Observation, PhaseObservation
 from planner.policies.llm import LLMPolicy, Sampling, weights_sha256
 from planner.policies.precision import cpu_dtype
 from planner.policies.vllm_backend import vllm_python

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.network import load_network
-from planner.messaging import MAX_MESSAGE_CHARS, MAX_MESSAGES, Message, MessageBoard, parse_messages, two_groups
+from planner.control.messaging import MAX_MESSAGE_CHARS, MAX_MESSAGES, Message, MessageBoard, parse_messages, two_groups
 
 NET = Path(__file__).resolve().parents[2] / "districts" / "sample" / "network.net.xml"
 

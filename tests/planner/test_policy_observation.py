@@ -16,7 +16,7 @@ from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, load_network
 from pipeline.sumo import run_binary
 from pipeline.sumo.simulation import Simulation
-from planner.observation import Observer, observer_for
+from planner.control.observation import Observer, observer_for
 
 NET = SAMPLE / "network.net.xml"
 

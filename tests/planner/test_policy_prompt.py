@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from planner.messaging import Message
-from planner.observation import DirectionCounts, Observation, PhaseObservation
-from planner.prompt import FORMAT, SYSTEM, build_prompt, observation_text
+from planner.control.messaging import Message
+from planner.control.observation import DirectionCounts, Observation, PhaseObservation
+from planner.control.prompt import FORMAT, SYSTEM, build_prompt, observation_text
 
 
 def paper_observation(**kw) -> Observation:

@@ -9,9 +9,9 @@ import pytest
 from conftest import SAMPLE, random_routes
 
 from pipeline.network import PHASES
+from planner.control.rollout import GREEN_S, decisions_sha256, run_rollout
 from planner.policies.fixed_time import FixedTimePolicy
 from planner.policies.max_pressure import MaxPressurePolicy
-from planner.rollout import GREEN_S, decisions_sha256, run_rollout
 
 NET = SAMPLE / "network.net.xml"
 

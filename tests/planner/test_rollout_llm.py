@@ -10,8 +10,8 @@ import pytest
 
 from pipeline.network import PHASES, load_network
 from pipeline.sumo import run_tool
+from planner.control.rollout import run_rollout
 from planner.policies.llm import LLMPolicy, Sampling
-from planner.rollout import run_rollout
 
 ROOT = Path(__file__).resolve().parents[2]
 NET = ROOT / "districts" / "sample" / "network.net.xml"

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from planner.rules import QUEUE_SLACK, Score, better, boldest, cuts_delay, mean_of, no_worse, queue_guard, rank
-from planner.selection import select_plan
+from planner.search.rules import QUEUE_SLACK, Score, better, boldest, cuts_delay, mean_of, no_worse, queue_guard, rank
+from planner.search.selection import select_plan
 
 GUARD = 41.8   # an incumbent's worst queue of 38 veh, plus the 10 % slack
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from planner.selection import stranded
+from planner.search.selection import stranded
 
 
 def _row(variant: str, seed: int, teleports: int, unfinished: int = 0) -> dict:

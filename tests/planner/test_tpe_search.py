@@ -4,8 +4,8 @@ is far from where the walk ended, its start measured first, its queue guard and 
 from __future__ import annotations
 
 from pipeline.district import SignalSettings
-from planner.retiming import greens, incumbent_program
-from planner.tpe_search import tpe_search
+from planner.design.retiming import greens, incumbent_program
+from planner.search.tpe_search import tpe_search
 
 SETTINGS = SignalSettings()
 

@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 
 from pipeline.errors import UserError
-from planner.answer import parse_answer
-from planner.observation import PROMPT_PHASES, observer_for
-from planner.prompt import build_prompt
+from planner.control.answer import parse_answer
+from planner.control.observation import PROMPT_PHASES, observer_for
+from planner.control.prompt import build_prompt
 from planner.training import dataset as ds
 from planner.training.incident_prompts import (
     TEMPLATES,

@@ -12,7 +12,7 @@ from pipeline.district import SAMPLE_DISTRICT, District, load_district
 from pipeline.network import load_network
 from pipeline.paired import paired
 from pipeline.plan import Plan
-from planner.verdict import judge
+from planner.judge.verdict import judge
 
 
 @pytest.fixture(scope="module")

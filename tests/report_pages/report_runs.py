@@ -32,7 +32,7 @@ from pipeline.signals import PED_PHASE
 from pipeline.sumo.demand import DemandFit
 from pipeline.sumo.programs import plan_from_additional, plan_to_additional
 from pipeline.timing_sheets import write_plan_sheets
-from planner.constraints import minimum_greens, needs_ped_phase, ped_phase_green_s
+from planner.judge.constraints import minimum_greens, needs_ped_phase, ped_phase_green_s
 
 DISTRICT = "sample"
 TARGET_DATE = dt.date(2026, 12, 15)

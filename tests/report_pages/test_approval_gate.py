@@ -18,7 +18,7 @@ from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.runstate import read_state, write_state
 from pipeline.sumo.programs import plan_to_additional
-from planner import monitor
+from planner.judge import monitor
 from reports import approval
 from reports.render import render_report
 
@@ -250,7 +250,7 @@ def test_plan_json_with_an_edited_cycle_is_one_line(reviewed: Path, capsys) -> N
 
 
 def test_the_verdict_refuses_programs_the_monitor_fails(run_folder: Path) -> None:
-    from planner.verdict import judge
+    from planner.judge.verdict import judge
     district = load_district(SAMPLE_DISTRICT)
     network = load_network(district.network_file)
     plan = Plan.read(run_folder / rf.PLAN)

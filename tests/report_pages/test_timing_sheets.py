@@ -21,8 +21,8 @@ from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_to_additional
-from planner.constraints import pedestrian_time_s
-from planner.retiming import incumbent_program, plan_of
+from planner.design.retiming import incumbent_program, plan_of
+from planner.judge.constraints import pedestrian_time_s
 from reports import approval
 from reports.render import render_report
 

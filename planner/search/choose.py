@@ -24,11 +24,11 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, Plan
 from pipeline.sumo.programs import on_day
-from planner.candidates import assert_safe, build_candidates, is_coordinated, is_screened
-from planner.distill import design_hour
-from planner.refine import refine
-from planner.rules import WARMUP_S
-from planner.selection import MapFn, by_variant, evaluate_windows, select_plan
+from planner.design.candidates import assert_safe, build_candidates, is_coordinated, is_screened
+from planner.design.distill import design_hour
+from planner.search.refine import refine
+from planner.search.rules import WARMUP_S
+from planner.search.selection import MapFn, by_variant, evaluate_windows, select_plan
 
 CHOSEN = "candidate"
 LOG = logging.getLogger("signalplan.plan")
@@ -116,10 +116,10 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
                          policy: dict, work_dir: Path, map_fn: MapFn | None = None,
                          policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None) -> Choice:
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
-    (`planner.incumbent_search`) on each period's design hour of the forecast demand; the policy's
+    (`planner.search.incumbent_search`) on each period's design hour of the forecast demand; the policy's
     rollout greens per period (`policy_greens`) are one of the search's starts."""
-    from planner.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
-    from planner.keep_or_change import kept_as_is
+    from planner.judge.keep_or_change import kept_as_is
+    from planner.search.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
     t0 = time.perf_counter()
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",

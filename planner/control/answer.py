@@ -1,7 +1,7 @@
 """Reading a model's answer: the `<think>` text, the last `\\boxed{}` phase, and any messages.
 
 Only the signal's own phases are legal: the paper's four on a four-phase cross, the phase list of any
-other signal (`planner.phases`). An answer that is over-long, has no `\\boxed{}`, boxes something
+other signal (`planner.control.phases`). An answer that is over-long, has no `\\boxed{}`, boxes something
 other than exactly one of them (another word, two phases, markup, a phase this signal does not have),
 is unusable: the caller falls back to max-pressure for that decision and counts it. Reasoning kept
 for reports is plain, bounded text.
@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from pipeline.network import PHASES
-from planner.messaging import Message, parse_messages
+from planner.control.messaging import Message, parse_messages
 
 MAX_ANSWER_CHARS = 8000        # the paper's answers average 437 tokens (~2,000 characters)
 MAX_REASONING_CHARS = 2000

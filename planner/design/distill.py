@@ -10,8 +10,8 @@ from pipeline.daytime import LocalDay
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, Plan
-from planner.constraints import violations
-from planner.synthesis import design_flows, synthesize_program
+from planner.design.synthesis import design_flows, synthesize_program
+from planner.judge.constraints import violations
 
 
 def design_hour(forecast: pd.DataFrame, start: str, end: str, day: LocalDay) -> tuple[int, int]:

@@ -27,7 +27,7 @@ import sumolib
 
 from pipeline.plan import PeriodProgram
 from pipeline.signals import Signal
-from planner.offsets import START_UP_S
+from planner.design.offsets import START_UP_S
 
 MAX_LINK_M = 1500.0      # farther apart, a platoon has dispersed before it arrives
 

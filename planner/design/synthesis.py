@@ -19,7 +19,7 @@ from pipeline.district import SignalSettings
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Intersection
 from pipeline.plan import PeriodProgram, PhaseTiming
 from pipeline.signals import PED_PHASE
-from planner.constraints import minimum_greens, needs_ped_phase, ped_phase_green_s
+from planner.judge.constraints import minimum_greens, needs_ped_phase, ped_phase_green_s
 
 PHASE_ORDER = ("ETWT", "ELWL", "NTST", "NLSL")   # arterial first: the coordinated phase
 POLICY_WEIGHT = 0.5                              # share of the split taken from the policy's green

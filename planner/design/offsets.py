@@ -21,7 +21,7 @@ import sumolib
 from pipeline.district import SignalSettings
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram
-from planner.synthesis import retime
+from planner.design.synthesis import retime
 
 COORDINATED = "ETWT"
 START_UP_S = 2.0          # a platoon's head needs this long to get going after the green starts

@@ -23,14 +23,14 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo.programs import plan_to_additional
-from planner.actuation import factor_of, with_ranges
-from planner.constraints import program_minimum_greens
-from planner.distill import design_hour
-from planner.offsets import align_arterials, arterials, coordinate_period
-from planner.progression import cross_flows, through_flows
-from planner.rules import WARMUP_S, cuts_delay
-from planner.selection import MapFn, SimJob, loads, parallel_map, scratch_dir, simulate_job
-from planner.synthesis import DesignFlows, design_flows, greens_of, program_from_greens
+from planner.design.actuation import factor_of, with_ranges
+from planner.design.distill import design_hour
+from planner.design.offsets import align_arterials, arterials, coordinate_period
+from planner.design.progression import cross_flows, through_flows
+from planner.design.synthesis import DesignFlows, design_flows, greens_of, program_from_greens
+from planner.judge.constraints import program_minimum_greens
+from planner.search.rules import WARMUP_S, cuts_delay
+from planner.search.selection import MapFn, SimJob, loads, parallel_map, scratch_dir, simulate_job
 
 MIN_SHARE_OF_DELAY = 0.05   # periods with less of the day's total delay are left as they are
 

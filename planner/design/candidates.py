@@ -25,12 +25,12 @@ from pipeline.district import District
 from pipeline.network import PHASES, Intersection, Network
 from pipeline.plan import IntersectionPlan, PeriodProgram, Plan
 from pipeline.sumo import run_tool
-from planner.actuation import with_ranges
-from planner.constraints import plan_violations, program_minimum_greens
-from planner.distill import design_hour, distill_plan
-from planner.offsets import coordinate_period
-from planner.progression import progress_period, through_flows
-from planner.synthesis import design_flows, program_from_greens
+from planner.design.actuation import with_ranges
+from planner.design.distill import design_hour, distill_plan
+from planner.design.offsets import coordinate_period
+from planner.design.progression import progress_period, through_flows
+from planner.design.synthesis import design_flows, program_from_greens
+from planner.judge.constraints import plan_violations, program_minimum_greens
 
 WEBSTER = "webster"
 WEBSTER_OFFSETS = "webster+offsets"
@@ -39,7 +39,7 @@ DISTILLED_OFFSETS = "policy-distilled+offsets"
 FLOW_RATIO = "flow-ratio"
 WEBSTER_PROGRESSION = "webster+progression"
 WEBSTER_ACTUATED = "webster+actuated"
-ACTUATED_FACTOR = 2.0       # each green up to twice its Webster length (planner/actuation.py)
+ACTUATED_FACTOR = 2.0       # each green up to twice its Webster length (planner/design/actuation.py)
 
 
 def is_screened(name: str) -> bool:

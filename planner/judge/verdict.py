@@ -16,9 +16,9 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.paired import Paired, paired
 from pipeline.plan import Plan
-from planner.constraints import plan_violations
-from planner.monitor import check_file
-from planner.selection import stranded
+from planner.judge.constraints import plan_violations
+from planner.judge.monitor import check_file
+from planner.search.selection import stranded
 
 # Unfinished vehicles at the span's end are normal under either plan (they are still on their way);
 # a jam holds back many more, so a seed gridlocks when this share of its loaded vehicles is unfinished

@@ -19,18 +19,18 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import Plan
 from pipeline.sumo.programs import plan_to_additional
-from planner.constraints import plan_violations
-from planner.incumbent_search import (
+from planner.design.retiming import incumbent_program, plan_of
+from planner.judge.constraints import plan_violations
+from planner.judge.verdict import judge
+from planner.search.incumbent_search import (
     CANDIDATE,
     COORDINATED,
     WEBSTER,
     Search,
     search_network,
 )
-from planner.retiming import incumbent_program, plan_of
-from planner.rules import QUEUE_SLACK
-from planner.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan, stranded
-from planner.verdict import judge
+from planner.search.rules import QUEUE_SLACK
+from planner.search.selection import INCUMBENT, MapFn, by_variant, evaluate, select_plan, stranded
 
 KEEP = "keep the current plan"
 

@@ -3,7 +3,7 @@
 Each phase group of the incumbent (`pipeline.signals`) keeps its link states and its change
 interval; a plan changes its green, the cycle and the offset. Greens come from SUMO's
 `tlsCycleAdaptation.py` (Webster on the critical flow of each phase, for any program) and
-offsets from `tlsCoordinator.py`; the search in `planner.incumbent_search` starts from them.
+offsets from `tlsCoordinator.py`; the search in `planner.search.incumbent_search` starts from them.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ from pipeline.district import SignalSettings
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
-from planner.actuation import blind_lanes, with_ranges, with_skipping
-from planner.constraints import needs_ped_phase
+from planner.design.actuation import blind_lanes, with_ranges, with_skipping
+from planner.judge.constraints import needs_ped_phase
 
 
 def min_greens(sig: Signal, settings: SignalSettings) -> dict[str, int]:
@@ -140,7 +140,7 @@ def skipping(sig: Signal, prog: PeriodProgram, every: bool = False) -> PeriodPro
     controllers skip it): no movement, and no crosswalk, loses its green. With `every`, each
     actuated green may be passed over, a road's only green too, as a controller skips a phase with
     no call: its vehicles then wait at most until their detector has waited 180 s. When one is
-    passed over, see `planner.actuation.with_skipping`. Never skippable: a green that is the only
+    passed over, see `planner.design.actuation.with_skipping`. Never skippable: a green that is the only
     green of a crosswalk (no detector calls it for pedestrians) or of a link whose lane cannot call
     it (`blind_lanes`): nothing would bring the sequence back to it (on a random network's six-leg
     junction that starved its busiest approach)."""

@@ -4,10 +4,10 @@ System line, task description, one block per signal in the paper's order (ETWT, 
 NLSL), the optional incident information, the messages received from neighbours, and the format
 instruction. A junction that is no four-phase cross (a T-junction, a cluster, five legs) keeps the
 template with its own phases (P0, P1, ...), each block naming the movements the phase serves
-(`planner.phases`), and a task description that says so. The paper elides the end of the task
+(`planner.control.phases`), and a task description that says so. The paper elides the end of the task
 description ("..."); it is completed with the segment definitions of LLMLight, on which the paper's
 observation is built. When the agent has
-neighbours to write to, one line after the format instruction says how (planner.messaging).
+neighbours to write to, one line after the format instruction says how (planner.control.messaging).
 """
 
 from __future__ import annotations
@@ -18,9 +18,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from pipeline.network import PHASES
-from planner.messaging import Message
-from planner.observation import Observation
-from planner.phases import PAPER_LABELS, SIDE_WORDS
+from planner.control.messaging import Message
+from planner.control.observation import Observation
+from planner.control.phases import PAPER_LABELS, SIDE_WORDS
 
 SYSTEM = "You are a helpful traffic control agent."
 TASK = (

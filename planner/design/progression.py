@@ -21,7 +21,7 @@ import numpy as np
 from pipeline.district import SignalSettings
 from pipeline.network import PHASE_MOVEMENTS, Intersection, Network
 from pipeline.plan import PeriodProgram
-from planner.offsets import (
+from planner.design.offsets import (
     COORDINATED,
     START_UP_S,
     align_arterials,
@@ -30,7 +30,7 @@ from planner.offsets import (
     coordinate_chain,
     coordinated_green_start,
 )
-from planner.synthesis import DesignFlows, greens_of, program_from_greens
+from planner.design.synthesis import DesignFlows, greens_of, program_from_greens
 
 ANALYSIS_H = 0.25          # HCM analysis period T, hours
 CYCLE_STEP_S = 2

@@ -67,10 +67,10 @@ def plan_violations(plan: Plan, network: Network, signal: SignalSettings,
 def program_violations(programs: Mapping[str, Sequence[PeriodProgram]], network: Network, signal: SignalSettings,
                        skip: AbstractSet[str] = frozenset()) -> list[str]:
     """Every constraint the programs of each signal break: a program on the four planner phases of a
-    plain cross is held to them, any other to its signal's own phase groups (`planner.retiming`). The
+    plain cross is held to them, any other to its signal's own phase groups (`planner.design.retiming`). The
     street's own program, unchanged, is not: the plan keeps what the street runs today there."""
-    from planner.retiming import incumbent_program
-    from planner.retiming import violations as own_phase_violations
+    from planner.design.retiming import incumbent_program
+    from planner.design.retiming import violations as own_phase_violations
     tls_of = {i.id: i.tls_id for i in network.intersections.values()}
     out = []
     for sid, progs in programs.items():

@@ -10,7 +10,7 @@ signal) and green between each signal's phases, and leaves phases out or brings 
 the coordinator's offsets recomputed for every trial on a network of several signals; from an
 actuated start it moves the maximums and the cycles instead. Runs the
 walk does not need (it stops where no step of the smallest size helps) go to optuna's TPE sampler
-over the whole allowed cycle range, from where the walk ended (`planner/tpe_search.py`).
+over the whole allowed cycle range, from where the walk ended (`planner/search/tpe_search.py`).
 Finally each signal is tried on its incumbent program: where the street's own program measures
 better, it is kept, and why.
 """
@@ -31,14 +31,12 @@ from pipeline.network import Network
 from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
 from pipeline.sumo.programs import MAX_GAP_S
-from planner.actuation import lane_flows
-from planner.candidates import design_vehicles
-from planner.corridors import corridor_links, count_vehicles, find_corridors
-from planner.distill import design_hour
-from planner.period_search import BY_CORRIDOR, COORDINATED, POLICY_GREENS, WEBSTER, search_period
-from planner.phases import paper_groups
-from planner.probe import Probe, coordinated, whole_day
-from planner.retiming import (
+from planner.control.phases import paper_groups
+from planner.design.actuation import lane_flows
+from planner.design.candidates import design_vehicles
+from planner.design.corridors import corridor_links, count_vehicles, find_corridors
+from planner.design.distill import design_hour
+from planner.design.retiming import (
     greens,
     incumbent_program,
     plan_of,
@@ -47,8 +45,10 @@ from planner.retiming import (
     walk_left_out,
     webster_greens,
 )
-from planner.rules import WARMUP_S
-from planner.selection import MapFn
+from planner.search.period_search import BY_CORRIDOR, COORDINATED, POLICY_GREENS, WEBSTER, search_period
+from planner.search.probe import Probe, coordinated, whole_day
+from planner.search.rules import WARMUP_S
+from planner.search.selection import MapFn
 
 __all__ = ["CANDIDATE", "COORDINATED", "POLICY_GREENS", "WEBSTER", "Search", "search_network"]
 
@@ -160,7 +160,7 @@ def _own_phase_greens(green_s: Mapping[str, Mapping[str, float]], signals: dict[
                       network: Network) -> dict[str, dict[str, float]]:
     """A rollout's green seconds as each signal's own phase groups, with some green: a plain cross is
     driven on the paper's four phases, read as the groups that serve the same movements
-    (`planner.phases.paper_groups`); elsewhere the rollout's phases are the groups."""
+    (`planner.control.phases.paper_groups`); elsewhere the rollout's phases are the groups."""
     out = {}
     for sid, by_phase in green_s.items():
         inter = network.intersections.get(sid)

@@ -13,9 +13,9 @@ from pathlib import Path
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram, PhaseTiming
 from pipeline.sumo.programs import plan_to_additional
-from planner.retiming import coordinator_offsets, plan_of
-from planner.rules import Score
-from planner.selection import MapFn, SimJob, loads, parallel_map, simulate_job
+from planner.design.retiming import coordinator_offsets, plan_of
+from planner.search.rules import Score
+from planner.search.selection import MapFn, SimJob, loads, parallel_map, simulate_job
 
 Programs = dict[str, PeriodProgram]   # signal -> its program in one period
 

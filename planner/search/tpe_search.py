@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 from pipeline.district import SignalSettings
 from pipeline.signals import Signal
-from planner.retiming import min_greens
-from planner.rules import MIN_GAIN, QUEUE_SLACK, Score
+from planner.design.retiming import min_greens
+from planner.search.rules import MIN_GAIN, QUEUE_SLACK, Score
 
 Cycles = dict[str, int]
 Splits = dict[str, dict[str, float]]

@@ -4,7 +4,7 @@ runs the walk leaves, and each signal tried back on its street program.
 
 Each step is a method of `PeriodSearch` over explicit state: the best programs so far and their
 score (`Best`), and how programs are built from cycles and greens (`Form`: the offsets' source and
-the actuation taken on). The rules a step keeps a move by are `planner.rules`.
+the actuation taken on). The rules a step keeps a move by are `planner.search.rules`.
 """
 
 from __future__ import annotations
@@ -19,9 +19,8 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram
 from pipeline.signals import Signal
-from planner.corridors import Corridor, common_cycles, coordinate
-from planner.probe import Probe, Programs, coordinated, program_key, whole_day
-from planner.retiming import (
+from planner.design.corridors import Corridor, common_cycles, coordinate
+from planner.design.retiming import (
     actuated,
     can_skip,
     greens,
@@ -33,8 +32,9 @@ from planner.retiming import (
     violations,
     walk_left_out,
 )
-from planner.rules import Score, better, boldest, mean_of, no_worse, queue_guard, rank
-from planner.tpe_search import Cycles, Splits, tpe_search
+from planner.search.probe import Probe, Programs, coordinated, program_key, whole_day
+from planner.search.rules import Score, better, boldest, mean_of, no_worse, queue_guard, rank
+from planner.search.tpe_search import Cycles, Splits, tpe_search
 
 WEBSTER = "webster"
 COORDINATED = "webster+tlsCoordinator"

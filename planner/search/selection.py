@@ -19,7 +19,7 @@ from pipeline.plan import Plan
 from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import plan_to_additional
 from pipeline.sumo.simulation import cpu_workers, run_fixed_time
-from planner.rules import queue_guard
+from planner.search.rules import queue_guard
 
 MapFn = Callable[[Callable, Iterable], Iterable]
 INCUMBENT = "incumbent"

@@ -22,7 +22,7 @@ import libsumo
 
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Intersection, Network
-from planner.phases import PROMPT_PHASES, PhaseList, paper_phases, phase_list
+from planner.control.phases import PROMPT_PHASES, PhaseList, paper_phases, phase_list
 
 HALT_SPEED_MPS = 0.1
 

@@ -12,7 +12,7 @@ the driver and is treated as red, as a real monitor treats a right turn on red.
 Per program: every link's green lasts the minimum green, ends in yellow of the configured time
 and then red; a foe's next green starts no sooner than the all-red after that yellow; the cycle
 is inside the district's limits and the offset inside the cycle; per period the phase rules of
-`planner.constraints` (minimum greens with pedestrian clearance, the pedestrian phase windows)
+`planner.judge.constraints` (minimum greens with pedestrian clearance, the pedestrian phase windows)
 hold; and SUMO itself loads the file.
 """
 
@@ -303,7 +303,7 @@ def _coverage_faults(tls_id: str, spans: Sequence[tuple[str, ...]]) -> list[str]
 def _phase_rule_faults(data: bytes, network: Network, signal: SignalSettings) -> list[str]:
     """The planner's phase rules (minimum greens with pedestrian clearance) on the file's programs."""
     from pipeline.sumo.programs import additional_to_periods
-    from planner.constraints import program_violations
+    from planner.judge.constraints import program_violations
     try:
         periods = additional_to_periods(io.BytesIO(data), network)
     except (UserError, ValueError, IndexError) as exc:

@@ -3,10 +3,10 @@
 Each decision gives the chosen phase 15 s of green. When the next decision picks another phase,
 the old one shows 3 s yellow and 2 s all-red before the new green; keeping the phase extends its
 green by another 15 s. Decisions are batched per half-step of the two-group message network
-(planner.messaging), so an LLM backend answers all due intersections of a group in one call.
+(planner.control.messaging), so an LLM backend answers all due intersections of a group in one call.
 
 A four-leg cross is driven on the paper's four phases. With `every_signal`, every other signal (a
-T-junction, a cluster, five legs) is driven too, on its incumbent's own phases (`planner.phases`) with
+T-junction, a cluster, five legs) is driven too, on its incumbent's own phases (`planner.control.phases`) with
 the same timing; it is not on the two-group message network, so it neither sends nor reads messages.
 Without it, such a signal runs its incumbent program.
 """
@@ -26,10 +26,10 @@ import libsumo
 
 from pipeline.network import Network, load_network
 from pipeline.sumo.simulation import Simulation, SimulationResult
-from planner.emergency_notice import emergency_notices as notices_of
-from planner.messaging import MessageBoard
-from planner.observation import Observer
-from planner.phases import PhaseList, paper_phases, phase_lists
+from planner.control.emergency_notice import emergency_notices as notices_of
+from planner.control.messaging import MessageBoard
+from planner.control.observation import Observer
+from planner.control.phases import PhaseList, paper_phases, phase_lists
 from planner.policies.base import Decision, Policy
 from planner.policies.max_pressure import max_pressure_phase
 
