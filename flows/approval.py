@@ -2,7 +2,7 @@
 
 Run as a Prefect deployment, the nightly flow calls `wait_and_record(run_dir)` after the report:
 the flow run pauses until `signalplan approve|reject` resumes it with an `ApprovalInput`, then
-records the decision through reports.approval (the same checks and log as the command line).
+records the decision through approval.gate (the same checks and log as the command line).
 Run standalone (no deployment), nothing pauses: the command line records the decision itself.
 """
 
@@ -16,8 +16,8 @@ from uuid import UUID
 
 from prefect.input import RunInput
 
+from approval import gate
 from pipeline import runfolder as rf
-from reports import approval
 
 log = logging.getLogger(__name__)
 
@@ -37,10 +37,10 @@ class ApprovalInput(RunInput):
     splits: dict[str, int] | None = None
     override: bool = False              # approve against a "not recommended" verdict (with a note)
 
-    def expert(self) -> approval.ExpertCorrection | None:
+    def expert(self) -> gate.ExpertCorrection | None:
         if not (self.period and self.intersection and (self.action or self.splits)):
             return None
-        return approval.ExpertCorrection(intersection_id=self.intersection, period=self.period,
+        return gate.ExpertCorrection(intersection_id=self.intersection, period=self.period,
                                          action=self.action, splits=dict(self.splits or {}))
 
 
@@ -82,7 +82,7 @@ def wait_and_record(run_dir: Path, timeout_s: int = APPROVAL_TIMEOUT_S) -> dict 
     answer = wait_for_approval(run_dir, timeout_s)
     if answer is None:
         return None
-    return approval.decide(run_dir, answer.decision, answer.reviewer, answer.note, expert=answer.expert(),
+    return gate.decide(run_dir, answer.decision, answer.reviewer, answer.note, expert=answer.expert(),
                            via="prefect", override=answer.override)
 
 
@@ -105,11 +105,11 @@ async def _resume(flow_run_id: str, run_input: dict) -> bool:
 
 
 def resume_if_paused(run_dir: Path, decision: str, reviewer: str, note: str | None,
-                     expert: approval.ExpertCorrection | None = None, override: bool = False) -> bool:
+                     expert: gate.ExpertCorrection | None = None, override: bool = False) -> bool:
     """Resume the run's paused flow run with the decision; False when there is none to resume."""
     from prefect.settings import PREFECT_API_URL
 
-    flow_run_id = approval.flow_run_id(run_dir)
+    flow_run_id = gate.flow_run_id(run_dir)
     # Without a configured API URL Prefect would start a throwaway local API that knows no runs.
     if not flow_run_id or not PREFECT_API_URL.value():
         return False

@@ -19,6 +19,7 @@ from typing import Any
 
 from prefect import flow, task
 
+from approval.gate import utc_now
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.network import Network, load_network
@@ -33,7 +34,6 @@ from planner.incident.snapshot import load_snapshot
 from planner.incident.state import WARMUP_S, active_plan_file, incident_day, incident_demand, simulated_state
 from planner.incident.text import affected_approaches, check_intersection, clean_incident_text, hhmm, parse_at
 from reports import incident_card
-from reports.approval import utc_now
 
 
 @dataclass(frozen=True)

@@ -25,9 +25,9 @@ import tempfile
 from pathlib import Path
 from typing import Any, Literal
 
+from approval.gate import APPROVALS, _append, _district_lock, read_log, utc_now
 from pipeline import runfolder as rf
 from pipeline.errors import UserError
-from reports.approval import APPROVALS, _append, _district_lock, read_log, utc_now
 
 INCIDENTS = "incidents"
 RECORD = "decision.json"

@@ -16,8 +16,9 @@ from typing import Any
 
 import jinja2
 
+from approval import gate
 from pipeline import runfolder as rf
-from reports import approval, charts
+from reports import charts
 from reports.choice import choice_section
 from reports.demand_fit import demand_fit_section
 from reports.forecast import forecast_section, quality_section
@@ -31,7 +32,7 @@ from reports.whatran import incumbent_source_section, policy_section, reproducib
 
 log = logging.getLogger(__name__)
 
-REPORT_JSON = approval.REPORT_JSON
+REPORT_JSON = gate.REPORT_JSON
 
 
 def _safe(name: str, build: Callable[[], dict[str, Any]], **fallback: Any) -> dict[str, Any]:

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from approval import gate
 from pipeline import runfolder as rf
 from pipeline.runstate import read_state
-from reports import approval
 from reports.runview import RunView
 
 
@@ -54,7 +54,7 @@ def decisions_log_section(view: RunView) -> list[dict[str, Any]]:
     if view.plan is None or view.inputs is None:
         return []
     try:
-        return [r for r in approval.read_log(approval.district_dir(view.run_dir, view.district))
+        return [r for r in gate.read_log(gate.district_dir(view.run_dir, view.district))
                 if r.get("plan_id") == view.plan.plan_id]
     except (OSError, ValueError, IndexError):
         return []

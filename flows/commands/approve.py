@@ -14,8 +14,8 @@ from typing import TYPE_CHECKING
 
 from pipeline.errors import UserError
 
-if TYPE_CHECKING:  # reports.approval reads networks (sumolib): loaded when a decision is made, not to parse
-    from reports import approval
+if TYPE_CHECKING:  # approval.gate reads networks (sumolib): loaded when a decision is made, not to parse
+    from approval import gate
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,42 +46,42 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     r.set_defaults(func=_reject)
 
 
-def _expert(args: argparse.Namespace) -> approval.ExpertCorrection | None:
-    from reports import approval
+def _expert(args: argparse.Namespace) -> gate.ExpertCorrection | None:
+    from approval import gate
     given = [n for n in ("period", "intersection", "action") if getattr(args, n)] + (["split"] if args.split else [])
     if not given:
         return None
     if not args.period or not args.intersection or not (args.action or args.split):
         raise UserError("an expert correction needs --period HH:MM-HH:MM, --intersection ID and "
                         "--action PHASE or --split PHASE=SECONDS ...")
-    return approval.ExpertCorrection(intersection_id=args.intersection, period=approval.parse_period(args.period),
-                                     action=args.action, splits=approval.parse_splits(args.split))
+    return gate.ExpertCorrection(intersection_id=args.intersection, period=gate.parse_period(args.period),
+                                     action=args.action, splits=gate.parse_splits(args.split))
 
 
-def _decide(args: argparse.Namespace, decision: approval.Decision,
-            expert: approval.ExpertCorrection | None) -> int:
-    from reports import approval
-    run = approval.load_run_for_review(Path(args.run))
+def _decide(args: argparse.Namespace, decision: gate.Decision,
+            expert: gate.ExpertCorrection | None) -> int:
+    from approval import gate
+    run = gate.load_run_for_review(Path(args.run))
     override = bool(getattr(args, "override", False))
-    approval.check_decision(run, decision, args.reviewer, args.note, override=override)
+    gate.check_decision(run, decision, args.reviewer, args.note, override=override)
     if override and run.verdict != "recommended":
         # The engineer may overrule validation; the log keeps the verdict and the override.
         print(f"warning: validation marked plan {run.plan.plan_id} {run.verdict!s}; approving it as an override",
               file=sys.stderr)
-    if approval.flow_run_id(run.run_dir):
+    if gate.flow_run_id(run.run_dir):
         from flows.approval import resume_if_paused  # Prefect loads only for runs made by a flow run
         if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert, override=override):
-            print(f"{decision}: resumed flow run {approval.flow_run_id(run.run_dir)}, which records the decision "
+            print(f"{decision}: resumed flow run {gate.flow_run_id(run.run_dir)}, which records the decision "
                   f"for plan {run.plan.plan_id}")
             return 0
-    rec = approval.decide(run.run_dir, decision, args.reviewer, args.note, expert=expert, override=override)
+    rec = gate.decide(run.run_dir, decision, args.reviewer, args.note, expert=expert, override=override)
     where = run.district_dir
     print(f"{decision}: plan {rec['plan_id']} of run {rec['run_id']} by {rec['reviewer']} at {rec['time']} "
-          f"(logged in {where / approval.APPROVALS})")
+          f"(logged in {where / gate.APPROVALS})")
     if decision == "approved":
-        print(f"active plan for district {run.district}: {where / approval.ACTIVE}")
+        print(f"active plan for district {run.district}: {where / gate.ACTIVE}")
     if rec["expert_sample"]:
-        print(f"expert sample added to {where / approval.EXPERT_SAMPLES}")
+        print(f"expert sample added to {where / gate.EXPERT_SAMPLES}")
     return 0
 
 

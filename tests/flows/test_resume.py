@@ -23,9 +23,9 @@ import pytest
 from complete_run import assert_complete_run, verdict_in_chromium
 from conftest import quick_district
 
+from approval import gate
 from pipeline import runfolder as rf
 from pipeline.runstate import read_state
-from reports import approval
 
 pytestmark = pytest.mark.slow
 
@@ -91,5 +91,5 @@ def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_
                                                     "not recommended": "Not recommended"}[verdict["verdict"]]
     # the gate approves the real plan (or refuses it only for its verdict, never for its programs)
     assert read_state(run)["state"] == "complete"
-    rec = approval.approve(run, "tester", "nightly test", override=verdict["verdict"] != "recommended")
+    rec = gate.approve(run, "tester", "nightly test", override=verdict["verdict"] != "recommended")
     assert rec["sumo_sha256"] == rf.plan_seal(run, summary["plan_id"])["sumo_sha256"]

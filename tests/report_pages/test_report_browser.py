@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from reports import approval
+from approval import gate
 from reports.render import render_report
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
@@ -83,7 +83,7 @@ def test_injected_reasoning_and_note_stay_text(browser, tmp_path: Path) -> None:
 
     run = build_run(tmp_path, reasoning=INJECTION, plan_note=INJECTION)
     render_report(run)
-    approval.reject(run, "A. Reviewer", INJECTION)   # the recorded note shows in the re-rendered report
+    gate.reject(run, "A. Reviewer", INJECTION)   # the recorded note shows in the re-rendered report
     report = render_report(run)
     page = _open(browser, report)
     page.page.wait_for_selector(".plotly-graph-div .main-svg", timeout=30_000)

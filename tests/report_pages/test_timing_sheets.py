@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from approval import gate
 from flows.cli import main
 from pipeline import runfolder as rf
 from pipeline import timing_sheets as ts
@@ -23,7 +24,6 @@ from pipeline.sumo import run_binary
 from pipeline.sumo.programs import plan_to_additional
 from planner.design.retiming import incumbent_program, plan_of
 from planner.judge.constraints import pedestrian_time_s
-from reports import approval
 from reports.render import render_report
 
 
@@ -186,13 +186,13 @@ def test_approve_publishes_the_sheets_as_exported(run_folder: Path, capsys) -> N
     render_report(run_folder)
     code, _, err = _cli(capsys, "approve", str(run_folder), "--reviewer", "A")
     assert code == 0, err
-    active = run_folder.parents[1] / approval.ACTIVE
-    record = rf.read_json(active / approval.ACTIVE_JSON)
+    active = run_folder.parents[1] / gate.ACTIVE
+    record = rf.read_json(active / gate.ACTIVE_JSON)
     for name in ts.FILES:
         data = (active / name).read_bytes()
         assert data == (run_folder / rf.TIMING_SHEETS / name).read_bytes() and data
         assert record["timing_sheets_sha256"][name] == rf.sha256_file(active / name)
-    [rec] = approval.read_log(run_folder.parents[1])
+    [rec] = gate.read_log(run_folder.parents[1])
     assert rec["timing_sheets_sha256"] == record["timing_sheets_sha256"]
 
 
@@ -214,14 +214,14 @@ def test_approval_refuses_a_tampered_sheet(run_folder: Path, capsys, name: str, 
         assert target.read_text() != before
     code, _, err = _cli(capsys, "approve", str(run_folder), "--reviewer", "A")
     assert code == 2 and err.count("\n") == 1 and message in err, err
-    assert not (run_folder.parents[1] / approval.ACTIVE).exists() and approval.read_log(run_folder.parents[1]) == []
+    assert not (run_folder.parents[1] / gate.ACTIVE).exists() and gate.read_log(run_folder.parents[1]) == []
 
 
 def test_approval_refuses_a_run_without_sheets(run_folder: Path, capsys) -> None:
     render_report(run_folder)
     shutil.rmtree(run_folder / rf.TIMING_SHEETS)
     code, _, err = _cli(capsys, "approve", str(run_folder), "--reviewer", "A")
-    assert code == 2 and "no timing-sheets/" in err and approval.read_log(run_folder.parents[1]) == []
+    assert code == 2 and "no timing-sheets/" in err and gate.read_log(run_folder.parents[1]) == []
 
 
 # --- bad input -----------------------------------------------------------------------------------------

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
+from approval import gate
 from flows.cli import main
 from pipeline import runfolder as rf
-from reports import approval
 from reports.render import render_report
 
 
@@ -21,7 +21,7 @@ def _cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]
 
 
 def _log(run: Path) -> list[dict]:
-    return approval.read_log(run.parents[1])
+    return gate.read_log(run.parents[1])
 
 
 @pytest.fixture

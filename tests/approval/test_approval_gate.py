@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from approval import gate
 from flows.cli import main
 from pipeline import runfolder as rf
 from pipeline.district import SAMPLE_DISTRICT, load_district
@@ -19,7 +20,6 @@ from pipeline.plan import Plan
 from pipeline.runstate import read_state, write_state
 from pipeline.sumo.programs import plan_to_additional
 from planner.judge import monitor
-from reports import approval
 from reports.render import render_report
 
 PROGRAM = ("B1", "policy-distilled@09:30")     # the junction and program the mutations edit
@@ -113,7 +113,7 @@ MUTATIONS: list[tuple[str, Callable[[ET.Element], None], str]] = [
 
 
 def _published(run: Path) -> bool:
-    return (run.parents[1] / approval.ACTIVE).exists()
+    return (run.parents[1] / gate.ACTIVE).exists()
 
 
 @pytest.mark.parametrize("name, mutate, message", MUTATIONS, ids=[m[0] for m in MUTATIONS])
@@ -122,18 +122,18 @@ def test_every_mutation_is_refused(reviewed: Path, capsys, name: str, mutate, me
     root = ET.fromstring(path.read_bytes())
     mutate(_program(root))
     path.write_text(ET.tostring(root, encoding="unicode") + "\n")
-    log_before = approval.read_log(reviewed.parents[1])
+    log_before = gate.read_log(reviewed.parents[1])
     code, out, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A", "--override", "--note", "n")
     assert code == 2 and err.count("\n") == 1 and "Traceback" not in err, err
     assert message in err, err
-    assert not _published(reviewed) and approval.read_log(reviewed.parents[1]) == log_before
+    assert not _published(reviewed) and gate.read_log(reviewed.parents[1]) == log_before
 
 
 def test_unmodified_plan_is_approved_with_the_checked_bytes(reviewed: Path, capsys) -> None:
     code, out, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A")
     assert code == 0, err
-    [rec] = approval.read_log(reviewed.parents[1])
-    active = reviewed.parents[1] / approval.ACTIVE
+    [rec] = gate.read_log(reviewed.parents[1])
+    active = reviewed.parents[1] / gate.ACTIVE
     assert (active / rf.PLAN_SUMO).read_bytes() == (reviewed / rf.PLAN_SUMO).read_bytes()
     assert rec["sumo_sha256"] == rf.sha256_file(active / rf.PLAN_SUMO) and rec["override"] is False
 
@@ -159,7 +159,7 @@ def test_swapped_plan_files_were_never_validated(reviewed: Path, capsys) -> None
     code, _, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A")
     assert code == 2 and err.count("\n") == 1
     assert f"not plan {plan.plan_id} of plan.json: this plan was never validated" in err
-    assert not _published(reviewed) and approval.read_log(reviewed.parents[1]) == []
+    assert not _published(reviewed) and gate.read_log(reviewed.parents[1]) == []
 
 
 @pytest.mark.parametrize("damage, message", [
@@ -179,7 +179,7 @@ def test_an_unfinished_run_is_refused(reviewed: Path, capsys, damage, message: s
         message = "the run is interrupted in stage validate"
     code, _, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A")
     assert code == 2 and err.count("\n") == 1 and message in err, err
-    assert not _published(reviewed) and approval.read_log(reviewed.parents[1]) == []
+    assert not _published(reviewed) and gate.read_log(reviewed.parents[1]) == []
 
 
 def test_not_recommended_needs_an_override_with_a_note(reviewed: Path, capsys) -> None:
@@ -190,12 +190,12 @@ def test_not_recommended_needs_an_override_with_a_note(reviewed: Path, capsys) -
     assert code == 2 and "did not recommend" in err and "P90 mean delay" in err and "--override" in err
     code, _, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A", "--override")
     assert code == 2 and "--override needs --note" in err
-    assert approval.read_log(reviewed.parents[1]) == [] and not _published(reviewed)
+    assert gate.read_log(reviewed.parents[1]) == [] and not _published(reviewed)
     code, _, err = _cli(capsys, "approve", str(reviewed), "--reviewer", "A", "--override", "--note", "P90 rare")
     assert code == 0, err
-    [rec] = approval.read_log(reviewed.parents[1])
+    [rec] = gate.read_log(reviewed.parents[1])
     assert rec["override"] is True and rec["verdict"] == "not recommended" and rec["note"] == "P90 rare"
-    assert rf.read_json(reviewed.parents[1] / approval.ACTIVE / approval.ACTIVE_JSON)["override"] is True
+    assert rf.read_json(reviewed.parents[1] / gate.ACTIVE / gate.ACTIVE_JSON)["override"] is True
 
 
 def test_a_second_approval_for_the_date_supersedes_the_first(reviewed: Path, capsys) -> None:
@@ -209,11 +209,11 @@ def test_a_second_approval_for_the_date_supersedes_the_first(reviewed: Path, cap
     second = _replan(other, "second run", seal=True).plan_id
     code, _, err = _cli(capsys, "approve", str(other), "--reviewer", "B")
     assert code == 0, err
-    log = approval.read_log(reviewed.parents[1])
+    log = gate.read_log(reviewed.parents[1])
     assert [(r["decision"], r["plan_id"]) for r in log] == [("approved", first), ("approved", second),
                                                             ("superseded", first)]
     assert log[2]["superseded_by"] == second and log[2]["approved_by"] == "A"
-    active = rf.read_json(reviewed.parents[1] / approval.ACTIVE / approval.ACTIVE_JSON)
+    active = rf.read_json(reviewed.parents[1] / gate.ACTIVE / gate.ACTIVE_JSON)
     assert active["plan_id"] == second and [s["plan_id"] for s in active["superseded"]] == [first]
 
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import pydantic
 import pytest
 
+from approval import gate
 from pipeline import runfolder as rf
-from reports import approval
 from reports.render import render_report
 
 
@@ -19,7 +19,7 @@ def test_approval_input_validates_the_decision() -> None:
 
     ok = ApprovalInput(decision="rejected", reviewer="A", note="n", period="06:30-09:30", intersection="B1",
                        action="ETWT")
-    assert ok.expert() == approval.ExpertCorrection("B1", "06:30-09:30", "ETWT", {})
+    assert ok.expert() == gate.ExpertCorrection("B1", "06:30-09:30", "ETWT", {})
     assert ApprovalInput(decision="approved", reviewer="A").expert() is None
     with pytest.raises(pydantic.ValidationError):
         ApprovalInput(decision="maybe", reviewer="A")
@@ -59,7 +59,7 @@ def test_cli_records_directly_when_the_flow_cannot_be_resumed(run_folder: Path, 
     render_report(run_folder)
     with temporary_settings({PREFECT_API_URL: "http://127.0.0.1:9/api"}):
         assert main(["approve", str(run_folder), "--reviewer", "A"]) == 0
-    assert [r["decision"] for r in approval.read_log(run_folder.parents[1])] == ["approved"]
+    assert [r["decision"] for r in gate.read_log(run_folder.parents[1])] == ["approved"]
     assert "approved: plan" in capsys.readouterr().out
 
 
@@ -109,8 +109,8 @@ def test_cli_resumes_a_paused_flow_run(run_folder: Path, prefect_harness) -> Non
     resumed = False
     for _ in range(120):
         time.sleep(0.5)
-        correction = approval.ExpertCorrection("B1", "06:30-09:30", "ETWT")
-        if approval.flow_run_id(run_folder) and resume_if_paused(run_folder, "rejected", "A", "night cycle",
+        correction = gate.ExpertCorrection("B1", "06:30-09:30", "ETWT")
+        if gate.flow_run_id(run_folder) and resume_if_paused(run_folder, "rejected", "A", "night cycle",
                                                                   correction):
             resumed = True
             break
@@ -118,4 +118,4 @@ def test_cli_resumes_a_paused_flow_run(run_folder: Path, prefect_harness) -> Non
     assert resumed and isinstance(got.get("input"), ApprovalInput)
     answer = got["input"]
     assert (answer.decision, answer.reviewer, answer.note) == ("rejected", "A", "night cycle")
-    assert answer.expert() == approval.ExpertCorrection("B1", "06:30-09:30", "ETWT", {})
+    assert answer.expert() == gate.ExpertCorrection("B1", "06:30-09:30", "ETWT", {})
