@@ -236,8 +236,11 @@ def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, rout
     frozen = kept_as_is(network)
     budget = district.planning.refine_budget_runs if budget_runs is None else budget_runs
     window = _window(begin, end, day, district.timezone, window_s)
+    from planner.design.candidates import four_phase_starts
+    four_phase = four_phase_starts(network, district, counts_from_routes(routes, network, day, district.timezone),
+                                   day, periods, routes, work)
     return decide(network, district, demand, day, periods, routes, window, work, budget_runs=budget,
-                  frozen=frozen, map_fn=map_fn)
+                  frozen=frozen, map_fn=map_fn, four_phase=four_phase)
 
 
 def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,

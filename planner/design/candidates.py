@@ -237,6 +237,20 @@ def build_candidates(network: Network, district: District, forecast: pd.DataFram
     return out
 
 
+def four_phase_starts(network: Network, district: District, forecast: pd.DataFrame, target_date: dt.date,
+                      periods: list[tuple[str, str]], routes_p50: Path, work_dir: Path | None = None
+                      ) -> dict[str, Plan]:
+    """The four-phase plans the own-phase search also starts from on a network's plain crosses:
+    Webster on the arterials' progression cycle with its green waves, the four-phase screen's winner
+    at the sample district's peaks (the own-phase starts lost there by up to 1.25 x without it)."""
+    if not network.intersections:
+        return {}
+    web = webster_plan(network, district, forecast, target_date, periods, routes_p50, inputs={}, policy={},
+                       work_dir=work_dir)
+    return {WEBSTER_PROGRESSION: with_progression(web, network, district, forecast, target_date,
+                                                  WEBSTER_PROGRESSION)}
+
+
 def assert_safe(plan: Plan, network: Network, district: District) -> None:
     """No plan that breaks a constraint leaves the planner."""
     broken = plan_violations(plan, network, district.signal)

@@ -17,9 +17,11 @@ from pathlib import Path
 from typing import cast
 
 from pipeline.district import SignalSettings
+from pipeline.network import Intersection
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
-from pipeline.signals import PhaseGroup, Signal, crossing_seconds, is_green
+from pipeline.signals import PED_PHASE, PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
+from planner.control.phases import paper_groups
 from planner.design.actuation import blind_lanes, with_ranges, with_skipping
 from planner.judge.constraints import needs_ped_phase
 
@@ -47,6 +49,29 @@ def walk_left_out(sig: Signal, settings: SignalSettings, start: str, end: str) -
     if not walks or not settings.pedestrian_phase_hours or needs_ped_phase(start, end, settings):
         return frozenset()
     return walks
+
+
+def from_four_phases(sig: Signal, inter: Intersection, prog: PeriodProgram, settings: SignalSettings,
+                     start: str, end: str) -> PeriodProgram | None:
+    """A program on the paper's four phases (and PED) as the street's own groups, all day: each green
+    on the group that serves the same movements (`planner.control.phases.paper_groups`), the program's
+    cycle and offset; the walk as period `start`-`end` needs it (`walk_left_out`). None where the
+    groups do not map or run in another order (its offset would then mean other instants)."""
+    as_group = paper_groups(inter, sig)
+    walks = [g.name for g in sig.groups if g.is_walk]
+    if not as_group:
+        return None
+    if walks:
+        as_group[PED_PHASE] = walks[0]
+    mapped = [as_group.get(ph.name) for ph in prog.phases]
+    if None in mapped or mapped != [g.name for g in sig.groups if g.name in mapped]:
+        return None
+    skip = frozenset(g.name for g in sig.groups) - set(mapped)
+    skip -= frozenset(walks) - walk_left_out(sig, settings, start, end)   # the walk the period needs stays
+    if skip and not can_skip(sig, skip):
+        return None
+    greens = {as_group[ph.name]: float(ph.green_s) for ph in prog.phases}
+    return program(sig, "00:00", "24:00", greens, settings, cycle_s=prog.cycle_s, offset_s=prog.offset_s, skip=skip)
 
 
 def _change_s(g: PhaseGroup) -> int:

@@ -9,6 +9,7 @@ within the max-queue guard, the incumbent included: when nothing beats the stree
 from __future__ import annotations
 
 import datetime as dt
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from statistics import mean
@@ -80,10 +81,12 @@ def _incumbent_source(network: Network) -> str:
 
 def decide(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
            periods: list[tuple[str, str]], routes: Path, window: tuple[int, int], work: Path, *,
-           budget_runs: int, frozen: dict[str, str], map_fn: MapFn | None = None) -> Decision:
-    """Search, validate every plan and the incumbent on all seeds, and choose without ever losing."""
+           budget_runs: int, frozen: dict[str, str], map_fn: MapFn | None = None,
+           four_phase: Mapping[str, Plan] | None = None) -> Decision:
+    """Search, validate every plan and the incumbent on all seeds, and choose without ever losing;
+    `four_phase` plans are starts of the search on the plain crosses (`search_network`)."""
     search = search_network(network, district, demand, day, periods, routes, work / "search",
-                            budget_runs=budget_runs, map_fn=map_fn, frozen=set(frozen))
+                            budget_runs=budget_runs, map_fn=map_fn, frozen=set(frozen), four_phase=four_phase)
     plans = dict(search.plans)
     if len(network.signals) - len(frozen) < 2:
         plans.pop(COORDINATED, None)   # one signal: no offsets to coordinate, the same as Webster

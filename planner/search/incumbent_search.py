@@ -26,7 +26,7 @@ from statistics import mean
 
 import pandas as pd
 
-from pipeline.district import District
+from pipeline.district import District, SignalSettings
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
@@ -37,6 +37,7 @@ from planner.design.candidates import design_vehicles
 from planner.design.corridors import corridor_links, count_vehicles, find_corridors
 from planner.design.distill import design_hour
 from planner.design.retiming import (
+    from_four_phases,
     greens,
     incumbent_program,
     plan_of,
@@ -68,12 +69,16 @@ class Search:
 def search_network(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
                    periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
                    map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset(),
-                   policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None) -> Search:
+                   policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
+                   four_phase: Mapping[str, Plan] | None = None) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
     `policy_greens` ("HH:MM-HH:MM" period -> signal -> phase group -> green seconds a policy gave it
-    in its rollout of the period's design hour) adds the policy's split as a start of the search.
+    in its rollout of the period's design hour) adds the policy's split as a start of the search;
+    `four_phase` (name -> a plan on the paper's four phases) adds each plan's programs on the plain
+    crosses, as the street's groups with the plan's own cycle and offsets (`from_four_phases`; the
+    other signals on Webster), as a start.
     """
     work.mkdir(parents=True, exist_ok=True)
     signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
@@ -102,8 +107,12 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
                      if len(signals) > 1 else [])
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
         distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, network)
+        given = {}
+        for name, plan in (four_phase or {}).items():
+            if (progs := _on_groups(plan, network, signals, web, settings, start, end)) is not None:
+                given[f"four-phase {name}"] = progs
         best, kept, how = search_period(network, district, signals, web, coord, corridors, veh, flows, probe,
-                                         per_period_budget, work, label, distilled, (start, end))
+                                         per_period_budget, work, label, distilled, (start, end), given)
         how_by_period.append(f"{start}-{end}: {how}" + (
             f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
         for s in frozen:
@@ -174,6 +183,22 @@ def _own_phase_greens(green_s: Mapping[str, Mapping[str, float]], signals: dict[
         if by_phase and set(by_phase) <= names:
             out[s] = {g: float(by_phase.get(g, 0.0)) for g in names}
     return out
+
+
+def _on_groups(plan: Plan, network: Network, signals: dict[str, Signal], web: dict[str, PeriodProgram],
+               settings: SignalSettings, start: str, end: str) -> dict[str, PeriodProgram] | None:
+    """A four-phase plan's programs for one period on the signals' own groups, Webster's where a signal
+    has none that maps; None where no signal's does."""
+    out, mapped = dict(web), 0
+    for ip in plan.intersections:
+        inter = network.intersections.get(ip.intersection_id)
+        prog = next((p for p in ip.periods if p.start <= start < p.end), None)
+        if inter is None or inter.tls_id not in signals or prog is None:
+            continue
+        on_groups = from_four_phases(signals[inter.tls_id], inter, prog, settings, start, end)
+        if on_groups is not None:
+            out[inter.tls_id], mapped = whole_day(on_groups), mapped + 1
+    return out if mapped else None
 
 
 def _in_period(prog: PeriodProgram, start: str, end: str) -> PeriodProgram:

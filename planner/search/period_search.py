@@ -137,13 +137,14 @@ class PeriodSearch:
     def key(self, score: Score) -> tuple[float, float]:
         return rank(score, self.guard)
 
-    def screen(self, web: Programs, coord: Programs,
-               policy_splits: Mapping[str, dict[str, float]] | None) -> tuple[Score, Best]:
+    def screen(self, web: Programs, coord: Programs, policy_splits: Mapping[str, dict[str, float]] | None,
+               given: Mapping[str, Programs] | None = None) -> tuple[Score, Best]:
         """The incumbent and every start run once; the best start within the max-queue guard.
 
         Starts: Webster, Webster + tlsCoordinator, the corridors' green waves, the policy's greens on
         Webster's cycles (a signal without them keeps Webster's split), Webster's greens on other
-        cycles and on the fewest phases that serve every movement, and the street's own program."""
+        cycles and on the fewest phases that serve every movement, the `given` starts (the four-phase
+        plans' programs with their own offsets, on a plain cross), and the street's own program."""
         signals = self.signals
         base_cycles = {s: p.cycle_s for s, p in web.items()}
         base_splits = {s: {k: float(v) for k, v in greens(p).items()} for s, p in web.items()}
@@ -169,6 +170,7 @@ class PeriodSearch:
                 screen.append((f"fewer phases ({k + 1}), cycle x{f}",
                                self.build({s: max(round(c * f), self.settings.min_cycle_s) for s, c in need.items()},
                                           splits_k)))
+        screen += [(name, progs) for name, progs in (given or {}).items()]
         scores = self.probe(screen)
         incumbent = scores[0]
         # only the first screen entry (the incumbent itself) has no programs
@@ -323,13 +325,15 @@ def search_period(network: Network, district: District, signals: dict[str, Signa
                   coord: Programs, corridors: list[Corridor], vehicles: Path, flows: dict[str, float],
                   probe: Probe, budget: int, work: Path, label: str,
                   policy_splits: Mapping[str, dict[str, float]] | None = None,
-                  window: tuple[str, str] = ("00:00", "24:00")) -> tuple[Programs, dict[str, str], str]:
+                  window: tuple[str, str] = ("00:00", "24:00"), given: Mapping[str, Programs] | None = None
+                  ) -> tuple[Programs, dict[str, str], str]:
     """The period's best programs found within `budget` design-hour runs, the signals kept, and how
     the offsets were set: by `tlsCoordinator.py`, or per corridor where the screen measured that better.
     `flows` are the design hour's vehicles per hour on each incoming lane; `policy_splits` a policy's
-    greens per signal, screened on Webster's cycles; `window` the period, for its pedestrian interval."""
+    greens per signal, screened on Webster's cycles; `window` the period, for its pedestrian interval;
+    `given` more starts by name."""
     search = PeriodSearch(network, district, signals, corridors, vehicles, flows, probe, work, label, window)
-    incumbent, start = search.screen(web, coord, policy_splits)
+    incumbent, start = search.screen(web, coord, policy_splits, given)
     best, forms = search.actuate(start)
     if search.form.how == BY_ACTUATION:
         best = search.rest(best, forms, start.name)
