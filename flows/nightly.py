@@ -383,9 +383,15 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         # the policy drives every signal on its own phases; its greens are one start of the search
         rollouts = _rollouts(district_dir, district, demand, target, periods, routes_p50, seeds[0], policy, run,
                              every_signal=True)
+        # on the plain crosses among them, the four-phase progression plan is a start of the search too
+        from planner.design.candidates import four_phase_starts
+        four_phase = four_phase_starts(network, district, counts_from_routes(routes_p50, network, target,
+                                                                             district.timezone),
+                                       target, periods, routes_p50, run / "candidates")
         choice = choose_on_own_phases(network, district, demand, target, periods, routes_p50, inputs=inputs,
                                       policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map,
-                                      policy_greens={ro["period"]: ro["green_s"] for ro in rollouts})
+                                      policy_greens={ro["period"]: ro["green_s"] for ro in rollouts},
+                                      four_phase=four_phase)
     else:
         periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
         rollouts = _rollouts(district_dir, district, fc, target, periods, routes_p50, seeds[0], policy, run)

@@ -114,17 +114,18 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
 def choose_on_own_phases(network: Network, district: District, demand: pd.DataFrame, target_date: dt.date,
                          periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
                          policy: dict, work_dir: Path, map_fn: MapFn | None = None,
-                         policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None) -> Choice:
+                         policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
+                         four_phase: Mapping[str, Plan] | None = None) -> Choice:
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
     (`planner.search.incumbent_search`) on each period's design hour of the forecast demand; the policy's
-    rollout greens per period (`policy_greens`) are one of the search's starts."""
+    rollout greens per period (`policy_greens`) and the `four_phase` plans are starts of the search."""
     from planner.judge.keep_or_change import kept_as_is
     from planner.search.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
     t0 = time.perf_counter()
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
                             budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
-                            policy_greens=policy_greens)
+                            policy_greens=policy_greens, four_phase=four_phase)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, len(search.trials))
     found = search.plans[CANDIDATE]
