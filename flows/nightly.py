@@ -290,7 +290,7 @@ def nightly(district_dir: str | None = None, target_date: str | None = None, out
         raise
     # From a deployment the run now pauses until `signalplan approve|reject` resumes it; standalone
     # it ends here and the command line records the decision itself.
-    from flows.approval import wait_and_record
+    from flows.pause_for_approval import wait_and_record
     decision = wait_and_record(run)
     if decision is not None:
         summary["approval"] = {k: decision.get(k) for k in ("decision", "reviewer", "time")}

@@ -69,7 +69,7 @@ def _decide(args: argparse.Namespace, decision: gate.Decision,
         print(f"warning: validation marked plan {run.plan.plan_id} {run.verdict!s}; approving it as an override",
               file=sys.stderr)
     if gate.flow_run_id(run.run_dir):
-        from flows.approval import resume_if_paused  # Prefect loads only for runs made by a flow run
+        from flows.pause_for_approval import resume_if_paused  # Prefect loads only for runs made by a flow run
         if resume_if_paused(run.run_dir, decision, args.reviewer.strip(), args.note, expert, override=override):
             print(f"{decision}: resumed flow run {gate.flow_run_id(run.run_dir)}, which records the decision "
                   f"for plan {run.plan.plan_id}")

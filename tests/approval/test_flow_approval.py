@@ -15,7 +15,7 @@ from reports.render import render_report
 
 
 def test_approval_input_validates_the_decision() -> None:
-    from flows.approval import ApprovalInput
+    from flows.pause_for_approval import ApprovalInput
 
     ok = ApprovalInput(decision="rejected", reviewer="A", note="n", period="06:30-09:30", intersection="B1",
                        action="ETWT")
@@ -26,7 +26,7 @@ def test_approval_input_validates_the_decision() -> None:
 
 
 def test_no_pause_outside_a_deployment(run_folder: Path) -> None:
-    from flows.approval import wait_and_record, wait_for_approval
+    from flows.pause_for_approval import wait_and_record, wait_for_approval
 
     assert wait_for_approval(run_folder, timeout_s=1) is None
     assert wait_and_record(run_folder, timeout_s=1) is None
@@ -36,7 +36,7 @@ def test_no_pause_outside_a_deployment(run_folder: Path) -> None:
 def test_resume_needs_a_flow_run_and_a_reachable_api(run_folder: Path) -> None:
     from prefect.settings import PREFECT_API_URL, temporary_settings
 
-    from flows.approval import resume_if_paused
+    from flows.pause_for_approval import resume_if_paused
 
     assert resume_if_paused(run_folder, "approved", "A", None) is False      # no flow_run_id
     inputs = rf.read_json(run_folder / rf.INPUTS)
@@ -74,7 +74,7 @@ def test_plain_flow_run_does_not_pause(run_folder: Path, prefect_harness) -> Non
     """Inside a flow run that no deployment started, nobody could resume it, so it must not pause."""
     from prefect import flow
 
-    from flows.approval import wait_for_approval
+    from flows.pause_for_approval import wait_for_approval
 
     @flow
     def nightly_tail(run: str) -> object:
@@ -93,7 +93,7 @@ def test_cli_resumes_a_paused_flow_run(run_folder: Path, prefect_harness) -> Non
     from prefect.context import FlowRunContext
     from prefect.flow_runs import pause_flow_run
 
-    from flows.approval import ApprovalInput, resume_if_paused
+    from flows.pause_for_approval import ApprovalInput, resume_if_paused
 
     got: dict[str, object] = {}
 
