@@ -16,10 +16,12 @@ from pipeline.district import SAMPLE_DISTRICT as SAMPLE
 pytestmark = pytest.mark.slow
 
 
-def _busy_worker(started: float, timeout_s: float = 240.0) -> psutil.Process:
+def _busy_worker(started: float, runner: threading.Thread, out: dict, timeout_s: float = 240.0) -> psutil.Process:
     """A child process of this one (a Dask worker) that is simulating: it has used CPU for a while."""
     me = psutil.Process()
     while time.monotonic() - started < timeout_s:
+        if not runner.is_alive():
+            raise AssertionError(f"the run ended before a worker was killed: {out.get('error', out.get('result'))!r}")
         for child in me.children(recursive=True):
             try:
                 if "spawn_main" in " ".join(child.cmdline()) and child.cpu_times().user > 8.0:
@@ -48,7 +50,7 @@ def test_a_worker_killed_mid_simulation_is_replaced_and_the_run_completes(prefec
     t0 = time.monotonic()
     runner = threading.Thread(target=run)
     runner.start()
-    victim = _busy_worker(t0)
+    victim = _busy_worker(t0, runner, out)
     victim_pid = victim.pid
     os.kill(victim_pid, signal.SIGKILL)
     runner.join(timeout=600)

@@ -7,7 +7,13 @@ from conftest import random_routes
 
 from pipeline.district import SignalSettings
 from planner.design.retiming import program
-from planner.search.period_search import keep_where_better, street_program
+from planner.search.period_search import (
+    APPROACH_KEEP_RUNS,
+    PER_SIGNAL_TRIALS_MAX,
+    keep_back_runs,
+    keep_where_better,
+    street_program,
+)
 from planner.search.probe import Probe
 
 
@@ -35,3 +41,12 @@ def test_a_large_network_puts_back_the_signals_its_approaches_name_in_three_runs
     assert [t["trial"] for t in probe.log] == ["plan", "street", "1 signals kept together"]
     assert bad in kept and "its approaches measured" in kept[bad]
     assert set(kept) == {bad}                # its unchanged neighbours stay as they are
+
+
+def test_the_keep_back_runs_a_trial_per_signal_only_where_the_walk_keeps_as_many_runs():
+    """Nine signals with 20 runs left: a run each and one together, and the walk keeps 10; with 19
+    left, or thirteen signals, the signals' own approaches decide in one run."""
+    assert keep_back_runs(1, 0) == (PER_SIGNAL_TRIALS_MAX, 0)
+    assert keep_back_runs(9, 20) == (PER_SIGNAL_TRIALS_MAX, 10)
+    assert keep_back_runs(9, 19) == (0, APPROACH_KEEP_RUNS)
+    assert keep_back_runs(PER_SIGNAL_TRIALS_MAX + 1, 1000) == (0, APPROACH_KEEP_RUNS)
