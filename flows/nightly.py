@@ -28,7 +28,7 @@ from pipeline.detectors import district_detectors, movement_volumes
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
-from pipeline.network import load_network
+from pipeline.network import Network, load_network, street_network
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST, arrow_table
 from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
@@ -202,15 +202,14 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
 
 
 @task(name="policy-rollout", cache_policy=STAGE_CACHE, **RETRY)
-def rollout_task(district_dir: str | None, routes: str, begin_s: int, end_s: int, seed: int,
+def rollout_task(network_file: str, routes: str, begin_s: int, end_s: int, seed: int,
                  period: str, policy: Policy, every_signal: bool = False) -> dict:
     """Closed-loop policy run of one period's design hour: green seconds per phase and decisions
     (with `every_signal`, every signal on its own phases, four-leg crosses on the paper's)."""
     from planner.control.rollout import RolloutJob, rollout_job
     from planner.policies.fixed_time import FixedTimePolicy
     from planner.policies.max_pressure import MaxPressurePolicy
-    district = load_district(district_dir)
-    job = RolloutJob(str(district.network_file), routes, begin_s, end_s, policy, seed, period, every_signal)
+    job = RolloutJob(network_file, routes, begin_s, end_s, policy, seed, period, every_signal)
     with simulation_slot():
         # a rule policy travels to a fresh process like a fixed-time run; a model stays where it is loaded
         rule = isinstance(policy, (MaxPressurePolicy, FixedTimePolicy))
@@ -376,13 +375,15 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})   # what ran
     if network.skipped:   # a signal that is not a plain four-leg cross: every signal on its own phases
         from flows.commands.plan import counts_from_routes
+        # the signals' phases as the street runs them, the incumbent file's programs, not the network's own
+        network = street_network(district.network_file, district.incumbent_additional, run / "street")
         from planner.search.choose import choose_on_own_phases
         # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
         demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
         periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
         # the policy drives every signal on its own phases; its greens are one start of the search
-        rollouts = _rollouts(district_dir, district, demand, target, periods, routes_p50, seeds[0], policy, run,
-                             every_signal=True)
+        rollouts = _rollouts(district_dir, district, network, demand, target, periods, routes_p50, seeds[0],
+                             policy, run, every_signal=True)
         # on the plain crosses among them, the four-phase progression plan is a start of the search too
         from planner.design.candidates import four_phase_starts
         four_phase = four_phase_starts(network, district, counts_from_routes(routes_p50, network, target,
@@ -394,7 +395,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
                                       four_phase=four_phase)
     else:
         periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
-        rollouts = _rollouts(district_dir, district, fc, target, periods, routes_p50, seeds[0], policy, run)
+        rollouts = _rollouts(district_dir, district, network, fc, target, periods, routes_p50, seeds[0], policy, run)
         from planner.search.choose import choose_plan
         choice = choose_plan(network, district, fc, target, periods, routes_p50,
                              {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
@@ -405,7 +406,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     from pipeline.timing_sheets import write_plan_sheets
     write_plan_sheets(plan, network, district, run / rf.TIMING_SHEETS)   # what an engineer keys into a controller
     from planner.judge.monitor import check_file
-    faults = check_file(run / rf.PLAN_SUMO, district.network_file, district.signal, network=network)
+    faults = check_file(run / rf.PLAN_SUMO, network.path, district.signal, network=network)
     rf.write_json(run / rf.MONITOR, {"plan_id": plan.plan_id, "sumo_sha256": rf.sha256_file(run / rf.PLAN_SUMO),
                                      "faults": faults})
     for fault in faults:   # the verdict refuses the plan with these; the log says so at once
@@ -472,7 +473,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     return summary
 
 
-def _rollouts(district_dir: str | None, district: District, fc: pd.DataFrame, target: dt.date,
+def _rollouts(district_dir: str | None, district: District, network: Network, fc: pd.DataFrame, target: dt.date,
               periods: list[tuple[str, str]], routes_p50: Path, seed: int, policy: Policy, run: Path,
               every_signal: bool = False) -> list[dict]:
     """The policy's closed-loop runs of each period's design hour (`fc`'s busiest hour in the period);
@@ -483,7 +484,7 @@ def _rollouts(district_dir: str | None, district: District, fc: pd.DataFrame, ta
     for start, end in periods:
         b, e = design_hour(fc, start, end, day)
         spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
-    args = [(district_dir, str(routes_p50), b, e, seed, name, policy, every_signal) for b, e, name in spans]
+    args = [(str(network.path), str(routes_p50), b, e, seed, name, policy, every_signal) for b, e, name in spans]
     t_rollouts = time.perf_counter()
     if _in_flow_process(policy):
         try:

@@ -19,7 +19,7 @@ import sumolib
 from pipeline.approaches import approach_of, approach_of_reverse, chain_back, direction_from
 from pipeline.conflicts import SignalConflicts, link_conflicts
 from pipeline.errors import UserError
-from pipeline.signals import Signal, read_signals
+from pipeline.signals import Signal, read_signals, with_programs
 
 APPROACHES = ("N", "E", "S", "W")
 MOVEMENTS = ("L", "T", "R")
@@ -187,6 +187,16 @@ def load_network(path: Path, additional: Sequence[Path] = ()) -> Network:
                         "junction of type traffic_light")
     return Network(path=path, intersections=intersections, skipped=skipped,
                    additional=tuple(Path(a).resolve() for a in additional))
+
+
+def street_network(net_path: Path, incumbent: Path | None, work: Path) -> Network:
+    """The network as the street runs it: the `incumbent` file's programs in place of the network's
+    own (`with_programs`, written under `work`) and loaded with it, so that a search on the
+    signals' own phases, the policies and Webster read the programs the validation compares with;
+    the network itself where the incumbent is its own programs."""
+    if incumbent is None:
+        return load_network(net_path)
+    return load_network(with_programs(Path(net_path), [incumbent], work / Path(net_path).name), (incumbent,))
 
 
 def network_conflicts(network_file: str) -> dict[str, SignalConflicts]:

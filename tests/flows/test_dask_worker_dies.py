@@ -7,6 +7,7 @@ import os
 import signal
 import threading
 import time
+from pathlib import Path
 
 import psutil
 import pytest
@@ -16,19 +17,23 @@ from pipeline.district import SAMPLE_DISTRICT as SAMPLE
 pytestmark = pytest.mark.slow
 
 
-def _busy_worker(started: float, runner: threading.Thread, out: dict, timeout_s: float = 240.0) -> psutil.Process:
-    """A child process of this one (a Dask worker) that is simulating: it has used CPU for a while."""
+def _busy_worker(started: float, runner: threading.Thread, out: dict, runs: Path,
+                 timeout_s: float = 240.0) -> psutil.Process:
+    """A child process of this one (a Dask worker) that is simulating: it holds a file of the run's
+    region folder open (routeSampler's and SUMO's outputs). CPU time alone told too late on a fast
+    machine: a region's hour took 2 s, less than a worker's start."""
     me = psutil.Process()
     while time.monotonic() - started < timeout_s:
         if not runner.is_alive():
             raise AssertionError(f"the run ended before a worker was killed: {out.get('error', out.get('result'))!r}")
         for child in me.children(recursive=True):
             try:
-                if "spawn_main" in " ".join(child.cmdline()) and child.cpu_times().user > 8.0:
+                if "spawn_main" in " ".join(child.cmdline()) and any(
+                        f.path.startswith(str(runs / "regional")) for f in child.open_files()):
                     return child
             except psutil.NoSuchProcess:
                 continue
-        time.sleep(0.5)
+        time.sleep(0.05)
     raise AssertionError("no Dask worker started simulating")
 
 
@@ -42,7 +47,7 @@ def test_a_worker_killed_mid_simulation_is_replaced_and_the_run_completes(prefec
 
     def run() -> None:
         try:
-            out["result"] = flow(district_dir=str(SAMPLE), day="2026-10-18", begin="07:00", end="08:00",
+            out["result"] = flow(district_dir=str(SAMPLE), day="2026-10-18", begin="05:00", end="11:00",
                                  max_signals=5, out=str(tmp_path / "runs"))
         except BaseException as exc:   # the assertion below names it
             out["error"] = exc
@@ -50,7 +55,7 @@ def test_a_worker_killed_mid_simulation_is_replaced_and_the_run_completes(prefec
     t0 = time.monotonic()
     runner = threading.Thread(target=run)
     runner.start()
-    victim = _busy_worker(t0, runner, out)
+    victim = _busy_worker(t0, runner, out, tmp_path / "runs")
     victim_pid = victim.pid
     os.kill(victim_pid, signal.SIGKILL)
     runner.join(timeout=600)

@@ -9,12 +9,14 @@ from __future__ import annotations
 import json
 import os
 import re
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
 
 from flows.cli import main
 from pipeline import runfolder as rf
+from pipeline.district import load_district
 from pipeline.network import load_network
 from pipeline.plan import Plan
 from pipeline.runstate import read_state
@@ -50,10 +52,23 @@ def test_the_nightly_plans_a_junction_with_a_u_turn_on_its_own_phases(tmp_path, 
     printed = "".join(capsys.readouterr())   # notes on stderr, what a nightly still needs on stdout
     assert "not plain four-leg crosses" in printed and "keeps its current program" not in printed, printed
     _quick(district / "district.toml")
+    # the street's program as the city has it now, not the network's: its first green 17 s longer
+    incumbent = load_district(district).incumbent_file
+    tree = ET.parse(incumbent)
+    [own] = [tl for tl in ET.parse(scenario.net).getroot().iter("tlLogic") if tl.get("id") == tls]
+    own.set("programID", "incumbent@00:00")
+    phases = list(own.iter("phase"))
+    green = next(ph for ph in phases if "G" in ph.get("state", ""))
+    green.set("duration", str(float(green.get("duration", "0")) + 17))
+    tree.getroot().append(own)
+    tree.write(incumbent)
+    street_cycle = sum(float(ph.get("duration", "0")) for ph in phases)
 
     assert main(["nightly", "--district", str(district), "--out", str(tmp_path / "runs"), "--json"]) == 0
     [run] = (tmp_path / "runs").glob("*/*/*")
     assert read_state(run)["state"] == "complete"
+    street = Plan.read(run / rf.INCUMBENT)    # the search read the incumbent file's programs
+    assert {p.cycle_s for ip in street.intersections for p in ip.periods} == {street_cycle}
     plan = Plan.read(run / rf.PLAN)
     assert [ip.intersection_id for ip in plan.intersections] == [tls]
     phases = {ph.name for ip in plan.intersections for p in ip.periods for ph in p.phases}
