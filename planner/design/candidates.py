@@ -127,6 +127,8 @@ def webster_plan(network: Network, district: District, forecast: pd.DataFrame, t
     """The Webster baseline: tlsCycleAdaptation on each period's design hour, made constraint-safe."""
     day = district.local_day(target_date)
     programs: dict[str, list[PeriodProgram]] = {i: [] for i in network.intersections}
+    if work_dir is not None:   # the nightly asks for the four-phase starts before it writes any candidate
+        work_dir.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="signalplan-webster-", dir=work_dir) as tmp:
         for start, end in periods:
             begin, finish = design_hour(forecast, start, end, day)
