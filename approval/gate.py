@@ -42,7 +42,7 @@ from pipeline import runfolder as rf
 from pipeline import runstate
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
-from pipeline.network import PHASES, load_network
+from pipeline.network import PHASES, street_network
 from pipeline.plan import Plan, minutes
 
 APPROVALS = "approvals.jsonl"
@@ -226,12 +226,12 @@ def programs_to_publish(run: RunUnderReview) -> bytes:
         raise UserError(f"{run.run_dir}: no {rf.PLAN_SUMO}, so there is nothing to export to the controllers")
     data = path.read_bytes()
     district = run_district(run)
-    network = load_network(district.network_file)
-    faults = monitor.check_bytes(data, district.network_file, district.signal, network=network)
-    if faults:
-        more = f" (and {len(faults) - 1} more)" if len(faults) > 1 else ""
-        raise UserError(f"{path}: conflict monitor: {faults[0]}{more}")
     with tempfile.TemporaryDirectory(prefix="approve-") as tmp:
+        network = street_network(district.network_file, district.incumbent_additional, Path(tmp))
+        faults = monitor.check_bytes(data, network.path, district.signal, network=network)
+        if faults:
+            more = f" (and {len(faults) - 1} more)" if len(faults) > 1 else ""
+            raise UserError(f"{path}: conflict monitor: {faults[0]}{more}")
         regenerated = plan_to_additional(run.plan, network, Path(tmp) / rf.PLAN_SUMO,
                                          timezone=district.timezone).read_bytes()
     if regenerated != data:
@@ -251,7 +251,9 @@ def sheets_to_publish(run: RunUnderReview) -> dict[str, bytes]:
         raise UserError(f"{run.run_dir}: no {rf.TIMING_SHEETS}/, so there are no timing sheets for the controllers; "
                         "rerun the nightly")
     district = run_district(run)
-    expected = timing_sheets.district_sheets(run.plan, load_network(district.network_file), district).files()
+    with tempfile.TemporaryDirectory(prefix="approve-") as tmp:
+        network = street_network(district.network_file, district.incumbent_additional, Path(tmp))
+        expected = timing_sheets.district_sheets(run.plan, network, district).files()
     out: dict[str, bytes] = {}
     for name, ours in expected.items():
         path = folder / name

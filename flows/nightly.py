@@ -31,6 +31,7 @@ from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import Network, load_network, street_network
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST, arrow_table
+from pipeline.signals import switches_by_time_of_day
 from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
 from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import on_day, plan_from_additional, plan_to_additional
@@ -107,6 +108,15 @@ def policy_model(district: District) -> str | None:
             and (district.root / model).exists():
         return str((district.root / model).resolve())
     return model
+
+
+def plans_on_own_phases(network: Network, district: District) -> bool:
+    """Whether the nightly plans every signal on its own phases by `plan`'s search, the four-phase
+    plans among its starts: on the sample district's forecast day 67.5 s P50 mean delay against the
+    four-phase path's 74.7 s. A street of plain crosses whose programs switch by time of day (timing
+    sheets with several patterns) is planned on the four phases, which read each pattern; the
+    own-phase search compares a signal with one program."""
+    return bool(network.skipped) or not switches_by_time_of_day(district.incumbent_additional)
 
 
 def check_policy_config(district: District) -> None:
@@ -373,10 +383,11 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     routes_p50 = Path(routes[("p50", seeds[0])])
     policy = _policy(district)
     rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})   # what ran
-    if network.skipped:   # a signal that is not a plain four-leg cross: every signal on its own phases
+    # the signals' phases as the street runs them, the incumbent file's programs, not the network's own
+    network = street_network(district.network_file, district.incumbent_additional, run / "street")
+    own_phases = plans_on_own_phases(network, district)
+    if own_phases:
         from flows.commands.plan import counts_from_routes
-        # the signals' phases as the street runs them, the incumbent file's programs, not the network's own
-        network = street_network(district.network_file, district.incumbent_additional, run / "street")
         from planner.search.choose import choose_on_own_phases
         # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
         demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
@@ -417,7 +428,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         "per_period": choice.per_period, "reasons": choice.reasons, "network": choice.screening,
         "refinements": choice.refinements, "kept": choice.kept, "notes": choice.notes,
         **({"policy_start": choice.policy_start} if choice.policy_start else {})})
-    if network.skipped:   # the street's programs as the search read them, every signal included
+    if own_phases:   # the street's programs as the search read them, every signal included
         from planner.judge.keep_or_change import incumbent_plan
         incumbent = incumbent_plan(network, district, target, periods)
     else:
@@ -426,7 +437,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     incumbent.write(run / rf.INCUMBENT)
     n_decisions = sum(ro["n_decisions"] for ro in rollouts)
     driven = f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions"
-    if network.skipped:
+    if own_phases:
         driven += f", every signal searched on its own phases, {len(choice.kept)} kept on its current program"
     clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, {driven})")
 

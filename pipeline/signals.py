@@ -166,6 +166,18 @@ def read_signals(path: Path, additional: Sequence[Path] = ()) -> dict[str, Signa
     return {tls.getID(): signal_of(net, tls, loaded.get(tls.getID())) for tls in net.getTrafficLights()}
 
 
+def switches_by_time_of_day(additional: Path | None) -> bool:
+    """Whether an additional file holds a WAUT, which switches the signals' programs by time of day
+    (an incumbent built from timing sheets with several patterns)."""
+    if additional is None:
+        return False
+    try:
+        root = ET.parse(additional).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise UserError(f"{additional}: not a readable SUMO additional file ({exc})") from exc
+    return next(root.iter("WAUT"), None) is not None
+
+
 def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProgram]:
     """The signal programs that additional files load, by signal: SUMO switches a signal to each
     program it loads, so the last one loaded is the one it runs. A WAUT, which would switch them

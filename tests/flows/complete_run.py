@@ -30,11 +30,15 @@ def assert_complete_run(run: Path, periods: set[str]) -> dict:
     assert plan.plan_id == summary["plan_id"] and len(plan.intersections) == 10
     assert all(p.periods[0].start == "00:00" and p.periods[-1].end == "24:00" for p in plan.intersections)
     validation = rf.read_json(run / rf.VALIDATION)
-    assert {r["variant"] for r in validation["network"]} == {"incumbent", "candidate", "webster+offsets"}
+    assert {r["variant"] for r in validation["network"]} == {"incumbent", "candidate", "webster+tlsCoordinator"}
+    # one search per period on the street's own phases, the four-phase progression plan among its starts
     screening = rf.read_json(run / rf.SCREENING)
-    assert set(screening["per_period"]) == periods
-    assert "webster+actuated" in {r["variant"] for r in screening["network"]}   # screened beside the coordinated
-    assert "periods:" in " ".join(plan.notes)
+    trials = screening["network"]
+    assert {t["period"] for t in trials} == {p.split("-")[0].replace(":", "") for p in periods}
+    names = {t["trial"] for t in trials}
+    assert {"incumbent", "webster+tlsCoordinator", "four-phase webster+progression"} <= names, names
+    assert any("actuated" in n for n in names)   # each start's greens actuated beside the fixed ones
+    assert "design-hour runs" in plan.notes[0]
     for row in validation["network"]:
         assert row["vehicles_loaded"] > 0 and row["mean_delay_s"] > 0
     verdict = rf.read_json(run / rf.VERDICT)
