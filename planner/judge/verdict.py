@@ -22,8 +22,12 @@ from planner.search.selection import stranded
 
 # Unfinished vehicles at the span's end are normal under either plan (they are still on their way);
 # a jam holds back many more, so a seed gridlocks when this share of its loaded vehicles is unfinished
-# beyond the incumbent's, or when any vehicle is teleported beyond the incumbent's (it stood 300 s).
+# beyond the incumbent's, or when this many vehicles more are teleported (each stood 300 s) while the
+# plan strands more in all. The jam one seed hid in a 21-signal network teleported 15; the one-seed
+# teleports of hangzhou kn-hz's and cologne1's nightly plans and sb-sx's came with 50-85 % less
+# delay on every seed. Fewer are named in the notes, not refused.
 GRIDLOCK_UNFINISHED_SHARE = 0.01
+GRIDLOCK_TELEPORTS = 5
 
 
 def judge(plan: Plan, network: Network, district: District, network_rows: list[dict],
@@ -56,7 +60,7 @@ def judge(plan: Plan, network: Network, district: District, network_rows: list[d
     p90 = paired(network_rows, "mean_delay_s", "p90", candidate, baseline)
     if p90.pairs:
         reasons += _p90_holds(p90, notes, failed)
-    reasons += _gridlocks(network_rows, candidate, baseline, failed)
+    reasons += _gridlocks(network_rows, candidate, baseline, failed, notes)
     for demand in sorted({r["demand"] for r in approach_rows}):
         base_f = {(r["intersection_id"], r["approach"]) for r in approach_rows
                   if r["variant"] == baseline and r["demand"] == demand and r["los"] == "F"}
@@ -118,10 +122,12 @@ def _p90_holds(p90: Paired, notes: list[str], failed: list[dict[str, Any]]) -> l
             ", ".join(str(pr.seed) for pr in worse) + ")"]
 
 
-def _gridlocks(rows: list[dict], candidate: str, baseline: str, failed: list[dict[str, Any]]) -> list[str]:
+def _gridlocks(rows: list[dict], candidate: str, baseline: str, failed: list[dict[str, Any]],
+               notes: list[str]) -> list[str]:
     """Each seed and demand on which the plan strands vehicles the incumbent's run of it does not: it
-    teleports more while stranding more in all (a teleport where the street leaves 40 vehicles
-    unfinished is the street's jam eased, not the plan's), or leaves unfinished more than the share."""
+    teleports `GRIDLOCK_TELEPORTS` more while stranding more in all (a teleport where the street leaves
+    40 vehicles unfinished is the street's jam eased, not the plan's), or leaves unfinished more than
+    the share. A teleport beyond the incumbent's short of that is named in `notes`."""
     runs = {(r["variant"], r["demand"], r.get("seed")): r for r in rows}
     out = []
     for (variant, demand, seed), c in sorted(runs.items(), key=lambda kv: str(kv[0])):
@@ -130,10 +136,15 @@ def _gridlocks(rows: list[dict], candidate: str, baseline: str, failed: list[dic
             continue
         teleports = int(c.get("teleports", 0)) - int(b.get("teleports", 0))
         unfinished = int(c.get("unfinished", 0)) - int(b.get("unfinished", 0))
-        if (teleports > 0 and teleports + unfinished > 0) or \
-                unfinished > GRIDLOCK_UNFINISHED_SHARE * max(int(c.get("vehicles_loaded", 0)), 1):
-            why = (f"{c.get('teleports', 0)} teleported and {c.get('unfinished', 0)} unfinished vehicles "
-                   f"(incumbent {b.get('teleports', 0)} and {b.get('unfinished', 0)})")
-            failed.append({"seed": seed, "demand": demand, "why": f"gridlock: {why}"})
-            out.append(f"seed {seed}, {demand.upper()}: the plan gridlocks: {why}")
+        why = (f"{c.get('teleports', 0)} teleported and {c.get('unfinished', 0)} unfinished vehicles "
+               f"(incumbent {b.get('teleports', 0)} and {b.get('unfinished', 0)})")
+        if not ((teleports >= GRIDLOCK_TELEPORTS and teleports + unfinished > 0) or
+                unfinished > GRIDLOCK_UNFINISHED_SHARE * max(int(c.get("vehicles_loaded", 0)), 1)):
+            if teleports > 0 and teleports + unfinished > 0:
+                notes.append(f"seed {seed}, {demand.upper()}: the plan teleported {teleports} more vehicle(s) "
+                             f"than the incumbent, each after standing 300 s ({why}); fewer than the "
+                             f"{GRIDLOCK_TELEPORTS} that mark a gridlock")
+            continue
+        failed.append({"seed": seed, "demand": demand, "why": f"gridlock: {why}"})
+        out.append(f"seed {seed}, {demand.upper()}: the plan gridlocks: {why}")
     return out

@@ -12,7 +12,7 @@ from pipeline.district import SAMPLE_DISTRICT, District, load_district
 from pipeline.network import load_network
 from pipeline.paired import paired
 from pipeline.plan import Plan
-from planner.judge.verdict import judge
+from planner.judge.verdict import GRIDLOCK_TELEPORTS, judge
 
 
 @pytest.fixture(scope="module")
@@ -106,11 +106,20 @@ def test_a_teleport_where_the_street_strands_more_is_no_gridlock(setting) -> Non
                  teleports={("candidate", 3): 1}, unfinished={("incumbent", 3): 40, ("candidate", 3): 0})
     v = _judge(setting, rows, seeds=(1, 2, 3), single_seed=False)
     assert v["verdict"] == "recommended", v["reasons"]
-    # the same teleport where the street strands none is the plan's
+    # the same teleport where the street strands none is the plan's: named, short of a gridlock
     rows = _rows({"incumbent": {"p50": [180, 185, 187]}, "candidate": {"p50": [26, 27, 27]}},
                  teleports={("candidate", 3): 1}, unfinished={("incumbent", 3): 0, ("candidate", 3): 0})
     v = _judge(setting, rows, seeds=(1, 2, 3), single_seed=False)
-    assert any(r.startswith("seed 3, P50: the plan gridlocks: 1 teleported") for r in v["reasons"])
+    assert v["verdict"] == "recommended", v["reasons"]
+    assert any(n.startswith("seed 3, P50: the plan teleported 1 more vehicle(s) than the incumbent")
+               and f"fewer than the {GRIDLOCK_TELEPORTS}" in n for n in v["notes"]), v["notes"]
+    # as many as mark a gridlock, and the seed fails
+    rows = _rows({"incumbent": {"p50": [180, 185, 187]}, "candidate": {"p50": [26, 27, 27]}},
+                 teleports={("candidate", 3): GRIDLOCK_TELEPORTS}, unfinished={("incumbent", 3): 0})
+    v = _judge(setting, rows, seeds=(1, 2, 3), single_seed=False)
+    assert v["verdict"] == "not recommended"
+    assert any(r.startswith(f"seed 3, P50: the plan gridlocks: {GRIDLOCK_TELEPORTS} teleported") for r in v["reasons"])
+    assert {(f["seed"], f["demand"]) for f in v["failed_seeds"]} == {(3, "p50")}
 
 
 def test_one_seed_is_refused_unless_allowed_and_then_said(setting) -> None:
