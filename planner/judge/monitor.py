@@ -214,6 +214,8 @@ def _clearance_faults(where: str, steps: list[Step], sig: SignalConflicts, signa
             out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(i)} green ends with {y:g} s of yellow, "
                        f"the district sets {need:g} s")
     for i, k in sorted(got.back_to_green.items()):
+        if i in own.back_to_green:   # the street's own program does it too (cologne3's 360082 after its last yellow)
+            continue
         out.append(f"{where} phase {k} {steps[k].name!r}: {sig.label(i)} goes from yellow back to green without red")
     for (a, b), gap in sorted(got.all_red_s.items()):
         need = min(signal.all_red_s, own.all_red_s.get((a, b), signal.all_red_s))

@@ -64,6 +64,18 @@ def test_a_plan_may_clear_as_briefly_as_the_street_does_and_no_more_briefly() ->
                for f in check_program("J", "x", 0, shorter, FOES, SIG, street))
 
 
+def test_a_yellow_back_to_green_the_street_runs_is_its_own_and_no_other_link_s() -> None:
+    """cologne3's signal 360082 ends its cycle with link 7 yellow, then green again in its first
+    phase; a plan that keeps that change interval is not refused for it, a plan that does the same
+    to another link is."""
+    street = clearances(_program((20, "Gr"), (3, "yr"), (2, "Gr"), (20, "rG"), (3, "ry"), (2, "rr")), FOES)
+    same = _program((25, "Gr"), (3, "yr"), (2, "Gr"), (25, "rG"), (3, "ry"), (2, "rr"))
+    assert not any("back to green" in f for f in check_program("J", "x", 0, same, FOES, SIG, street))
+    other = _program((25, "Gr"), (3, "yr"), (2, "rr"), (25, "rG"), (3, "ry"), (2, "rG"))
+    assert any("link 1 (E L) goes from yellow back to green" in f
+               for f in check_program("J", "x", 0, other, FOES, SIG, street))
+
+
 def test_foes_the_street_gives_green_together_are_its_own_and_no_others() -> None:
     together = _program((20, "GG"), (3, "yy"), (2, "rr"), (20, "rr"), (3, "rr"), (2, "rr"))
     street = clearances(together, FOES)
