@@ -169,13 +169,15 @@ def read_signals(path: Path, additional: Sequence[Path] = ()) -> dict[str, Signa
 def switches_by_time_of_day(additional: Path | None) -> bool:
     """Whether an additional file holds a WAUT, which switches the signals' programs by time of day
     (an incumbent built from timing sheets with several patterns)."""
-    if additional is None:
-        return False
+    return additional is not None and next(_additional_root(additional).iter("WAUT"), None) is not None
+
+
+def _additional_root(path: Path) -> ET.Element:
+    """A SUMO additional file's root element, or one line naming the file."""
     try:
-        root = ET.parse(additional).getroot()
+        return ET.parse(path).getroot()
     except (OSError, ET.ParseError) as exc:
-        raise UserError(f"{additional}: not a readable SUMO additional file ({exc})") from exc
-    return next(root.iter("WAUT"), None) is not None
+        raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
 
 
 def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProgram]:
@@ -184,10 +186,7 @@ def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProg
     by time of day, is refused: a signal is planned against one program."""
     out: dict[str, sumolib.net.TLSProgram] = {}
     for path in additional:
-        try:
-            root = ET.parse(path).getroot()
-        except (OSError, ET.ParseError) as exc:
-            raise UserError(f"{path}: not a readable SUMO additional file ({exc})") from exc
+        root = _additional_root(path)
         waut = next(root.iter("WAUT"), None)
         if waut is not None:
             raise UserError(f"{path}: WAUT {waut.get('id')!r} switches signal programs by time of day; "

@@ -138,9 +138,10 @@ def _gridlocks(rows: list[dict], candidate: str, baseline: str, failed: list[dic
         unfinished = int(c.get("unfinished", 0)) - int(b.get("unfinished", 0))
         why = (f"{c.get('teleports', 0)} teleported and {c.get('unfinished', 0)} unfinished vehicles "
                f"(incumbent {b.get('teleports', 0)} and {b.get('unfinished', 0)})")
-        if not ((teleports >= GRIDLOCK_TELEPORTS and teleports + unfinished > 0) or
+        strands_more = teleports > 0 and teleports + unfinished > 0
+        if not ((strands_more and teleports >= GRIDLOCK_TELEPORTS) or
                 unfinished > GRIDLOCK_UNFINISHED_SHARE * max(int(c.get("vehicles_loaded", 0)), 1)):
-            if teleports > 0 and teleports + unfinished > 0:
+            if strands_more:
                 notes.append(f"seed {seed}, {demand.upper()}: the plan teleported {teleports} more vehicle(s) "
                              f"than the incumbent, each after standing 300 s ({why}); fewer than the "
                              f"{GRIDLOCK_TELEPORTS} that mark a gridlock")
