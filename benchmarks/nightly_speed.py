@@ -1,6 +1,6 @@
 """Nightly speed benchmark: where a night's time goes, and each speed-up beside its baseline.
 
-    python benchmarks/nightly_speed.py [--day YYYY-MM-DD] [--hour HH:MM] [--nightly] [--seeds 1 2 3]
+    python benchmarks/nightly_speed.py [--day YYYY-MM-DD] [--hour HH:MM] [--nightly | --nightly-only] [--seeds 1 2 3]
 
 On the bundled sample district, in one run on this machine:
 
@@ -10,8 +10,9 @@ On the bundled sample district, in one run on this machine:
 - stepping: one design hour of the incumbent with a Python call per simulated second (the
   baseline) and with SUMO stepping itself between queue samples, as the product does; CPU
   seconds and equal metrics;
-- with `--nightly`: a whole nightly on a copy of the district with the given seeds, its wall
-  seconds per stage (the figure the 5-minute goal is about).
+- with `--nightly`: whole nightlies on copies of the district, on the first seed alone (the
+  baseline) and on all the given seeds: wall seconds per stage, verdicts, each seed's P50 delays,
+  and the ratio of the two nightlies' stage seconds.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from __future__ import annotations
 import argparse
 import datetime as dt
 import json
+import re
 import resource
 import shutil
 import subprocess
@@ -101,37 +103,59 @@ def bench_stepping(work: Path, day: dt.date, hour: str) -> None:
     print(f"  ratio         {nc / bc:.3f}x CPU  {nw / bw:.3f}x wall  equal metrics: {equal[0] == equal[1]}")
 
 
-def bench_nightly(work: Path, seeds: list[int]) -> None:
-    district = work / "district"
+def _nightly(work: Path, seeds: list[int]) -> dict:
+    """One nightly of a copy of the sample district on `seeds`: its summary, command wall seconds and P50 figures."""
+    district = work / f"district-{len(seeds)}"
     shutil.copytree(REPO / "districts" / "sample", district)
     cfg = district / "district.toml"
-    cfg.write_text(cfg.read_text().replace("seeds = [1]", f"seeds = {seeds}"))
+    text = re.sub(r"^single_seed = .*\n", "", cfg.read_text(), flags=re.M)
+    one = "\nsingle_seed = true" if len(seeds) == 1 else ""   # a one-seed verdict, allowed for the baseline
+    cfg.write_text(re.sub(r"^seeds = .*$", f"seeds = {seeds}{one}", text, count=1, flags=re.M))
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "flows.cli", "nightly", "--district", str(district),
-                           "--out", str(work / "runs"), "--json"], capture_output=True, text=True, cwd=REPO)
+                           "--out", str(work / f"runs-{len(seeds)}"), "--json"], capture_output=True, text=True,
+                          cwd=REPO)
     wall = time.perf_counter() - t0
     if proc.returncode != 0:
         print(proc.stdout[-2000:], proc.stderr[-2000:])
         raise SystemExit(f"nightly failed ({proc.returncode})")
     summary = json.loads(proc.stdout.strip().splitlines()[-1])
-    stages = summary["stage_seconds"]
-    print(f"nightly (seeds {seeds}, levels p50 p90): {wall:.0f} s wall for the command, "
-          f"{sum(stages.values()):.0f} s in stages; goal 300 s")
-    print("  " + "  ".join(f"{k} {v:.0f}" for k, v in stages.items()) + f"   verdict: {summary['verdict']}")
+    rows = json.loads((Path(summary["run_dir"]) / "validation.json").read_text())["network"]
+    p50 = {v: [r["mean_delay_s"] for r in rows if r["variant"] == v and r["demand"] == "p50"]
+           for v in ("incumbent", "candidate")}
+    return {"summary": summary, "wall_s": wall, "p50": p50}
+
+
+def bench_nightly(work: Path, seeds: list[int]) -> None:
+    """The nightly on one seed (the baseline) and on `seeds`, in this run: stage seconds and their ratio."""
+    out = {}
+    for these in ([seeds[0]], seeds):
+        got = out[len(these)] = _nightly(work, these)
+        stages = got["summary"]["stage_seconds"]
+        print(f"nightly (seeds {these}, levels p50 p90): {got['wall_s']:.0f} s wall for the command, "
+              f"{sum(stages.values()):.0f} s in stages")
+        print("  " + "  ".join(f"{k} {v:.0f}" for k, v in stages.items()) +
+              f"   verdict: {got['summary']['verdict']}")
+        print("  P50 mean delay per seed: " + "; ".join(
+            f"{v} " + ", ".join(f"{x:.2f}" for x in xs) for v, xs in got["p50"].items()))
+    one, many = (sum(out[k]["summary"]["stage_seconds"].values()) for k in (1, len(seeds)))
+    print(f"  ratio: {len(seeds)} seeds / 1 seed = {many / one:.3f}x stage seconds")
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--day", default="2026-10-12", help="a day of the sample history (default %(default)s)")
     ap.add_argument("--hour", default="07:30", help="start of the stepping hour (default %(default)s)")
-    ap.add_argument("--nightly", action="store_true", help="also time a whole nightly")
+    ap.add_argument("--nightly", action="store_true", help="also time whole nightlies on 1 seed and on --seeds")
+    ap.add_argument("--nightly-only", action="store_true", help="the nightlies alone")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="signalplan-speed-") as tmp:
         work = Path(tmp)
-        bench_demand(work, dt.date.fromisoformat(args.day))
-        bench_stepping(work, dt.date.fromisoformat(args.day), args.hour)
-        if args.nightly:
+        if not args.nightly_only:
+            bench_demand(work, dt.date.fromisoformat(args.day))
+            bench_stepping(work, dt.date.fromisoformat(args.day), args.hour)
+        if args.nightly or args.nightly_only:
             bench_nightly(work, args.seeds)
     return 0
 

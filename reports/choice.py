@@ -62,12 +62,18 @@ def _search_section(rows: list[dict], data: dict) -> dict[str, Any]:
         best = min(mean, key=mean.__getitem__)
         cells = [{"delay": f"{mean[t]:.1f}" if t in mean else "–", "queue": f"{queue[t]:.0f}" if t in queue else "–",
                   "won": t == best} for t in (*shown, best)]
-        clock = f"{label[:2]}:{label[2:]}" if len(label) == 4 and label.isdigit() else label
-        periods.append({"period": f"from {clock}", "winner": best, "cells": cells, "runs": len(mine)})
+        periods.append({"period": f"from {_clock(label)}", "winner": best, "cells": cells, "runs": len(mine)})
     kept = data.get("kept")
     kept = kept if isinstance(kept, dict) else {}
+    not_run = [f"from {_clock(str(r.get('period')))}: {r.get('trial')}, {r['not_run']}"
+               for r in rows if r.get("not_run")]
     labels = ["Incumbent", "Webster", *([f"The policy's greens ({policy})"] if policy else []), "Best trial"]
     return {"available": True, "search": True, "variants": labels,
-            "periods": periods, "refine_runs": len(rows), "refine_periods": [],
+            "periods": periods, "refine_runs": len(rows) - len(not_run), "refine_periods": [], "not_run": not_run,
             "kept": [f"{s}: {why}" for s, why in sorted(kept.items())],
             "notes": [str(n) for n in data.get("notes") or []]}
+
+
+def _clock(label: str) -> str:
+    """A period's label ("0645") as the report writes a time ("06:45")."""
+    return f"{label[:2]}:{label[2:]}" if len(label) == 4 and label.isdigit() else label

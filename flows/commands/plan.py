@@ -56,8 +56,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--budget", type=int, metavar="RUNS", help="SUMO runs for refinement "
                                                               "(default: [planning] refine_budget_runs)")
     p.add_argument("--four-phase", action="store_true",
-                   help="plan on the product's four phases as the nightly does (plain four-leg crosses only; "
-                        "default: each signal on its incumbent's own phases)")
+                   help="plan on the paper's four phases (plain four-leg crosses only; default: each signal "
+                        "on its incumbent's own phases, as the nightly plans)")
     p.add_argument("--json", action="store_true", help="print a one-line JSON summary")
     p.set_defaults(func=run)
 
@@ -95,12 +95,13 @@ def run(args: argparse.Namespace) -> int:
         check_settings(district.signal, inter)
     out = Path(args.out)   # made once the demand is read, so that refused input leaves nothing behind
     if args.counts:
-        args.four_phase = True   # counts are keyed by four-leg approaches and turns
-        if network.skipped:
+        if network.skipped:   # counts are keyed by four-leg approaches and turns
             raise UserError(f"--counts {args.counts}: counts are keyed by four-leg approaches, and "
                             f"{net_path.name} has other signals ({next(iter(network.skipped))}); expected --routes")
         out.mkdir(parents=True, exist_ok=True)
         demand, day, routes = _routes_from_counts(Path(args.counts), network, district, out)
+        if not args.four_phase:   # the search reads each signal's turns in the routes sampled from the counts
+            demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
     else:
         from pipeline.sumo.user_demand import routed_demand
         files = ([Path(r) for r in args.routes.split(",")] if args.routes else list(scenario.routes))

@@ -16,15 +16,12 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import cast
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.los import level_of_service
 from pipeline.network import Network
+from pipeline.sumo import binary
 from pipeline.sumo.emergency import EMERGENCY_TYPE, EmergencyMetrics, emergency_metrics
 from pipeline.sumo.fresh import mark_started
+from pipeline.sumo.live import libsumo
 
 QUEUE_SAMPLE_S = 30
 
@@ -99,7 +96,7 @@ class Simulation:
         adds = ",".join(str(a) for a in [*self.additional, edge_add])
         mark_started()
         libsumo.start([
-            pipeline.sumo.binary("sumo"), "-n", str(self.network.path), "-r", str(self.routes),
+            binary("sumo"), "-n", str(self.network.path), "-r", str(self.routes),
             "-a", adds, "-b", str(self.begin_s), "-e", str(self.end_s), "--seed", str(self.seed),
             "--tripinfo-output", str(tmp / "tripinfo.xml"), "--tripinfo-output.write-unfinished",
             "--statistic-output", str(tmp / "statistics.xml"),

@@ -8,13 +8,9 @@ incident rules serve its path, and max-pressure and fixed-time ignore it, as the
 
 from __future__ import annotations
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.network import Network
 from pipeline.sumo.emergency import EMERGENCY_TYPE
+from pipeline.sumo.live import libsumo
 
 SIDE = {"N": "north", "E": "east", "S": "south", "W": "west"}
 TURN = {"L": "turning left", "T": "heading straight through", "R": "turning right"}

@@ -15,13 +15,9 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.errors import UserError
 from pipeline.network import PHASE_MOVEMENTS, PHASES, Intersection, Network
+from pipeline.sumo.live import libsumo
 from planner.control.phases import PROMPT_PHASES, PhaseList, paper_phases, phase_list
 
 HALT_SPEED_MPS = 0.1

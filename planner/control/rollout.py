@@ -19,12 +19,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.network import Network, load_network
+from pipeline.sumo.live import libsumo
 from pipeline.sumo.simulation import Simulation, SimulationResult
 from planner.control.emergency_notice import emergency_notices as notices_of
 from planner.control.messaging import MessageBoard

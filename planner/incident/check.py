@@ -9,12 +9,8 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.network import APPROACHES, PHASE_MOVEMENTS, Network
+from pipeline.sumo.live import libsumo
 from pipeline.sumo.simulation import Simulation
 from planner.control.phases import PhaseList, phase_list, phase_lists
 from planner.control.rollout import ALL_RED_S, YELLOW_S

@@ -22,12 +22,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.network import Intersection
+from pipeline.sumo.live import libsumo
 from planner.control.phases import PhaseList, paper_phases
 from planner.incident.rules import IncidentReading
 

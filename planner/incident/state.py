@@ -7,11 +7,6 @@ import hashlib
 import json
 from pathlib import Path
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline import runfolder as rf
 from pipeline.daytime import LocalDay
 from pipeline.detectors import district_detectors
@@ -20,6 +15,7 @@ from pipeline.errors import UserError
 from pipeline.history import partition_dates, read_counts
 from pipeline.network import Network
 from pipeline.sumo.demand import candidate_routes, routes_from_counts
+from pipeline.sumo.live import libsumo
 from pipeline.sumo.simulation import Simulation
 from planner.control.observation import Observation, Observer
 from planner.control.phases import PhaseList, phase_list, phase_lists

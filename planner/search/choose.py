@@ -121,13 +121,14 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     rollout greens per period (`policy_greens`) and the `four_phase` plans are starts of the search."""
     from planner.judge.keep_or_change import kept_as_is
     from planner.search.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
+    from planner.search.probe import design_hour_runs
     t0 = time.perf_counter()
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
                             budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
                             policy_greens=policy_greens, four_phase=four_phase)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
-             time.perf_counter() - t0, len(search.trials))
+             time.perf_counter() - t0, design_hour_runs(search.trials))
     found = search.plans[CANDIDATE]
     plan = Plan(district=found.district, target_date=found.target_date, name=CHOSEN, inputs=inputs, policy=policy,
                 intersections=found.intersections, notes=found.notes)

@@ -47,7 +47,7 @@ from planner.design.retiming import (
     webster_greens,
 )
 from planner.search.period_search import BY_CORRIDOR, COORDINATED, POLICY_GREENS, WEBSTER, search_period
-from planner.search.probe import Probe, coordinated, whole_day
+from planner.search.probe import Probe, coordinated, design_hour_runs, whole_day
 from planner.search.rules import WARMUP_S
 from planner.search.selection import MapFn
 
@@ -132,7 +132,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
             "Webster's programs with SUMO tlsCoordinator.py offsets",), **args),
         CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
             ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
-             f"tlsCoordinator ({len(out.trials)} design-hour runs)"),
+             f"tlsCoordinator ({design_hour_runs(out.trials)} design-hour runs)"),
             *(f"coordination {h}" for h in how_by_period if len(signals) > 1),
             *_actuation_note(chosen[CANDIDATE], network.signals)), **args)}
     return out

@@ -19,6 +19,7 @@ from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram
 from pipeline.signals import Signal
+from planner.design.capacity import worst_saturation
 from planner.design.corridors import Corridor, common_cycles, coordinate
 from planner.design.retiming import (
     actuated,
@@ -43,6 +44,9 @@ BY_TOOL = "tlsCoordinator.py offsets"
 BY_CORRIDOR = "a common cycle and green waves on each corridor"
 BY_ACTUATION = "none: actuated greens, each signal running free"
 CYCLE_FACTORS = (0.6, 0.8, 1.25)      # Webster's greens on other cycles, screened beside Webster's own
+# a derived start (Webster's greens on another cycle or on fewer phases) over capacity at some lane by
+# more than this and than Webster is not run (planner.design.capacity)
+OVER_CAPACITY_X = 1.0
 # The start's greens actuated up to this many times their fixed length, tried before the walk. On atlanta_1x5 the
 # street's phases actuated up to 2x and 3x measured 123 and 117 s mean time loss against 210 s
 # fixed, and on kn-hz 29 s against 116 s; on cologne1's joined cluster they lost (57-60 s
@@ -116,9 +120,7 @@ class PeriodSearch:
         if by == BY_CORRIDOR:
             cycles = common_cycles(self.corridors, cycles)
         signals = self.signals
-        splits = {s: self._with_walks(s, sp) for s, sp in splits.items()}
-        progs = {s: program(signals[s], "00:00", "24:00", splits[s], self.settings, cycle_s=cycles[s],
-                            skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
+        progs = self.fixed_time(cycles, splits)
         if factor:
             progs = {s: actuated(signals[s], p, self.settings, factor, self.flows) for s, p in progs.items()}
             if self.form.skip_mode:
@@ -130,6 +132,13 @@ class PeriodSearch:
             return coordinate(self.corridors, signals, progs)
         return coordinated(self.network, progs, self.vehicles, self.work / f"coord-{self.label}-{next(self._n)}",
                            self.district.timezone)
+
+    def fixed_time(self, cycles: dict[str, int], splits: dict[str, dict[str, float]]) -> Programs:
+        """Each signal's fixed-time program on its cycle and greens, before any offset is set."""
+        signals = self.signals
+        splits = {s: self._with_walks(s, sp) for s, sp in splits.items()}
+        return {s: program(signals[s], "00:00", "24:00", splits[s], self.settings, cycle_s=cycles[s],
+                           skip=frozenset(g.name for g in signals[s].groups) - set(splits[s])) for s in signals}
 
     def _with_walks(self, signal_id: str, split: dict[str, float]) -> dict[str, float]:
         """A signal's greens with its walk as the period needs it: no move or start decides that."""
@@ -159,9 +168,8 @@ class PeriodSearch:
         if policy_splits:
             screen.append((POLICY_GREENS, self.build(base_cycles, {s: dict(policy_splits.get(s, sp))
                                                                    for s, sp in base_splits.items()})))
-        for f in CYCLE_FACTORS:
-            cyc = {s: round(c * f) for s, c in base_cycles.items()}
-            screen.append((f"cycle x{f}", self.build(cyc, base_splits)))
+        derived: list[tuple[str, dict[str, int], dict[str, dict[str, float]]]] = [
+            (f"cycle x{f}", {s: round(c * f) for s, c in base_cycles.items()}, base_splits) for f in CYCLE_FACTORS]
         # the fewest of the incumbent's phases that serve every movement, where that is fewer than all
         lean = {s: lean_structures(signals[s], sp) for s, sp in base_splits.items()}
         for k in range(max((len(v) for v in lean.values()), default=0)):
@@ -169,10 +177,10 @@ class PeriodSearch:
                         for s, sp in base_splits.items()}
             need = {s: round(sum(sp.values()) + sum(signals[s].group(g).yellow_s + signals[s].group(g).all_red_s
                                                          for g in sp)) for s, sp in splits_k.items()}
-            for f in (1.0, CYCLE_FACTORS[1]):
-                screen.append((f"fewer phases ({k + 1}), cycle x{f}",
-                               self.build({s: max(round(c * f), self.settings.min_cycle_s) for s, c in need.items()},
-                                          splits_k)))
+            derived += [(f"fewer phases ({k + 1}), cycle x{f}",
+                         {s: max(round(c * f), self.settings.min_cycle_s) for s, c in need.items()}, splits_k)
+                        for f in (1.0, CYCLE_FACTORS[1])]
+        screen += [(name, self.build(cyc, spl)) for name, cyc, spl in self.within_capacity(derived, web)]
         screen += [(name, progs) for name, progs in (given or {}).items()]
         scores = self.probe(screen)
         incumbent = scores[0]
@@ -189,6 +197,23 @@ class PeriodSearch:
         if best.name == "corridors":   # the walk and the sampler go on from the corridors' coordination
             self.form.how = BY_CORRIDOR
         return incumbent, best
+
+    def within_capacity(self, derived: list[tuple[str, dict[str, int], dict[str, dict[str, float]]]],
+                        web: Programs) -> list[tuple[str, dict[str, int], dict[str, dict[str, float]]]]:
+        """The derived starts (name, cycles, greens) whose busiest lane is within its capacity in the
+        design hour, or no more over it than under Webster's own programs: one that is not queues all
+        hour, so it is not run, and the probe's log says why."""
+        sat = self.settings.saturation_flow_vphpl
+        webster = worst_saturation(self.signals, web, self.flows, sat)
+        bar = max(OVER_CAPACITY_X, webster.x if webster else 0.0)
+        kept = []
+        for name, cycles, splits in derived:
+            worst = worst_saturation(self.signals, self.fixed_time(cycles, splits), self.flows, sat)
+            if worst is not None and worst.x > bar:
+                self.probe.log.append({"period": self.label, "trial": name, "not_run": f"over capacity at {worst}"})
+            else:
+                kept.append((name, cycles, splits))
+        return kept
 
     def actuate(self, start: Best) -> tuple[Best, list[tuple[str, Programs]]]:
         """The start's greens actuated (up to each factor, with phases skippable or not) where that

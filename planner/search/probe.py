@@ -67,6 +67,11 @@ class Probe:
         return row[1] if row else []
 
 
+def design_hour_runs(log: Sequence[dict]) -> int:
+    """The runs a probe's log holds: a start the screen left out (`not_run`, with why) is logged too."""
+    return sum("not_run" not in t for t in log)
+
+
 def whole_day(prog: PeriodProgram) -> PeriodProgram:
     return replace(prog, start="00:00", end="24:00")
 

@@ -18,12 +18,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import pipeline.sumo  # noqa: F401  (sets SUMO_HOME before libsumo loads)
-
-# isort: split
-import libsumo
-
 from pipeline.network import Network
+from pipeline.sumo.live import libsumo
 from planner.control.messaging import Message
 from planner.control.observation import PROMPT_PHASES, Observation
 from planner.control.rollout import ALL_RED_S, GREEN_S, YELLOW_S

@@ -41,6 +41,11 @@ def assert_complete_run(run: Path, periods: set[str]) -> dict:
     assert "design-hour runs" in plan.notes[0]
     for row in validation["network"]:
         assert row["vehicles_loaded"] > 0 and row["mean_delay_s"] > 0
+    # the plan and the incumbent on every seed the district names (the sample's three), paired
+    seeds = rf.read_json(run / rf.INPUTS)["seeds"]
+    for variant in ("incumbent", "candidate"):
+        ran = [r["seed"] for r in validation["network"] if r["variant"] == variant and r["demand"] == "p50"]
+        assert sorted(ran) == sorted(seeds), (variant, ran, seeds)
     verdict = rf.read_json(run / rf.VERDICT)
     assert verdict["verdict"] in ("recommended", "not recommended")
     assert verdict["verdict"] == "recommended" or verdict["reasons"]

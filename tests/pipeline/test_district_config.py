@@ -30,11 +30,11 @@ MISTAKES = [
      "unknown key 'delay_marign' in [planning] (did you mean 'delay_margin'?)"),
     ('cron = "30 1 * * *"', 'cron = "30 25 * * *"', '[schedule] cron \'30 25 * * *\': not a cron expression'),
     ('policy = "max-pressure"', 'policy = "max-presure"', '[planning] policy = "max-presure": input should be'),
-    ("seeds = [1]", "seeds = 1", "[planning] seeds = 1: expected a list, e.g. seeds = [1, 2]"),
-    ("seeds = [1]", 'seeds = ["1"]', "[planning] seeds.0"),
-    ("seeds = [1]", "seeds = []", "[planning] seeds = []: expected at least one SUMO seed"),
-    ("seeds = [1]", "seeds = [1, 1]", "[planning] seeds = [1, 1]: each seed once"),
-    ("single_seed = true", "single_seed = false", "[planning] seeds = [1]: one seed is one random draw"),
+    ("seeds = [1, 2, 3]", "seeds = 1", "[planning] seeds = 1: expected a list, e.g. seeds = [1, 2]"),
+    ("seeds = [1, 2, 3]", 'seeds = ["1"]', "[planning] seeds.0"),
+    ("seeds = [1, 2, 3]", "seeds = []", "[planning] seeds = []: expected at least one SUMO seed"),
+    ("seeds = [1, 2, 3]", "seeds = [1, 1]", "[planning] seeds = [1, 1]: each seed once"),
+    ("seeds = [1, 2, 3]", "seeds = [1]", "[planning] seeds = [1]: one seed is one random draw"),
     ('timezone = "Asia/Shanghai"', 'timezone = "Asia/Shangai"', "timezone 'Asia/Shangai' is not an IANA zone"),
     ('policy = "max-pressure"', 'policy = "llm"', 'policy = "llm" needs backend'),
     ("[planning]", '[planning]\nserver = "localhost:8000"', "server 'localhost:8000': expected an http(s)://"),
@@ -77,9 +77,11 @@ def test_settings_stay_typed_when_replaced() -> None:
 
 
 def test_seeds_default_to_three_and_one_needs_single_seed(district_copy: Path) -> None:
-    """Paired seeds by default; the sample keeps one, allowed by its single_seed = true."""
+    """Paired seeds by default, the sample's three too; one only where single_seed = true allows it."""
     assert PlanningSettings().seeds == (1, 2, 3) and not PlanningSettings().single_seed
     d = load_district(district_copy)
-    assert d.planning.seeds == (1,) and d.planning.single_seed
-    _edit(district_copy, "seeds = [1]\nsingle_seed = true", "seeds = [4, 5]")
+    assert d.planning.seeds == (1, 2, 3) and not d.planning.single_seed
+    _edit(district_copy, "seeds = [1, 2, 3]", "seeds = [4, 5]")
     assert load_district(district_copy).planning.seeds == (4, 5)
+    _edit(district_copy, "seeds = [4, 5]", "seeds = [4]\nsingle_seed = true")
+    assert load_district(district_copy).planning.single_seed

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as dt
+import json
 import xml.etree.ElementTree as ET
 from dataclasses import replace
 
@@ -118,6 +119,9 @@ def test_plan_command_on_a_spring_forward_day_switches_at_local_seven(network, t
     from pipeline.plan import Plan
     plan = Plan.read(out / "plan.json")
     assert plan.target_date == "2026-03-08"
+    # counts go through the one search on the signals' own phases, as routes do
+    trials = json.loads((out / "screening.json").read_text())["trials"]
+    assert {t["trial"] for t in trials} >= {"incumbent", "webster"}
     assert [(p.start, p.end) for p in plan.intersections[0].periods] == [("00:00", "07:00"), ("07:00", "24:00")]
     root = ET.parse(out / "plan.add.xml").getroot()
     switches = {s.get("to"): int(s.get("time")) for s in root.iter("wautSwitch")}
