@@ -5,6 +5,12 @@ every phase that gives one. A program on which some lane is offered more vehicle
 a queue all hour, whatever SUMO draws: the search's shorter-cycle starts on the sample district's
 peak hours ran 1.5 to 3.3 times over capacity at their busiest lane and measured 287-441 s mean
 delay against Webster's 117-142 s, so the screen does not spend a run on them.
+
+Counts near a program's capacity are a warning about the counts themselves: a detector counts the
+vehicles its signal serves, so behind a signal at capacity the demand queued is unseen. On hangzhou
+bc-tyc the loops' peak hour counted 1,545-1,697 vehicles on weekdays where the scenario sends 2,021,
+its through lanes at 0.83-0.88 of the street's capacity, and the nightly's plan, designed for what
+was counted, lost to max-pressure on the scenario's own routes.
 """
 
 from __future__ import annotations
@@ -14,6 +20,8 @@ from dataclasses import dataclass
 
 from pipeline.plan import PeriodProgram
 from pipeline.signals import Signal
+
+COUNTED_NEAR_CAPACITY_X = 0.85   # a busiest lane counted at this share of the street's capacity, or more
 
 
 @dataclass(frozen=True)
@@ -65,3 +73,11 @@ def worst_saturation(signals: Mapping[str, Signal], programs: Mapping[str, Perio
     """The busiest lane over every signal of `programs`."""
     found = [busiest_lane(signals[s], p, flows, saturation_flow_vphpl) for s, p in programs.items()]
     return max((f for f in found if f is not None), key=lambda f: f.x, default=None)
+
+
+def near_capacity(signals: Mapping[str, Signal], programs: Mapping[str, PeriodProgram], flows: Mapping[str, float],
+                  saturation_flow_vphpl: float, x: float = COUNTED_NEAR_CAPACITY_X) -> list[Saturation]:
+    """Each signal's busiest lane where `flows` load it to `x` of its capacity under `programs` or more,
+    busiest first."""
+    found = [busiest_lane(signals[s], p, flows, saturation_flow_vphpl) for s, p in programs.items()]
+    return sorted((f for f in found if f is not None and f.x >= x), key=lambda f: -f.x)

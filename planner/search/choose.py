@@ -126,7 +126,7 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
                             budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
-                            policy_greens=policy_greens, four_phase=four_phase)
+                            policy_greens=policy_greens, four_phase=four_phase, counted=True)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, design_hour_runs(search.trials))
     found = search.plans[CANDIDATE]

@@ -34,6 +34,7 @@ from pipeline.sumo.programs import MAX_GAP_S
 from planner.control.phases import paper_groups
 from planner.design.actuation import lane_flows
 from planner.design.candidates import design_vehicles
+from planner.design.capacity import near_capacity
 from planner.design.corridors import corridor_links, count_vehicles, find_corridors
 from planner.design.distill import design_hour
 from planner.design.retiming import (
@@ -46,7 +47,14 @@ from planner.design.retiming import (
     walk_left_out,
     webster_greens,
 )
-from planner.search.period_search import BY_CORRIDOR, COORDINATED, POLICY_GREENS, WEBSTER, search_period
+from planner.search.period_search import (
+    BY_CORRIDOR,
+    COORDINATED,
+    POLICY_GREENS,
+    WEBSTER,
+    search_period,
+    street_program,
+)
 from planner.search.probe import Probe, coordinated, design_hour_runs, whole_day
 from planner.search.rules import WARMUP_S
 from planner.search.selection import MapFn
@@ -70,7 +78,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
                    periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
                    map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset(),
                    policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
-                   four_phase: Mapping[str, Plan] | None = None) -> Search:
+                   four_phase: Mapping[str, Plan] | None = None, counted: bool = False) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
@@ -78,7 +86,8 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     in its rollout of the period's design hour) adds the policy's split as a start of the search;
     `four_phase` (name -> a plan on the paper's four phases) adds each plan's programs on the plain
     crosses, as the street's groups with the plan's own cycle and offsets (`from_four_phases`; the
-    other signals on Webster), as a start.
+    other signals on Webster), as a start. `counted`: the routes were sampled from counts, and a
+    period whose counts load the street near its capacity is named in the notes.
     """
     work.mkdir(parents=True, exist_ok=True)
     signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
@@ -106,6 +115,8 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
                      if len(signals) > 1 else [])
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+        if counted:
+            out.notes += _counted_near_capacity(signals, flows, settings, start, end)
         distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, network)
         given = {}
         for name, plan in (four_phase or {}).items():
@@ -136,6 +147,21 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
             *(f"coordination {h}" for h in how_by_period if len(signals) > 1),
             *_actuation_note(chosen[CANDIDATE], network.signals)), **args)}
     return out
+
+
+def _counted_near_capacity(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings,
+                           start: str, end: str) -> list[str]:
+    """One note for a period whose design-hour counts load some signal's busiest lane near or past
+    what the street's program serves (`planner.design.capacity`)."""
+    full = near_capacity(signals, {s: street_program(sig) for s, sig in signals.items()}, flows,
+                         settings.saturation_flow_vphpl)
+    if not full:
+        return []
+    share = f"{full[-1].x:.0%}-{full[0].x:.0%}" if len(full) > 1 else f"{full[0].x:.0%}"
+    return [f"{start}-{end}: the design hour's counts load {len(full)} signal(s) to {share} of what the "
+            f"street's program serves at the busiest lane ({full[0]}); detectors count the vehicles a "
+            "signal serves, so where it runs at capacity the demand queued behind it is unseen, and the "
+            "plan may meet more traffic than it was designed for"]
 
 
 def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str, Signal]) -> tuple[str, ...]:
