@@ -116,7 +116,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
                      if len(signals) > 1 else [])
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
         if counted:
-            out.notes += _counted_near_capacity(signals, flows, settings, start, end)
+            out.notes += counted_near_capacity(signals, flows, settings, start, end)
         distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, network)
         given = {}
         for name, plan in (four_phase or {}).items():
@@ -149,7 +149,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     return out
 
 
-def _counted_near_capacity(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings,
+def counted_near_capacity(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings,
                            start: str, end: str) -> list[str]:
     """One note for a period whose design-hour counts load some signal's busiest lane near or past
     what the street's program serves (`planner.design.capacity`)."""

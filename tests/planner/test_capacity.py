@@ -75,7 +75,7 @@ def test_the_screen_does_not_run_a_shorter_cycle_that_its_busiest_lane_cannot_se
 def test_counts_near_the_street_s_capacity_are_named_once_per_period(street):
     """Loops count what a signal serves: a design hour counted at 90 % of what the street's program
     serves at a lane is a note that demand may be hiding behind the queue; at half of it, none."""
-    from planner.search.incumbent_search import _counted_near_capacity
+    from planner.search.incumbent_search import counted_near_capacity
     from planner.search.period_search import street_program
     network, district = street
     signals = dict(network.signals)
@@ -84,7 +84,7 @@ def test_counts_near_the_street_s_capacity_are_named_once_per_period(street):
     at = busiest_lane(sig, street_program(sig), {lane: 1.0}, district.signal.saturation_flow_vphpl)
     assert at is not None
     busy = {lane: 0.9 * at.capacity_vph}
-    (note,) = _counted_near_capacity(signals, busy, district.signal, "07:00", "09:00")
+    (note,) = counted_near_capacity(signals, busy, district.signal, "07:00", "09:00")
     assert note.startswith("07:00-09:00: the design hour's counts load 1 signal(s) to 90% ")
     assert f"A0 lane {lane}" in note and "demand queued behind it is unseen" in note
-    assert _counted_near_capacity(signals, {lane: 0.5 * at.capacity_vph}, district.signal, "07:00", "09:00") == []
+    assert counted_near_capacity(signals, {lane: 0.5 * at.capacity_vph}, district.signal, "07:00", "09:00") == []
