@@ -48,6 +48,8 @@ def assert_complete_run(run: Path, periods: set[str]) -> dict:
         assert sorted(ran) == sorted(seeds), (variant, ran, seeds)
     verdict = rf.read_json(run / rf.VERDICT)
     assert verdict["verdict"] in ("recommended", "not recommended")
+    # the sample's peak hours load its street near capacity, where the loops cannot count the queue behind
+    assert any("of what the street's program serves" in n for n in verdict["notes"]), verdict["notes"]
     assert verdict["verdict"] == "recommended" or verdict["reasons"]
     decisions = [json.loads(line) for line in (run / rf.DECISIONS).read_text().splitlines()]
     assert decisions and all(d["phase"] in ("NTST", "NLSL", "ETWT", "ELWL") for d in decisions)
