@@ -67,6 +67,10 @@ LOCAL_GAIN = 0.10
 APPROACH_KEEP_RUNS = 1
 
 
+# a start made from Webster's: its name, each signal's cycle and each signal's greens by phase group
+Derived = tuple[str, dict[str, int], dict[str, dict[str, float]]]
+
+
 @dataclass
 class Form:
     """How programs are built from cycles and greens: where the offsets come from, and the actuation
@@ -168,7 +172,7 @@ class PeriodSearch:
         if policy_splits:
             screen.append((POLICY_GREENS, self.build(base_cycles, {s: dict(policy_splits.get(s, sp))
                                                                    for s, sp in base_splits.items()})))
-        derived: list[tuple[str, dict[str, int], dict[str, dict[str, float]]]] = [
+        derived: list[Derived] = [
             (f"cycle x{f}", {s: round(c * f) for s, c in base_cycles.items()}, base_splits) for f in CYCLE_FACTORS]
         # the fewest of the incumbent's phases that serve every movement, where that is fewer than all
         lean = {s: lean_structures(signals[s], sp) for s, sp in base_splits.items()}
@@ -198,8 +202,7 @@ class PeriodSearch:
             self.form.how = BY_CORRIDOR
         return incumbent, best
 
-    def within_capacity(self, derived: list[tuple[str, dict[str, int], dict[str, dict[str, float]]]],
-                        web: Programs) -> list[tuple[str, dict[str, int], dict[str, dict[str, float]]]]:
+    def within_capacity(self, derived: list[Derived], web: Programs) -> list[Derived]:
         """The derived starts (name, cycles, greens) whose busiest lane is within its capacity in the
         design hour, or no more over it than under Webster's own programs: one that is not queues all
         hour, so it is not run, and the probe's log says why."""
