@@ -403,7 +403,8 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         choice = choose_on_own_phases(network, district, demand, target, periods, routes_p50, inputs=inputs,
                                       policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map,
                                       policy_greens={ro["period"]: ro["green_s"] for ro in rollouts},
-                                      four_phase=four_phase)
+                                      four_phase=four_phase,
+                                      routes_p90=Path(routes[("p90", seeds[0])]) if "p90" in levels else None)
     else:
         periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
         rollouts = _rollouts(district_dir, district, network, fc, target, periods, routes_p50, seeds[0], policy, run)

@@ -115,10 +115,12 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
                          periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
                          policy: dict, work_dir: Path, map_fn: MapFn | None = None,
                          policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
-                         four_phase: Mapping[str, Plan] | None = None) -> Choice:
+                         four_phase: Mapping[str, Plan] | None = None, routes_p90: Path | None = None) -> Choice:
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
     (`planner.search.incumbent_search`) on each period's design hour of the forecast demand; the policy's
-    rollout greens per period (`policy_greens`) and the `four_phase` plans are starts of the search."""
+    rollout greens per period (`policy_greens`) and the `four_phase` plans are starts of the search. A
+    period whose counts load the street near its capacity is searched on `routes_p90` where given:
+    loops count what a signal serves, and the demand queued behind it is unseen."""
     from planner.judge.keep_or_change import kept_as_is
     from planner.search.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
     from planner.search.probe import design_hour_runs
@@ -126,7 +128,7 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
                             budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
-                            policy_greens=policy_greens, four_phase=four_phase, counted=True)
+                            policy_greens=policy_greens, four_phase=four_phase, counted=True, high=routes_p90)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, design_hour_runs(search.trials))
     found = search.plans[CANDIDATE]

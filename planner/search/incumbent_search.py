@@ -78,7 +78,8 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
                    periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
                    map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset(),
                    policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
-                   four_phase: Mapping[str, Plan] | None = None, counted: bool = False) -> Search:
+                   four_phase: Mapping[str, Plan] | None = None, counted: bool = False,
+                   high: Path | None = None) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
@@ -87,7 +88,8 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     `four_phase` (name -> a plan on the paper's four phases) adds each plan's programs on the plain
     crosses, as the street's groups with the plan's own cycle and offsets (`from_four_phases`; the
     other signals on Webster), as a start. `counted`: the routes were sampled from counts, and a
-    period whose counts load the street near its capacity is named in the notes.
+    period whose counts load the street near its capacity is named in the notes; it is searched on
+    `high`, the routes of the forecast's P90, where they are given.
     """
     work.mkdir(parents=True, exist_ok=True)
     signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
@@ -103,7 +105,17 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         b, e = design_hour(demand, start, end, local)
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
-        probe = Probe(network, routes, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label,
+        flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+        design = routes
+        if counted:
+            near = counted_near_capacity(signals, flows, settings, start, end)
+            if near and high is not None:   # what the loops could not count: the period is searched on P90
+                design = high
+                veh = design_vehicles(high, b, e, work / f"veh-{label}-p90.rou.xml")
+                flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+                near = [f"{near[0]}; the period is searched on the P90 forecast's routes"]
+            out.notes += near
+        probe = Probe(network, design, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label,
                        district.timezone)
         tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
         for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
@@ -114,9 +126,6 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         coord = coordinated(network, web, veh, work / f"coord-{label}", district.timezone)
         corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
                      if len(signals) > 1 else [])
-        flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-        if counted:
-            out.notes += counted_near_capacity(signals, flows, settings, start, end)
         distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, network)
         given = {}
         for name, plan in (four_phase or {}).items():
