@@ -74,7 +74,8 @@ def test_the_screen_does_not_run_a_shorter_cycle_that_its_busiest_lane_cannot_se
 
 def test_counts_near_the_street_s_capacity_are_named_once_per_period(street):
     """Loops count what a signal serves: a design hour counted at 90 % of what the street's program
-    serves at a lane is a note that demand may be hiding behind the queue; at half of it, none."""
+    serves at a lane is a note that demand may be hiding behind the queue (and that the period is
+    searched on the forecast's P90, where the nightly has its routes); at half of it, none."""
     from planner.search.incumbent_search import counted_near_capacity
     from planner.search.period_search import street_program
     network, district = street
@@ -87,4 +88,27 @@ def test_counts_near_the_street_s_capacity_are_named_once_per_period(street):
     (note,) = counted_near_capacity(signals, busy, district.signal, "07:00", "09:00")
     assert note.startswith("07:00-09:00: the design hour's counts load 1 signal(s) to 90% ")
     assert f"A0 lane {lane}" in note and "demand queued behind it is unseen" in note
+    assert note.endswith("the plan may meet more traffic than it was designed for")
+    (searched,) = counted_near_capacity(signals, busy, district.signal, "07:00", "09:00", on_p90=True)
+    assert searched.endswith("so the period is searched on the routes of the forecast's P90")
     assert counted_near_capacity(signals, {lane: 0.5 * at.capacity_vph}, district.signal, "07:00", "09:00") == []
+
+
+def test_a_period_counted_near_capacity_is_searched_on_the_p90_routes(street, tmp_path):
+    """The nightly's counts near the street's capacity: the P90 forecast's routes where it has them,
+    its P50 otherwise (said in the note); `plan`'s routes are demand, not counts, and stay."""
+    from planner.search.incumbent_search import design_routes
+    from planner.search.period_search import street_program
+    network, district = street
+    signals = dict(network.signals)
+    lane = next(ln for ln, gs in lane_greens(signals["A0"]).items() if len(gs) == 1)
+    at = busiest_lane(signals["A0"], street_program(signals["A0"]), {lane: 1.0}, district.signal.saturation_flow_vphpl)
+    assert at is not None
+    p50, p90 = tmp_path / "p50.rou.xml", tmp_path / "p90.rou.xml"
+    busy, quiet = {lane: 0.9 * at.capacity_vph}, {lane: 0.5 * at.capacity_vph}
+    routes, (note,) = design_routes(signals, busy, district.signal, "07:00", "09:00", p50, p90, counted=True)
+    assert routes == p90 and note.endswith("searched on the routes of the forecast's P90")
+    routes, (note,) = design_routes(signals, busy, district.signal, "07:00", "09:00", p50, None, counted=True)
+    assert routes == p50 and note.endswith("more traffic than it was designed for")
+    assert design_routes(signals, quiet, district.signal, "07:00", "09:00", p50, p90, counted=True) == (p50, [])
+    assert design_routes(signals, busy, district.signal, "07:00", "09:00", p50, p90, counted=False) == (p50, [])
