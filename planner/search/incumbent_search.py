@@ -59,6 +59,7 @@ from planner.search.probe import Probe, coordinated, design_hour_runs, whole_day
 from planner.search.rules import WARMUP_S
 from planner.search.selection import MapFn
 
+CAPPED_X_MAX = 1.0   # counts up to the street's capacity may be held to it; beyond it they are the demand
 __all__ = ["CANDIDATE", "COORDINATED", "POLICY_GREENS", "WEBSTER", "Search", "search_network"]
 
 CANDIDATE = "candidate"
@@ -106,13 +107,13 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
         flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+        window = (max(0, b - WARMUP_S), e)
         design, notes = design_routes(signals, flows, settings, start, end, routes, high, counted)
         out.notes += notes
         if design != routes:
             veh = design_vehicles(design, b, e, work / f"veh-{label}-p90.rou.xml")
             flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-        probe = Probe(network, design, (max(0, b - WARMUP_S), e), seed, work, map_fn, out.trials, label,
-                       district.timezone)
+        probe = Probe(network, design, window, seed, work, map_fn, out.trials, label, district.timezone)
         tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
         for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
             out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
@@ -156,30 +157,39 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
 
 def design_routes(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings, start: str,
                   end: str, routes: Path, high: Path | None, counted: bool) -> tuple[Path, list[str]]:
-    """The routes a period is searched on, and why: where counted flows load the street near its
-    capacity, `high` (the forecast's P90), since the loops could not count the demand queued behind
-    them; on hangzhou bc-tyc that took the nightly's plan from 205 s to 46 s mean time loss on the
-    scenario's own routes, where max-pressure measures 98 s."""
+    """The routes a period is searched on, and why. Counts that load the street's busiest lane near
+    its capacity, and no further, may be what it served rather than what arrived: the period is
+    searched on `high` (the forecast's P90). On hangzhou bc-tyc (lanes at 0.83-0.88) that took the
+    nightly's plan from 205 s to 46 s mean time loss on the scenario's own routes, where max-pressure
+    measures 98 s. Counts beyond the capacity cannot have been held to it: they are the demand."""
     if not counted:
         return routes, []
-    notes = counted_near_capacity(signals, flows, settings, start, end, on_p90=high is not None)
-    return (high if notes and high is not None else routes), notes
+    near = near_capacity(signals, {s: street_program(sig) for s, sig in signals.items()}, flows,
+                         settings.saturation_flow_vphpl)
+    beyond = high is not None and bool(near) and near[0].x > CAPPED_X_MAX
+    notes = counted_near_capacity(signals, flows, settings, start, end,
+                                  on_p90=high is not None and not beyond, beyond=beyond)
+    return (high if notes and high is not None and not beyond else routes), notes
 
 
 def counted_near_capacity(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings,
-                          start: str, end: str, on_p90: bool = False) -> list[str]:
+                          start: str, end: str, on_p90: bool = False, beyond: bool = False) -> list[str]:
     """One note for a period whose design-hour counts load some signal's busiest lane near or past
-    what the street's program serves (`planner.design.capacity`), and whether it is searched on P90."""
+    what the street's program serves (`planner.design.capacity`), and what the search does about it."""
     full = near_capacity(signals, {s: street_program(sig) for s, sig in signals.items()}, flows,
                          settings.saturation_flow_vphpl)
     if not full:
         return []
     share = f"{full[-1].x:.0%}-{full[0].x:.0%}" if len(full) > 1 else f"{full[0].x:.0%}"
+    said = (f"{start}-{end}: the design hour's counts load {len(full)} signal(s) to {share} of what the "
+            f"street's program serves at the busiest lane ({full[0]})")
+    if beyond:
+        return [f"{said}; counts beyond what the street serves are the demand, not held to its capacity, so "
+                "the period is searched on them"]
     then = ("so the period is searched on the routes of the forecast's P90" if on_p90 else
             "and the plan may meet more traffic than it was designed for")
-    return [f"{start}-{end}: the design hour's counts load {len(full)} signal(s) to {share} of what the "
-            f"street's program serves at the busiest lane ({full[0]}); detectors count the vehicles a "
-            f"signal serves, so where it runs at capacity the demand queued behind it is unseen, {then}"]
+    return [f"{said}; detectors count the vehicles a signal serves, so where it runs at capacity the demand "
+            f"queued behind it is unseen, {then}"]
 
 
 def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str, Signal]) -> tuple[str, ...]:

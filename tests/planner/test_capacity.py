@@ -112,3 +112,20 @@ def test_a_period_counted_near_capacity_is_searched_on_the_p90_routes(street, tm
     assert routes == p50 and note.endswith("more traffic than it was designed for")
     assert design_routes(signals, quiet, district.signal, "07:00", "09:00", p50, p90, counted=True) == (p50, [])
     assert design_routes(signals, busy, district.signal, "07:00", "09:00", p50, p90, counted=False) == (p50, [])
+
+
+
+def test_counts_beyond_the_street_s_capacity_are_read_as_the_demand(street, tmp_path):
+    """A street cannot serve more than its capacity, so counts beyond it were not held to it: the
+    period stays on them, and the note says why."""
+    from planner.search.incumbent_search import design_routes
+    from planner.search.period_search import street_program
+    network, district = street
+    signals = dict(network.signals)
+    lane = next(ln for ln, gs in lane_greens(signals["A0"]).items() if len(gs) == 1)
+    at = busiest_lane(signals["A0"], street_program(signals["A0"]), {lane: 1.0}, district.signal.saturation_flow_vphpl)
+    assert at is not None
+    p50, p90 = tmp_path / "p50.rou.xml", tmp_path / "p90.rou.xml"
+    routes, (note,) = design_routes(signals, {lane: 1.1 * at.capacity_vph}, district.signal, "16:00", "18:00",
+                                    p50, p90, counted=True)
+    assert routes == p50 and "(x = 1.10)" in note and note.endswith("the period is searched on them")
