@@ -94,18 +94,24 @@ def test_counts_near_the_street_s_capacity_are_named_once_per_period(street):
     assert counted_near_capacity(signals, {lane: 0.5 * at.capacity_vph}, district.signal, "07:00", "09:00") == []
 
 
-def test_a_period_counted_near_capacity_is_searched_on_the_p90_routes(street, tmp_path):
-    """The nightly's counts near the street's capacity: the P90 forecast's routes where it has them,
-    its P50 otherwise (said in the note); `plan`'s routes are demand, not counts, and stay."""
-    from planner.search.incumbent_search import design_routes
+def _one_phase_lane(network, district: District):
+    """The sample's signals, a lane of A0 that one phase serves, and what the street's program lets through it."""
     from planner.search.period_search import street_program
-    network, district = street
     signals = dict(network.signals)
     lane = next(ln for ln, gs in lane_greens(signals["A0"]).items() if len(gs) == 1)
     at = busiest_lane(signals["A0"], street_program(signals["A0"]), {lane: 1.0}, district.signal.saturation_flow_vphpl)
     assert at is not None
+    return signals, lane, at.capacity_vph
+
+
+def test_a_period_counted_near_capacity_is_searched_on_the_p90_routes(street, tmp_path):
+    """The nightly's counts near the street's capacity: the P90 forecast's routes where it has them,
+    its P50 otherwise (said in the note); `plan`'s routes are demand, not counts, and stay."""
+    from planner.search.incumbent_search import design_routes
+    network, district = street
+    signals, lane, capacity = _one_phase_lane(network, district)
     p50, p90 = tmp_path / "p50.rou.xml", tmp_path / "p90.rou.xml"
-    busy, quiet = {lane: 0.9 * at.capacity_vph}, {lane: 0.5 * at.capacity_vph}
+    busy, quiet = {lane: 0.9 * capacity}, {lane: 0.5 * capacity}
     routes, (note,) = design_routes(signals, busy, district.signal, "07:00", "09:00", p50, p90, counted=True)
     assert routes == p90 and note.endswith("searched on the routes of the forecast's P90")
     routes, (note,) = design_routes(signals, busy, district.signal, "07:00", "09:00", p50, None, counted=True)
@@ -114,18 +120,13 @@ def test_a_period_counted_near_capacity_is_searched_on_the_p90_routes(street, tm
     assert design_routes(signals, busy, district.signal, "07:00", "09:00", p50, p90, counted=False) == (p50, [])
 
 
-
 def test_counts_beyond_the_street_s_capacity_are_read_as_the_demand(street, tmp_path):
     """A street cannot serve more than its capacity, so counts beyond it were not held to it: the
     period stays on them, and the note says why."""
     from planner.search.incumbent_search import design_routes
-    from planner.search.period_search import street_program
     network, district = street
-    signals = dict(network.signals)
-    lane = next(ln for ln, gs in lane_greens(signals["A0"]).items() if len(gs) == 1)
-    at = busiest_lane(signals["A0"], street_program(signals["A0"]), {lane: 1.0}, district.signal.saturation_flow_vphpl)
-    assert at is not None
+    signals, lane, capacity = _one_phase_lane(network, district)
     p50, p90 = tmp_path / "p50.rou.xml", tmp_path / "p90.rou.xml"
-    routes, (note,) = design_routes(signals, {lane: 1.1 * at.capacity_vph}, district.signal, "16:00", "18:00",
+    routes, (note,) = design_routes(signals, {lane: 1.1 * capacity}, district.signal, "16:00", "18:00",
                                     p50, p90, counted=True)
     assert routes == p50 and "(x = 1.10)" in note and note.endswith("the period is searched on them")
