@@ -34,7 +34,7 @@ from pipeline.sumo.programs import MAX_GAP_S
 from planner.control.phases import paper_groups
 from planner.design.actuation import lane_flows
 from planner.design.candidates import design_vehicles
-from planner.design.capacity import near_capacity
+from planner.design.capacity import Saturation, near_capacity
 from planner.design.corridors import corridor_links, count_vehicles, find_corridors
 from planner.design.distill import design_hour
 from planner.design.retiming import (
@@ -168,16 +168,19 @@ def design_routes(signals: dict[str, Signal], flows: Mapping[str, float], settin
                          settings.saturation_flow_vphpl)
     beyond = high is not None and bool(near) and near[0].x > CAPPED_X_MAX
     notes = counted_near_capacity(signals, flows, settings, start, end,
-                                  on_p90=high is not None and not beyond, beyond=beyond)
+                                  on_p90=high is not None and not beyond, beyond=beyond, full=near)
     return (high if notes and high is not None and not beyond else routes), notes
 
 
 def counted_near_capacity(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings,
-                          start: str, end: str, on_p90: bool = False, beyond: bool = False) -> list[str]:
+                          start: str, end: str, on_p90: bool = False, beyond: bool = False,
+                          full: list[Saturation] | None = None) -> list[str]:
     """One note for a period whose design-hour counts load some signal's busiest lane near or past
-    what the street's program serves (`planner.design.capacity`), and what the search does about it."""
-    full = near_capacity(signals, {s: street_program(sig) for s, sig in signals.items()}, flows,
-                         settings.saturation_flow_vphpl)
+    what the street's program serves (`planner.design.capacity`; `full`: those lanes, where the caller
+    has them), and what the search does about it."""
+    if full is None:
+        full = near_capacity(signals, {s: street_program(sig) for s, sig in signals.items()}, flows,
+                             settings.saturation_flow_vphpl)
     if not full:
         return []
     share = f"{full[-1].x:.0%}-{full[0].x:.0%}" if len(full) > 1 else f"{full[0].x:.0%}"
