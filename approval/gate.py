@@ -42,8 +42,9 @@ from pipeline import runfolder as rf
 from pipeline import runstate
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
-from pipeline.network import PHASES, street_network
+from pipeline.network import PHASES
 from pipeline.plan import Plan, minutes
+from pipeline.street import street_network
 
 APPROVALS = "approvals.jsonl"
 EXPERT_SAMPLES = "expert_samples.jsonl"

@@ -28,13 +28,13 @@ from pipeline.detectors import district_detectors, movement_volumes
 from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
-from pipeline.network import Network, load_network, street_network
+from pipeline.network import Network, load_network
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST, arrow_table
-from pipeline.signals import switches_by_time_of_day
+from pipeline.street import street as street_of
 from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
 from pipeline.sumo.fresh import first_in_process
-from pipeline.sumo.programs import on_day, plan_from_additional, plan_to_additional
+from pipeline.sumo.programs import on_day, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers
 from planner.policies.base import Policy
 
@@ -108,15 +108,6 @@ def policy_model(district: District) -> str | None:
             and (district.root / model).exists():
         return str((district.root / model).resolve())
     return model
-
-
-def plans_on_own_phases(network: Network, district: District) -> bool:
-    """Whether the nightly plans every signal on its own phases by `plan`'s search, the four-phase
-    plans among its starts: on the sample district's forecast day 67.5 s P50 mean delay against the
-    four-phase path's 74.7 s. A street of plain crosses whose programs switch by time of day (timing
-    sheets with several patterns) is planned on the four phases, which read each pattern; the
-    own-phase search compares a signal with one program."""
-    return bool(network.skipped) or not switches_by_time_of_day(district.incumbent_additional)
 
 
 def check_policy_config(district: District) -> None:
@@ -213,13 +204,13 @@ def demand_task(district_dir: str | None, forecast: str, target: dt.date, level:
 
 @task(name="policy-rollout", cache_policy=STAGE_CACHE, **RETRY)
 def rollout_task(network_file: str, routes: str, begin_s: int, end_s: int, seed: int,
-                 period: str, policy: Policy, every_signal: bool = False) -> dict:
-    """Closed-loop policy run of one period's design hour: green seconds per phase and decisions
-    (with `every_signal`, every signal on its own phases, four-leg crosses on the paper's)."""
+                 period: str, policy: Policy) -> dict:
+    """Closed-loop policy run of one period's design hour: green seconds per phase and decisions,
+    every signal on its own phases (four-leg crosses on the paper's)."""
     from planner.control.rollout import RolloutJob, rollout_job
     from planner.policies.fixed_time import FixedTimePolicy
     from planner.policies.max_pressure import MaxPressurePolicy
-    job = RolloutJob(network_file, routes, begin_s, end_s, policy, seed, period, every_signal)
+    job = RolloutJob(network_file, routes, begin_s, end_s, policy, seed, period, every_signal=True)
     with simulation_slot():
         # a rule policy travels to a fresh process like a fixed-time run; a model stays where it is loaded
         rule = isinstance(policy, (MaxPressurePolicy, FixedTimePolicy))
@@ -365,8 +356,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.stop("load", f"({len(findings)} findings)")
 
     clock.start("forecast")
-    fc_path, movement_fc_path = forecast_task(district_dir, history, target, run)
-    fc = pd.read_parquet(movement_fc_path)   # what the planner designs for
+    fc_path, _ = forecast_task(district_dir, history, target, run)   # and per movement, for the report
     counted = pd.read_parquet(fc_path)["p50"].sum()
     clock.stop("forecast", f"({counted:,.0f} {district.counts_kind}-vehicles at P50)")
 
@@ -384,34 +374,26 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     policy = _policy(district)
     rf.write_json(run / rf.INPUTS, {**rf.read_json(run / rf.INPUTS), "policy": policy.identity()})   # what ran
     # the signals' phases as the street runs them, the incumbent file's programs, not the network's own
-    network = street_network(district.network_file, district.incumbent_additional, run / "street")
-    own_phases = plans_on_own_phases(network, district)
-    if own_phases:
-        from flows.commands.plan import counts_from_routes
-        from planner.search.choose import choose_on_own_phases
-        # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
-        demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
-        periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
-        # the policy drives every signal on its own phases; its greens are one start of the search
-        rollouts = _rollouts(district_dir, district, network, demand, target, periods, routes_p50, seeds[0],
-                             policy, run, every_signal=True)
-        # on the plain crosses among them, the four-phase progression plan is a start of the search too
-        from planner.design.candidates import four_phase_starts
-        four_phase = four_phase_starts(network, district, counts_from_routes(routes_p50, network, target,
-                                                                             district.timezone),
-                                       target, periods, routes_p50, run / "candidates")
-        choice = choose_on_own_phases(network, district, demand, target, periods, routes_p50, inputs=inputs,
-                                      policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map,
-                                      policy_greens={ro["period"]: ro["green_s"] for ro in rollouts},
-                                      four_phase=four_phase,
-                                      routes_p90=Path(routes[("p90", seeds[0])]) if "p90" in levels else None)
-    else:
-        periods = periods_from_forecast(fc, district.planning.period_boundaries, timezone=district.timezone)
-        rollouts = _rollouts(district_dir, district, network, fc, target, periods, routes_p50, seeds[0], policy, run)
-        from planner.search.choose import choose_plan
-        choice = choose_plan(network, district, fc, target, periods, routes_p50,
-                             {ro["period"]: ro["green_s"] for ro in rollouts}, inputs=inputs,
-                             policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map)
+    street = street_of(district.network_file, district.incumbent_additional, run / "street")
+    network = street.network
+    from flows.commands.plan import counts_from_routes
+    from planner.search.choose import choose_on_own_phases
+    # the forecast as SUMO drives it: each signal's turns in the routes sampled from it
+    demand = counts_from_routes(routes_p50, network, target, district.timezone, by_signal=True)
+    periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
+    # the policy drives every signal on its own phases; its greens are one start of the search
+    rollouts = _rollouts(district_dir, district, network, demand, target, periods, routes_p50, seeds[0],
+                         policy, run)
+    # on the plain crosses among them, the four-phase progression plan is a start of the search too
+    from planner.design.candidates import four_phase_starts
+    four_phase = four_phase_starts(network, district, counts_from_routes(routes_p50, network, target,
+                                                                         district.timezone),
+                                   target, periods, routes_p50, run / "candidates")
+    choice = choose_on_own_phases(network, district, demand, target, periods, routes_p50, inputs=inputs,
+                                  policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map,
+                                  policy_greens={ro["period"]: ro["green_s"] for ro in rollouts},
+                                  four_phase=four_phase, street=street,
+                                  routes_p90=Path(routes[("p90", seeds[0])]) if "p90" in levels else None)
     plan = choice.plan
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=district.timezone)
@@ -429,25 +411,20 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
         "per_period": choice.per_period, "reasons": choice.reasons, "network": choice.screening,
         "refinements": choice.refinements, "kept": choice.kept, "notes": choice.notes,
         **({"policy_start": choice.policy_start} if choice.policy_start else {})})
-    if own_phases:   # the street's programs as the search read them, every signal included
-        from planner.judge.keep_or_change import incumbent_plan
-        incumbent = incumbent_plan(network, district, target, periods)
-    else:
-        incumbent = plan_from_additional(district.incumbent_file, network, district=district.name,
-                                         target_date=target.isoformat(), name="incumbent")
-    incumbent.write(run / rf.INCUMBENT)
+    from planner.judge.keep_or_change import incumbent_plan
+    # the street's programs as the search read them, every signal included
+    incumbent_plan(network, district, target, periods, street).write(run / rf.INCUMBENT)
     n_decisions = sum(ro["n_decisions"] for ro in rollouts)
-    driven = f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions"
-    if own_phases:
-        driven += f", every signal searched on its own phases, {len(choice.kept)} kept on its current program"
+    driven = (f"{sum(r['fallbacks'] for r in rollouts)} fallbacks of {n_decisions} decisions, every signal "
+              f"searched on its own phases, {len(choice.kept)} kept on its current program")
     clock.stop("plan", f"({len(periods)} periods, plan {plan.plan_id}, {driven})")
 
     clock.start("validate")
     reference = choice.reference
     webster = choice.candidates.get(reference) if reference else None
     # the street's WAUT switches at this day's local hours (a file of its own only on a 23- or 25-hour day)
-    street = on_day(district.incumbent_file, district.local_day(target), run / "candidates" / "incumbent.add.xml")
-    variants = {"incumbent": str(street), "candidate": str(run / rf.PLAN_SUMO)}
+    on_street = on_day(district.incumbent_file, district.local_day(target), run / "candidates" / "incumbent.add.xml")
+    variants = {"incumbent": str(on_street), "candidate": str(run / rf.PLAN_SUMO)}
     jobs = [(v, add, lvl, s) for v, add in variants.items() for lvl in levels for s in seeds]
     if webster is not None:  # the textbook reference beside the plan, at P50
         add = plan_to_additional(webster, network, run / "candidates" / f"{reference}.add.xml",
@@ -486,8 +463,7 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
 
 
 def _rollouts(district_dir: str | None, district: District, network: Network, fc: pd.DataFrame, target: dt.date,
-              periods: list[tuple[str, str]], routes_p50: Path, seed: int, policy: Policy, run: Path,
-              every_signal: bool = False) -> list[dict]:
+              periods: list[tuple[str, str]], routes_p50: Path, seed: int, policy: Policy, run: Path) -> list[dict]:
     """The policy's closed-loop runs of each period's design hour (`fc`'s busiest hour in the period);
     decisions and green seconds written."""
     from planner.design.distill import design_hour
@@ -496,7 +472,7 @@ def _rollouts(district_dir: str | None, district: District, network: Network, fc
     for start, end in periods:
         b, e = design_hour(fc, start, end, day)
         spans.append((b, min(e, b + 60 * district.planning.rollout_minutes), f"{start}-{end}"))
-    args = [(str(network.path), str(routes_p50), b, e, seed, name, policy, every_signal) for b, e, name in spans]
+    args = [(str(network.path), str(routes_p50), b, e, seed, name, policy) for b, e, name in spans]
     t_rollouts = time.perf_counter()
     if _in_flow_process(policy):
         try:

@@ -19,7 +19,7 @@ import sumolib
 from pipeline.approaches import approach_of, approach_of_reverse, chain_back, direction_from
 from pipeline.conflicts import SignalConflicts, link_conflicts
 from pipeline.errors import UserError
-from pipeline.signals import Signal, read_signals, switches_by_time_of_day, with_programs
+from pipeline.signals import Signal, read_signals
 
 APPROACHES = ("N", "E", "S", "W")
 MOVEMENTS = ("L", "T", "R")
@@ -187,18 +187,6 @@ def load_network(path: Path, additional: Sequence[Path] = ()) -> Network:
                         "junction of type traffic_light")
     return Network(path=path, intersections=intersections, skipped=skipped,
                    additional=tuple(Path(a).resolve() for a in additional))
-
-
-def street_network(net_path: Path, incumbent: Path | None, work: Path) -> Network:
-    """The network a district's plans are made and checked on, as the street runs it: the
-    `incumbent` file's programs in place of the network's own (`with_programs`, written under
-    `work`) and loaded with it, so that the search on the signals' own phases, the policies, Webster,
-    the conflict monitor and the approval gate read the programs the validation compares with. The
-    network itself where the incumbent is its own programs, or where it switches them by time of day
-    (a WAUT: the four-phase path reads each pattern from the file)."""
-    if incumbent is None or switches_by_time_of_day(incumbent):
-        return load_network(net_path)
-    return load_network(with_programs(Path(net_path), [incumbent], work / Path(net_path).name), (incumbent,))
 
 
 def network_conflicts(network_file: str) -> dict[str, SignalConflicts]:

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import cast
@@ -169,10 +169,10 @@ def read_signals(path: Path, additional: Sequence[Path] = ()) -> dict[str, Signa
 def switches_by_time_of_day(additional: Path | None) -> bool:
     """Whether an additional file holds a WAUT, which switches the signals' programs by time of day
     (an incumbent built from timing sheets with several patterns)."""
-    return additional is not None and next(_additional_root(additional).iter("WAUT"), None) is not None
+    return additional is not None and next(additional_root(additional).iter("WAUT"), None) is not None
 
 
-def _additional_root(path: Path) -> ET.Element:
+def additional_root(path: Path) -> ET.Element:
     """A SUMO additional file's root element, or one line naming the file."""
     try:
         return ET.parse(path).getroot()
@@ -186,22 +186,27 @@ def loaded_programs(additional: Sequence[Path]) -> dict[str, sumolib.net.TLSProg
     by time of day, is refused: a signal is planned against one program."""
     out: dict[str, sumolib.net.TLSProgram] = {}
     for path in additional:
-        root = _additional_root(path)
+        root = additional_root(path)
         waut = next(root.iter("WAUT"), None)
         if waut is not None:
             raise UserError(f"{path}: WAUT {waut.get('id')!r} switches signal programs by time of day; "
                             "expected one program per signal (the plan is compared with the program it runs)")
         for tl in root.iter("tlLogic"):
-            prog = sumolib.net.TLSProgram(tl.get("programID", ""), _number(tl.get("offset", "0"), path),
-                                          tl.get("type", "static"))
-            for ph in tl.iter("phase"):
-                prog.addPhase(ph.get("state", ""), _number(ph.get("duration", "0"), path),
-                              _number(ph.get("minDur", "-1"), path), _number(ph.get("maxDur", "-1"), path),
-                              [int(_number(n, path)) for n in ph.get("next", "").split()], ph.get("name", ""))
-            for par in tl.iter("param"):
-                prog.setParam(par.get("key"), par.get("value"))
-            out[cast(str, tl.get("id"))] = prog
+            out[cast(str, tl.get("id"))] = program_of(tl, path)
     return out
+
+
+def program_of(tl: ET.Element, path: Path) -> sumolib.net.TLSProgram:
+    """One `tlLogic` element of an additional file as sumolib's program, or one line naming the file."""
+    prog = sumolib.net.TLSProgram(tl.get("programID", ""), _number(tl.get("offset", "0"), path),
+                                  tl.get("type", "static"))
+    for ph in tl.iter("phase"):
+        prog.addPhase(ph.get("state", ""), _number(ph.get("duration", "0"), path),
+                      _number(ph.get("minDur", "-1"), path), _number(ph.get("maxDur", "-1"), path),
+                      [int(_number(n, path)) for n in ph.get("next", "").split()], ph.get("name", ""))
+    for par in tl.iter("param"):
+        prog.setParam(par.get("key"), par.get("value"))
+    return prog
 
 
 def with_programs(net_path: Path, additional: Sequence[Path], out: Path) -> Path:
@@ -212,6 +217,11 @@ def with_programs(net_path: Path, additional: Sequence[Path], out: Path) -> Path
     loaded = loaded_programs(additional)
     if not loaded:
         return net_path
+    return with_loaded(net_path, loaded, out)
+
+
+def with_loaded(net_path: Path, loaded: Mapping[str, sumolib.net.TLSProgram], out: Path) -> Path:
+    """The network written to `out` with `loaded` (signal -> program) in place of its own programs."""
     tree = ET.parse(net_path)
     root = tree.getroot()
     children: list[ET.Element] = []

@@ -19,6 +19,7 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import Plan
+from pipeline.street import Street
 from pipeline.sumo.programs import plan_to_additional
 from planner.design.retiming import incumbent_program, plan_of
 from planner.judge.constraints import plan_violations
@@ -64,11 +65,19 @@ def kept_as_is(network: Network) -> dict[str, str]:
 
 
 def incumbent_plan(network: Network, district: District, day: dt.date,
-                   periods: list[tuple[str, str]]) -> Plan:
-    """The programs on the street as a plan: what "keep the current plan" exports."""
-    return plan_of({s: [incumbent_program(sig, a, b) for a, b in periods] for s, sig in network.signals.items()},
+                   periods: list[tuple[str, str]], street: Street | None = None) -> Plan:
+    """The programs on the street as a plan: what "keep the current plan" exports. Where the street
+    switches patterns by time of day, each period holds the one it runs longest then (`street`)."""
+    if street is None or not street.switches:
+        return plan_of({s: [incumbent_program(sig, a, b) for a, b in periods] for s, sig in network.signals.items()},
+                       district=district.name, target_date=day.isoformat(), name=INCUMBENT,
+                       notes=(_incumbent_source(network),))
+    by_period = [street.in_period(a, b) for a, b in periods]
+    return plan_of({s: [incumbent_program(net.signals[s], a, b) for net, (a, b) in zip(by_period, periods)]
+                    for s in network.signals},
                    district=district.name, target_date=day.isoformat(), name=INCUMBENT,
-                   notes=(_incumbent_source(network),))
+                   notes=("the incumbent file's patterns, each period holding the one the street runs longest in "
+                          "it (the validation runs the street's own switch times)",))
 
 
 def _incumbent_source(network: Network) -> str:

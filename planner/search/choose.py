@@ -1,7 +1,8 @@
-"""The nightly plan choice: candidates screened period by period in SUMO, the best composed, refined.
+"""The plan choice: every signal on its own phases by the one search (`choose_on_own_phases`, what the
+nightly runs), or on the paper's four phases (`choose_plan`, `plan --four-phase`).
 
-Each period's programs run independently under WAUT switching, so the choice is made per period:
-the coordinated candidates (Webster + offsets, Webster on a progression cycle, policy-distilled +
+On the four phases each period's programs run independently under WAUT switching, so the choice is
+made per period: the coordinated candidates (Webster + offsets, Webster on a progression cycle, policy-distilled +
 offsets) and the incumbent are simulated on the period's design hour, the best within the
 max-queue guard wins that period, and the day's plan is the composition, refined within the
 configured budget of SUMO runs. The uncoordinated twins are kept with the run but not screened:
@@ -23,6 +24,7 @@ import pandas as pd
 from pipeline.district import District
 from pipeline.network import Network
 from pipeline.plan import IntersectionPlan, Plan
+from pipeline.street import Street
 from pipeline.sumo.programs import on_day
 from planner.design.candidates import assert_safe, build_candidates, is_coordinated, is_screened
 from planner.design.distill import design_hour
@@ -115,12 +117,14 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
                          periods: list[tuple[str, str]], routes_p50: Path, *, inputs: dict[str, str],
                          policy: dict, work_dir: Path, map_fn: MapFn | None = None,
                          policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
-                         four_phase: Mapping[str, Plan] | None = None, routes_p90: Path | None = None) -> Choice:
+                         four_phase: Mapping[str, Plan] | None = None, routes_p90: Path | None = None,
+                         street: Street | None = None) -> Choice:
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
     (`planner.search.incumbent_search`) on each period's design hour of the forecast demand; the policy's
     rollout greens per period (`policy_greens`) and the `four_phase` plans are starts of the search. A
     period whose counts load the street near its capacity is searched on `routes_p90` where given:
-    loops count what a signal serves, and the demand queued behind it is unseen."""
+    loops count what a signal serves, and the demand queued behind it is unseen. Where the street
+    switches patterns by time of day, each period is searched against its own (`street`)."""
     from planner.judge.keep_or_change import kept_as_is
     from planner.search.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
     from planner.search.probe import design_hour_runs
@@ -128,7 +132,8 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     frozen = kept_as_is(network)
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
                             budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
-                            policy_greens=policy_greens, four_phase=four_phase, counted=True, high=routes_p90)
+                            policy_greens=policy_greens, four_phase=four_phase, counted=True, high=routes_p90,
+                            street=street)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, design_hour_runs(search.trials))
     found = search.plans[CANDIDATE]

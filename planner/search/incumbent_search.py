@@ -30,6 +30,7 @@ from pipeline.district import District, SignalSettings
 from pipeline.network import Network
 from pipeline.plan import PeriodProgram, Plan
 from pipeline.signals import Signal
+from pipeline.street import Street
 from pipeline.sumo.programs import MAX_GAP_S
 from planner.control.phases import paper_groups
 from planner.design.actuation import lane_flows
@@ -80,7 +81,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
                    map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset(),
                    policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
                    four_phase: Mapping[str, Plan] | None = None, counted: bool = False,
-                   high: Path | None = None) -> Search:
+                   high: Path | None = None, street: Street | None = None) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
@@ -90,19 +91,24 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     crosses, as the street's groups with the plan's own cycle and offsets (`from_four_phases`; the
     other signals on Webster), as a start. `counted`: the routes were sampled from counts, and a
     period whose counts load the street near its capacity is named in the notes; it is searched on
-    `high`, the routes of the forecast's P90, where they are given.
+    `high`, the routes of the forecast's P90, where they are given. `street`: the street's patterns by
+    time of day, where a WAUT switches them; each period is searched against its own (`pipeline.street`).
     """
     work.mkdir(parents=True, exist_ok=True)
-    signals = {s: sig for s, sig in network.signals.items() if s not in frozen}
+    planned = [s for s in network.signals if s not in frozen]
     settings = district.signal
     local = district.local_day(day)
     seed = district.planning.seeds[0]
-    chosen: dict[str, dict[str, list[PeriodProgram]]] = {n: {s: [] for s in signals}
+    chosen: dict[str, dict[str, list[PeriodProgram]]] = {n: {s: [] for s in planned}
                                                          for n in (WEBSTER, COORDINATED, CANDIDATE)}
     out = Search(plans={})
     how_by_period = []
     per_period_budget = max(0, budget_runs // max(1, len(periods)))
+    out.notes += street.notes if street is not None else []
     for start, end in periods:
+        # the period as the street runs it: its own pattern where a WAUT switches them
+        net = street.in_period(start, end) if street is not None else network
+        signals = {s: net.signals[s] for s in planned}
         b, e = design_hour(demand, start, end, local)
         label = f"{start.replace(':', '')}"
         veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
@@ -113,28 +119,28 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         if design != routes:
             veh = design_vehicles(design, b, e, work / f"veh-{label}-p90.rou.xml")
             flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-        probe = Probe(network, design, window, seed, work, map_fn, out.trials, label, district.timezone)
-        tool, failed = webster_greens(network.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+        probe = Probe(net, design, window, seed, work, map_fn, out.trials, label, district.timezone)
+        tool, failed = webster_greens(net.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
         for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
             out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
         web = {s: whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
                                      settings, skip=walk_left_out(sig, settings, start, end)))
                for s, sig in signals.items()}
-        coord = coordinated(network, web, veh, work / f"coord-{label}", district.timezone)
-        corridors = (find_corridors(count_vehicles(corridor_links(network.path, signals), veh), signals)
+        coord = coordinated(net, web, veh, work / f"coord-{label}", district.timezone)
+        corridors = (find_corridors(count_vehicles(corridor_links(net.path, signals), veh), signals)
                      if len(signals) > 1 else [])
-        distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, network)
+        distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, net)
         given = {}
         for name, plan in (four_phase or {}).items():
-            if (progs := _on_groups(plan, network, signals, web, settings, start, end)) is not None:
+            if (progs := _on_groups(plan, net, signals, web, settings, start, end)) is not None:
                 given[f"four-phase {name}"] = progs
-        best, kept, how = search_period(network, district, signals, web, coord, corridors, veh, flows, probe,
+        best, kept, how = search_period(net, district, signals, web, coord, corridors, veh, flows, probe,
                                          per_period_budget, work, label, distilled, (start, end), given)
         how_by_period.append(f"{start}-{end}: {how}" + (
             f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
         for s in frozen:
             for programs in chosen.values():
-                programs.setdefault(s, []).append(incumbent_program(network.signals[s], start, end))
+                programs.setdefault(s, []).append(incumbent_program(net.signals[s], start, end))
         for s in signals:
             chosen[WEBSTER][s].append(_in_period(web[s], start, end))
             chosen[COORDINATED][s].append(_in_period(coord[s], start, end))
@@ -150,7 +156,7 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
         CANDIDATE: plan_of(chosen[CANDIDATE], name=CANDIDATE, notes=(
             ("the incumbent's phases retimed: cycle, splits and offsets searched in SUMO from Webster and "
              f"tlsCoordinator ({design_hour_runs(out.trials)} design-hour runs)"),
-            *(f"coordination {h}" for h in how_by_period if len(signals) > 1),
+            *(f"coordination {h}" for h in how_by_period if len(planned) > 1),
             *_actuation_note(chosen[CANDIDATE], network.signals)), **args)}
     return out
 

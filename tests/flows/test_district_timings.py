@@ -13,13 +13,13 @@ import libsumo
 import pytest
 
 from flows.cli import main
-from flows.nightly import plans_on_own_phases
 from pipeline import runfolder as rf
 from pipeline import timing_sheets as ts
 from pipeline.district import SignalSettings, load_district
 from pipeline.errors import UserError
 from pipeline.network import load_network
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
+from pipeline.street import street
 from pipeline.sumo import run_binary
 from pipeline.sumo.simulation import Simulation
 
@@ -94,8 +94,11 @@ def test_init_with_timings_runs_the_sheets_timing(tmp_path: Path, sheets: Path, 
         {n: (sheets / n).read_bytes() for n in ts.FILES if (sheets / n).is_file()}
     assert district.incumbent_provenance["source"] == "timing-sheets"
     assert district.incumbent_provenance["sheets"] == str(copied.resolve())
-    # its patterns switch by time of day: the nightly plans it on the four phases, which read each one
-    assert not plans_on_own_phases(load_network(district.network_file), district)
+    # its patterns switch by time of day: the search reads each period's pattern on the signal's one model
+    on_street = street(district.network_file, district.incumbent_additional, tmp_path / "street")
+    assert on_street.switches and on_street.notes == []
+    early_net, late_net = on_street.in_period("00:00", "00:05"), on_street.in_period("00:05", "24:00")
+    assert (early_net.signals[SID].cycle_s, late_net.signals[SID].cycle_s) == (85, 115)
 
     # SUMO runs the sheets' two patterns, switched by the schedule: 85-s cycles, then 115-s from 00:05
     runs = _cycles_run(out, 600)
@@ -119,7 +122,7 @@ def test_without_timings_the_district_says_the_incumbent_is_the_networks(tmp_pat
     assert district.incumbent_source == "network" and district.incumbent_sheets_dir is None
     assert district.incumbent_provenance == {"source": "network", "file": "incumbent.add.xml", "sheets": None,
                                              "sheets_sha256": None}
-    assert plans_on_own_phases(load_network(district.network_file), district)   # one program: the one search
+    assert not street(district.network_file, district.incumbent_additional, tmp_path / "street").switches
 
 
 def test_existing_district_takes_the_sheets_and_keeps_its_settings(tmp_path: Path, sheets: Path, capsys) -> None:

@@ -1,11 +1,13 @@
 """The nightly on a real junction that is no plain four-leg cross: TAPAS Cologne's joined cluster with
 its U-turn link, as `district init` builds it from detector counts its own routes produce at loops on
-every signalised lane. Every signal is planned (none kept for its shape) by the search on its own
-phases, the policy drives its rollouts on the signal's own phases and its greens are a start of that
+every signalised lane, its street programs switched by time of day (a WAUT). Every signal is planned
+(none kept for its shape) by the search on its own phases, each period against the street's pattern
+then; the policy drives its rollouts on the signal's own phases and its greens are a start of that
 search, the conflict monitor passes the exported programs, and the verdict is the one judge's."""
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import re
@@ -52,23 +54,30 @@ def test_the_nightly_plans_a_junction_with_a_u_turn_on_its_own_phases(tmp_path, 
     printed = "".join(capsys.readouterr())   # notes on stderr, what a nightly still needs on stdout
     assert "not plain four-leg crosses" in printed and "keeps its current program" not in printed, printed
     _quick(district / "district.toml")
-    # the street's program as the city has it now, not the network's: its first green 17 s longer
+    # the street's programs as the city has them now, not the network's, switched by time of day: its
+    # first green 17 s longer until noon, the network's own program after it
     incumbent = load_district(district).incumbent_file
     tree = ET.parse(incumbent)
     [own] = [tl for tl in ET.parse(scenario.net).getroot().iter("tlLogic") if tl.get("id") == tls]
-    own.set("programID", "incumbent@00:00")
-    phases = list(own.iter("phase"))
+    own_cycle = sum(float(ph.get("duration", "0")) for ph in own.iter("phase"))
+    morning, afternoon = copy.deepcopy(own), copy.deepcopy(own)
+    morning.set("programID", "incumbent@00:00")
+    afternoon.set("programID", "incumbent@12:00")
+    phases = list(morning.iter("phase"))
     green = next(ph for ph in phases if "G" in ph.get("state", ""))
     green.set("duration", str(float(green.get("duration", "0")) + 17))
-    tree.getroot().append(own)
+    waut = ET.Element("WAUT", id="w", refTime="0", startProg="incumbent@00:00")
+    ET.SubElement(waut, "wautSwitch", time=str(12 * 3600), to="incumbent@12:00")
+    tree.getroot().extend([morning, afternoon, waut, ET.Element("wautJunction", wautID="w", junctionID=tls)])
     tree.write(incumbent)
     street_cycle = sum(float(ph.get("duration", "0")) for ph in phases)
 
     assert main(["nightly", "--district", str(district), "--out", str(tmp_path / "runs"), "--json"]) == 0
     [run] = (tmp_path / "runs").glob("*/*/*")
     assert read_state(run)["state"] == "complete"
-    street = Plan.read(run / rf.INCUMBENT)    # the search read the incumbent file's programs
-    assert {p.cycle_s for ip in street.intersections for p in ip.periods} == {street_cycle}
+    street = Plan.read(run / rf.INCUMBENT)    # the search read the incumbent file's pattern of each period
+    assert [p.cycle_s for ip in street.intersections for p in ip.periods] == [street_cycle, own_cycle]
+    assert len(list((run / "street").glob("pattern-*.net.xml"))) == 2   # each period searched on its own
     plan = Plan.read(run / rf.PLAN)
     assert [ip.intersection_id for ip in plan.intersections] == [tls]
     phases = {ph.name for ip in plan.intersections for p in ip.periods for ph in p.phases}
