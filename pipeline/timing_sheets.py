@@ -369,10 +369,7 @@ def street_incumbent(network: Network, incumbent_file: Path | None) -> dict[str,
     from pipeline.sumo.programs import additional_to_periods
     out: dict[str, list[PeriodProgram]] = {}
     if incumbent_file is not None and Path(incumbent_file).is_file():
-        try:
-            out = additional_to_periods(incumbent_file, network)
-        except (UserError, ValueError):
-            out = {}
+        out = additional_to_periods(incumbent_file, network, skip_unnamed=True)
     ids = {i.tls_id: i.id for i in network.intersections.values()}
     for tls, sig in network.signals.items():
         sid = ids.get(tls, tls)

@@ -199,8 +199,11 @@ def _following(index: int, n: int) -> str:
     return str(index + 1 if index + 1 < n else 0)
 
 
-def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str, list[PeriodProgram]]:
-    """Read the programs of a SUMO additional file back as periods per intersection."""
+def additional_to_periods(path: Path | IO[bytes], network: Network,
+                          skip_unnamed: bool = False) -> dict[str, list[PeriodProgram]]:
+    """Read the programs of a SUMO additional file back as periods per intersection; with
+    `skip_unnamed`, a program whose phases carry no names (a network's own, copied as it is) is left
+    out for the caller to read from the network, instead of refused."""
     try:
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as exc:
@@ -232,6 +235,8 @@ def additional_to_periods(path: Path | IO[bytes], network: Network) -> dict[str,
             elif part.startswith("r"):
                 phases[-1] = replace(phases[-1], all_red_s=phases[-1].all_red_s + dur)
         if not phases or any(not p.name for p in phases):
+            if skip_unnamed:
+                continue
             raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')} has unnamed "
                             "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")
         phases = _skippable(path, tl, params, phases)
