@@ -12,19 +12,18 @@ validation runs the street's own switching in every case.
 from __future__ import annotations
 
 import hashlib
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import cast
 
 import sumolib
 
+from pipeline.daytime import WALL_DAY_S
 from pipeline.errors import UserError
 from pipeline.network import Network, load_network
 from pipeline.plan import minutes
 from pipeline.signals import additional_root, phase_groups, program_of, with_loaded, with_programs
-
-DAY_S = 86400
+from pipeline.sumo.programs import switch_time_s
 
 
 @dataclass(frozen=True)
@@ -59,7 +58,7 @@ def patterns(additional: Path) -> dict[str, list[Pattern]]:
                             "which the file does not hold")
         switches = {0: cast(str, waut.get("startProg"))}
         for sw in waut.iter("wautSwitch"):
-            switches[_switch_s(sw, additional)] = cast(str, sw.get("to"))
+            switches[switch_time_s(sw, additional)] = cast(str, sw.get("to"))
         missing = sorted({p for p in switches.values() if (tls, p) not in programs})
         if missing:
             raise UserError(f"{additional}: WAUT {waut.get('id')!r} switches {tls} to {', '.join(missing)}, "
@@ -68,21 +67,10 @@ def patterns(additional: Path) -> dict[str, list[Pattern]]:
     return out
 
 
-def _switch_s(sw: ET.Element, path: Path) -> int:
-    try:
-        t = int(float(cast(str, sw.get("time"))))
-    except (TypeError, ValueError):
-        raise UserError(f"{path}: wautSwitch to {sw.get('to')!r} has time {sw.get('time')!r}; "
-                        "expected seconds after local midnight") from None
-    if not 0 <= t <= DAY_S:
-        raise UserError(f"{path}: wautSwitch time {t} s to {sw.get('to')!r} is outside the day (0-86400 s)")
-    return t
-
-
 def longest_in(runs: list[Pattern], begin_s: int, end_s: int) -> Pattern:
     """The pattern that runs the most seconds of [begin_s, end_s) (the earlier one on a tie)."""
     def seconds(k: int) -> int:
-        until = runs[k + 1].start_s if k + 1 < len(runs) else DAY_S
+        until = runs[k + 1].start_s if k + 1 < len(runs) else WALL_DAY_S
         return max(0, min(until, end_s) - max(runs[k].start_s, begin_s))
     return runs[max(range(len(runs)), key=lambda k: (seconds(k), -k))]
 

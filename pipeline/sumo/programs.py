@@ -294,15 +294,20 @@ def on_day(additional: Path, day: LocalDay, out: Path) -> Path:
     if day.length_s == WALL_DAY_S or not switches:
         return Path(additional)
     for sw in switches:
-        try:
-            wall = int(parseTime(cast(str, sw.get("time"))))
-        except (TypeError, ValueError):
-            raise UserError(f"{additional}: wautSwitch to {sw.get('to')!r} has time {sw.get('time')!r}; "
-                            "expected seconds after local midnight") from None
-        if not 0 <= wall <= WALL_DAY_S:
-            raise UserError(f"{additional}: wautSwitch time {wall} s to {sw.get('to')!r} is outside the day "
-                            "(0-86400 s after local midnight)")
-        sw.set("time", str(day.wall_to_elapsed(wall)))
+        sw.set("time", str(day.wall_to_elapsed(switch_time_s(sw, additional))))
     out.parent.mkdir(parents=True, exist_ok=True)
     ET.ElementTree(root).write(out, encoding="unicode")
     return out
+
+
+def switch_time_s(switch: ET.Element, additional: Path) -> int:
+    """A `wautSwitch`'s time: wall-clock seconds after local midnight, or one line naming the file."""
+    try:
+        wall = int(parseTime(cast(str, switch.get("time"))))
+    except (TypeError, ValueError):
+        raise UserError(f"{additional}: wautSwitch to {switch.get('to')!r} has time {switch.get('time')!r}; "
+                        "expected seconds after local midnight") from None
+    if not 0 <= wall <= WALL_DAY_S:
+        raise UserError(f"{additional}: wautSwitch time {wall} s to {switch.get('to')!r} is outside the day "
+                        "(0-86400 s after local midnight)")
+    return wall
