@@ -22,6 +22,7 @@ from typing import cast
 import sumolib
 
 from pipeline.approaches import approach_of, chain_back
+from pipeline.conflicts import link_conflicts
 from pipeline.errors import UserError
 
 # SUMO's turn directions as movements; a partial turn (`L`, `R`) is its turn, a U-turn (`t`) its own
@@ -91,6 +92,7 @@ class Signal:
     one_lane_edges: frozenset[str] = frozenset()   # incoming edges with a single lane for motor vehicles
     approaches: dict[str, str] = field(default_factory=dict)   # incoming edge -> side it arrives from (N/E/S/W)
     travel_s: dict[str, float] = field(default_factory=dict)   # incoming edge -> free-flow time along its chain
+    foes: frozenset[tuple[int, int]] = frozenset()   # (i, j), i < j: links whose paths cross (pipeline.conflicts)
 
     @property
     def n_links(self) -> int:
@@ -289,7 +291,7 @@ def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None 
     return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),
                   links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming,
                   detector_gap_s=_positive(gap), one_lane_edges=frozenset(one_lane), approaches=approaches,
-                  travel_s=travel)
+                  travel_s=travel, foes=link_conflicts(tls)[1])
 
 
 def _motorized(lane) -> bool:

@@ -68,7 +68,7 @@ def from_four_phases(sig: Signal, inter: Intersection, prog: PeriodProgram, sett
         return None
     skip = frozenset(g.name for g in sig.groups) - set(mapped)
     skip -= frozenset(walks) - walk_left_out(sig, settings, start, end)   # the walk the period needs stays
-    if skip and not can_skip(sig, skip):
+    if skip and not can_skip(sig, skip, settings):
         return None
     greens = {as_group[ph.name]: float(ph.green_s) for ph in prog.phases}
     return program(sig, "00:00", "24:00", greens, settings, cycle_s=prog.cycle_s, offset_s=prog.offset_s, skip=skip)
@@ -92,10 +92,13 @@ def _end_state(g: PhaseGroup) -> str:
     return g.change[-1][0] if g.change else g.green_state
 
 
-def can_skip(sig: Signal, skip: frozenset[str]) -> bool:
+def can_skip(sig: Signal, skip: frozenset[str], settings: SignalSettings) -> bool:
     """Whether the incumbent may run without the groups in `skip`: every link it ever gives a green
     keeps a green in a group that stays, and every change interval that now leads into another group
-    still ends each green it does not carry on (no green straight to red)."""
+    still ends each green it does not carry on (no green straight to red) and holds each foe of a
+    green it ends red for the district's all-red (or the street's own, where it runs those two
+    links one after the other with less): the conflict monitor's rule. On RESCO's grid4x4, whose
+    changes are yellow only, leaving phases out without it gave a plan the monitor refused."""
     kept = [g for g in sig.groups if g.name not in skip]
     timed = [g for g in sig.groups if not g.is_walk]
     if sum(not g.is_walk for g in kept) < min(2, len(timed)):   # a signal always on one phase would stop no one
@@ -103,10 +106,41 @@ def can_skip(sig: Signal, skip: frozenset[str]) -> bool:
     every = set().union(*(_served(g.green_state) for g in sig.groups))
     if not every <= set().union(*(_served(g.green_state) for g in kept)):
         return False
+    street = list(zip(sig.groups, sig.groups[1:] + sig.groups[:1]))
+    own = street_all_red(sig)
     for a, b in zip(kept, kept[1:] + kept[:1]):
         if any(c in "Gg" and n not in "Gg" for c, n in zip(_end_state(a), b.green_state)):
             return False
+        if (a, b) not in street and any(gap < min(settings.all_red_s, own.get(pair, settings.all_red_s))
+                                        for pair, gap in all_red_between(sig, a, b).items()):
+            return False
     return True
+
+
+def all_red_between(sig: Signal, a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:
+    """(link ending, its foe starting) -> seconds the first is red before the second's green, where
+    `a`'s change interval leads into `b`."""
+    start = _served(b.green_state) - _served(_end_state(a))
+    out = {}
+    for i in _served(a.green_state) - _served(b.green_state):
+        red = 0.0
+        for state, dur in reversed(a.change):
+            if state[i] in "Ggy":
+                break
+            red += dur
+        for j in start:
+            if (min(i, j), max(i, j)) in sig.foes:
+                out[(i, j)] = red
+    return out
+
+
+def street_all_red(sig: Signal) -> dict[tuple[int, int], float]:
+    """The all-red the street's own program runs between a link ending and its foe starting next."""
+    out: dict[tuple[int, int], float] = {}
+    for a, b in zip(sig.groups, sig.groups[1:] + sig.groups[:1]):
+        for pair, gap in all_red_between(sig, a, b).items():
+            out[pair] = min(gap, out.get(pair, gap))
+    return out
 
 
 def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], settings: SignalSettings,
@@ -117,7 +151,7 @@ def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], sett
     fill that cycle, else the cycle is what they need. The cycle stays within the district's limits
     unless the minimums alone need more. Groups in `skip` (see `can_skip`) are left out.
     """
-    if skip and not can_skip(sig, skip):
+    if skip and not can_skip(sig, skip, settings):
         raise ValueError(f"{sig.id}: the incumbent cannot run without {sorted(skip)}")
     groups = [g for g in sig.groups if g.name not in skip]
     mins = {k: v for k, v in min_greens(sig, settings).items() if k not in skip}
@@ -219,7 +253,8 @@ def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
                          sig.detector_gap_s if actuated else None)
 
 
-def lean_structures(sig: Signal, by_green: dict[str, float], n: int = 2) -> list[frozenset[str]]:
+def lean_structures(sig: Signal, by_green: dict[str, float], settings: SignalSettings,
+                    n: int = 2) -> list[frozenset[str]]:
     """Up to `n` sets of groups to leave out: the fewest phases that still serve every movement
     (`can_skip`), those keeping the most of Webster's green first. Searched exhaustively for up to
     12 groups, greedily (least green first) above that."""
@@ -227,7 +262,7 @@ def lean_structures(sig: Signal, by_green: dict[str, float], n: int = 2) -> list
     if len(names) > 12:
         skip: frozenset[str] = frozenset()
         for name in sorted(by_green, key=lambda k: (by_green[k], k)):
-            if can_skip(sig, skip | {name}):
+            if can_skip(sig, skip | {name}, settings):
                 skip = skip | {name}
         return [skip] if skip else []
     from itertools import combinations
@@ -235,7 +270,7 @@ def lean_structures(sig: Signal, by_green: dict[str, float], n: int = 2) -> list
     for size in range(2, len(names)):
         for keep in combinations(names, size):
             skip = frozenset(names) - set(keep)
-            if can_skip(sig, skip):
+            if can_skip(sig, skip, settings):
                 found.append((size, -sum(by_green.get(k, 0.0) for k in keep), skip))
         if len(found) >= n:
             break
@@ -255,7 +290,7 @@ def violations(prog: PeriodProgram, sig: Signal, settings: SignalSettings) -> li
         out.append(f"{sig.id} {prog.start}-{prog.end}: phases {names} are not the incumbent's {order} in its order")
         return out
     skip = skipped(sig, prog)
-    if skip and not can_skip(sig, skip):
+    if skip and not can_skip(sig, skip, settings):
         out.append(f"{sig.id} {prog.start}-{prog.end}: without {sorted(skip)} a movement loses its green "
                    "or a green ends without its change interval")
     mins = min_greens(sig, settings)

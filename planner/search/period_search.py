@@ -175,7 +175,7 @@ class PeriodSearch:
         derived: list[Derived] = [
             (f"cycle x{f}", {s: round(c * f) for s, c in base_cycles.items()}, base_splits) for f in CYCLE_FACTORS]
         # the fewest of the incumbent's phases that serve every movement, where that is fewer than all
-        lean = {s: lean_structures(signals[s], sp) for s, sp in base_splits.items()}
+        lean = {s: lean_structures(signals[s], sp, self.settings) for s, sp in base_splits.items()}
         for k in range(max((len(v) for v in lean.values()), default=0)):
             splits_k = {s: ({g: v for g, v in sp.items() if g not in lean[s][k]} if k < len(lean[s]) else sp)
                         for s, sp in base_splits.items()}
@@ -303,10 +303,10 @@ class PeriodSearch:
             for s, sp in splits.items() if not max_factor else ():   # leave a phase out, or bring one back
                 left_out = frozenset(g.name for g in signals[s].groups) - set(sp)
                 for g in signals[s].groups:
-                    if g.name in sp and len(sp) > 1 and can_skip(signals[s], left_out | {g.name}):
+                    if g.name in sp and len(sp) > 1 and can_skip(signals[s], left_out | {g.name}, self.settings):
                         specs.append((f"{s} without {g.name}", cycles,
                                       {**splits, s: {k: v for k, v in sp.items() if k != g.name}}, max_factor))
-                    elif g.name in left_out and can_skip(signals[s], left_out - {g.name}):
+                    elif g.name in left_out and can_skip(signals[s], left_out - {g.name}, self.settings):
                         specs.append((f"{s} with {g.name} again", cycles, {**splits, s: {**sp, g.name: 0.0}},
                                       max_factor))
             built: list[tuple[str, Programs, float]] = []

@@ -94,14 +94,32 @@ def test_a_phase_is_left_out_only_where_every_movement_keeps_a_green_and_no_gree
     groups, _ = phase_groups([("GGrr", 20), ("rrrr", 3), ("rrGG", 20), ("rrrr", 3),
                               ("Grrr", 10), ("rrrr", 3), ("rGrr", 5), ("rrrr", 3)])
     sig = Signal("J", ("J",), 0, 0, [], groups, 0)
-    assert can_skip(sig, frozenset({"P2", "P3"})) and not can_skip(sig, frozenset({"P0", "P2"}))
-    assert lean_structures(sig, {"P0": 20, "P1": 20, "P2": 10, "P3": 5})[0] == {"P2", "P3"}
-    assert not can_skip(sig, frozenset({"P1", "P2", "P3"}))   # never down to one phase
+    settings = SignalSettings()
+    assert can_skip(sig, frozenset({"P2", "P3"}), settings) and not can_skip(sig, frozenset({"P0", "P2"}), settings)
+    assert lean_structures(sig, {"P0": 20, "P1": 20, "P2": 10, "P3": 5}, settings)[0] == {"P2", "P3"}
+    assert not can_skip(sig, frozenset({"P1", "P2", "P3"}), settings)   # never down to one phase
     prog = program(sig, "00:00", "24:00", {"P0": 30, "P1": 20}, SignalSettings(), skip=frozenset({"P2", "P3"}))
     assert [p.name for p in prog.phases] == ["P0", "P1"] and violations(prog, sig, SignalSettings()) == []
     # a green that the next phase does not carry on, with no change interval between: never left out
     abrupt, _ = phase_groups([("GGrr", 20), ("GGGG", 5), ("rrGG", 20), ("rryy", 3)])
-    assert not can_skip(Signal("K", ("K",), 0, 0, [], abrupt, 0), frozenset({"P1"}))
+    assert not can_skip(Signal("K", ("K",), 0, 0, [], abrupt, 0), frozenset({"P1"}), settings)
+
+
+def test_a_phase_is_left_out_only_where_the_change_that_now_leads_on_clears_the_foes_it_lets_go():
+    from pipeline.signals import Signal
+    from planner.design.retiming import can_skip
+    # link 0 (a through) and link 3 (the crossing left) are foes; the street runs P0 -> P1 -> P2, each
+    # change yellow only, as RESCO's grid4x4 does, so link 3 never starts as link 0 ends
+    groups, _ = phase_groups([("GrGr", 20), ("yryr", 3), ("rGrr", 10), ("ryrr", 3), ("rGrG", 20), ("ryry", 3)])
+    settings = SignalSettings(all_red_s=2)
+    crossing = Signal("X", ("X",), 0, 0, [], groups, 0, foes=frozenset({(0, 3)}))
+    # without P1, link 0's yellow leads straight into link 3's green: 0 s of the district's 2 s
+    assert not can_skip(crossing, frozenset({"P1"}), settings)
+    assert can_skip(Signal("X", ("X",), 0, 0, [], groups, 0), frozenset({"P1"}), settings)   # were they no foes
+    # a change that ends with 2 s of red clears them
+    cleared, _ = phase_groups([("GrGr", 20), ("yryr", 3), ("rrrr", 2), ("rGrr", 10), ("ryrr", 3), ("rGrG", 20),
+                               ("ryry", 3)])
+    assert can_skip(Signal("X", ("X",), 0, 0, [], cleared, 0, foes=frozenset({(0, 3)})), frozenset({"P1"}), settings)
 
 
 def test_an_incumbent_giving_crossing_throughs_green_together_is_a_conflict(tmp_path):

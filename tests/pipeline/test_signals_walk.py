@@ -54,8 +54,8 @@ def test_the_walk_runs_in_the_pedestrian_hours_and_is_left_out_outside_them(tmp_
     assert walk_left_out(sig, SignalSettings(), "00:00", "06:30") == frozenset()
     assert violations(night, sig, SignalSettings()) != []
     # the fewest-phases starts leave out vehicle phases only; the walk goes by the hour
-    assert all(PED_PHASE not in skip for skip in lean_structures(sig, {g.name: 10.0 for g in sig.groups}, n=5))
-    assert can_skip(sig, frozenset({PED_PHASE}))
+    assert all(PED_PHASE not in skip for skip in lean_structures(sig, {g.name: 10.0 for g in sig.groups}, HOURS, n=5))
+    assert can_skip(sig, frozenset({PED_PHASE}), HOURS)
 
 
 def test_a_plan_without_the_walk_writes_and_reads_back_and_the_walk_is_all_red(tmp_path):
