@@ -97,8 +97,9 @@ def can_skip(sig: Signal, skip: frozenset[str], settings: SignalSettings) -> boo
     keeps a green in a group that stays, and every change interval that now leads into another group
     still ends each green it does not carry on (no green straight to red) and holds each foe of a
     green it ends red for the district's all-red (or the street's own, where it runs those two
-    links one after the other with less): the conflict monitor's rule. On RESCO's grid4x4, whose
-    changes are yellow only, leaving phases out without it gave a plan the monitor refused."""
+    links one after the other with less), and turns no yellow straight back to green: the conflict
+    monitor's rules. On RESCO's grid4x4, whose changes are yellow only, leaving phases out without
+    them gave a plan the monitor refused."""
     kept = [g for g in sig.groups if g.name not in skip]
     timed = [g for g in sig.groups if not g.is_walk]
     if sum(not g.is_walk for g in kept) < min(2, len(timed)):   # a signal always on one phase would stop no one
@@ -108,13 +109,23 @@ def can_skip(sig: Signal, skip: frozenset[str], settings: SignalSettings) -> boo
         return False
     street = list(zip(sig.groups, sig.groups[1:] + sig.groups[:1]))
     own = street_all_red(sig)
+    own_back = set().union(*(_back_to_green(x, y) for x, y in street))
     for a, b in zip(kept, kept[1:] + kept[:1]):
         if any(c in "Gg" and n not in "Gg" for c, n in zip(_end_state(a), b.green_state)):
             return False
-        if (a, b) not in street and any(gap < min(settings.all_red_s, own.get(pair, settings.all_red_s))
-                                        for pair, gap in all_red_between(sig, a, b).items()):
+        if (a, b) in street:
+            continue
+        if _back_to_green(a, b) - own_back:   # a yellow that turns green again: the monitor refuses it too
+            return False
+        if any(gap < min(settings.all_red_s, own.get(pair, settings.all_red_s))
+               for pair, gap in all_red_between(sig, a, b).items()):
             return False
     return True
+
+
+def _back_to_green(a: PhaseGroup, b: PhaseGroup) -> set[int]:
+    """Links whose yellow at the end of `a`'s change interval turns green again in `b`."""
+    return {i for i, (e, n) in enumerate(zip(_end_state(a), b.green_state)) if e == "y" and n in "Gg"}
 
 
 def all_red_between(sig: Signal, a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:

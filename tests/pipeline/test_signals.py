@@ -120,6 +120,12 @@ def test_a_phase_is_left_out_only_where_the_change_that_now_leads_on_clears_the_
     cleared, _ = phase_groups([("GrGr", 20), ("yryr", 3), ("rrrr", 2), ("rGrr", 10), ("ryrr", 3), ("rGrG", 20),
                                ("ryry", 3)])
     assert can_skip(Signal("X", ("X",), 0, 0, [], cleared, 0, foes=frozenset({(0, 3)})), frozenset({"P1"}), settings)
+    # nor a yellow that turns green again: link 1 ends P0 on yellow and P2 gives it green
+    back, _ = phase_groups([("GGrr", 20), ("yyrr", 3), ("rrGr", 10), ("rryr", 3), ("rGGG", 20), ("ryyy", 3)])
+    assert not can_skip(Signal("X", ("X",), 0, 0, [], back, 0), frozenset({"P1"}), settings)
+    red, _ = phase_groups([("GGrr", 20), ("yyrr", 3), ("rrrr", 2), ("rrGr", 10), ("rryr", 3), ("rGGG", 20),
+                           ("ryyy", 3)])
+    assert can_skip(Signal("X", ("X",), 0, 0, [], red, 0), frozenset({"P1"}), settings)
 
 
 def test_an_incumbent_giving_crossing_throughs_green_together_is_a_conflict(tmp_path):
