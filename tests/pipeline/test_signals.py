@@ -121,10 +121,10 @@ def test_a_phase_is_left_out_only_where_the_change_that_now_leads_on_clears_the_
                                ("ryry", 3)])
     assert can_skip(Signal("X", ("X",), 0, 0, [], cleared, 0, foes=frozenset({(0, 3)})), frozenset({"P1"}), settings)
     # nor a yellow that turns green again: link 1 ends P0 on yellow and P2 gives it green
-    back, _ = phase_groups([("GGrr", 20), ("yyrr", 3), ("rrGr", 10), ("rryr", 3), ("rGGG", 20), ("ryyy", 3)])
+    street = [("rrGr", 10), ("rryr", 3), ("rGGG", 20), ("ryyr", 3), ("rrrG", 10), ("rrry", 3)]
+    back, _ = phase_groups([("GGrr", 20), ("yyrr", 3), *street])
     assert not can_skip(Signal("X", ("X",), 0, 0, [], back, 0), frozenset({"P1"}), settings)
-    red, _ = phase_groups([("GGrr", 20), ("yyrr", 3), ("rrrr", 2), ("rrGr", 10), ("rryr", 3), ("rGGG", 20),
-                           ("ryyy", 3)])
+    red, _ = phase_groups([("GGrr", 20), ("yyrr", 3), ("rrrr", 2), *street])
     assert can_skip(Signal("X", ("X",), 0, 0, [], red, 0), frozenset({"P1"}), settings)
 
 
