@@ -27,11 +27,13 @@ class SignalConflicts:
 
 def link_conflicts(tls) -> tuple[int, frozenset[tuple[int, int]], frozenset[tuple[int, int]]]:
     """(number of links, foes, yields) of one sumolib traffic light read with right-of-way data."""
-    conns: dict[int, list] = {}
+    # (junction, its request index) per connection, read once: sumolib finds an index by scanning
+    # every lane of the junction, which made reading a 16-signal grid's conflicts take seconds
+    conns: dict[int, list[tuple[object, int]]] = {}
     for in_lane, out_lane, idx in tls.getConnections():
         for c in in_lane.getOutgoing():
             if c.getToLane() == out_lane:
-                conns.setdefault(idx, []).append(c)
+                conns.setdefault(idx, []).append((c.getJunction(), c.getJunctionIndex()))
     foes, yields = set(), set()
     for i, ci in conns.items():
         for j, cj in conns.items():
@@ -41,14 +43,23 @@ def link_conflicts(tls) -> tuple[int, frozenset[tuple[int, int]], frozenset[tupl
             if not pairs:
                 continue
             foes.add((min(i, j), max(i, j)))
-            if all(a.getJunction().forbids(b, a) for a, b in pairs):
+            if all(_forbids(b, a) for a, b in pairs):
                 yields.add((i, j))
     return max(conns, default=-1) + 1, frozenset(foes), frozenset(yields)
 
 
-def _are_foes(a, b) -> bool:
-    node = a.getJunction()
-    if b.getJunction() is not node:
+def _are_foes(a: tuple, b: tuple) -> bool:
+    """Two connections, each as (junction, request index), cross or merge (sumolib's `areFoes`)."""
+    (node, ia), (other, ib) = a, b
+    if other is not node or ia < 0 or ib < 0 or ia not in node._foes:
         return False
-    ia, ib = a.getJunctionIndex(), b.getJunctionIndex()
-    return ia >= 0 and ib >= 0 and ia in node._foes and node.areFoes(ia, ib)
+    row = node._foes[ia]
+    return row[len(row) - ib - 1] == "1"
+
+
+def _forbids(prohibitor: tuple, prohibited: tuple) -> bool:
+    """`prohibitor` has right of way over `prohibited` at their junction (sumolib's `forbids`)."""
+    (node, i), (_, j) = prohibitor, prohibited
+    if i < 0 or j < 0:
+        return False
+    return node._prohibits[j][-(i + 1)] == "1"

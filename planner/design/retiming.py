@@ -13,6 +13,7 @@ import xml.etree.ElementTree as ET
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import replace
+from functools import lru_cache
 from pathlib import Path
 from typing import cast
 
@@ -107,9 +108,7 @@ def can_skip(sig: Signal, skip: frozenset[str], settings: SignalSettings) -> boo
     every = set().union(*(_served(g.green_state) for g in sig.groups))
     if not every <= set().union(*(_served(g.green_state) for g in kept)):
         return False
-    street = list(zip(sig.groups, sig.groups[1:] + sig.groups[:1]))
-    own = street_all_red(sig)
-    own_back = set().union(*(_back_to_green(x, y) for x, y in street))
+    street, own, own_back = _street_changes(sig.groups, sig.foes)
     for a, b in zip(kept, kept[1:] + kept[:1]):
         if any(c in "Gg" and n not in "Gg" for c, n in zip(_end_state(a), b.green_state)):
             return False
@@ -123,6 +122,19 @@ def can_skip(sig: Signal, skip: frozenset[str], settings: SignalSettings) -> boo
     return True
 
 
+@lru_cache(maxsize=1024)
+def _street_changes(groups: tuple[PhaseGroup, ...], foes: frozenset[tuple[int, int]]
+                    ) -> tuple[frozenset[tuple[PhaseGroup, PhaseGroup]], dict[tuple[int, int], float], frozenset[int]]:
+    """The street's own transitions, its all-red per foe pair and the links it turns from yellow back
+    to green: read once per signal, as `lean_structures` asks `can_skip` for every combination."""
+    street = list(zip(groups, groups[1:] + groups[:1]))
+    own: dict[tuple[int, int], float] = {}
+    for a, b in street:
+        for pair, gap in _all_red(foes, a, b).items():
+            own[pair] = min(gap, own.get(pair, gap))
+    return frozenset(street), own, frozenset(set().union(*(_back_to_green(x, y) for x, y in street)))
+
+
 def _back_to_green(a: PhaseGroup, b: PhaseGroup) -> set[int]:
     """Links whose yellow at the end of `a`'s change interval turns green again in `b`."""
     return {i for i, (e, n) in enumerate(zip(_end_state(a), b.green_state)) if e == "y" and n in "Gg"}
@@ -131,6 +143,10 @@ def _back_to_green(a: PhaseGroup, b: PhaseGroup) -> set[int]:
 def all_red_between(sig: Signal, a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:
     """(link ending, its foe starting) -> seconds the first is red before the second's green, where
     `a`'s change interval leads into `b`."""
+    return _all_red(sig.foes, a, b)
+
+
+def _all_red(foes: frozenset[tuple[int, int]], a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:
     start = _served(b.green_state) - _served(_end_state(a))
     out = {}
     for i in _served(a.green_state) - _served(b.green_state):
@@ -140,18 +156,14 @@ def all_red_between(sig: Signal, a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int
                 break
             red += dur
         for j in start:
-            if (min(i, j), max(i, j)) in sig.foes:
+            if (min(i, j), max(i, j)) in foes:
                 out[(i, j)] = red
     return out
 
 
 def street_all_red(sig: Signal) -> dict[tuple[int, int], float]:
     """The all-red the street's own program runs between a link ending and its foe starting next."""
-    out: dict[tuple[int, int], float] = {}
-    for a, b in zip(sig.groups, sig.groups[1:] + sig.groups[:1]):
-        for pair, gap in all_red_between(sig, a, b).items():
-            out[pair] = min(gap, out.get(pair, gap))
-    return out
+    return dict(_street_changes(sig.groups, sig.foes)[1])
 
 
 def program(sig: Signal, start: str, end: str, greens: Mapping[str, float], settings: SignalSettings,
