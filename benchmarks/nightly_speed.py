@@ -103,14 +103,18 @@ def bench_stepping(work: Path, day: dt.date, hour: str) -> None:
     print(f"  ratio         {nc / bc:.3f}x CPU  {nw / bw:.3f}x wall  equal metrics: {equal[0] == equal[1]}")
 
 
+def set_seeds(cfg: Path, seeds: list[int]) -> None:
+    """A district.toml's seeds set to `seeds`; one seed is allowed its verdict (a baseline's)."""
+    text = re.sub(r"^single_seed = .*\n", "", cfg.read_text(), flags=re.M)
+    one = "\nsingle_seed = true" if len(seeds) == 1 else ""
+    cfg.write_text(re.sub(r"^seeds = .*$", f"seeds = {seeds}{one}", text, count=1, flags=re.M))
+
+
 def _nightly(work: Path, seeds: list[int]) -> dict:
     """One nightly of a copy of the sample district on `seeds`: its summary, command wall seconds and P50 figures."""
     district = work / f"district-{len(seeds)}"
     shutil.copytree(REPO / "districts" / "sample", district)
-    cfg = district / "district.toml"
-    text = re.sub(r"^single_seed = .*\n", "", cfg.read_text(), flags=re.M)
-    one = "\nsingle_seed = true" if len(seeds) == 1 else ""   # a one-seed verdict, allowed for the baseline
-    cfg.write_text(re.sub(r"^seeds = .*$", f"seeds = {seeds}{one}", text, count=1, flags=re.M))
+    set_seeds(district / "district.toml", seeds)
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "flows.cli", "nightly", "--district", str(district),
                            "--out", str(work / f"runs-{len(seeds)}"), "--json"], capture_output=True, text=True,

@@ -1,0 +1,181 @@
+"""The whole nightly at district scale: generated grids of 10 to 100 signals on a local Dask cluster.
+
+    .venv/bin/python benchmarks/nightly_scale.py [--shapes 5x2 5x5 7x7 10x10] [--seeds 1] [--workers 2]
+                                                  [--no-sample] [--work DIR]
+
+Each grid comes from tools/build_large_district.py (35 days of synthetic counts, the sample's
+approach layout and incumbent) with the sample district's planning settings (its refinement
+budget; `--seeds` in both). The real command, `signalplan nightly --runner dask --workers N`,
+runs in a subprocess, the bundled sample district first as the baseline. Printed per district:
+the stages' wall seconds, the command's CPU seconds (its Dask workers and tools included), CPU
+per signal and its ratio to the sample's, the verdict; then each stage's growth exponent from the
+smallest grid to the largest (1.0 is linear in signals) and a projection to 1,000 signals on 32
+workers, which assumes the simulation stages spread over 32 workers as they spread over these.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "tools"))
+SAMPLE = REPO / "districts" / "sample"
+PARALLEL_STAGES = ("demand", "plan", "validate")   # their tasks go to the Dask workers
+POLL_S = 0.5
+
+
+def like_sample(cfg: Path, seeds: list[int]) -> None:
+    """A district.toml given the sample's refinement budget and `seeds`, so CPU per signal compares."""
+    from nightly_speed import set_seeds
+    budget = re.search(r"^refine_budget_runs = (\d+)", (SAMPLE / "district.toml").read_text(), flags=re.M)
+    text = re.sub(r"^refine_budget_runs = .*\n", "", cfg.read_text(), flags=re.M)
+    if budget:
+        text = text.replace("[planning]\n", f"[planning]\nrefine_budget_runs = {budget.group(1)}\n", 1)
+    cfg.write_text(text)
+    set_seeds(cfg, seeds)
+
+
+class SessionCpu:
+    """CPU seconds of every process in one session, read from /proc: the Dask workers, the fresh child
+    of each simulation and the tools are not all reaped by a waiting parent, so rusage misses them.
+    Sampled every POLL_S; a process's last interval before it ends is not seen."""
+
+    def __init__(self, session: int):
+        self.session = session
+        self.tick = os.sysconf("SC_CLK_TCK")
+        self.seen: dict[tuple[int, int], float] = {}   # (pid, start time) -> its own CPU seconds
+
+    def sample(self) -> float:
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit():
+                continue
+            try:
+                stat = Path(f"/proc/{entry}/stat").read_text()
+            except OSError:   # ended between listing and reading
+                continue
+            fields = stat[stat.rindex(")") + 2:].split()
+            if int(fields[3]) != self.session:
+                continue
+            self.seen[(int(entry), int(fields[19]))] = (int(fields[11]) + int(fields[12])) / self.tick
+        return sum(self.seen.values())
+
+
+def _stage(out: Path) -> str | None:
+    """The stage the run under `out` is in, from its state.json."""
+    for state in out.glob("*/*/*/state.json"):
+        try:
+            return json.loads(state.read_text()).get("stage")
+        except (OSError, ValueError):   # being rewritten
+            return None
+    return None
+
+
+def run_nightly(district: Path, out: Path, workers: int) -> dict:
+    """The command on `district` in a session of its own: its summary, wall seconds, CPU seconds in all
+    and per stage."""
+    cmd = [sys.executable, "-m", "flows.cli", "nightly", "--district", str(district), "--out", str(out),
+           "--runner", "dask", "--workers", str(workers), "--json"]
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO,
+                            start_new_session=True)
+    cpu, last = SessionCpu(proc.pid), 0.0
+    by_stage: dict[str, float] = {}
+    while proc.poll() is None:
+        now = cpu.sample()
+        stage = _stage(out) or "start"
+        by_stage[stage] = by_stage.get(stage, 0.0) + now - last
+        last = now
+        time.sleep(POLL_S)
+    stdout, stderr = proc.communicate()
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise SystemExit(f"the nightly failed on {district} (rc {proc.returncode}):\n{stderr[-3000:]}")
+    summary = json.loads(stdout.strip().splitlines()[-1])
+    return {"summary": summary, "wall_s": wall, "cpu_s": last, "stage_cpu_s": by_stage}
+
+
+def grid(shape: str, work: Path, seeds: list[int]) -> tuple[Path, int]:
+    """The generated grid district of `shape` (COLSxROWS), built once under `work`, and its signals."""
+    from build_large_district import build_large_district
+
+    from pipeline.network import load_network
+    cols, rows = (int(v) for v in shape.lower().split("x"))
+    district = work / f"grid-{cols}x{rows}"
+    if not (district / "district.toml").is_file():
+        build_large_district(cols * rows, district, seed=7, days=35, shape=(cols, rows))
+    like_sample(district / "district.toml", seeds)
+    return district, len(load_network(district / "network.net.xml").intersections)
+
+
+def exponent(small: tuple[int, float], large: tuple[int, float]) -> float:
+    """k in seconds ~ signals^k between two districts."""
+    (n0, s0), (n1, s1) = small, large
+    return math.log(max(s1, 1e-6) / max(s0, 1e-6)) / math.log(n1 / n0)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--shapes", nargs="+", default=["5x2", "5x5", "7x7", "10x10"],
+                    help="grid shapes COLSxROWS, smallest first (default: 10, 25, 49, 100 signals)")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1], help="SUMO seeds of every district (default 1)")
+    ap.add_argument("--workers", type=int, default=2, help="local Dask workers (default 2)")
+    ap.add_argument("--no-sample", action="store_true", help="leave out the sample district's baseline run")
+    ap.add_argument("--work", type=Path, default=Path("/tmp/signalplan-nightly-scale"))
+    args = ap.parse_args()
+    args.work.mkdir(parents=True, exist_ok=True)
+    rows: list[tuple[str, int, dict]] = []
+    if not args.no_sample:
+        sample = args.work / "sample"
+        if not sample.is_dir():
+            shutil.copytree(SAMPLE, sample)
+        like_sample(sample / "district.toml", args.seeds)
+        rows.append(("sample", 10, run_nightly(sample, args.work / "runs-sample", args.workers)))
+        _print(*rows[-1], base=None)
+    base = rows[0][2]["cpu_s"] / rows[0][1] if rows else None
+    grids: list[tuple[str, int, dict]] = []
+    for shape in args.shapes:
+        district, n = grid(shape, args.work, args.seeds)
+        grids.append((shape, n, run_nightly(district, args.work / f"runs-{shape}", args.workers)))
+        first = grids[0][2]["cpu_s"] / grids[0][1]
+        _print(*grids[-1], base=base or (first if len(grids) > 1 else None),
+               base_name="sample" if base else f"{grids[0][0]} grid")
+    if len(grids) < 2:
+        return
+    (_, n0, r0), (_, n1, r1) = grids[0], grids[-1]
+    print(f"\ngrowth from {n0} to {n1} signals (seconds ~ signals^k; 1.0 is linear):")
+    projected = 0.0
+    for stage, sec in r1["summary"]["stage_seconds"].items():
+        k = exponent((n0, r0["summary"]["stage_seconds"].get(stage, sec)), (n1, sec))
+        at_1000 = sec * (1000 / n1) ** k * (args.workers / 32 if stage in PARALLEL_STAGES else 1)
+        projected += at_1000
+        print(f"  {stage:9s} {r0['summary']['stage_seconds'].get(stage, 0):8.1f} s -> {sec:8.1f} s   k = {k:4.2f}"
+              f"   1,000 signals on 32 workers: {at_1000 / 3600:6.2f} h")
+    for stage, sec in r1["stage_cpu_s"].items():
+        k = exponent((n0, r0["stage_cpu_s"].get(stage, sec)), (n1, sec))
+        print(f"  {stage:9s} CPU {r0['stage_cpu_s'].get(stage, 0):8.0f} s -> {sec:8.0f} s   k = {k:4.2f}")
+    k_cpu = exponent((n0, r0["cpu_s"]), (n1, r1["cpu_s"]))
+    print(f"  all CPU   {r0['cpu_s']:8.0f} s -> {r1['cpu_s']:8.0f} s   k = {k_cpu:4.2f}")
+    print(f"projection, 1,000 signals on 32 workers: {projected / 3600:.1f} h of stages "
+          f"(ideal spread of {', '.join(PARALLEL_STAGES)} over the workers; load, forecast and report in one process)")
+
+
+def _print(name: str, n: int, r: dict, base: float | None, base_name: str = "sample") -> None:
+    s = r["summary"]
+    stages = "  ".join(f"{k} {v:.0f}" for k, v in s["stage_seconds"].items())
+    cpu = "  ".join(f"{k} {v:.0f}" for k, v in r["stage_cpu_s"].items())
+    ratio = f", {r['cpu_s'] / n / base:.2f}x the {base_name}'s" if base else ""
+    print(f"{name:>6} {n:4d} signals: wall {r['wall_s']:7.0f} s (stages: {stages}); CPU {r['cpu_s']:7.0f} s "
+          f"({r['cpu_s'] / n:6.1f} s/signal{ratio}; by stage: {cpu}); {s['verdict']}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
