@@ -7,10 +7,11 @@ Each grid comes from tools/build_large_district.py (35 days of synthetic counts,
 approach layout and incumbent) with the sample district's planning settings (its refinement
 budget; `--seeds` in both). The real command, `signalplan nightly --runner dask --workers N`,
 runs in a subprocess, the bundled sample district first as the baseline. Printed per district:
-the stages' wall seconds, the command's CPU seconds (its Dask workers and tools included), CPU
-per signal and its ratio to the sample's, the verdict; then each stage's growth exponent from the
-smallest grid to the largest (1.0 is linear in signals) and a projection to 1,000 signals on 32
-workers, which assumes the simulation stages spread over 32 workers as they spread over these.
+the stages' wall seconds, the command's CPU seconds (its Dask workers and tools included) in all
+and by stage, CPU per signal and its ratio to the sample's, the verdict; then each stage's growth
+exponent in CPU from the smallest grid to the largest (1.0 is linear in signals) and a projection
+to 1,000 signals on 32 workers: once with every stage's work spread over the workers, once with
+each of the demand's route sets and the validation's whole-day runs one task that no worker splits.
 """
 
 from __future__ import annotations
@@ -145,27 +146,34 @@ def main() -> None:
     for shape in args.shapes:
         district, n = grid(shape, args.work, args.seeds)
         grids.append((shape, n, run_nightly(district, args.work / f"runs-{shape}", args.workers)))
+        with (args.work / "results.jsonl").open("a") as fh:   # each district as it ends: a long run keeps them
+            fh.write(json.dumps({"district": shape, "signals": n, **grids[-1][2]}) + "\n")
         first = grids[0][2]["cpu_s"] / grids[0][1]
         _print(*grids[-1], base=base or (first if len(grids) > 1 else None),
                base_name="sample" if base else f"{grids[0][0]} grid")
     if len(grids) < 2:
         return
     (_, n0, r0), (_, n1, r1) = grids[0], grids[-1]
-    print(f"\ngrowth from {n0} to {n1} signals (seconds ~ signals^k; 1.0 is linear):")
-    projected = 0.0
-    for stage, sec in r1["summary"]["stage_seconds"].items():
-        k = exponent((n0, r0["summary"]["stage_seconds"].get(stage, sec)), (n1, sec))
-        at_1000 = sec * (1000 / n1) ** k * (args.workers / 32 if stage in PARALLEL_STAGES else 1)
-        projected += at_1000
-        print(f"  {stage:9s} {r0['summary']['stage_seconds'].get(stage, 0):8.1f} s -> {sec:8.1f} s   k = {k:4.2f}"
-              f"   1,000 signals on 32 workers: {at_1000 / 3600:6.2f} h")
-    for stage, sec in r1["stage_cpu_s"].items():
-        k = exponent((n0, r0["stage_cpu_s"].get(stage, sec)), (n1, sec))
-        print(f"  {stage:9s} CPU {r0['stage_cpu_s'].get(stage, 0):8.0f} s -> {sec:8.0f} s   k = {k:4.2f}")
+    print(f"\ngrowth from {n0} to {n1} signals (CPU seconds ~ signals^k; 1.0 is linear) and 1,000 signals "
+          "on 32 workers:")
+    seeds = len(args.seeds)
+    # a stage runs no more at once than it has tasks: the demand's route sets, the validation's runs
+    jobs = {"demand": 2 * seeds, "validate": 5 * seeds, "plan": 32}
+    ideal = bound = 0.0
+    for stage, cpu in r1["stage_cpu_s"].items():
+        k = exponent((n0, r0["stage_cpu_s"].get(stage, cpu)), (n1, cpu))
+        at = cpu * (1000 / n1) ** k
+        spread = at / 32 if stage in PARALLEL_STAGES else at
+        width = min(32, jobs.get(stage, 1))
+        ideal, bound = ideal + spread, bound + at / width
+        print(f"  {stage:9s} CPU {r0['stage_cpu_s'].get(stage, 0):8.0f} s -> {cpu:8.0f} s   k = {k:4.2f}   "
+              f"at 1,000: {at / 3600:7.2f} CPU-h, {spread / 3600:6.2f} h spread over 32 workers, "
+              f"{at / width / 3600:6.2f} h on its {width} task(s) at once")
     k_cpu = exponent((n0, r0["cpu_s"]), (n1, r1["cpu_s"]))
-    print(f"  all CPU   {r0['cpu_s']:8.0f} s -> {r1['cpu_s']:8.0f} s   k = {k_cpu:4.2f}")
-    print(f"projection, 1,000 signals on 32 workers: {projected / 3600:.1f} h of stages "
-          f"(ideal spread of {', '.join(PARALLEL_STAGES)} over the workers; load, forecast and report in one process)")
+    print(f"  all       CPU {r0['cpu_s']:8.0f} s -> {r1['cpu_s']:8.0f} s   k = {k_cpu:4.2f}")
+    print(f"projection, 1,000 signals on 32 workers: {ideal / 3600:.1f} h if every stage's work spread over all "
+          f"workers; {bound / 3600:.1f} h with the demand's {jobs['demand']} route sets and the validation's "
+          f"{jobs['validate']} whole-day runs each one task (the plan stage taken as spread)")
 
 
 def _print(name: str, n: int, r: dict, base: float | None, base_name: str = "sample") -> None:

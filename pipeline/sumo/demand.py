@@ -12,7 +12,7 @@ from __future__ import annotations
 import datetime as dt
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import cast
@@ -130,8 +130,9 @@ def sample_routes(turn_counts: Path | None, candidates: Path, out: Path, seed: i
             for flag, by_key in pieces.items():
                 if k in by_key:
                     args += [flag, str(by_key[k])]
-            if turn_ratios is not None:   # one set of ratios for the whole day: every piece reads it
-                args += ["-T", str(turn_ratios)]
+            if turn_ratios is not None:   # the day's ratios cut to the piece's hours (see _clip_intervals)
+                span = _span(by_key[k] for by_key in pieces.values() if k in by_key)
+                args += ["-T", str(_clip_intervals(Path(turn_ratios), *span, tmp / f"ratios-{k}.xml"))]
             if optimize:
                 args += ["--optimize", "full"]
             if mismatch is not None:
@@ -160,6 +161,34 @@ def _split_intervals(counts: Path, work: Path, name: str) -> dict[int, Path]:
         paths[key] = work / f"{name}-{key}.xml"
         ET.ElementTree(chunks[key]).write(paths[key], encoding="unicode")
     return paths
+
+
+def _span(parts: Iterable[Path]) -> tuple[float, float]:
+    """The first begin and last end of the intervals in some count files."""
+    ivs = [iv for part in parts for iv in ET.parse(part).getroot().findall("interval")]
+    return (min((float(iv.get("begin", 0)) for iv in ivs), default=0.0),
+            max((float(iv.get("end", 0)) for iv in ivs), default=0.0))
+
+
+def _clip_intervals(data: Path, begin: float, end: float, out: Path) -> Path:
+    """`data`'s intervals cut to [begin, end), those outside left out. routeSampler solves every
+    interval any input names: with the whole day's ratios beside two hours of counts it solved all
+    96 quarter-hours of the day in each piece (ingolstadt21: 33 CPU-s a piece, 13 when cut, the same
+    routes)."""
+    root = ET.parse(data).getroot()
+    for iv in list(root.findall("interval")):
+        b, e = max(float(iv.get("begin", 0)), begin), min(float(iv.get("end", 0)), end)
+        if b >= e:
+            root.remove(iv)
+        else:
+            iv.set("begin", _seconds(b))
+            iv.set("end", _seconds(e))
+    ET.ElementTree(root).write(out, encoding="unicode")
+    return out
+
+
+def _seconds(t: float) -> str:
+    return str(int(t)) if float(t).is_integer() else repr(t)
 
 
 def _join(parts: list[Path], out: Path) -> None:

@@ -191,6 +191,27 @@ def test_routes_meet_a_turn_pockets_count_on_a_partly_counted_edge(tmp_path, sam
     assert made == 24 and entered == 20 * len(rows) * 2
 
 
+def test_each_piece_of_the_day_is_sampled_on_its_own_hours_of_the_ratios(tmp_path, sample_network, junction):
+    """The day's turning ratios are cut to each two-hour piece's counts: routeSampler solves every
+    interval an input names, so the whole day's ratios beside two hours of counts had it solve all 96
+    quarter-hours in every piece. Counted at midnight and at 04:00, it solves those four only."""
+    from pipeline.sumo.demand import candidate_routes, routes_from_counts
+    lanes = _lanes(junction)
+    dmap = read_detectors(_write(tmp_path, [{"detector_id": f"D{n}", "lane": ln} for n, ln in enumerate(lanes)]),
+                          sample_network)
+    night = _counts(list(dmap.detectors), 8)
+    counts = pd.concat([night, night.assign(interval_start=night["interval_start"] + pd.Timedelta(hours=4))],
+                       ignore_index=True)
+    mismatch = tmp_path / "mismatch.xml"
+    out = routes_from_counts(counts, sample_network, (dmap, turn_shares(dmap, sample_network)),
+                             dt.date(2026, 9, 1), ZONE, candidate_routes(sample_network, tmp_path / "cache"),
+                             tmp_path / "routes.rou.xml", seed=1, mismatch=mismatch)
+    solved = sorted({float(iv.get("begin")) for iv in ET.parse(mismatch).getroot().iter("interval")})
+    assert solved == [0.0, 900.0, 14400.0, 15300.0]
+    departs = [float(f.get("begin")) for f in ET.parse(out).getroot().iter("flow")]
+    assert departs and min(departs) < 1800 and max(departs) >= 14400   # both pieces are sampled
+
+
 def test_history_of_a_detector_district_names_an_unknown_detector(tmp_path, sample_network):
     write_counts(_counts(["D0", "D1"], 3), tmp_path / "h")
     assert len(read_counts(tmp_path / "h", sample_network, detectors={"D0", "D1"})) == 4
