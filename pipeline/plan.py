@@ -26,6 +26,7 @@ SCHEMA_VERSION = 1
 _ACTUATED = ("min_green_s", "max_green_s")
 _DETECTORS = "detector_gap_s"
 _RESTS = "rests"
+_PASSING = "passing_all_red_s"
 SUMO_DETECTOR_GAP_S = 2.0   # where SUMO places an actuated program's detectors when the plan does not say
 
 
@@ -67,6 +68,9 @@ class PeriodProgram:
     # an actuated period's detectors, in seconds of travel ahead of the stop line (None: SUMO's 2 s)
     detector_gap_s: float | None = None
     rests: bool = False   # an actuated green stays on while no other green's detectors call
+    # the least red a change passing over skipped greens holds before a foe of a link it ends turns
+    # green (the district's all-red: a street whose changes are yellow only has none to stand for it)
+    passing_all_red_s: int = 0
 
     def __post_init__(self):
         total = sum(p.duration_s for p in self.phases)
@@ -77,6 +81,9 @@ class PeriodProgram:
                              "actuated greens and a positive distance")
         if self.rests and not self.actuated:
             raise ValueError(f"period {self.start}-{self.end}: only actuated greens can rest (no detector calls)")
+        if self.passing_all_red_s and not any(p.skippable for p in self.phases):
+            raise ValueError(f"period {self.start}-{self.end}: an all-red for passing changes "
+                             f"({self.passing_all_red_s} s) needs skippable greens")
 
     @property
     def actuated(self) -> bool:
@@ -126,6 +133,8 @@ class Plan:
                     del period[_DETECTORS]
                 if not period[_RESTS]:
                     del period[_RESTS]
+                if not period[_PASSING]:
+                    del period[_PASSING]
                 period["phases"] = [{k: v for k, v in ph.items()
                                      if not (k in _ACTUATED and v is None or k == "skippable" and not v)}
                                     for ph in period["phases"]]
@@ -155,7 +164,7 @@ class Plan:
             IntersectionPlan(ip["intersection_id"], tuple(
                 PeriodProgram(p["start"], p["end"], p["cycle_s"], p["offset_s"],
                               tuple(PhaseTiming(**ph) for ph in p["phases"]), p.get(_DETECTORS),
-                              bool(p.get(_RESTS, False)))
+                              bool(p.get(_RESTS, False)), int(p.get(_PASSING, 0)))
                 for p in ip["periods"]))
             for ip in d["intersections"])
         plan = cls(district=d["district"], target_date=d["target_date"], name=d["name"],

@@ -127,6 +127,8 @@ def _write_on_groups(root: ET.Element, sig: Signal, period: PeriodProgram, prog_
     if any(ph.skippable for ph in period.phases):
         _write_skips(tl, sig, period, first)
         ET.SubElement(tl, "param", key="skippable", value=" ".join(p.name for p in period.phases if p.skippable))
+        if period.passing_all_red_s:
+            ET.SubElement(tl, "param", key="passing-all-red", value=str(period.passing_all_red_s))
     if period.rests:
         _write_rests(tl, period, first)
     ET.SubElement(tl, "param", key="period", value=f"{period.start}-{period.end}")
@@ -147,7 +149,9 @@ def _write_rests(tl: ET.Element, period: PeriodProgram, first: list[int]) -> Non
 def skips(sig: Signal, period: PeriodProgram) -> dict[str, list[tuple[str, list[tuple[str, int]]]]]:
     """Per green, the greens it may go to instead of the next when those between are skippable and
     see no vehicle, each with its change interval: a yellow for every link the target does not
-    serve, then red-only, each as long as the longest of the changes it stands for. Every state is
+    serve, then red-only, each as long as the longest of the changes it stands for, the red at
+    least the period's `passing_all_red_s` where a foe of a link it ends turns green in the target
+    (on a street whose changes are yellow only, the changes stand for no red at all). Every state is
     the source green's with links taken away, so it holds no conflict the source did not."""
     phases = period.phases
     n = len(phases)
@@ -162,8 +166,12 @@ def skips(sig: Signal, period: PeriodProgram) -> dict[str, list[tuple[str, list[
             keep = [a in "Gg" and b in "Gg" for a, b in zip(src, dst)]
             yellow = "".join(a if kp else ("y" if a in "Gg" else "r") for a, kp in zip(src, keep))
             red = "".join(a if kp else "r" for a, kp in zip(src, keep))
+            ending = {i for i, (a, kp) in enumerate(zip(src, keep)) if a in "Gg" and not kp}
+            starting = {j for j, (a, b) in enumerate(zip(src, dst)) if b in "Gg" and a not in "Gg"}
+            foe_starts = any((min(i, j), max(i, j)) in sig.foes for i in ending for j in starting)
+            all_red = max(max(p.all_red_s for p in between), period.passing_all_red_s if foe_starts else 0)
             change = [(s, d) for s, d in ((yellow, max(p.yellow_s for p in between)),
-                                          (red, max(p.all_red_s for p in between))) if d > 0 and s != src]
+                                          (red, all_red)) if d > 0 and s != src]
             out.setdefault(ph.name, []).append((phases[t].name, change))
     return out
 
@@ -243,8 +251,9 @@ def additional_to_periods(path: Path | IO[bytes], network: Network,
         cycle = sum(p.duration_s for p in phases)
         gap = _detector_gap(path, tl, params) if any(p.actuated for p in phases) else None
         rests = params.get("rests") == "true" and any(p.actuated for p in phases)
+        passing = _passing_all_red(path, tl, params) if any(p.skippable for p in phases) else 0
         out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
-                                                     tuple(phases), gap, rests))
+                                                     tuple(phases), gap, rests, passing))
     for periods in out.values():
         periods.sort(key=lambda p: minutes(p.start))
     return out
@@ -257,6 +266,15 @@ def _skippable(path: Path | IO[bytes], tl: ET.Element, params: dict, phases: lis
         raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')}: skippable phase {name!r} is "
                         "not one of its actuated greens; expected names of greens with minDur and maxDur")
     return [replace(p, skippable=p.name in names) for p in phases]
+
+
+def _passing_all_red(path: Path | IO[bytes], tl: ET.Element, params: dict) -> int:
+    """The `passing-all-red` parameter: whole seconds, 0 or more (0 where it is not set)."""
+    value = str(params.get("passing-all-red") or "0")
+    if not value.isdigit():
+        raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')}: passing-all-red {value!r} is "
+                        "not a whole number of seconds")
+    return int(value)
 
 
 def _detector_gap(path: Path | IO[bytes], tl: ET.Element, params: dict) -> float | None:

@@ -47,17 +47,20 @@ def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, 
         phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo and p.name not in FIXED_PHASES
                       else replace(p, min_green_s=None, max_green_s=None, skippable=False))
     ranged = any(p.actuated for p in phases)
-    return replace(prog, phases=tuple(phases), detector_gap_s=detector_gap_s if ranged else None)
+    passing = prog.passing_all_red_s if any(p.skippable for p in phases) else 0
+    return replace(prog, phases=tuple(phases), detector_gap_s=detector_gap_s if ranged else None,
+                   passing_all_red_s=passing)
 
 
 def fixed(prog: PeriodProgram) -> PeriodProgram:
     """The program with every green fixed at its nominal length."""
-    return replace(prog, detector_gap_s=None, phases=tuple(
+    return replace(prog, detector_gap_s=None, passing_all_red_s=0, phases=tuple(
         replace(p, min_green_s=None, max_green_s=None, skippable=False) for p in prog.phases))
 
 
-def with_skipping(prog: PeriodProgram, needed: AbstractSet[str]) -> PeriodProgram:
-    """Every actuated green skippable but those `needed` (the only green of some link).
+def with_skipping(prog: PeriodProgram, needed: AbstractSet[str], all_red_s: int) -> PeriodProgram:
+    """Every actuated green skippable but those `needed` (the only green of some link), a change
+    that passes over them holding a foe of each link it ends red for at least `all_red_s`.
 
     SUMO's actuated controller then chooses among the next green and the skippable ones after it by
     the detectors with a vehicle waiting: a skippable green is passed over when none waits for it,
@@ -67,8 +70,8 @@ def with_skipping(prog: PeriodProgram, needed: AbstractSet[str]) -> PeriodProgra
     left-turn phases skippable (3 seeds; max-pressure 20.9 s); on kn-hz, where every link is green
     in two of eight phases, 30.6 s against 73.2 s, so the search keeps it only where it measures
     better."""
-    return replace(prog, phases=tuple(replace(p, skippable=p.actuated and p.name not in needed)
-                                      for p in prog.phases))
+    phases = tuple(replace(p, skippable=p.actuated and p.name not in needed) for p in prog.phases)
+    return replace(prog, phases=phases, passing_all_red_s=all_red_s if any(p.skippable for p in phases) else 0)
 
 
 def factor_of(prog: PeriodProgram) -> float:

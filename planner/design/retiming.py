@@ -22,6 +22,7 @@ from pipeline.network import Intersection
 from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan
 from pipeline.signals import PED_PHASE, PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
+from pipeline.sumo.programs import skips
 from planner.control.phases import paper_groups
 from planner.design.actuation import blind_lanes, with_ranges, with_skipping
 from planner.judge.constraints import needs_ped_phase
@@ -108,18 +109,24 @@ def can_skip(sig: Signal, skip: frozenset[str], settings: SignalSettings) -> boo
     every = set().union(*(_served(g.green_state) for g in sig.groups))
     if not every <= set().union(*(_served(g.green_state) for g in kept)):
         return False
+    return all(change_holds(sig, a, b, settings) for a, b in zip(kept, kept[1:] + kept[:1]))
+
+
+def change_holds(sig: Signal, a: PhaseGroup, b: PhaseGroup, settings: SignalSettings) -> bool:
+    """Whether `a`'s change interval may lead straight into `b`'s green by the conflict monitor's
+    rules: it ends each green `b` does not carry on (no green straight to red); unless the street
+    itself runs `a` then `b`, it turns no yellow back to green that the street does not, and holds
+    each foe of a link it ends red for the district's all-red, or the street's own for that pair
+    where it runs the two links one after the other with less."""
+    if any(c in "Gg" and n not in "Gg" for c, n in zip(_end_state(a), b.green_state)):
+        return False
     street, own, own_back = _street_changes(sig.groups, sig.foes)
-    for a, b in zip(kept, kept[1:] + kept[:1]):
-        if any(c in "Gg" and n not in "Gg" for c, n in zip(_end_state(a), b.green_state)):
-            return False
-        if (a, b) in street:
-            continue
-        if _back_to_green(a, b) - own_back:   # a yellow that turns green again: the monitor refuses it too
-            return False
-        if any(gap < min(settings.all_red_s, own.get(pair, settings.all_red_s))
-               for pair, gap in all_red_between(sig, a, b).items()):
-            return False
-    return True
+    if (a, b) in street:
+        return True
+    if _back_to_green(a, b) - own_back:
+        return False
+    return all(gap >= min(settings.all_red_s, own.get(pair, settings.all_red_s))
+               for pair, gap in _all_red(sig.foes, a, b).items())
 
 
 @lru_cache(maxsize=1024)
@@ -140,13 +147,9 @@ def _back_to_green(a: PhaseGroup, b: PhaseGroup) -> set[int]:
     return {i for i, (e, n) in enumerate(zip(_end_state(a), b.green_state)) if e == "y" and n in "Gg"}
 
 
-def all_red_between(sig: Signal, a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:
+def _all_red(foes: frozenset[tuple[int, int]], a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:
     """(link ending, its foe starting) -> seconds the first is red before the second's green, where
     `a`'s change interval leads into `b`."""
-    return _all_red(sig.foes, a, b)
-
-
-def _all_red(foes: frozenset[tuple[int, int]], a: PhaseGroup, b: PhaseGroup) -> dict[tuple[int, int], float]:
     start = _served(b.green_state) - _served(_end_state(a))
     out = {}
     for i in _served(a.green_state) - _served(b.green_state):
@@ -216,7 +219,7 @@ def actuated(sig: Signal, prog: PeriodProgram, settings: SignalSettings, factor:
     return with_ranges(prog, mins, settings.max_cycle_s, factor, sig.detector_gap_s)
 
 
-def skipping(sig: Signal, prog: PeriodProgram, every: bool = False) -> PeriodProgram:
+def skipping(sig: Signal, prog: PeriodProgram, settings: SignalSettings, every: bool = False) -> PeriodProgram:
     """The program's actuated greens skippable where passing one over leaves every link it serves a
     green in another phase (a protected left that is permissive with the through, as actuated
     controllers skip it): no movement, and no crosswalk, loses its green. With `every`, each
@@ -225,14 +228,35 @@ def skipping(sig: Signal, prog: PeriodProgram, every: bool = False) -> PeriodPro
     passed over, see `planner.design.actuation.with_skipping`. Never skippable: a green that is the only
     green of a crosswalk (no detector calls it for pedestrians) or of a link whose lane cannot call
     it (`blind_lanes`): nothing would bring the sequence back to it (on a random network's six-leg
-    junction that starved its busiest approach)."""
+    junction that starved its busiest approach). Nor one whose passing change would break the
+    conflict monitor's clearances (`passable`)."""
     names = [p.name for p in prog.phases]
     if not every:
-        return with_skipping(prog, sole_greens(sig, names))
+        return passable(sig, with_skipping(prog, sole_greens(sig, names), settings.all_red_s), settings)
     blind = blind_lanes(sig, names)
     link = {lk.index: lk for lk in sig.links}
-    return with_skipping(prog, frozenset(n for n, links in _sole_links(sig, names).items() if any(
-        link[i].crossing_m or link[i].from_lane in blind[n] for i in links if i in link)))
+    return passable(sig, with_skipping(prog, frozenset(n for n, links in _sole_links(sig, names).items() if any(
+        link[i].crossing_m or link[i].from_lane in blind[n] for i in links if i in link)), settings.all_red_s),
+        settings)
+
+
+def passable(sig: Signal, prog: PeriodProgram, settings: SignalSettings) -> PeriodProgram:
+    """The program with a green no longer skippable where a change that passes over it (`skips`)
+    would not hold by the monitor's rules (`change_holds`): the green passed over last stays in the
+    sequence, and the changes are read again until every one holds."""
+    while True:
+        order = [p.name for p in prog.phases]
+        kept: set[str] = set()
+        for source, targets in skips(sig, prog).items():
+            for target, change in targets:
+                if not change_holds(sig, replace(sig.group(source), change=tuple(change)), sig.group(target),
+                                    settings):
+                    kept.add(order[order.index(target) - 1])
+        if not kept:
+            return prog
+        phases = tuple(replace(p, skippable=p.skippable and p.name not in kept) for p in prog.phases)
+        prog = replace(prog, phases=phases,
+                       passing_all_red_s=prog.passing_all_red_s if any(p.skippable for p in phases) else 0)
 
 
 def resting(sig: Signal, prog: PeriodProgram) -> PeriodProgram:

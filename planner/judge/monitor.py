@@ -117,7 +117,46 @@ def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Ste
         if short and st.duration_s < need:
             out.append(f"{where} phase {st.name!r}: a change over skipped greens of {st.duration_s:g} s of yellow, "
                        f"the district sets {need:g} s")
-    return out + _clearance_faults(where, main, sig, signal, street)
+    return out + _passing_faults(where, steps, sig, signal, street) + _clearance_faults(where, main, sig, signal,
+                                                                                         street)
+
+
+def _passing_faults(where: str, steps: list[Step], sig: SignalConflicts, signal: SignalSettings,
+                    street: Clearances | None) -> list[str]:
+    """Each change that passes over skipped greens (`A>B:y`, `A>B:r`), read from green `A` to green
+    `B`: a link it ends turns yellow, not straight red; none turns from yellow back to green unless
+    the street does that; and a foe of a link it ends turns green in `B` only after the all-red
+    (the street's own for that pair, where shorter)."""
+    greens = {st.name: st for st in steps if ":" not in st.name and ">" not in st.name}
+    changes: dict[str, list[Step]] = {}
+    for st in steps:
+        if ">" in st.name:
+            changes.setdefault(st.name.partition(":")[0], []).append(st)
+    own = street or Clearances()
+    out = []
+    for name, change in changes.items():
+        src, dst = (greens.get(n) for n in name.split(">", 1))
+        if src is None or dst is None:
+            out.append(f"{where} phase {name!r}: passes between greens the program does not have")
+            continue
+        last = change[-1].state
+        for i, (a, b) in enumerate(zip(src.state, dst.state)):
+            if a not in GREEN or b in GREEN:
+                continue
+            seen = [st.state[i] for st in change]
+            if not seen or seen[0] not in GREEN + YELLOW:
+                out.append(f"{where} phase {name!r}: {sig.label(i)} goes from green to red without yellow")
+                continue
+            red = sum(st.duration_s for st in change if st.state[i] not in GREEN + YELLOW)
+            for j, (c, d) in enumerate(zip(last, dst.state)):
+                need = min(signal.all_red_s, own.all_red_s.get((i, j), signal.all_red_s))
+                if d in GREEN and c not in GREEN and (min(i, j), max(i, j)) in sig.foes and red < need:
+                    out.append(f"{where} phase {name!r}: {sig.label(j)} turns green {red:g} s after its foe "
+                               f"{sig.label(i)} turned red, below the all-red of {need:g} s")
+        for i, (c, d) in enumerate(zip(last, dst.state)):
+            if c == YELLOW and d in GREEN and i not in own.back_to_green:
+                out.append(f"{where} phase {name!r}: {sig.label(i)} goes from yellow back to green without red")
+    return out
 
 
 @dataclass

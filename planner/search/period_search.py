@@ -128,7 +128,8 @@ class PeriodSearch:
         if factor:
             progs = {s: actuated(signals[s], p, self.settings, factor, self.flows) for s, p in progs.items()}
             if self.form.skip_mode:
-                progs = {s: skipping(signals[s], p, every=self.form.skip_mode == EVERY) for s, p in progs.items()}
+                every = self.form.skip_mode == EVERY
+                progs = {s: skipping(signals[s], p, self.settings, every=every) for s, p in progs.items()}
             return {s: resting(signals[s], p) for s, p in progs.items()} if self.form.rest else progs
         if not self.several:
             return progs
@@ -230,7 +231,7 @@ class PeriodSearch:
                 progs = {s: actuated(signals[s], replace(p, offset_s=0), settings, f, self.flows)
                          for s, p in start.programs.items()}
                 if skip:
-                    progs = {s: skipping(signals[s], p, every=skip == EVERY) for s, p in progs.items()}
+                    progs = {s: skipping(signals[s], p, settings, every=skip == EVERY) for s, p in progs.items()}
                 if all(program_key(progs) != program_key(other) for _, other in forms):   # x3 is often x2
                     forms.append((f"{start.name}, {ACTUATED} up to x{f}" + (f", {skip}" if skip else ""), progs))
                     shapes.append((f, skip))

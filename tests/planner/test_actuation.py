@@ -190,7 +190,8 @@ def left_cross(tmp_path_factory):
 def test_a_protected_left_that_is_permissive_elsewhere_is_skippable_and_its_changes_only_take_greens_away(
         left_cross, tmp_path):
     sig = left_cross.signals["B1"]
-    prog = skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0))
+    prog = skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0),
+                    SignalSettings())
     greens = {ph.name: sig.group(ph.name).green_state for ph in prog.phases}
     skippable = {ph.name for ph in prog.phases if ph.skippable}
     assert skippable and skippable != set(greens)   # the lefts, never the throughs
@@ -214,6 +215,38 @@ def test_a_protected_left_that_is_permissive_elsewhere_is_skippable_and_its_chan
     assert any(ph.skippable for ph in back.intersection("B1").periods[0].phases)
 
 
+def test_a_change_that_passes_over_a_left_on_a_yellow_only_street_holds_the_all_red(left_cross, tmp_path):
+    """netgenerate's programs change on yellow alone, so a change passing over a protected left has
+    no red to stand for: it holds the district's all-red before the crossing road's green, and the
+    conflict monitor passes the export. Without that red the monitor names the foe that turned green
+    at once, and `passable` keeps the left in the sequence instead."""
+    from planner.design.actuation import with_skipping
+    from planner.design.retiming import passable, sole_greens
+    from planner.judge import monitor
+    sig = left_cross.signals["B1"]
+    settings = SignalSettings()
+    assert all(g.all_red_s == 0 for g in sig.groups)
+    plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), settings, 2.0)
+    prog = skipping(sig, plain, settings)
+    assert prog.passing_all_red_s == settings.all_red_s and any(p.skippable for p in prog.phases)
+    reds = [d for targets in skips(sig, prog).values() for _, change in targets for s, d in change if "y" not in s]
+    assert reds and all(d == settings.all_red_s for d in reds)
+
+    def faults(program, name):
+        plan = plan_of({"B1": [program]}, district="left", target_date="2026-12-17", name=name)
+        add = plan_to_additional(plan, left_cross, tmp_path / f"{name}.add.xml", timezone="UTC")
+        return monitor.check_file(add, left_cross.path, settings, load_in_sumo=False)
+
+    assert faults(prog, "held") == []
+    bare = with_skipping(plain, sole_greens(sig, [p.name for p in plain.phases]), 0)
+    assert any(p.skippable for p in bare.phases) and bare.passing_all_red_s == 0
+    found = faults(bare, "bare")
+    assert found and all(">" in f and "turns green 0 s after its foe" in f for f in found), found
+    kept = passable(sig, bare, settings)
+    assert not any(p.skippable for p in kept.phases) and kept.passing_all_red_s == 0
+    assert faults(kept, "kept") == []
+
+
 def test_sumo_passes_over_a_left_phase_no_vehicle_calls_and_serves_it_when_one_does(left_cross, tmp_path):
     """Through traffic only: the protected-left state shows far less often than on the same ranges
     without skipping; with left-turners on one road, it shows more, and the controller still passes
@@ -221,7 +254,7 @@ def test_sumo_passes_over_a_left_phase_no_vehicle_calls_and_serves_it_when_one_d
     import libsumo
     sig = left_cross.signals["B1"]
     plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
-    prog = skipping(sig, plain)
+    prog = skipping(sig, plain, SignalSettings())
     lefts = {sig.group(ph.name).green_state for ph in prog.phases if ph.skippable}
     left_lanes = {lk.from_lane for lk in sig.links if lk.direction == "l"}
     skipped_waiting = {}
@@ -262,7 +295,8 @@ def test_only_an_actuated_green_on_the_incumbents_phases_can_be_skippable(left_c
     with pytest.raises(ValueError, match="only an actuated green can be skipped"):
         PhaseTiming("P1", 6, 3, 0, skippable=True)
     sig = left_cross.signals["B1"]
-    prog = skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0))
+    prog = skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0),
+                    SignalSettings())
     assert not any(p.skippable for p in fixed(prog).phases)
     plan = plan_of({"B1": [prog]}, district="left", target_date="2026-12-17", name="candidate")
     add = plan_to_additional(plan, left_cross, tmp_path / "s.add.xml", timezone="UTC")
@@ -393,7 +427,7 @@ def test_a_lane_whose_left_has_its_own_phase_extends_no_green_in_sumo_and_the_pl
     _, halted_held = _run_lefts(two_lane_cross, _ranges(held, four), tmp_path, "held")
     assert halted_held < 0.8 * halted, (halted_held, halted)
     # with every phase skippable, a through phase stays in the sequence: its shared lane could never call it
-    every = {p.name: p.skippable for p in skipping(four, held, every=True).phases}
+    every = {p.name: p.skippable for p in skipping(four, held, SignalSettings(), every=True).phases}
     assert every == {"P0": False, "P1": True, "P2": False, "P3": True}, every
     # nor does it rest in green, which would hold that lane until another lane called
     from planner.design.retiming import resting
@@ -409,7 +443,7 @@ def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_sti
     from planner.design.retiming import sole_greens
     sig = left_cross.signals["B1"]
     plain = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0)
-    every = skipping(sig, plain, every=True)
+    every = skipping(sig, plain, SignalSettings(), every=True)
     assert all(ph.skippable for ph in every.phases if ph.actuated)
     assert sole_greens(sig, [ph.name for ph in every.phases])   # the throughs: some road's only green
     side = next(ph.name for ph in every.phases if sig.group(ph.name).green_state[
@@ -437,7 +471,7 @@ def test_with_every_phase_skippable_sumo_passes_over_a_road_with_no_call_and_sti
         finally:
             libsumo.close()
 
-    idle_shown, _, _ = run(skipping(sig, plain), "idle")
+    idle_shown, _, _ = run(skipping(sig, plain, SignalSettings()), "idle")
     every_shown, waited, arrived = run(every, "every")
     assert every_shown < 0.5 * idle_shown, (every_shown, idle_shown)
     assert arrived and waited < 180, waited
@@ -452,10 +486,10 @@ def test_a_phase_that_alone_serves_a_crosswalk_is_never_skippable(cross, tmp_pat
     walk = load_network(net).signals["B1"]
     plain = cross.signals["B1"]
     prog = skipping(plain, actuated(plain, incumbent_program(plain, "00:00", "24:00"), SignalSettings(), 2.0),
-                    every=True)
+                    SignalSettings(), every=True)
     assert all(p.skippable for p in prog.phases if p.actuated)   # the same cross without crosswalks
     prog = skipping(walk, actuated(walk, incumbent_program(walk, "00:00", "24:00"), SignalSettings(), 2.0),
-                    every=True)
+                    SignalSettings(), every=True)
     names = [p.name for p in prog.phases]
     crossings = [lk.index for lk in walk.links if lk.crossing_m]
     sole = {n for n in names if any(walk.group(n).green_state[i] in "Gg" and not any(
@@ -517,7 +551,7 @@ def test_the_plan_and_its_report_say_which_greens_rest_and_which_roads_only_gree
     from reports.intersections import _period_rows
     sig = left_cross.signals["B1"]
     prog = replace(skipping(sig, actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0),
-                            every=True), rests=True)
+                            SignalSettings(), every=True), rests=True)
     notes = _actuation_note({"B1": [prog]}, {"B1": sig})
     assert any(n.startswith("greens that rest") and "B1" in n for n in notes), notes
     assert any(n.startswith("of these, the only green of some movement") and "B1 (" in n for n in notes), notes

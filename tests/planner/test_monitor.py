@@ -91,12 +91,32 @@ def test_a_change_over_a_skipped_green_is_not_part_of_the_cycle() -> None:
     # p0 -> p1 -> p2 in sequence, or p0 straight to p2 through its own change when p1 is not called
     steps = [Step(20, "Grr", "A"), Step(3, "yrr", "A:y"), Step(2, "rrr", "A:r"), Step(10, "rGr", "B"),
              Step(3, "ryr", "B:y"), Step(2, "rrr", "B:r"), Step(20, "rrG", "C"), Step(3, "rry", "C:y"),
-             Step(2, "rrr", "C:r"), Step(3, "yrr", "A>C:y")]
+             Step(2, "rrr", "C:r"), Step(3, "yrr", "A>C:y"), Step(2, "rrr", "A>C:r")]
     three = SignalConflicts("J", 3, frozenset({(0, 1), (0, 2), (1, 2)}), frozenset(), ("a", "b", "c"))
-    assert check_program("J", "x", 0, steps, three, SIG) == []   # a 65 s cycle, not 68 s
-    short = [*steps[:-1], Step(1, "yrr", "A>C:y")]
+    assert check_program("J", "x", 0, steps, three, SIG) == []   # a 65 s cycle, not 70 s
+    short = [*steps[:-2], Step(1, "yrr", "A>C:y"), steps[-1]]
     assert any("'A>C:y': a change over skipped greens of 1 s of yellow" in f
                for f in check_program("J", "x", 0, short, three, SIG))
+
+
+def test_a_change_over_a_skipped_green_holds_the_all_red_and_never_turns_yellow_back_to_green() -> None:
+    base = [Step(20, "GrG", "A"), Step(3, "yry", "A:y"), Step(2, "rrr", "A:r"), Step(10, "rGr", "B"),
+            Step(3, "ryr", "B:y"), Step(2, "rrr", "B:r"), Step(20, "rrG", "C"), Step(3, "rry", "C:y"),
+            Step(2, "rrr", "C:r")]
+    two = SignalConflicts("J", 3, frozenset({(0, 1), (1, 2)}), frozenset(), ("a", "b", "c"))
+    assert check_program("J", "x", 0, base, two, SIG) == []
+    # A passes over B to C: link 0 ends, and link 2 carries on (no foe of 0 starts), so no red is due
+    assert check_program("J", "x", 0, [*base, Step(3, "yrG", "A>C:y")], two, SIG) == []
+    # C passes over A to B: link 1 (a foe of 2) starts as the yellow ends
+    faults = check_program("J", "x", 0, [*base, Step(3, "rry", "C>B:y")], two, SIG)
+    assert faults == ["J program x phase 'C>B': link 1 (b) turns green 0 s after its foe link 2 (c) turned red, "
+                      "below the all-red of 2 s"]
+    assert check_program("J", "x", 0, [*base, Step(3, "rry", "C>B:y"), Step(2, "rrr", "C>B:r")], two, SIG) == []
+    # a green straight to red, and a yellow that turns green again in the target
+    assert any("link 2 (c) goes from green to red without yellow" in f
+               for f in check_program("J", "x", 0, [*base, Step(2, "rrr", "C>B:r")], two, SIG))
+    assert any("link 0 (a) goes from yellow back to green without red" in f
+               for f in check_program("J", "x", 0, [*base, Step(3, "yrG", "A>A:y")], two, SIG))
 
 
 def test_a_permissive_green_that_yields_is_not_a_conflict() -> None:
