@@ -11,7 +11,8 @@ the stages' wall seconds, the command's CPU seconds (its Dask workers and tools 
 and by stage, CPU per signal and its ratio to the sample's, the verdict; then each stage's growth
 exponent in CPU from the smallest grid to the largest (1.0 is linear in signals) and a projection
 to 1,000 signals on 32 workers: once with every stage's work spread over the workers, once with
-each of the demand's route sets and the validation's whole-day runs one task that no worker splits.
+each of the demand's two-hour pieces and the validation's whole-day runs one task that no worker
+splits.
 """
 
 from __future__ import annotations
@@ -156,9 +157,11 @@ def main() -> None:
     (_, n0, r0), (_, n1, r1) = grids[0], grids[-1]
     print(f"\ngrowth from {n0} to {n1} signals (CPU seconds ~ signals^k; 1.0 is linear) and 1,000 signals "
           "on 32 workers:")
+    from pipeline.sumo.demand import CHUNK_S
     seeds = len(args.seeds)
-    # a stage runs no more at once than it has tasks: the demand's route sets, the validation's runs
-    jobs = {"demand": 2 * seeds, "validate": 5 * seeds, "plan": 32}
+    # a stage runs no more at once than it has tasks: the demand's two-hour pieces of each route set
+    # (taken as equal, though a peak's piece carries more), the validation's whole-day runs
+    jobs = {"demand": 2 * seeds * (86400 // CHUNK_S), "validate": 5 * seeds, "plan": 32}
     ideal = bound = 0.0
     for stage, cpu in r1["stage_cpu_s"].items():
         k = exponent((n0, r0["stage_cpu_s"].get(stage, cpu)), (n1, cpu))
@@ -172,7 +175,7 @@ def main() -> None:
     k_cpu = exponent((n0, r0["cpu_s"]), (n1, r1["cpu_s"]))
     print(f"  all       CPU {r0['cpu_s']:8.0f} s -> {r1['cpu_s']:8.0f} s   k = {k_cpu:4.2f}")
     print(f"projection, 1,000 signals on 32 workers: {ideal / 3600:.1f} h if every stage's work spread over all "
-          f"workers; {bound / 3600:.1f} h with the demand's {jobs['demand']} route sets and the validation's "
+          f"workers; {bound / 3600:.1f} h with the demand's {jobs['demand']} pieces and the validation's "
           f"{jobs['validate']} whole-day runs each one task (the plan stage taken as spread)")
 
 

@@ -32,7 +32,16 @@ from pipeline.network import Network, load_network
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST, arrow_table
 from pipeline.street import street as street_of
-from pipeline.sumo.demand import candidate_routes, demand_fit, routes_from_counts
+from pipeline.sumo.demand import (
+    Piece,
+    candidate_routes,
+    day_counts,
+    day_pieces,
+    demand_fit,
+    join_routes,
+    sample_piece,
+    sampling_candidates,
+)
 from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import on_day, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers
@@ -182,23 +191,45 @@ def _write_forecast(fc: pd.DataFrame, out: Path) -> str:
     return str(out)
 
 
-@task(name="demand", cache_policy=STAGE_CACHE, **RETRY)
-def demand_task(district_dir: str | None, forecast: str, target: dt.date, level: str,
-                seed: int, run: Path, cache: Path) -> str:
-    """Routes for the target day at one forecast level, via routeSampler, and how well they fit: from
-    turn counts in a movement district, from edge counts and turning ratios in a detector district."""
+@task(name="demand-counts", cache_policy=STAGE_CACHE, **RETRY)
+def demand_counts_task(district_dir: str | None, forecast: str, target: dt.date, level: str, run: Path,
+                       cache: Path) -> list[dict[str, Any]]:
+    """The target day's routeSampler inputs at one forecast level, in two-hour pieces: turn counts in
+    a movement district, edge counts and turning ratios in a detector district."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
-    forecast = pd.read_parquet(forecast)
-    cands = candidate_routes(network, cache)
     folder = run / "demand"
     folder.mkdir(exist_ok=True)
-    mismatch = folder / f"mismatch-{level}-s{seed}.xml"
-    out = routes_from_counts(forecast, network, district_detectors(district, network), target, district.timezone,
-                             cands, folder / f"routes-{level}-s{seed}.rou.xml", seed, value=level, mismatch=mismatch)
+    day = day_counts(pd.read_parquet(forecast), network, district_detectors(district, network), target,
+                     district.timezone, folder / level, value=level)
+    cands = sampling_candidates(day, candidate_routes(network, cache), network)
+    return [{"key": p.key, "candidates": str(cands), **{k: str(v) if v else None for k, v in (
+        ("turns", p.turn_counts), ("edges", p.edge_counts), ("ratios", p.turn_ratios))}}
+        for p in day_pieces(day, folder / f"pieces-{level}")]
+
+
+@task(name="demand-piece", cache_policy=STAGE_CACHE, **RETRY)
+def demand_piece_task(turns: str | None, edges: str | None, ratios: str | None, candidates: str, folder: str,
+                      key: int, seed: int) -> tuple[str, str]:
+    """routeSampler on one two-hour piece of the day for one seed: its routes and what it could not
+    match. Each piece is a task of its own, so a large district's day spreads over the workers."""
+    out = Path(folder)
+    out.mkdir(exist_ok=True)
+    piece = Piece(key, *(Path(f) if f else None for f in (turns, edges, ratios)))
+    routes, mismatch = out / f"routes-{key}.rou.xml", out / f"mismatch-{key}.xml"
+    sample_piece(piece, Path(candidates), routes, seed, mismatch=mismatch)
+    return str(routes), str(mismatch)
+
+
+@task(name="demand-join", cache_policy=NO_CACHE, **RETRY)
+def demand_join_task(parts: list[tuple[str, str]], run: Path, level: str, seed: int, counts_kind: str) -> str:
+    """One route set: the pieces' routes joined in time order, and how well they fit the counts."""
+    folder = run / "demand"
+    out, mismatch = folder / f"routes-{level}-s{seed}.rou.xml", folder / f"mismatch-{level}-s{seed}.xml"
+    join_routes([Path(r) for r, _ in parts], out)
+    join_routes([Path(m) for _, m in parts], mismatch)
     rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed),
-                  {"level": level, "seed": seed, "counts_kind": district.counts_kind,
-                   **demand_fit(mismatch).to_dict()})
+                  {"level": level, "seed": seed, "counts_kind": counts_kind, **demand_fit(mismatch).to_dict()})
     return str(out)
 
 
@@ -363,10 +394,15 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
     clock.start("demand")
     cache = Path(out) / ".cache"
     candidate_routes(network, cache)  # once, before the parallel demand tasks read it
-    futures = {(lvl, s): demand_task.submit(district_dir, fc_path, target, lvl, s, run, cache)
-               for lvl in levels for s in seeds}
-    routes = {k: f.result() for k, f in futures.items()}
-    clock.stop("demand", f"({len(routes)} route sets)")
+    counts = {lvl: demand_counts_task.submit(district_dir, fc_path, target, lvl, run, cache) for lvl in levels}
+    pieces = {(lvl, s): [demand_piece_task.submit(p["turns"], p["edges"], p["ratios"], p["candidates"],
+                                                  str(run / "demand" / f"pieces-{lvl}-s{s}"), p["key"], s)
+                         for p in counts[lvl].result()]
+              for lvl in levels for s in seeds}
+    parts = {k: [f.result() for f in fs] for k, fs in pieces.items()}
+    joins = {k: demand_join_task.submit(v, run, *k, district.counts_kind) for k, v in parts.items()}
+    routes = {k: f.result() for k, f in joins.items()}
+    clock.stop("demand", f"({len(routes)} route sets, {sum(map(len, parts.values()))} pieces)")
 
     clock.start("plan")
     from planner.design.periods import periods_from_forecast

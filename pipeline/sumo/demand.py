@@ -101,50 +101,87 @@ def write_turn_counts(counts: pd.DataFrame, network: Network, day: dt.date, time
     return out
 
 
+@dataclass(frozen=True)
+class DayCounts:
+    """A day's routeSampler inputs: turn counts, and/or edge counts with turning ratios dividing
+    each edge's vehicles between its turns."""
+
+    turn_counts: Path | None = None
+    edge_counts: Path | None = None
+    turn_ratios: Path | None = None
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One CHUNK_S piece of a day's counts: routeSampler's input files for its hours alone."""
+
+    key: int
+    turn_counts: Path | None = None
+    edge_counts: Path | None = None
+    turn_ratios: Path | None = None
+
+
+def day_pieces(day: DayCounts, work: Path) -> list[Piece]:
+    """The day's counts in CHUNK_S pieces written to `work`, in time order, the turning ratios cut
+    to each piece's hours (`_clip_intervals`).
+
+    routeSampler solves each interval on its own but reads the whole count file again for every
+    interval, so a day goes through it in pieces (168 CPU-s for the sample district's day in one
+    file, about 33 in two-hour files); each piece is sampled on its own (`sample_piece`), so the
+    pieces of a day can run side by side, and joined in time order (`join_routes`)."""
+    work.mkdir(parents=True, exist_ok=True)
+    split = {name: _split_intervals(path, work, name) for name, path in
+             (("turns", day.turn_counts), ("edges", day.edge_counts)) if path is not None}
+    out = []
+    for k in sorted({key for by_key in split.values() for key in by_key}):
+        turns, edges = split.get("turns", {}).get(k), split.get("edges", {}).get(k)
+        ratios = None
+        if day.turn_ratios is not None:
+            span = _span(p for p in (turns, edges) if p is not None)
+            ratios = _clip_intervals(day.turn_ratios, *span, work / f"ratios-{k}.xml")
+        out.append(Piece(k, turns, edges, ratios))
+    return out
+
+
+def sample_piece(piece: Piece, candidates: Path, out: Path, seed: int, optimize: bool = True,
+                 mismatch: Path | None = None) -> Path:
+    """routeSampler on one piece of a day: routes with departure times at `out` that match its
+    counts, and with `mismatch`, what it could not match, per interval and count.
+
+    `optimize` runs routeSampler's linear program after sampling (never with turning ratios: the
+    program drops the edge counts then: 677 of 692 counted vehicles unserved on a test network):
+    forecast movements are forecast one by one, so their counts are not flow-consistent between
+    neighbouring signals, and sampling alone (which never overshoots a count) left 5.3 % of the
+    sample district's forecast movements unserved; the program halves that for about 8 % more time."""
+    args = ["-r", str(candidates), "-o", str(out), "--seed", str(seed),
+            "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
+    for flag, path in (("-t", piece.turn_counts), ("-d", piece.edge_counts), ("-T", piece.turn_ratios)):
+        if path is not None:
+            args += [flag, str(path)]
+    if optimize and piece.turn_ratios is None:
+        args += ["--optimize", "full"]
+    if mismatch is not None:
+        args += ["--mismatch-output", str(mismatch), "--geh-ok", str(GEH_OK)]
+    run_tool("routeSampler.py", args)
+    return out
+
+
 def sample_routes(turn_counts: Path | None, candidates: Path, out: Path, seed: int, optimize: bool = True,
                   mismatch: Path | None = None, edge_counts: Path | None = None,
                   turn_ratios: Path | None = None) -> Path:
-    """Routes with departure times whose counts match `turn_counts` and/or `edge_counts` (with
-    `turn_ratios` dividing each edge's vehicles between its turns), by routeSampler.py; with
-    `mismatch`, routeSampler also writes what it could not match, per interval and count.
-
-    `optimize` runs routeSampler's linear program after sampling (never with `turn_ratios`: the
-    program drops the edge counts then: 677 of 692 counted vehicles unserved on a test network):
-    forecast movements are forecast one by one, so their counts are not flow-consistent between neighbouring signals,
-    and sampling alone (which never overshoots a count) left 5.3 % of the sample district's
-    forecast movements unserved; the program halves that for about 8 % more time.
-
-    routeSampler solves each interval on its own but reads the whole count file again for every
-    interval, so a day goes through it in CHUNK_S pieces (168 CPU-s for the sample district's day
-    in one file, about 33 in two-hour files) and the pieces are joined in time order.
-    """
+    """Routes for a day whose counts match `turn_counts` and/or `edge_counts` (with `turn_ratios`),
+    its pieces sampled one after the other (`day_pieces`, `sample_piece`); with `mismatch`, what
+    routeSampler could not match."""
     out = Path(out)
     with tempfile.TemporaryDirectory(dir=out.parent, prefix=".sampling-") as tmp_dir:
         tmp = Path(tmp_dir)
-        pieces = {flag: _split_intervals(Path(path), tmp, name) for flag, path, name in
-                  (("-t", turn_counts, "turns"), ("-d", edge_counts, "edges")) if path is not None}
-        routes, deficits = [], []
-        for k in sorted({key for by_key in pieces.values() for key in by_key}):
-            args = ["-r", str(candidates), "-o", str(tmp / f"routes-{k}.rou.xml"), "--seed", str(seed),
-                    "--write-flows", "number", "--attributes", 'departLane="best" departSpeed="max"']
-            for flag, by_key in pieces.items():
-                if k in by_key:
-                    args += [flag, str(by_key[k])]
-            if turn_ratios is not None:   # the day's ratios cut to the piece's hours (see _clip_intervals)
-                span = _span(by_key[k] for by_key in pieces.values() if k in by_key)
-                args += ["-T", str(_clip_intervals(Path(turn_ratios), *span, tmp / f"ratios-{k}.xml"))]
-            if optimize:
-                args += ["--optimize", "full"]
-            if mismatch is not None:
-                args += ["--mismatch-output", str(tmp / f"mismatch-{k}.xml"), "--geh-ok", str(GEH_OK)]
-                deficits.append(tmp / f"mismatch-{k}.xml")
-            run_tool("routeSampler.py", args)
-            routes.append(tmp / f"routes-{k}.rou.xml")
-        _join(routes, out)
+        pieces = day_pieces(DayCounts(turn_counts, edge_counts, turn_ratios), tmp)
+        routes = [sample_piece(p, candidates, tmp / f"routes-{p.key}.rou.xml", seed, optimize,
+                               tmp / f"mismatch-{p.key}.xml" if mismatch is not None else None) for p in pieces]
+        join_routes(routes, out)
         if mismatch is not None:
-            _join(deficits, Path(mismatch))
+            join_routes([tmp / f"mismatch-{p.key}.xml" for p in pieces], Path(mismatch))
     return out
-
 
 
 def _split_intervals(counts: Path, work: Path, name: str) -> dict[int, Path]:
@@ -191,7 +228,7 @@ def _seconds(t: float) -> str:
     return str(int(t)) if float(t).is_integer() else repr(t)
 
 
-def _join(parts: list[Path], out: Path) -> None:
+def join_routes(parts: Sequence[Path], out: Path) -> None:
     """One file holding the children of every part's root, in order (route ids carry their interval)."""
     root: ET.Element | None = None
     for part in parts:
@@ -251,25 +288,34 @@ def demand_fit(mismatch: Path) -> DemandFit:
     return DemandFit(counted, short, extra, n, ok, worst, gap / divided if divided else None)
 
 
+def day_counts(counts: pd.DataFrame, network: Network, counting: tuple[DetectorMap, pd.DataFrame] | None,
+               day: dt.date, timezone: str, stem: Path, value: str = "count") -> DayCounts:
+    """routeSampler's inputs for one local day from counts of either kind (or a forecast quantile
+    `value`), written as `stem`.turns.xml and so on: turn counts from movement counts; edge counts
+    and turning ratios from detector counts, with `counting` the district's detector map and turn
+    shares."""
+    from pipeline.sumo.edge_counts import write_edge_counts, write_exact_turn_counts, write_turn_ratios
+    if counting is None:
+        return DayCounts(write_turn_counts(counts, network, day, timezone, stem.with_name(f"{stem.name}.turns.xml"),
+                                           value=value))
+    dmap, shares = counting
+    return DayCounts(write_exact_turn_counts(counts, dmap, day, timezone, stem.with_name(f"{stem.name}.turns.xml"),
+                                             value),
+                     write_edge_counts(counts, dmap, day, timezone, stem.with_name(f"{stem.name}.edges.xml"), value),
+                     write_turn_ratios(counts, shares, dmap, stem.with_name(f"{stem.name}.ratios.xml"), value))
+
+
+def sampling_candidates(day: DayCounts, candidates: Path, network: Network) -> Path:
+    """The candidates routeSampler picks from for these counts: with turning ratios, those without a
+    U-turn at a dead end (`pipeline.sumo.edge_counts.without_dead_end_turnarounds`)."""
+    from pipeline.sumo.edge_counts import without_dead_end_turnarounds
+    return candidates if day.turn_ratios is None else without_dead_end_turnarounds(candidates, network.path)
+
+
 def routes_from_counts(counts: pd.DataFrame, network: Network, counting: tuple[DetectorMap, pd.DataFrame] | None,
                        day: dt.date, timezone: str, candidates: Path, out: Path, seed: int, value: str = "count",
                        mismatch: Path | None = None) -> Path:
-    """Routes for one local day from counts of either kind (or a forecast quantile `value`): turn
-    counts from movement counts; edge counts and turning ratios from detector counts, with
-    `counting` the district's detector map and turn shares. Inputs are written beside `out`."""
-    from pipeline.sumo.edge_counts import (
-        without_dead_end_turnarounds,
-        write_edge_counts,
-        write_exact_turn_counts,
-        write_turn_ratios,
-    )
-    stem = out.name.split(".")[0]
-    if counting is None:
-        turns = write_turn_counts(counts, network, day, timezone, out.with_name(f"{stem}.turns.xml"), value=value)
-        return sample_routes(turns, candidates, out, seed, mismatch=mismatch)
-    dmap, shares = counting
-    edges = write_edge_counts(counts, dmap, day, timezone, out.with_name(f"{stem}.edges.xml"), value)
-    ratios = write_turn_ratios(counts, shares, dmap, out.with_name(f"{stem}.ratios.xml"), value)
-    exact = write_exact_turn_counts(counts, dmap, day, timezone, out.with_name(f"{stem}.turns.xml"), value)
-    return sample_routes(exact, without_dead_end_turnarounds(candidates, network.path), out, seed, optimize=False,
-                         mismatch=mismatch, edge_counts=edges, turn_ratios=ratios)
+    """Routes for one local day from counts of either kind (`day_counts`, written beside `out`)."""
+    inputs = day_counts(counts, network, counting, day, timezone, out.with_name(out.name.split(".")[0]), value)
+    return sample_routes(inputs.turn_counts, sampling_candidates(inputs, candidates, network), out, seed,
+                         mismatch=mismatch, edge_counts=inputs.edge_counts, turn_ratios=inputs.turn_ratios)

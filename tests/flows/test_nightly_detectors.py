@@ -134,7 +134,14 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys, zone
 
     # the nightly's stages as plain functions, in its order (the whole flow on Prefect passes too, in
     # about two minutes here: over this suite's budget for one test)
-    from flows.nightly import demand_task, forecast_task, load_and_check, preflight
+    from flows.nightly import (
+        demand_counts_task,
+        demand_join_task,
+        demand_piece_task,
+        forecast_task,
+        load_and_check,
+        preflight,
+    )
     target = preflight(str(out), None)
     run = tmp_path / "run"
     run.mkdir()
@@ -142,18 +149,21 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys, zone
     [excluded] = [f for f in findings if f["check"] == "unusable_series"]
     assert excluded["intersection_id"] == dead and excluded["fallback"] == "own_profile", excluded
     forecast_task.fn(str(out), history, target, run)
-    demand_task.fn(str(out), str(run / rf.FORECAST), target, "p50", 1, run, tmp_path / "cache")
+    pieces = demand_counts_task.fn(str(out), str(run / rf.FORECAST), target, "p50", run, tmp_path / "cache")
+    parts = [demand_piece_task.fn(p["turns"], p["edges"], p["ratios"], p["candidates"], str(run / "pieces"),
+                                  p["key"], 1) for p in pieces]
+    demand_join_task.fn(parts, run, "p50", 1, "detector")
     forecast = pd.read_parquet(run / rf.FORECAST)
     assert set(forecast["intersection_id"]) == set(ids.values()) and set(forecast["approach"]) == {"-"}
     movements = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
     assert len(movements.groupby(["approach", "movement"])) == len(network.movement_table)
     assert movements["p50"].sum() == pytest.approx(forecast["p50"].sum(), rel=1e-6)   # every lane feeds a movement
-    edges = ET.parse(run / "demand" / "routes-p50-s1.edges.xml").getroot()
+    edges = ET.parse(run / "demand" / "p50.edges.xml").getroot()
     peak = [iv for iv in edges.iter("interval") if iv.get("begin") == str(PEAK_HOUR * 3600)][0]
     approaches = set(network.intersections["intersection_1_1"].approach_edges.values())
     assert {e.get("id") for e in peak.iter("edge")} == approaches    # every approach's lanes are counted
     ratios = {(r.get("from"), r.get("to")): float(r.get("probability"))
-              for r in ET.parse(run / "demand" / "routes-p50-s1.ratios.xml").getroot().iter("edgeRelation")}
+              for r in ET.parse(run / "demand" / "p50.ratios.xml").getroot().iter("edgeRelation")}
     inter = network.intersections["intersection_1_1"]
     for r in surveyed.itertuples():       # the survey's approaches turn as surveyed, the others by lanes
         key = (inter.approach_edges[r.approach], inter.exit_edges[(r.approach, r.movement)])

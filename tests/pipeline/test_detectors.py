@@ -212,6 +212,42 @@ def test_each_piece_of_the_day_is_sampled_on_its_own_hours_of_the_ratios(tmp_pat
     assert departs and min(departs) < 1800 and max(departs) >= 14400   # both pieces are sampled
 
 
+def test_pieces_sampled_apart_and_joined_are_the_day_sampled_in_one_call(tmp_path, sample_network, junction):
+    """The nightly samples each two-hour piece as a task of its own, on whichever worker is free:
+    the pieces, sampled last first in calls of their own and joined in time order, are the very
+    routes and mismatch of the day sampled in one call."""
+    from pipeline.sumo.demand import (
+        candidate_routes,
+        day_counts,
+        day_pieces,
+        join_routes,
+        routes_from_counts,
+        sample_piece,
+        sampling_candidates,
+    )
+    lanes = _lanes(junction)
+    dmap = read_detectors(_write(tmp_path, [{"detector_id": f"D{n}", "lane": ln} for n, ln in enumerate(lanes)]),
+                          sample_network)
+    night = _counts(list(dmap.detectors), 8)
+    counts = pd.concat([night, *(night.assign(interval_start=night["interval_start"] + pd.Timedelta(hours=h))
+                                 for h in (4, 9))], ignore_index=True)
+    counting = (dmap, turn_shares(dmap, sample_network))
+    cands = candidate_routes(sample_network, tmp_path / "cache")
+    whole = routes_from_counts(counts, sample_network, counting, dt.date(2026, 9, 1), ZONE, cands,
+                               tmp_path / "whole.rou.xml", seed=3, mismatch=tmp_path / "whole-mismatch.xml")
+    apart = tmp_path / "apart"
+    apart.mkdir()
+    day = day_counts(counts, sample_network, counting, dt.date(2026, 9, 1), ZONE, apart / "p50")
+    pieces = day_pieces(day, apart / "pieces")
+    assert [p.key for p in pieces] == [0, 2, 4] and all(p.turn_ratios for p in pieces)
+    done = {p.key: sample_piece(p, sampling_candidates(day, cands, sample_network), apart / f"r{p.key}.rou.xml", 3,
+                                mismatch=apart / f"m{p.key}.xml") for p in reversed(pieces)}
+    join_routes([done[k] for k in sorted(done)], apart / "routes.rou.xml")
+    join_routes([apart / f"m{k}.xml" for k in sorted(done)], apart / "mismatch.xml")
+    assert (apart / "routes.rou.xml").read_bytes() == whole.read_bytes()
+    assert (apart / "mismatch.xml").read_bytes() == (tmp_path / "whole-mismatch.xml").read_bytes()
+
+
 def test_history_of_a_detector_district_names_an_unknown_detector(tmp_path, sample_network):
     write_counts(_counts(["D0", "D1"], 3), tmp_path / "h")
     assert len(read_counts(tmp_path / "h", sample_network, detectors={"D0", "D1"})) == 4
