@@ -617,9 +617,11 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
             continue
         rests = rec.get("rests", "").lower() in ("yes", "true", "1")
         actuated = any(p.actuated for p in phases)
+        # a controller passing over a skipped phase times the district's all-red, as the plan's programs do
+        passing = signal.all_red_s if any(p.skippable for p in phases) else 0
         try:
             programs[(sid, pat)] = PeriodProgram("00:00", "24:00", cycle, (offset - lead) % cycle, tuple(phases),
-                                                 detector_gap if actuated else None, rests and actuated)
+                                                 detector_gap if actuated else None, rests and actuated, passing)
         except ValueError as exc:
             errors.add(PATTERNS_CSV, row, "mode", str(exc))
 

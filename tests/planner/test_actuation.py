@@ -238,6 +238,14 @@ def test_a_change_that_passes_over_a_left_on_a_yellow_only_street_holds_the_all_
         return monitor.check_file(add, left_cross.path, settings, load_in_sumo=False)
 
     assert faults(prog, "held") == []
+    # the timing sheets carry it: a controller passing over the phase times the district's all-red
+    from pipeline.timing_sheets import plan_from_sheets, sheets_from_plan
+    plan = plan_of({"B1": [prog]}, district="left", target_date="2026-12-17", name="held")
+    sheets_from_plan(plan, left_cross, settings).write(tmp_path / "sheets")
+    back = plan_from_sheets(tmp_path / "sheets", left_cross, settings, district="left", target_date="2026-12-17",
+                            name="held", inputs=plan.inputs)
+    assert back.intersection("B1").periods == plan.intersection("B1").periods
+    assert back.intersection("B1").periods[0].passing_all_red_s == settings.all_red_s
     bare = with_skipping(plain, sole_greens(sig, [p.name for p in plain.phases]), 0)
     assert any(p.skippable for p in bare.phases) and bare.passing_all_red_s == 0
     found = faults(bare, "bare")
