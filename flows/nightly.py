@@ -201,7 +201,7 @@ def demand_counts_task(district_dir: str | None, forecast: str, target: dt.date,
     folder = run / "demand"
     folder.mkdir(exist_ok=True)
     day = day_counts(pd.read_parquet(forecast), network, district_detectors(district, network), target,
-                     district.timezone, folder / level, value=level)
+                     district.timezone, folder, level, value=level)
     cands = sampling_candidates(day, candidate_routes(network, cache), network)
     return [{"key": p.key, "candidates": str(cands), **{k: str(v) if v else None for k, v in (
         ("turns", p.turn_counts), ("edges", p.edge_counts), ("ratios", p.turn_ratios))}}

@@ -289,20 +289,19 @@ def demand_fit(mismatch: Path) -> DemandFit:
 
 
 def day_counts(counts: pd.DataFrame, network: Network, counting: tuple[DetectorMap, pd.DataFrame] | None,
-               day: dt.date, timezone: str, stem: Path, value: str = "count") -> DayCounts:
+               day: dt.date, timezone: str, folder: Path, stem: str, value: str = "count") -> DayCounts:
     """routeSampler's inputs for one local day from counts of either kind (or a forecast quantile
-    `value`), written as `stem`.turns.xml and so on: turn counts from movement counts; edge counts
-    and turning ratios from detector counts, with `counting` the district's detector map and turn
-    shares."""
+    `value`), written in `folder` as `stem`.turns.xml and so on: turn counts from movement counts;
+    edge counts and turning ratios from detector counts, with `counting` the district's detector map
+    and turn shares."""
     from pipeline.sumo.edge_counts import write_edge_counts, write_exact_turn_counts, write_turn_ratios
+    folder = Path(folder)
     if counting is None:
-        return DayCounts(write_turn_counts(counts, network, day, timezone, stem.with_name(f"{stem.name}.turns.xml"),
-                                           value=value))
+        return DayCounts(write_turn_counts(counts, network, day, timezone, folder / f"{stem}.turns.xml", value=value))
     dmap, shares = counting
-    return DayCounts(write_exact_turn_counts(counts, dmap, day, timezone, stem.with_name(f"{stem.name}.turns.xml"),
-                                             value),
-                     write_edge_counts(counts, dmap, day, timezone, stem.with_name(f"{stem.name}.edges.xml"), value),
-                     write_turn_ratios(counts, shares, dmap, stem.with_name(f"{stem.name}.ratios.xml"), value))
+    return DayCounts(write_exact_turn_counts(counts, dmap, day, timezone, folder / f"{stem}.turns.xml", value),
+                     write_edge_counts(counts, dmap, day, timezone, folder / f"{stem}.edges.xml", value),
+                     write_turn_ratios(counts, shares, dmap, folder / f"{stem}.ratios.xml", value))
 
 
 def sampling_candidates(day: DayCounts, candidates: Path, network: Network) -> Path:
@@ -316,6 +315,6 @@ def routes_from_counts(counts: pd.DataFrame, network: Network, counting: tuple[D
                        day: dt.date, timezone: str, candidates: Path, out: Path, seed: int, value: str = "count",
                        mismatch: Path | None = None) -> Path:
     """Routes for one local day from counts of either kind (`day_counts`, written beside `out`)."""
-    inputs = day_counts(counts, network, counting, day, timezone, out.with_name(out.name.split(".")[0]), value)
+    inputs = day_counts(counts, network, counting, day, timezone, out.parent, out.name.split(".")[0], value)
     return sample_routes(inputs.turn_counts, sampling_candidates(inputs, candidates, network), out, seed,
                          mismatch=mismatch, edge_counts=inputs.edge_counts, turn_ratios=inputs.turn_ratios)

@@ -237,7 +237,7 @@ def test_pieces_sampled_apart_and_joined_are_the_day_sampled_in_one_call(tmp_pat
                                tmp_path / "whole.rou.xml", seed=3, mismatch=tmp_path / "whole-mismatch.xml")
     apart = tmp_path / "apart"
     apart.mkdir()
-    day = day_counts(counts, sample_network, counting, dt.date(2026, 9, 1), ZONE, apart / "p50")
+    day = day_counts(counts, sample_network, counting, dt.date(2026, 9, 1), ZONE, apart, "p50")
     pieces = day_pieces(day, apart / "pieces")
     assert [p.key for p in pieces] == [0, 2, 4] and all(p.turn_ratios for p in pieces)
     done = {p.key: sample_piece(p, sampling_candidates(day, cands, sample_network), apart / f"r{p.key}.rou.xml", 3,
