@@ -124,9 +124,9 @@ def check_program(tls_id: str, program_id: str, offset_s: float, steps: list[Ste
 def _passing_faults(where: str, steps: list[Step], sig: SignalConflicts, signal: SignalSettings,
                     street: Clearances | None) -> list[str]:
     """Each change that passes over skipped greens (`A>B:y`, `A>B:r`), read from green `A` to green
-    `B`: a link it ends turns yellow, not straight red; none turns from yellow back to green unless
-    the street does that; and a foe of a link it ends turns green in `B` only after the all-red
-    (the street's own for that pair, where shorter)."""
+    `B`: a link it ends turns yellow, not straight red, unless the street ends it with no yellow
+    too; none turns from yellow back to green unless the street does that; and a foe of a link it
+    ends turns green in `B` only after the all-red (the street's own for that pair, where shorter)."""
     greens = {st.name: st for st in steps if ":" not in st.name and ">" not in st.name}
     changes: dict[str, list[Step]] = {}
     for st in steps:
@@ -145,7 +145,8 @@ def _passing_faults(where: str, steps: list[Step], sig: SignalConflicts, signal:
                 continue
             seen = [st.state[i] for st in change]
             if not seen or seen[0] not in GREEN + YELLOW:
-                out.append(f"{where} phase {name!r}: {sig.label(i)} goes from green to red without yellow")
+                if min(signal.yellow_s, own.yellow_s.get(i, signal.yellow_s)) > 0:   # atlanta_1x5's street has none
+                    out.append(f"{where} phase {name!r}: {sig.label(i)} goes from green to red without yellow")
                 continue
             red = sum(st.duration_s for st in change if st.state[i] not in GREEN + YELLOW)
             for j, (c, d) in enumerate(zip(last, dst.state)):

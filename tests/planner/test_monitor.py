@@ -115,6 +115,12 @@ def test_a_change_over_a_skipped_green_holds_the_all_red_and_never_turns_yellow_
     # a green straight to red, and a yellow that turns green again in the target
     assert any("link 2 (c) goes from green to red without yellow" in f
                for f in check_program("J", "x", 0, [*base, Step(2, "rrr", "C>B:r")], two, SIG))
+    # unless the street itself ends that link's green with no yellow (atlanta_1x5's programs do)
+    street = clearances([Step(20, "GrG", "A"), Step(3, "yry", "A:y"), Step(2, "rrr", "A:r"), Step(10, "rGr", "B"),
+                         Step(3, "ryr", "B:y"), Step(2, "rrr", "B:r"), Step(20, "rrG", "C"), Step(2, "rrr", "C:r")],
+                        two)
+    assert street.yellow_s[2] == 0
+    assert check_program("J", "x", 0, [*base, Step(2, "rrr", "C>B:r")], two, SIG, street) == []
     assert any("link 0 (a) goes from yellow back to green without red" in f
                for f in check_program("J", "x", 0, [*base, Step(3, "yrG", "A>A:y")], two, SIG))
 
