@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import cast
 
@@ -96,6 +96,14 @@ class PeriodProgram:
         if not self.actuated:
             return None
         return SUMO_DETECTOR_GAP_S if self.detector_gap_s is None else self.detector_gap_s
+
+    def with_phases(self, phases: tuple[PhaseTiming, ...], passing_all_red_s: int | None = None,
+                    **changes) -> PeriodProgram:
+        """The period with these phases, its passing all-red (this one's unless given) kept only
+        while a green is skippable."""
+        passing = self.passing_all_red_s if passing_all_red_s is None else passing_all_red_s
+        return replace(self, phases=phases, passing_all_red_s=passing if any(p.skippable for p in phases) else 0,
+                       **changes)
 
     @property
     def longest_cycle_s(self) -> int:

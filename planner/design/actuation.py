@@ -47,9 +47,7 @@ def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, 
         phases.append(replace(p, min_green_s=lo, max_green_s=hi) if hi > lo and p.name not in FIXED_PHASES
                       else replace(p, min_green_s=None, max_green_s=None, skippable=False))
     ranged = any(p.actuated for p in phases)
-    passing = prog.passing_all_red_s if any(p.skippable for p in phases) else 0
-    return replace(prog, phases=tuple(phases), detector_gap_s=detector_gap_s if ranged else None,
-                   passing_all_red_s=passing)
+    return prog.with_phases(tuple(phases), detector_gap_s=detector_gap_s if ranged else None)
 
 
 def fixed(prog: PeriodProgram) -> PeriodProgram:
@@ -71,7 +69,7 @@ def with_skipping(prog: PeriodProgram, needed: AbstractSet[str], all_red_s: int)
     in two of eight phases, 30.6 s against 73.2 s, so the search keeps it only where it measures
     better."""
     phases = tuple(replace(p, skippable=p.actuated and p.name not in needed) for p in prog.phases)
-    return replace(prog, phases=phases, passing_all_red_s=all_red_s if any(p.skippable for p in phases) else 0)
+    return prog.with_phases(phases, all_red_s)
 
 
 def factor_of(prog: PeriodProgram) -> float:

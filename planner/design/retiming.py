@@ -254,9 +254,7 @@ def passable(sig: Signal, prog: PeriodProgram, settings: SignalSettings) -> Peri
                     kept.add(order[order.index(target) - 1])
         if not kept:
             return prog
-        phases = tuple(replace(p, skippable=p.skippable and p.name not in kept) for p in prog.phases)
-        prog = replace(prog, phases=phases,
-                       passing_all_red_s=prog.passing_all_red_s if any(p.skippable for p in phases) else 0)
+        prog = prog.with_phases(tuple(replace(p, skippable=p.skippable and p.name not in kept) for p in prog.phases))
 
 
 def resting(sig: Signal, prog: PeriodProgram) -> PeriodProgram:
