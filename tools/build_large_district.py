@@ -4,7 +4,9 @@
 
 Rows are east-west arterials, columns cross streets, blocks drawn between 550 and 800 m (seeded),
 every signal with the sample's approach layout and all-day incumbent program. The count history
-comes from the same demand model as the sample district (pipeline.synthetic.demand).
+comes from the same demand model as the sample district (pipeline.synthetic.demand), its entries
+scaled so that the peak load per signal is the sample district's: on a larger grid a trip crosses
+more signals, and at the sample's entry volumes a 5x5 grid's junctions carry 1.3 times the sample's.
 """
 
 from __future__ import annotations
@@ -18,15 +20,23 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from build_sample_district import incumbent_plan  # noqa: E402  (the sample's program, all day)
+from build_sample_district import SAMPLE_SEED, incumbent_plan  # noqa: E402  (the sample's program, all day)
 
 from pipeline.network import load_network  # noqa: E402
 from pipeline.sumo.programs import plan_to_additional  # noqa: E402
-from pipeline.synthetic.demand import SAMPLE_COUNTRY, SAMPLE_TIMEZONE, write_history  # noqa: E402
+from pipeline.synthetic.demand import (  # noqa: E402
+    SAMPLE_COUNTRY,
+    SAMPLE_DAYS,
+    SAMPLE_START,
+    SAMPLE_TIMEZONE,
+    peak_load_per_signal,
+    write_history,
+)
 from pipeline.synthetic.network import build_grid_network  # noqa: E402
 
 BLOCK_M = (550.0, 800.0)
 START = dt.date(2026, 9, 7)
+SAMPLE_NETWORK = Path(__file__).resolve().parents[1] / "districts" / "sample" / "network.net.xml"
 
 DISTRICT_TOML = """# Synthetic grid district: {cols} x {rows} signals ({n}), built by tools/build_large_district.py.
 
@@ -90,8 +100,15 @@ def build_large_district(signals: int, out: Path, seed: int = 7, days: int = 35,
         cols=cols, rows=rows, n=len(network.intersections), name=name, tz=SAMPLE_TIMEZONE,
         country=SAMPLE_COUNTRY))
     if history:
-        write_history(network, out, START, days, seed, SAMPLE_TIMEZONE, SAMPLE_COUNTRY, actual_days=1)
+        write_history(network, out, START, days, seed, SAMPLE_TIMEZONE, SAMPLE_COUNTRY, actual_days=1,
+                      load_per_signal_vph=sample_load_per_signal())
     return out
+
+
+def sample_load_per_signal() -> float:
+    """The bundled sample district's peak load per signal (vph), its history and actual day."""
+    return peak_load_per_signal(load_network(SAMPLE_NETWORK), SAMPLE_START, SAMPLE_DAYS + 1, SAMPLE_SEED,
+                                SAMPLE_TIMEZONE, SAMPLE_COUNTRY)
 
 
 def main() -> None:

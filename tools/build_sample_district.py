@@ -24,6 +24,7 @@ ROW_GAPS_M = [720]                     # between the two arterials
 # and the exclusive pedestrian phase kept all day (walk 7 s + 16 m at 1.07 m/s).
 INCUMBENT_GREENS = {"ETWT": 38, "ELWL": 12, "NTST": 26, "NLSL": 10}
 INCUMBENT_PED_S = 22
+SAMPLE_SEED = 20261019
 
 
 def incumbent_plan(intersection_ids: list[str]) -> Plan:
@@ -39,7 +40,7 @@ def incumbent_plan(intersection_ids: list[str]) -> Plan:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "districts" / "sample")
-    ap.add_argument("--seed", type=int, default=20261019)
+    ap.add_argument("--seed", type=int, default=SAMPLE_SEED)
     ap.add_argument("--network-only", action="store_true", help="rebuild network and incumbent only")
     args = ap.parse_args()
     net_file = build_grid_network(COLUMN_GAPS_M, ROW_GAPS_M, args.out / "network.net.xml")

@@ -136,28 +136,67 @@ def write_sample_history(network: Network, out_dir: Path, seed: int) -> Generate
                          SAMPLE_TIMEZONE, SAMPLE_COUNTRY, actual_days=1)
 
 
-def write_history(network: Network, out_dir: Path, start: dt.date, days: int, seed: int,
-                  timezone: str, country: str, actual_days: int = 1) -> GeneratedHistory:
-    """Write `days` local days from `start` to out_dir/history and the next `actual_days` to
-    out_dir/actual (same format, no faults), and the injected faults to out_dir/faults.json."""
-    out_dir = Path(out_dir)
-    tz = ZoneInfo(timezone)
-    ss = np.random.SeedSequence(seed)
-    rng_turn, rng_entry, rng_weather, rng_noise, rng_fault = (np.random.default_rng(s) for s in ss.spawn(5))
-    all_days = [start + dt.timedelta(days=i) for i in range(days + actual_days)]
-    day_types = _day_types(all_days, country)
+@dataclass(frozen=True)
+class _Flows:
+    """Steps 1-5 of the model over a run of days: every approach's inflow and movement's mean."""
 
+    keys: list[tuple[str, str, str]]
+    starts: np.ndarray
+    day_of: np.ndarray
+    day_types: dict[dt.date, str]
+    inflow: np.ndarray           # (approach, interval) vehicles
+    mean: np.ndarray             # (movement, interval) vehicles
+
+    def peak_load_vph(self, signals: int) -> float:
+        """The district's busiest interval of summed approach inflows, per signal, as vehicles an hour."""
+        return float(self.inflow.sum(axis=0).max()) * 3600 / INTERVAL_S / signals
+
+
+def _flows(network: Network, all_days: list[dt.date], rngs: list[np.random.Generator], timezone: str,
+           country: str, load_per_signal_vph: float | None) -> _Flows:
+    rng_turn, rng_entry, rng_weather = rngs
+    day_types = _day_types(all_days, country)
     keys = [(r["intersection_id"], r["approach"], r["movement"]) for r in network.movement_table]
     approaches = sorted({(i, a) for i, a, _ in keys})
     ratios = _turning_ratios(keys, rng_turn)
     feed = _feed_matrix(network, approaches, keys, ratios)
 
-    starts, day_of, hours = _interval_grid(all_days, tz)
+    starts, day_of, hours = _interval_grid(all_days, ZoneInfo(timezone))
     entry = _entry_volumes(network, approaches, all_days, day_types, day_of, hours, rng_entry, rng_weather)
     inflow = np.linalg.solve(np.eye(len(approaches)) - feed, entry)  # (approach, interval)
+    if load_per_signal_vph is not None:
+        # the propagation is linear in the entries, so one factor on the inflows scales them exactly
+        peak = float(inflow.sum(axis=0).max()) * 3600 / INTERVAL_S / len(network.intersections)
+        inflow *= load_per_signal_vph / peak
     app_index = {ap: k for k, ap in enumerate(approaches)}
     mean = inflow[[app_index[(i, a)] for i, a, _ in keys]] * np.array([ratios[k] for k in keys])[:, None]
     mean = np.maximum(mean, 0.0)  # the solve leaves -1e-13 where a movement has no demand
+    return _Flows(keys, starts, day_of, day_types, inflow, mean)
+
+
+def peak_load_per_signal(network: Network, start: dt.date, days: int, seed: int, timezone: str,
+                         country: str) -> float:
+    """The peak load per signal (vph) that write_history with the same arguments gives `network`."""
+    rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(5)][:3]
+    all_days = [start + dt.timedelta(days=i) for i in range(days)]
+    return _flows(network, all_days, rngs, timezone, country, None).peak_load_vph(len(network.intersections))
+
+
+def write_history(network: Network, out_dir: Path, start: dt.date, days: int, seed: int,
+                  timezone: str, country: str, actual_days: int = 1,
+                  load_per_signal_vph: float | None = None) -> GeneratedHistory:
+    """Write `days` local days from `start` to out_dir/history and the next `actual_days` to
+    out_dir/actual (same format, no faults), and the injected faults to out_dir/faults.json.
+
+    `load_per_signal_vph` scales every entry by one factor so the peak load per signal is that
+    (see peak_load_per_signal): a large grid's trips cross more signals than the sample's, and at
+    the sample's entry volumes its junctions would carry more each than the sample's do."""
+    out_dir = Path(out_dir)
+    rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(5)]
+    rng_noise, rng_fault = rngs[3:]
+    all_days = [start + dt.timedelta(days=i) for i in range(days + actual_days)]
+    flows = _flows(network, all_days, rngs[:3], timezone, country, load_per_signal_vph)
+    keys, starts, day_of, day_types, mean = flows.keys, flows.starts, flows.day_of, flows.day_types, flows.mean
     counts = np.empty(mean.shape, dtype=np.int32)
     for k in range(len(all_days)):  # day by day, so a longer run keeps the earlier days' counts
         cols = day_of == k

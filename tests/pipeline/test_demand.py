@@ -11,7 +11,7 @@ import pytest
 
 from pipeline.history import partition_dates, read_counts
 from pipeline.network import load_network
-from pipeline.synthetic.demand import write_history
+from pipeline.synthetic.demand import peak_load_per_signal, write_history
 
 SAMPLE = Path(__file__).resolve().parents[2] / "districts" / "sample"
 TZ = "Asia/Shanghai"
@@ -153,3 +153,18 @@ def test_sample_faults_are_in_the_committed_history(network):
             assert len(inside) == f["intervals"] and set(inside["count"]) == {f["value"]}
     actual = read_counts(SAMPLE / "actual", network)
     assert len(actual) == len(network.movement_table) * 96  # no faults in the held-out day
+
+
+def test_a_load_per_signal_scales_every_entry_by_one_factor(tmp_path, network, generated):
+    """A grid built to carry a given peak load per signal does, with the same day shapes and ratios."""
+    natural = peak_load_per_signal(network, START, DAYS + 1, seed=11, timezone=TZ, country="CN")
+    half = write_history(network, tmp_path, START, DAYS, seed=11, timezone=TZ, country="CN", actual_days=1,
+                         load_per_signal_vph=natural / 2)
+    _, _, actual = generated
+    scaled = _local(read_counts(half.actual_dir, network))
+    assert scaled["count"].sum() == pytest.approx(actual["count"].sum() / 2, rel=0.03)
+    by_hour = scaled.groupby("hour")["count"].sum() / actual.groupby("hour")["count"].sum()
+    assert by_hour[7:20].between(0.4, 0.6).all(), by_hour
+    # the busiest quarter-hour of the day the engineer asked for, in vehicles an hour per signal
+    peak = scaled.groupby("interval_start")["count"].sum().max() * 4 / len(network.intersections)
+    assert peak <= natural / 2 * 1.05
