@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from pathlib import Path
 from typing import cast
 
@@ -29,7 +30,7 @@ def _letters(i: int) -> str:
     return s
 
 
-def build_grid_network(column_gaps_m: list[float], row_gaps_m: list[float], out_file: Path,
+def build_grid_network(column_gaps_m: Sequence[float], row_gaps_m: Sequence[float], out_file: Path,
                        speed_mps: float = 13.89) -> Path:
     """Write a signalised grid network: len(column_gaps_m)+1 columns, len(row_gaps_m)+1 rows.
 
