@@ -44,7 +44,7 @@ def train_grpo(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoint
         logging_steps=max(1, min(10, settings.steps // 10)), save_steps=max(1, settings.save_every),
         save_total_limit=KEEP, report_to="none", use_cpu=True, seed=settings.seed, data_seed=settings.seed,
         dataloader_num_workers=0, log_completions=False, bf16=mixed_bf16(),
-        gradient_checkpointing=False)   # TRL's default recomputes every forward; 135M fits without it
+        activation_checkpointing=False)   # TRL's default recomputes every forward; 135M fits without it
     trainer = GRPOTrainer(model=model, reward_funcs=list(REWARDS), args=args, train_dataset=data,
                           processing_class=tokenizer)
     resume = last_checkpoint(checkpoints)

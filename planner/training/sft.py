@@ -50,7 +50,7 @@ def train_sft(base: Path, rows: Sequence[dict[str, Any]], out: Path, checkpoints
         logging_steps=max(1, min(10, settings.steps // 10)), save_steps=max(1, settings.save_every),
         save_total_limit=KEEP, report_to="none", use_cpu=True, seed=settings.seed, data_seed=settings.seed,
         max_length=settings.max_length, dataloader_num_workers=0, completion_only_loss=True,
-        gradient_checkpointing=False, bf16=mixed_bf16())
+        activation_checkpointing=False, bf16=mixed_bf16())
     trainer = SFTTrainer(model=model, args=args, train_dataset=data, processing_class=tokenizer)
     resume = last_checkpoint(checkpoints)
     trainer.train(resume_from_checkpoint=str(resume) if resume else None)
