@@ -10,6 +10,10 @@ On the bundled sample district, in one run on this machine:
 - stepping: one design hour of the incumbent with a Python call per simulated second (the
   baseline) and with SUMO stepping itself between queue samples, as the product does; CPU
   seconds and equal metrics;
+- search: the plan stage's search (`search_network`, the sample's budget) on the demand above, its
+  runs in worker processes as the nightly's task runner sends them, with the periods searched one
+  after another (the baseline) and side by side as the nightly does; wall seconds, and whether
+  both give the same plans and trials;
 - with `--nightly`: whole nightlies on copies of the district, on the first seed alone (the
   baseline) and on all the given seeds: wall seconds per stage, verdicts, each seed's P50 delays,
   and the ratio of the two nightlies' stage seconds.
@@ -103,6 +107,44 @@ def bench_stepping(work: Path, day: dt.date, hour: str) -> None:
     print(f"  ratio         {nc / bc:.3f}x CPU  {nw / bw:.3f}x wall  equal metrics: {equal[0] == equal[1]}")
 
 
+def _worker_map(fn, items):
+    """Every run in a worker process, as many at once as the nightly's task runner has."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from pipeline.sumo.simulation import cpu_workers
+    with ProcessPoolExecutor(max_workers=cpu_workers()) as pool:
+        return list(pool.map(fn, list(items)))
+
+
+def bench_search(work: Path, day: dt.date) -> None:
+    from flows.commands.plan import counts_from_routes
+    from pipeline.street import street
+    from planner.design.periods import periods_from_forecast
+    from planner.search.incumbent_search import search_network
+    district = load_district()
+    routes = work / "pieces.rou.xml"
+    on_street = street(district.network_file, district.incumbent_additional, work / "street")
+    network = on_street.network
+    demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
+    periods = periods_from_forecast(demand, district.planning.period_boundaries, timezone=district.timezone)
+    out = {}
+    for at_once in (1, len(periods)):
+        t0 = time.perf_counter()
+        found = search_network(network, district, demand, day, periods, routes, work / f"search-{at_once}",
+                               budget_runs=district.planning.refine_budget_runs, map_fn=_worker_map,
+                               counted=True, street=on_street, periods_at_once=at_once)
+        out[at_once] = (time.perf_counter() - t0, found)
+    print(f"search ({len(periods)} periods, {len(out[1][1].trials)} trials, budget "
+          f"{district.planning.refine_budget_runs} runs)")
+    for at_once, (wall, _) in out.items():
+        print(f"  {at_once} at once  {wall:7.1f} s wall")
+    (w1, one), (wn, many) = out[1], out[len(periods)]
+    same = ([(t["period"], t["trial"], t["mean_delay_s"]) for t in one.trials]
+            == [(t["period"], t["trial"], t["mean_delay_s"]) for t in many.trials]
+            and {k: p.plan_id for k, p in one.plans.items()} == {k: p.plan_id for k, p in many.plans.items()})
+    print(f"  ratio        {wn / w1:.3f}x wall  same plans and trials: {same}")
+
+
 def set_seeds(cfg: Path, seeds: list[int]) -> None:
     """A district.toml's seeds set to `seeds`; one seed is allowed its verdict (a baseline's)."""
     text = re.sub(r"^single_seed = .*\n", "", cfg.read_text(), flags=re.M)
@@ -159,6 +201,7 @@ def main() -> int:
         if not args.nightly_only:
             bench_demand(work, dt.date.fromisoformat(args.day))
             bench_stepping(work, dt.date.fromisoformat(args.day), args.hour)
+            bench_search(work, dt.date.fromisoformat(args.day))
         if args.nightly or args.nightly_only:
             bench_nightly(work, args.seeds)
     return 0

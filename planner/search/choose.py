@@ -118,13 +118,14 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
                          policy: dict, work_dir: Path, map_fn: MapFn | None = None,
                          policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
                          four_phase: Mapping[str, Plan] | None = None, routes_p90: Path | None = None,
-                         street: Street | None = None) -> Choice:
+                         street: Street | None = None, periods_at_once: int = 1) -> Choice:
     """Every signal of any shape planned on its incumbent's own phases by `plan`'s search
     (`planner.search.incumbent_search`) on each period's design hour of the forecast demand; the policy's
     rollout greens per period (`policy_greens`) and the `four_phase` plans are starts of the search. A
     period whose counts load the street near its capacity is searched on `routes_p90` where given:
     loops count what a signal serves, and the demand queued behind it is unseen. Where the street
-    switches patterns by time of day, each period is searched against its own (`street`)."""
+    switches patterns by time of day, each period is searched against its own (`street`). Through a
+    `map_fn`, `periods_at_once` periods are searched side by side (`search_network`)."""
     from planner.judge.keep_or_change import kept_as_is
     from planner.search.incumbent_search import CANDIDATE, COORDINATED, POLICY_GREENS, WEBSTER, search_network
     from planner.search.probe import design_hour_runs
@@ -133,7 +134,7 @@ def choose_on_own_phases(network: Network, district: District, demand: pd.DataFr
     search = search_network(network, district, demand, target_date, periods, routes_p50, work_dir / "search",
                             budget_runs=district.planning.refine_budget_runs, map_fn=map_fn, frozen=set(frozen),
                             policy_greens=policy_greens, four_phase=four_phase, counted=True, high=routes_p90,
-                            street=street)
+                            street=street, periods_at_once=periods_at_once)
     LOG.info("plan search on the signals' own phases: %.1f s (%d design-hour runs)",
              time.perf_counter() - t0, design_hour_runs(search.trials))
     found = search.plans[CANDIDATE]

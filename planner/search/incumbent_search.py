@@ -58,7 +58,7 @@ from planner.search.period_search import (
 )
 from planner.search.probe import Probe, coordinated, design_hour_runs, whole_day
 from planner.search.rules import WARMUP_S
-from planner.search.selection import MapFn
+from planner.search.selection import MapFn, side_by_side
 
 CAPPED_X_MAX = 1.0   # counts up to the street's capacity may be held to it; beyond it they are the demand
 __all__ = ["CANDIDATE", "COORDINATED", "POLICY_GREENS", "WEBSTER", "Search", "search_network"]
@@ -76,12 +76,26 @@ class Search:
     notes: list[str] = field(default_factory=list)          # what the tools could not do, and for whom
 
 
+@dataclass
+class _PeriodFound:
+    """One period's search: the plans' programs of each searched signal, and its evidence."""
+
+    network: Network
+    web: dict[str, PeriodProgram]
+    coord: dict[str, PeriodProgram]
+    best: dict[str, PeriodProgram]
+    kept: dict[str, str]
+    how: str
+    trials: list[dict] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+
 def search_network(network: Network, district: District, demand: pd.DataFrame, day: dt.date,
                    periods: list[tuple[str, str]], routes: Path, work: Path, *, budget_runs: int,
                    map_fn: MapFn | None = None, frozen: AbstractSet[str] = frozenset(),
                    policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None = None,
                    four_phase: Mapping[str, Plan] | None = None, counted: bool = False,
-                   high: Path | None = None, street: Street | None = None) -> Search:
+                   high: Path | None = None, street: Street | None = None, periods_at_once: int = 1) -> Search:
     """Webster, Webster + tlsCoordinator and the searched plan, each over all periods.
 
     Signals in `frozen` run their incumbent program in every plan (in trials: the network's own).
@@ -93,59 +107,41 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
     period whose counts load the street near its capacity is named in the notes; it is searched on
     `high`, the routes of the forecast's P90, where they are given. `street`: the street's patterns by
     time of day, where a WAUT switches them; each period is searched against its own (`pipeline.street`).
+    `periods_at_once` periods are searched side by side, each independent of the others, so the
+    workers run one period's trials while another waits on its tools; only through a `map_fn`, which
+    sends every run out of this process (here a run would share the process's libsumo).
     """
+    if periods_at_once > 1 and map_fn is None:
+        raise ValueError("periods are searched side by side only through a map_fn that runs SUMO elsewhere")
     work.mkdir(parents=True, exist_ok=True)
     planned = [s for s in network.signals if s not in frozen]
-    settings = district.signal
-    local = district.local_day(day)
-    seed = district.planning.seeds[0]
     chosen: dict[str, dict[str, list[PeriodProgram]]] = {n: {s: [] for s in planned}
                                                          for n in (WEBSTER, COORDINATED, CANDIDATE)}
     out = Search(plans={})
-    how_by_period = []
-    per_period_budget = max(0, budget_runs // max(1, len(periods)))
     out.notes += street.notes if street is not None else []
-    for start, end in periods:
-        # the period as the street runs it: its own pattern where a WAUT switches them
-        net = street.in_period(start, end) if street is not None else network
-        signals = {s: net.signals[s] for s in planned}
-        b, e = design_hour(demand, start, end, local)
-        label = f"{start.replace(':', '')}"
-        veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
-        flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-        window = (max(0, b - WARMUP_S), e)
-        design, notes = design_routes(signals, flows, settings, start, end, routes, high, counted)
-        out.notes += notes
-        if design != routes:
-            veh = design_vehicles(design, b, e, work / f"veh-{label}-p90.rou.xml")
-            flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-        probe = Probe(net, design, window, seed, work, map_fn, out.trials, label, district.timezone)
-        tool, failed = webster_greens(net.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
-        for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
-            out.notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
-        web = {s: whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
-                                     settings, skip=walk_left_out(sig, settings, start, end)))
-               for s, sig in signals.items()}
-        coord = coordinated(net, web, veh, work / f"coord-{label}", district.timezone)
-        corridors = (find_corridors(count_vehicles(corridor_links(net.path, signals), veh), signals)
-                     if len(signals) > 1 else [])
-        distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, net)
-        given = {}
-        for name, plan in (four_phase or {}).items():
-            if (progs := _on_groups(plan, net, signals, web, settings, start, end)) is not None:
-                given[f"four-phase {name}"] = progs
-        best, kept, how = search_period(net, district, signals, web, coord, corridors, veh, flows, probe,
-                                         per_period_budget, work, label, distilled, (start, end), given)
-        how_by_period.append(f"{start}-{end}: {how}" + (
-            f" ({'; '.join(' - '.join(c.signals) for c in corridors)})" if how == BY_CORRIDOR else ""))
+    # the period as the street runs it: its own pattern where a WAUT switches them (built here, in
+    # order, as each pattern network is written once)
+    nets = [street.in_period(start, end) if street is not None else network for start, end in periods]
+
+    def one(k: int) -> _PeriodFound:
+        return _search_one_period(nets[k], planned, district, demand, day, periods[k], routes, work,
+                                  max(0, budget_runs // max(1, len(periods))), map_fn, policy_greens,
+                                  four_phase, counted, high)
+
+    found = side_by_side(one, range(len(periods)), periods_at_once)
+    how_by_period = []
+    for (start, end), f in zip(periods, found):
+        out.trials += f.trials
+        out.notes += f.notes
+        how_by_period.append(f"{start}-{end}: {f.how}")
         for s in frozen:
             for programs in chosen.values():
-                programs.setdefault(s, []).append(incumbent_program(net.signals[s], start, end))
-        for s in signals:
-            chosen[WEBSTER][s].append(_in_period(web[s], start, end))
-            chosen[COORDINATED][s].append(_in_period(coord[s], start, end))
-            chosen[CANDIDATE][s].append(_in_period(best[s], start, end))
-        for s, why in kept.items():
+                programs.setdefault(s, []).append(incumbent_program(f.network.signals[s], start, end))
+        for s in planned:
+            chosen[WEBSTER][s].append(_in_period(f.web[s], start, end))
+            chosen[COORDINATED][s].append(_in_period(f.coord[s], start, end))
+            chosen[CANDIDATE][s].append(_in_period(f.best[s], start, end))
+        for s, why in f.kept.items():
             out.kept[s] = f"{start}-{end}: {why}"
     args = {"district": district.name, "target_date": day.isoformat()}
     out.plans = {
@@ -159,6 +155,47 @@ def search_network(network: Network, district: District, demand: pd.DataFrame, d
             *(f"coordination {h}" for h in how_by_period if len(planned) > 1),
             *_actuation_note(chosen[CANDIDATE], network.signals)), **args)}
     return out
+
+
+def _search_one_period(net: Network, planned: list[str], district: District, demand: pd.DataFrame,
+                       day: dt.date, period: tuple[str, str], routes: Path, work: Path, budget: int,
+                       map_fn: MapFn | None,
+                       policy_greens: Mapping[str, Mapping[str, Mapping[str, float]]] | None,
+                       four_phase: Mapping[str, Plan] | None, counted: bool, high: Path | None) -> _PeriodFound:
+    """One period on its design hour: Webster, the coordinator's offsets and the searched programs."""
+    start, end = period
+    settings = district.signal
+    signals = {s: net.signals[s] for s in planned}
+    b, e = design_hour(demand, start, end, district.local_day(day))
+    label = f"{start.replace(':', '')}"
+    veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
+    flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+    window = (max(0, b - WARMUP_S), e)
+    design, notes = design_routes(signals, flows, settings, start, end, routes, high, counted)
+    if design != routes:
+        veh = design_vehicles(design, b, e, work / f"veh-{label}-p90.rou.xml")
+        flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
+    trials: list[dict] = []
+    probe = Probe(net, design, window, district.planning.seeds[0], work, map_fn, trials, label, district.timezone)
+    tool, failed = webster_greens(net.path, signals, veh, b, settings, work / f"webster-{label}.add.xml")
+    for s, why in failed.items():   # Webster from the incumbent's own greens there, and said so
+        notes.append(f"{s} {start}-{end}: {why}; its Webster greens are the incumbent's own")
+    web = {s: whole_day(program(sig, start, end, tool.get(s, greens(incumbent_program(sig, start, end))),
+                                 settings, skip=walk_left_out(sig, settings, start, end)))
+           for s, sig in signals.items()}
+    coord = coordinated(net, web, veh, work / f"coord-{label}", district.timezone)
+    corridors = (find_corridors(count_vehicles(corridor_links(net.path, signals), veh), signals)
+                 if len(signals) > 1 else [])
+    distilled = _own_phase_greens((policy_greens or {}).get(f"{start}-{end}", {}), signals, net)
+    given = {}
+    for name, plan in (four_phase or {}).items():
+        if (progs := _on_groups(plan, net, signals, web, settings, start, end)) is not None:
+            given[f"four-phase {name}"] = progs
+    best, kept, how = search_period(net, district, signals, web, coord, corridors, veh, flows, probe,
+                                     budget, work, label, distilled, (start, end), given)
+    if how == BY_CORRIDOR:
+        how += f" ({'; '.join(' - '.join(c.signals) for c in corridors)})"
+    return _PeriodFound(net, web, coord, best, kept, how, trials, list(notes))
 
 
 def design_routes(signals: dict[str, Signal], flows: Mapping[str, float], settings: SignalSettings, start: str,

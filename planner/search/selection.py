@@ -7,12 +7,14 @@ in its task runner; the default is a process pool.
 
 from __future__ import annotations
 
+import contextvars
 import tempfile
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from statistics import mean
+from typing import TypeVar
 
 from pipeline.network import Network, load_network
 from pipeline.plan import Plan
@@ -23,6 +25,7 @@ from planner.search.rules import queue_guard
 
 MapFn = Callable[[Callable, Iterable], Iterable]
 INCUMBENT = "incumbent"
+T = TypeVar("T")
 
 
 @dataclass(frozen=True)
@@ -66,6 +69,17 @@ def parallel_map(fn: Callable, items: Sequence, map_fn: MapFn | None = None) -> 
         return [fn(x) for x in items]
     with ProcessPoolExecutor(max_workers=min(cpu_workers(), len(items))) as pool:
         return list(pool.map(fn, items))
+
+
+def side_by_side(fn: Callable[[int], T], items: Iterable[int], at_once: int) -> list[T]:
+    """`fn` over `items`, `at_once` in threads, results in order. Each thread runs in a copy of the
+    caller's context, so a Prefect task it submits belongs to the caller's flow run."""
+    items = list(items)
+    if at_once <= 1 or len(items) <= 1:
+        return [fn(x) for x in items]
+    with ThreadPoolExecutor(max_workers=min(at_once, len(items))) as pool:
+        futures = [pool.submit(contextvars.copy_context().run, fn, x) for x in items]
+        return [f.result() for f in futures]
 
 
 def evaluate(variants: Mapping[str, Plan | Path | None], network: Network, routes: Mapping[str, Path],

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import random_routes
+from conftest import SAMPLE, random_routes
 
 from pipeline.district import SignalSettings
 from planner.design.retiming import program
@@ -50,3 +50,43 @@ def test_the_keep_back_runs_a_trial_per_signal_only_where_the_walk_keeps_as_many
     assert keep_back_runs(9, 20) == (PER_SIGNAL_TRIALS_MAX, 10)
     assert keep_back_runs(9, 19) == (0, APPROACH_KEEP_RUNS)
     assert keep_back_runs(PER_SIGNAL_TRIALS_MAX + 1, 1000) == (0, APPROACH_KEEP_RUNS)
+
+
+def _process_map(fn, items):
+    """Every run in a worker process, as the nightly's task runner sends them."""
+    from concurrent.futures import ProcessPoolExecutor
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        return list(pool.map(fn, list(items)))
+
+
+@pytest.mark.slow
+def test_periods_searched_side_by_side_give_the_plans_and_trials_of_one_after_another(sample_network, tmp_path):
+    """The nightly searches its periods at once so the workers stay busy while one period runs
+    SUMO's tools; each period's search is its own, so the plans, the trials and their order are
+    those of the periods searched one after another."""
+    import datetime as dt
+
+    from flows.commands.plan import counts_from_routes
+    from pipeline.district import load_district
+    from planner.search.incumbent_search import search_network
+    from planner.search.selection import side_by_side
+
+    district = load_district(str(SAMPLE))
+    day = dt.date(2026, 10, 19)
+    routes = random_routes(tmp_path, 1800, 1.5, 3)
+    demand = counts_from_routes(routes, sample_network, day, "UTC", by_signal=True)
+    periods = [("00:00", "00:15"), ("00:15", "24:00")]
+    found = {at_once: search_network(sample_network, district, demand, day, periods, routes,
+                                     tmp_path / f"search-{at_once}", budget_runs=4, map_fn=_process_map,
+                                     periods_at_once=at_once)
+             for at_once in (1, 2)}
+    one, two = found[1], found[2]
+    assert [(t["period"], t["trial"], t["mean_delay_s"]) for t in one.trials] == \
+        [(t["period"], t["trial"], t["mean_delay_s"]) for t in two.trials]
+    assert {t["period"] for t in one.trials} == {"0000", "0015"}
+    assert {k: p.plan_id for k, p in one.plans.items()} == {k: p.plan_id for k, p in two.plans.items()}
+    assert one.notes == two.notes and one.kept == two.kept
+    with pytest.raises(ValueError, match="only through a map_fn"):
+        search_network(sample_network, district, demand, day, periods, routes, tmp_path / "no-map",
+                       budget_runs=4, periods_at_once=2)
+    assert side_by_side(lambda k: k * k, range(5), 3) == [0, 1, 4, 9, 16]
