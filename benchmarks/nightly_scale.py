@@ -1,7 +1,7 @@
 """The whole nightly at district scale: generated grids of 10 to 100 signals on a local Dask cluster.
 
     .venv/bin/python benchmarks/nightly_scale.py [--shapes 5x2 5x5 7x7 10x10] [--seeds 1] [--workers 2]
-                                                  [--no-sample] [--work DIR]
+                                                  [--no-sample] [--reuse] [--work DIR]
 
 Each grid comes from tools/build_large_district.py (35 days of synthetic counts, the sample's
 approach layout and incumbent) with the sample district's planning settings (its refinement
@@ -12,7 +12,9 @@ and by stage, CPU per signal and its ratio to the sample's, the verdict; then ea
 exponent in CPU from the smallest grid to the largest (1.0 is linear in signals) and a projection
 to 1,000 signals on 32 workers: once with every stage's work spread over the workers, once with
 each of the demand's two-hour pieces and the validation's whole-day runs one task that no worker
-splits.
+splits. Each district's figures are kept in `WORK/results.jsonl` as it ends; `--reuse` takes a
+district's figures from there instead of running it again, so a run can be extended by a larger
+grid (or resumed after a stop) and the growth still read across every district.
 """
 
 from __future__ import annotations
@@ -131,34 +133,78 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, nargs="+", default=[1], help="SUMO seeds of every district (default 1)")
     ap.add_argument("--workers", type=int, default=2, help="local Dask workers (default 2)")
     ap.add_argument("--no-sample", action="store_true", help="leave out the sample district's baseline run")
+    ap.add_argument("--reuse", action="store_true",
+                    help="take a district's figures from WORK/results.jsonl where an earlier run kept them")
     ap.add_argument("--work", type=Path, default=Path("/tmp/signalplan-nightly-scale"))
     args = ap.parse_args()
     args.work.mkdir(parents=True, exist_ok=True)
-    rows: list[tuple[str, int, dict]] = []
+    kept = _kept(args.work / "results.jsonl") if args.reuse else {}
+    base = None
+    growth: list[tuple[str, int, dict]] = []   # every district, the sample (10 signals) first
     if not args.no_sample:
         sample = args.work / "sample"
-        if not sample.is_dir():
-            shutil.copytree(SAMPLE, sample)
-        like_sample(sample / "district.toml", args.seeds)
-        rows.append(("sample", 10, run_nightly(sample, args.work / "runs-sample", args.workers)))
-        _print(*rows[-1], base=None)
-    base = rows[0][2]["cpu_s"] / rows[0][1] if rows else None
+        if "sample" not in kept:
+            if not sample.is_dir():
+                shutil.copytree(SAMPLE, sample)
+            like_sample(sample / "district.toml", args.seeds)
+        n, r = kept.get("sample") or _keep(args.work, "sample", 10,
+                                           run_nightly(sample, args.work / "runs-sample", args.workers))
+        _print("sample", n, r, base=None)
+        base = r["cpu_s"] / n
+        growth.append(("sample", n, r))
     grids: list[tuple[str, int, dict]] = []
     for shape in args.shapes:
-        district, n = grid(shape, args.work, args.seeds)
-        grids.append((shape, n, run_nightly(district, args.work / f"runs-{shape}", args.workers)))
-        with (args.work / "results.jsonl").open("a") as fh:   # each district as it ends: a long run keeps them
-            fh.write(json.dumps({"district": shape, "signals": n, **grids[-1][2]}) + "\n")
+        if shape in kept:
+            n, r = kept[shape]
+        else:
+            district, n = grid(shape, args.work, args.seeds)
+            n, r = _keep(args.work, shape, n, run_nightly(district, args.work / f"runs-{shape}", args.workers))
+        grids.append((shape, n, r))
         first = grids[0][2]["cpu_s"] / grids[0][1]
-        _print(*grids[-1], base=base or (first if len(grids) > 1 else None),
+        _print(shape, n, r, base=base or (first if len(grids) > 1 else None),
                base_name="sample" if base else f"{grids[0][0]} grid")
-    if len(grids) < 2:
+    growth += grids
+    if len(growth) < 2:
         return
-    (_, n0, r0), (_, n1, r1) = grids[0], grids[-1]
-    print(f"\ngrowth from {n0} to {n1} signals (CPU seconds ~ signals^k; 1.0 is linear) and 1,000 signals "
-          "on 32 workers:")
+    _growth(growth)
+    _projection(growth[-2], growth[-1], len(args.seeds))
+
+
+def _keep(work: Path, name: str, n: int, r: dict) -> tuple[int, dict]:
+    """One district's figures appended to WORK/results.jsonl as it ends, so a long run keeps them."""
+    with (work / "results.jsonl").open("a") as fh:
+        fh.write(json.dumps({"district": name, "signals": n, **r}) + "\n")
+    return n, r
+
+
+def _kept(path: Path) -> dict[str, tuple[int, dict]]:
+    """The districts an earlier run kept, the last of each name."""
+    if not path.is_file():
+        return {}
+    out = {}
+    for line in path.read_text().splitlines():
+        row = json.loads(line)
+        out[row.pop("district")] = (row.pop("signals"), row)
+    return out
+
+
+def _growth(grids: list[tuple[str, int, dict]]) -> None:
+    """Each stage's CPU seconds per district and its exponent from one district to the next."""
+    stages = list(grids[-1][2]["stage_cpu_s"])
+    print("\nCPU seconds by stage, and k between neighbouring districts (seconds ~ signals^k; 1.0 is linear):")
+    print(f"  {'stage':9s} " + "  ".join(f"{n:>4d} sig" for _, n, _ in grids) + "   k: "
+          + "  ".join(f"{a}->{b}" for (_, a, _), (_, b, _) in zip(grids, grids[1:])))
+    for stage in [*stages, "all"]:
+        cpu = [r["cpu_s"] if stage == "all" else r["stage_cpu_s"].get(stage, 0.0) for _, _, r in grids]
+        ks = [exponent((a, ca), (b, cb)) for (_, a, _), (_, b, _), ca, cb in zip(grids, grids[1:], cpu, cpu[1:])]
+        print(f"  {stage:9s} " + "  ".join(f"{c:8.0f}" for c in cpu) + "   k: " + "  ".join(f"{k:5.2f}" for k in ks))
+
+
+def _projection(small: tuple[str, int, dict], large: tuple[str, int, dict], seeds: int) -> None:
+    """1,000 signals on 32 workers, each stage grown at its exponent between the two largest districts."""
+    (_, n0, r0), (_, n1, r1) = small, large
+    print(f"\n1,000 signals on 32 workers, each stage grown at its k from {n0} to {n1} signals:")
     from pipeline.sumo.demand import CHUNK_S
-    seeds = len(args.seeds)
     # a stage runs no more at once than it has tasks: the demand's two-hour pieces of each route set
     # (taken as equal, though a peak's piece carries more), the validation's whole-day runs
     jobs = {"demand": 2 * seeds * (86400 // CHUNK_S), "validate": 5 * seeds, "plan": 32}
@@ -169,11 +215,8 @@ def main() -> None:
         spread = at / 32 if stage in PARALLEL_STAGES else at
         width = min(32, jobs.get(stage, 1))
         ideal, bound = ideal + spread, bound + at / width
-        print(f"  {stage:9s} CPU {r0['stage_cpu_s'].get(stage, 0):8.0f} s -> {cpu:8.0f} s   k = {k:4.2f}   "
-              f"at 1,000: {at / 3600:7.2f} CPU-h, {spread / 3600:6.2f} h spread over 32 workers, "
-              f"{at / width / 3600:6.2f} h on its {width} task(s) at once")
-    k_cpu = exponent((n0, r0["cpu_s"]), (n1, r1["cpu_s"]))
-    print(f"  all       CPU {r0['cpu_s']:8.0f} s -> {r1['cpu_s']:8.0f} s   k = {k_cpu:4.2f}")
+        print(f"  {stage:9s} k = {k:4.2f}   at 1,000: {at / 3600:7.2f} CPU-h, {spread / 3600:6.2f} h spread over "
+              f"32 workers, {at / width / 3600:6.2f} h on its {width} task(s) at once")
     print(f"projection, 1,000 signals on 32 workers: {ideal / 3600:.1f} h if every stage's work spread over all "
           f"workers; {bound / 3600:.1f} h with the demand's {jobs['demand']} pieces and the validation's "
           f"{jobs['validate']} whole-day runs each one task (the plan stage taken as spread)")
