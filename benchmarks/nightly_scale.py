@@ -8,7 +8,8 @@ approach layout and incumbent) with the sample district's planning settings (its
 budget; `--seeds` in both). The real command, `signalplan nightly --runner dask --workers N`,
 runs in a subprocess, the bundled sample district first as the baseline. Printed per district:
 the stages' wall seconds, the command's CPU seconds (its Dask workers and tools included) in all
-and by stage, CPU per signal and its ratio to the sample's, the verdict; then each stage's growth
+and by stage, the CPU seconds of other work on the machine meanwhile (which inflates the
+nightly's own), CPU per signal and its ratio to the sample's, the verdict; then each stage's growth
 exponent in CPU from the smallest grid to the largest (1.0 is linear in signals) and a projection
 to 1,000 signals on 32 workers: once with every stage's work spread over the workers, once with
 each of the demand's two-hour pieces and the validation's whole-day runs one task that no worker
@@ -73,6 +74,14 @@ class SessionCpu:
         return sum(self.seen.values())
 
 
+def machine_busy_s() -> float:
+    """CPU seconds every core of the machine has been busy since boot (/proc/stat: user, nice, system,
+    irq, softirq), to tell the nightly's own CPU from other work beside it."""
+    user, nice, system, _idle, _iowait, irq, softirq = (
+        int(v) for v in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:8])
+    return (user + nice + system + irq + softirq) / os.sysconf("SC_CLK_TCK")
+
+
 def _stage(out: Path) -> str | None:
     """The stage the run under `out` is in, from its state.json."""
     for state in out.glob("*/*/*/state.json"):
@@ -91,7 +100,7 @@ def run_nightly(district: Path, out: Path, workers: int) -> dict:
     t0 = time.perf_counter()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO,
                             start_new_session=True)
-    cpu, last = SessionCpu(proc.pid), 0.0
+    cpu, last, busy0 = SessionCpu(proc.pid), 0.0, machine_busy_s()
     by_stage: dict[str, float] = {}
     while proc.poll() is None:
         now = cpu.sample()
@@ -104,7 +113,9 @@ def run_nightly(district: Path, out: Path, workers: int) -> dict:
     if proc.returncode != 0:
         raise SystemExit(f"the nightly failed on {district} (rc {proc.returncode}):\n{stderr[-3000:]}")
     summary = json.loads(stdout.strip().splitlines()[-1])
-    return {"summary": summary, "wall_s": wall, "cpu_s": last, "stage_cpu_s": by_stage}
+    # other work on the machine inflates the nightly's own CPU seconds (1.46x on the sample beside the tests)
+    beside = max(0.0, machine_busy_s() - busy0 - last)
+    return {"summary": summary, "wall_s": wall, "cpu_s": last, "stage_cpu_s": by_stage, "beside_cpu_s": beside}
 
 
 def grid(shape: str, work: Path, seeds: list[int]) -> tuple[Path, int]:
@@ -227,8 +238,11 @@ def _print(name: str, n: int, r: dict, base: float | None, base_name: str = "sam
     stages = "  ".join(f"{k} {v:.0f}" for k, v in s["stage_seconds"].items())
     cpu = "  ".join(f"{k} {v:.0f}" for k, v in r["stage_cpu_s"].items())
     ratio = f", {r['cpu_s'] / n / base:.2f}x the {base_name}'s" if base else ""
+    beside = r.get("beside_cpu_s")
+    other = (f"; other work on the machine meanwhile: {beside:.0f} CPU-s" if beside is not None
+             else "; other work on the machine not read")
     print(f"{name:>6} {n:4d} signals: wall {r['wall_s']:7.0f} s (stages: {stages}); CPU {r['cpu_s']:7.0f} s "
-          f"({r['cpu_s'] / n:6.1f} s/signal{ratio}; by stage: {cpu}); {s['verdict']}", flush=True)
+          f"({r['cpu_s'] / n:6.1f} s/signal{ratio}; by stage: {cpu}); {s['verdict']}{other}", flush=True)
 
 
 if __name__ == "__main__":
