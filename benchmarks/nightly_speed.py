@@ -139,8 +139,8 @@ def bench_search(work: Path, day: dt.date) -> None:
     for at_once, (wall, _) in out.items():
         print(f"  {at_once} at once  {wall:7.1f} s wall")
     (w1, one), (wn, many) = out[1], out[len(periods)]
-    same = ([(t["period"], t["trial"], t["mean_delay_s"]) for t in one.trials]
-            == [(t["period"], t["trial"], t["mean_delay_s"]) for t in many.trials]
+    same = ([(t["period"], t["trial"], t.get("mean_delay_s")) for t in one.trials]   # a trial not run has none
+            == [(t["period"], t["trial"], t.get("mean_delay_s")) for t in many.trials]
             and {k: p.plan_id for k, p in one.plans.items()} == {k: p.plan_id for k, p in many.plans.items()})
     print(f"  ratio        {wn / w1:.3f}x wall  same plans and trials: {same}")
 

@@ -429,8 +429,9 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
                                   policy=policy.identity(), work_dir=run / "candidates", map_fn=_prefect_map,
                                   policy_greens={ro["period"]: ro["green_s"] for ro in rollouts},
                                   four_phase=four_phase, street=street,
-                                  routes_p90=Path(routes[("p90", seeds[0])]) if "p90" in levels else None,
-                                  periods_at_once=len(periods))   # the workers stay busy while a period runs its tools
+                                  # periods one after another: side by side measured 1.43x the wall on
+                                  # 2 cores (benchmarks/nightly_speed.py), the tools crowding the workers
+                                  routes_p90=Path(routes[("p90", seeds[0])]) if "p90" in levels else None)
     plan = choice.plan
     plan.write(run / rf.PLAN)
     plan_to_additional(plan, network, run / rf.PLAN_SUMO, timezone=district.timezone)
