@@ -149,7 +149,11 @@ class _Flows:
 
     def peak_load_vph(self, signals: int) -> float:
         """The district's busiest interval of summed approach inflows, per signal, as vehicles an hour."""
-        return float(self.inflow.sum(axis=0).max()) * 3600 / INTERVAL_S / signals
+        return _peak_vph(self.inflow, signals)
+
+
+def _peak_vph(inflow: np.ndarray, signals: int) -> float:
+    return float(inflow.sum(axis=0).max()) * 3600 / INTERVAL_S / signals
 
 
 def _flows(network: Network, all_days: list[dt.date], rngs: list[np.random.Generator], timezone: str,
@@ -166,8 +170,7 @@ def _flows(network: Network, all_days: list[dt.date], rngs: list[np.random.Gener
     inflow = np.linalg.solve(np.eye(len(approaches)) - feed, entry)  # (approach, interval)
     if load_per_signal_vph is not None:
         # the propagation is linear in the entries, so one factor on the inflows scales them exactly
-        peak = float(inflow.sum(axis=0).max()) * 3600 / INTERVAL_S / len(network.intersections)
-        inflow *= load_per_signal_vph / peak
+        inflow *= load_per_signal_vph / _peak_vph(inflow, len(network.intersections))
     app_index = {ap: k for k, ap in enumerate(approaches)}
     mean = inflow[[app_index[(i, a)] for i, a, _ in keys]] * np.array([ratios[k] for k in keys])[:, None]
     mean = np.maximum(mean, 0.0)  # the solve leaves -1e-13 where a movement has no demand
