@@ -29,6 +29,7 @@ from pipeline.district import District, load_district
 from pipeline.errors import UserError
 from pipeline.history import history_window, partition_dates, series_keys
 from pipeline.network import Network, load_network
+from pipeline.regions import demand_regions, region_demand
 from pipeline.runstate import set_aside_previous, write_state
 from pipeline.schema import FORECAST, arrow_table
 from pipeline.street import street as street_of
@@ -45,6 +46,7 @@ from pipeline.sumo.demand import (
 from pipeline.sumo.fresh import first_in_process
 from pipeline.sumo.programs import on_day, plan_to_additional
 from pipeline.sumo.simulation import cpu_workers
+from pipeline.sumo.stitching import stitch
 from planner.policies.base import Policy
 
 LOG = logging.getLogger("signalplan.nightly")
@@ -195,17 +197,26 @@ def _write_forecast(fc: pd.DataFrame, out: Path) -> str:
 def demand_counts_task(district_dir: str | None, forecast: str, target: dt.date, level: str, run: Path,
                        cache: Path) -> list[dict[str, Any]]:
     """The target day's routeSampler inputs at one forecast level, in two-hour pieces: turn counts in
-    a movement district, edge counts and turning ratios in a detector district."""
+    a movement district, edge counts and turning ratios in a detector district; in a district of
+    more than `demand_region_signals` signals, the pieces of each region on its own network."""
     district = load_district(district_dir)
     network = load_network(district.network_file)
     folder = run / "demand"
     folder.mkdir(exist_ok=True)
-    day = day_counts(pd.read_parquet(forecast), network, district_detectors(district, network), target,
-                     district.timezone, folder, level, value=level)
-    cands = sampling_candidates(day, candidate_routes(network, cache), network)
-    return [{"key": p.key, "candidates": str(cands), **{k: str(v) if v else None for k, v in (
-        ("turns", p.turn_counts), ("edges", p.edge_counts), ("ratios", p.turn_ratios))}}
-        for p in day_pieces(day, folder / f"pieces-{level}")]
+    forecast_rows, counting = pd.read_parquet(forecast), district_detectors(district, network)
+    pieces = []
+    for region, net in demand_regions(network, district.planning.demand_region_signals, cache):
+        where, counts, own = ((folder, forecast_rows, counting) if region is None else
+                              (folder / "regions" / region.name, *region_demand(network, region, forecast_rows,
+                                                                                counting)))
+        where.mkdir(parents=True, exist_ok=True)
+        day = day_counts(counts, net, own, target, district.timezone, where, level, value=level)
+        cands = sampling_candidates(day, candidate_routes(net, cache), net)
+        pieces += [{"region": region.name if region else None, "key": p.key, "candidates": str(cands),
+                    **{k: str(v) if v else None for k, v in (
+                        ("turns", p.turn_counts), ("edges", p.edge_counts), ("ratios", p.turn_ratios))}}
+                   for p in day_pieces(day, where / f"pieces-{level}")]
+    return pieces
 
 
 @task(name="demand-piece", cache_policy=STAGE_CACHE, **RETRY)
@@ -214,7 +225,7 @@ def demand_piece_task(turns: str | None, edges: str | None, ratios: str | None, 
     """routeSampler on one two-hour piece of the day for one seed: its routes and what it could not
     match. Each piece is a task of its own, so a large district's day spreads over the workers."""
     out = Path(folder)
-    out.mkdir(exist_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
     piece = Piece(key, *(Path(f) if f else None for f in (turns, edges, ratios)))
     routes, mismatch = out / f"routes-{key}.rou.xml", out / f"mismatch-{key}.xml"
     sample_piece(piece, Path(candidates), routes, seed, mismatch=mismatch)
@@ -222,14 +233,26 @@ def demand_piece_task(turns: str | None, edges: str | None, ratios: str | None, 
 
 
 @task(name="demand-join", cache_policy=NO_CACHE, **RETRY)
-def demand_join_task(parts: list[tuple[str, str]], run: Path, level: str, seed: int, counts_kind: str) -> str:
-    """One route set: the pieces' routes joined in time order, and how well they fit the counts."""
+def demand_join_task(parts: list[tuple[str | None, str, str]], run: Path, level: str, seed: int,
+                     counts_kind: str, network_file: str) -> str:
+    """One route set: the pieces' routes joined in time order (each region's, then the regions'
+    trips joined across their boundaries), and how well they fit the counts."""
     folder = run / "demand"
     out, mismatch = folder / f"routes-{level}-s{seed}.rou.xml", folder / f"mismatch-{level}-s{seed}.xml"
-    join_routes([Path(r) for r, _ in parts], out)
-    join_routes([Path(m) for _, m in parts], mismatch)
+    join_routes([Path(m) for _, _, m in parts], mismatch)
+    regions = list(dict.fromkeys(r for r, _, _ in parts))
+    stitched: dict[str, Any] = {}
+    if regions == [None]:
+        join_routes([Path(r) for _, r, _ in parts], out)
+    else:
+        own = {}
+        for name in regions:
+            own[str(name)] = folder / "regions" / str(name) / f"routes-{level}-s{seed}.rou.xml"
+            join_routes([Path(r) for reg, r, _ in parts if reg == name], own[str(name)])
+        stitched = {"regions": stitch(own, Path(network_file), out).to_dict()}
     rf.write_json(run / rf.DEMAND_FIT.format(level=level, seed=seed),
-                  {"level": level, "seed": seed, "counts_kind": counts_kind, **demand_fit(mismatch).to_dict()})
+                  {"level": level, "seed": seed, "counts_kind": counts_kind, **demand_fit(mismatch).to_dict(),
+                   **stitched})
     return str(out)
 
 
@@ -393,16 +416,21 @@ def _run_stages(district_dir: str | None, district: District, network, target: d
 
     clock.start("demand")
     cache = Path(out) / ".cache"
-    candidate_routes(network, cache)  # once, before the parallel demand tasks read it
+    for _, net in demand_regions(network, district.planning.demand_region_signals, cache):
+        candidate_routes(net, cache)  # once, before the parallel demand tasks read it
     counts = {lvl: demand_counts_task.submit(district_dir, fc_path, target, lvl, run, cache) for lvl in levels}
-    pieces = {(lvl, s): [demand_piece_task.submit(p["turns"], p["edges"], p["ratios"], p["candidates"],
-                                                  str(run / "demand" / f"pieces-{lvl}-s{s}"), p["key"], s)
+    pieces = {(lvl, s): [(p["region"], demand_piece_task.submit(
+                             p["turns"], p["edges"], p["ratios"], p["candidates"],
+                             str(run / "demand" / f"pieces-{lvl}-s{s}" / (p["region"] or "")), p["key"], s))
                          for p in counts[lvl].result()]
               for lvl in levels for s in seeds}
-    parts = {k: [f.result() for f in fs] for k, fs in pieces.items()}
-    joins = {k: demand_join_task.submit(v, run, *k, district.counts_kind) for k, v in parts.items()}
+    parts = {k: [(region, *f.result()) for region, f in fs] for k, fs in pieces.items()}
+    joins = {k: demand_join_task.submit(v, run, *k, district.counts_kind, str(district.network_file))
+             for k, v in parts.items()}
     routes = {k: f.result() for k, f in joins.items()}
-    clock.stop("demand", f"({len(routes)} route sets, {sum(map(len, parts.values()))} pieces)")
+    regions = {r for v in parts.values() for r, _, _ in v} - {None}
+    clock.stop("demand", f"({len(routes)} route sets, {sum(map(len, parts.values()))} pieces"
+                         + (f", {len(regions)} regions joined)" if regions else ")"))
 
     clock.start("plan")
     from planner.design.periods import periods_from_forecast

@@ -67,6 +67,8 @@ class PlanningSettings:
     demand_levels: Annotated[tuple[Literal["p10", "p50", "p90"], ...], Field(min_length=1)] = ("p50", "p90")
     validation_span: tuple[HHMM, HHMM] = ("00:00", "24:00")  # local hours simulated in validation
     refine_budget_runs: Annotated[int, Field(ge=0, le=10_000)] = 40  # SUMO runs the refinement may spend
+    # a larger district's demand is sampled region by region, its trips joined across the boundaries
+    demand_region_signals: Annotated[int, Field(ge=1, le=10_000)] = 25
 
 
 @dataclass(frozen=True, config=_STRICT)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import datetime as dt
 import hashlib
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -117,12 +118,12 @@ def cut_region_network(network: Network, region: Region, cache_dir: Path) -> Pat
     if out.is_file():
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
-    keep = out.with_suffix(".edges.txt")
-    keep.write_text("\n".join(region_edges(network, region)) + "\n")
-    tmp = out.with_suffix(f".{region.key}.tmp.xml")
-    run_binary("netconvert", ["-s", str(network.path), "--keep-edges.input-file", str(keep),
-                              "--no-warnings", "-o", str(tmp)])
-    tmp.replace(out)  # concurrent builders of the same region write the same file
+    with tempfile.TemporaryDirectory(dir=out.parent) as tmp_dir:   # concurrent builders never collide
+        keep, tmp = Path(tmp_dir) / "edges.txt", Path(tmp_dir) / "region.net.xml"
+        keep.write_text("\n".join(region_edges(network, region)) + "\n")
+        run_binary("netconvert", ["-s", str(network.path), "--keep-edges.input-file", str(keep),
+                                  "--no-warnings", "-o", str(tmp)])
+        tmp.replace(out)  # concurrent builders of the same region write the same file
     return out
 
 
@@ -147,6 +148,26 @@ def region_detectors(dmap: DetectorMap, shares: pd.DataFrame, edges: set[str]) -
 def region_counts(counts: pd.DataFrame, region: Region) -> pd.DataFrame:
     """The counts (or forecast) rows of the region's own signals: its demand, boundary included."""
     return counts[counts["intersection_id"].astype(str).isin(region.intersection_ids)]
+
+
+def demand_regions(network: Network, max_signals: int, cache_dir: Path) -> list[tuple[Region | None, Network]]:
+    """Where a district's demand is sampled: each region of at most `max_signals` signals on its own
+    network, or (None, the whole network) for a district no larger, or one with a signal the
+    regions are not cut on (they are cut between four-leg crossings, whose counts they split)."""
+    if len(network.signals) <= max_signals or set(network.signals) != set(network.intersections):
+        return [(None, network)]
+    return [(r, region_network(network, r, cache_dir)) for r in split_regions(network, max_signals)]
+
+
+def region_demand(network: Network, region: Region, counts: pd.DataFrame,
+                  counting: tuple[DetectorMap, pd.DataFrame] | None
+                  ) -> tuple[pd.DataFrame, tuple[DetectorMap, pd.DataFrame] | None]:
+    """The counts a region's demand is sampled from: its own signals' movements, or in a detector
+    district the detectors on its roads with their map and turn shares."""
+    if counting is None:
+        return region_counts(counts, region), None
+    dmap, shares = region_detectors(*counting, set(region_edges(network, region)))
+    return counts[counts["intersection_id"].astype(str).isin(dmap.detectors)], (dmap, shares)
 
 
 def merge_network_rows(rows: list[dict]) -> dict:
@@ -191,13 +212,12 @@ def simulate_region(network_file: Path, region: Region, counts: pd.DataFrame, da
     t = (counts["interval_start"] - midnight).dt.total_seconds()
     window = counts[(t >= begin_s) & (t < end_s)]
     out = work / f"routes-s{seed}.rou.xml"
-    if counting is None:
-        turns = write_turn_counts(region_counts(window, region), sub, day, timezone, work / "turns.xml")
+    own, own_counting = region_demand(network, region, window, counting)
+    if own_counting is None:
+        turns = write_turn_counts(own, sub, day, timezone, work / "turns.xml")
         routes = sample_routes(turns, candidate_routes(sub, cache), out, seed)
     else:
-        dmap, shares = region_detectors(*counting, set(region_edges(network, region)))
-        own = window[window["intersection_id"].astype(str).isin(dmap.detectors)]
-        routes = routes_from_counts(own, sub, (dmap, shares), day, timezone, candidate_routes(sub, cache), out, seed)
+        routes = routes_from_counts(own, sub, own_counting, day, timezone, candidate_routes(sub, cache), out, seed)
     plan: Plan = plan_from_additional(Path(programs_file), sub, district=region.name, target_date=day.isoformat(),
                                       name="programs")
     programs = plan_to_additional(plan, sub, work / "programs.add.xml", timezone=timezone)

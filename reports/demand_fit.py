@@ -34,6 +34,15 @@ AGAINST = {"movement": "turn counts (movement counts)",
            "detector": "edge counts and turning ratios (detector counts)"}
 
 
+def _regions_text(regions: Any) -> str:
+    """How a large district's demand was sampled region by region and joined (pipeline.sumo.stitching)."""
+    if not isinstance(regions, dict):
+        return ""
+    return (f"; sampled in {regions.get('regions', '?')} regions, {int(regions.get('joined', 0)):,} trips "
+            f"joined across their boundaries into one vehicle, {int(regions.get('unmatched_exits', 0)):,} left "
+            f"ending and {int(regions.get('unmatched_entries', 0)):,} starting on a road between regions")
+
+
 def demand_fit_section(view: RunView) -> dict[str, Any]:
     """One line per demand level and seed: vehicles short or extra, share of counts within GEH 5,
     and what kind of counts the demand was sampled for."""
@@ -56,7 +65,7 @@ def demand_fit_section(view: RunView) -> dict[str, Any]:
                               f"{f.get('geh_threshold', 5):g} (worst {float(f.get('geh_max', 0)):.1f}); "
                               f"{short:,} of {counted:,} counted {unit} short "
                               f"({short / max(counted, 1):.2%}), "
-                              f"{extra:,} extra{ratio_text}",
+                              f"{extra:,} extra{ratio_text}{_regions_text(f.get('regions'))}",
                       "good": share >= GOOD_SHARE})
     if not lines:
         return {"available": False, "why": "no demand fit in the run folder (demand/fit-*.json)"}

@@ -6,7 +6,8 @@ rerun lands in the same run folder, reports the load and forecast tasks Cached, 
 forecast.parquet untouched and completes the plan. The completed folder is then checked file by
 file (the nightly's whole chain: LightGBM, routeSampler, libsumo, the report), the report it wrote
 is opened in Chromium and shows the verdict, and its plan is approved: one nightly proves all of
-it, at the cost of one.
+it, at the cost of one. Its demand is sampled in two regions of five signals each and joined
+(`demand_region_signals`), as a district of more than 25 signals has it.
 """
 
 from __future__ import annotations
@@ -46,6 +47,8 @@ def env_for(home: Path) -> dict[str, str]:
 
 def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_path):
     district = quick_district(tmp_path / "district")
+    cfg = district / "district.toml"   # its demand sampled in two regions of five signals and joined
+    cfg.write_text(cfg.read_text().replace("[planning]\n", "[planning]\ndemand_region_signals = 5\n", 1))
     out, home = tmp_path / "runs", tmp_path / "prefect-home"
     results = out / ".prefect-results"
 
@@ -89,6 +92,11 @@ def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_
     assert f"verdict: {verdict['verdict']}" in second.stdout
     assert verdict_in_chromium(run / rf.REPORT) == {"recommended": "Recommended",
                                                     "not recommended": "Not recommended"}[verdict["verdict"]]
+    # the demand of each region sampled on its own network, the trips joined, and the report says so
+    for fit in run.glob("demand/fit-*.json"):
+        regions = rf.read_json(fit)["regions"]
+        assert regions["regions"] == 2 and regions["joined"] > 0, regions
+    assert "sampled in 2 regions" in (run / rf.REPORT).read_text()
     # the gate approves the real plan (or refuses it only for its verdict, never for its programs)
     assert read_state(run)["state"] == "complete"
     rec = gate.approve(run, "tester", "nightly test", override=verdict["verdict"] != "recommended")
