@@ -8,7 +8,9 @@ nominal one, from the greens it starts with. An actuated period may say where it
 `detector_gap_s`, seconds of travel at the lane's speed ahead of the stop line, and which greens
 are `skippable`: passed over, straight to the next green with a vehicle waiting, while their
 detectors see none; and whether its greens `rest`: stay on, past their maximum, while no other
-green's detectors call (a controller's rest in green). The plan id is a hash of the content, so
+green's detectors call (a controller's rest in green); and `max_gap_s`, the gap between vehicles
+at the detectors that ends an actuated green (a controller's passage time; SUMO's 3 s where the
+plan does not say). The plan id is a hash of the content, so
 the same inputs give the same id.
 """
 
@@ -27,7 +29,9 @@ _ACTUATED = ("min_green_s", "max_green_s")
 _DETECTORS = "detector_gap_s"
 _RESTS = "rests"
 _PASSING = "passing_all_red_s"
+_GAP = "max_gap_s"
 SUMO_DETECTOR_GAP_S = 2.0   # where SUMO places an actuated program's detectors when the plan does not say
+SUMO_MAX_GAP_S = 3.0        # the gap that ends an actuated green when the plan does not say (SUMO's default)
 
 
 @dataclass(frozen=True)
@@ -71,6 +75,8 @@ class PeriodProgram:
     # the least red a change passing over skipped greens holds before a foe of a link it ends turns
     # green (the district's all-red: a street whose changes are yellow only has none to stand for it)
     passing_all_red_s: int = 0
+    # the gap at the detectors that ends an actuated green (None: SUMO's default, SUMO_MAX_GAP_S)
+    max_gap_s: float | None = None
 
     def __post_init__(self):
         total = sum(p.duration_s for p in self.phases)
@@ -79,6 +85,9 @@ class PeriodProgram:
         if self.detector_gap_s is not None and not (self.actuated and self.detector_gap_s > 0):
             raise ValueError(f"period {self.start}-{self.end}: a detector gap ({self.detector_gap_s} s) needs "
                              "actuated greens and a positive distance")
+        if self.max_gap_s is not None and not (self.actuated and self.max_gap_s > 0):
+            raise ValueError(f"period {self.start}-{self.end}: a gap ending greens ({self.max_gap_s} s) needs "
+                             "actuated greens and a positive gap")
         if self.rests and not self.actuated:
             raise ValueError(f"period {self.start}-{self.end}: only actuated greens can rest (no detector calls)")
         if self.passing_all_red_s and not any(p.skippable for p in self.phases):
@@ -100,10 +109,11 @@ class PeriodProgram:
     def with_phases(self, phases: tuple[PhaseTiming, ...], passing_all_red_s: int | None = None,
                     **changes) -> PeriodProgram:
         """The period with these phases, its passing all-red (this one's unless given) kept only
-        while a green is skippable."""
+        while a green is skippable, its gap only while a green is actuated."""
         passing = self.passing_all_red_s if passing_all_red_s is None else passing_all_red_s
+        gap = changes.pop("max_gap_s", self.max_gap_s)
         return replace(self, phases=phases, passing_all_red_s=passing if any(p.skippable for p in phases) else 0,
-                       **changes)
+                       max_gap_s=gap if any(p.actuated for p in phases) else None, **changes)
 
     @property
     def longest_cycle_s(self) -> int:
@@ -143,6 +153,8 @@ class Plan:
                     del period[_RESTS]
                 if not period[_PASSING]:
                     del period[_PASSING]
+                if period[_GAP] is None:
+                    del period[_GAP]
                 period["phases"] = [{k: v for k, v in ph.items()
                                      if not (k in _ACTUATED and v is None or k == "skippable" and not v)}
                                     for ph in period["phases"]]
@@ -172,7 +184,7 @@ class Plan:
             IntersectionPlan(ip["intersection_id"], tuple(
                 PeriodProgram(p["start"], p["end"], p["cycle_s"], p["offset_s"],
                               tuple(PhaseTiming(**ph) for ph in p["phases"]), p.get(_DETECTORS),
-                              bool(p.get(_RESTS, False)), int(p.get(_PASSING, 0)))
+                              bool(p.get(_RESTS, False)), int(p.get(_PASSING, 0)), p.get(_GAP))
                 for p in ip["periods"]))
             for ip in d["intersections"])
         plan = cls(district=d["district"], target_date=d["target_date"], name=d["name"],

@@ -89,6 +89,7 @@ class Signal:
     offset_s: int
     incoming: dict[str, list[str]] = field(default_factory=dict)  # incoming edge -> edges back to the last junction
     detector_gap_s: float | None = None   # an actuated incumbent's `detector-gap`, where it sets one
+    max_gap_s: float | None = None        # and its `max-gap`, the gap that ends its greens
     one_lane_edges: frozenset[str] = frozenset()   # incoming edges with a single lane for motor vehicles
     approaches: dict[str, str] = field(default_factory=dict)   # incoming edge -> side it arrives from (N/E/S/W)
     travel_s: dict[str, float] = field(default_factory=dict)   # incoming edge -> free-flow time along its chain
@@ -285,12 +286,13 @@ def signal_of(net: sumolib.net.Net, tls, program: sumolib.net.TLSProgram | None 
     ranges = [_range(ph) if actuated else None for ph in phases]
     groups, offset = phase_groups([(ph.state, round(float(ph.duration))) for ph in phases],
                                   round(float(program._offset)) if hasattr(program, "_offset") else 0, ranges)
-    gap = program.getParams().get("detector-gap") if actuated and any(ranges) else None
+    params = program.getParams() if actuated and any(ranges) else {}
     xs = [c[0] for c in nodes.values()] or [0.0]
     ys = [c[1] for c in nodes.values()] or [0.0]
     return Signal(id=tls.getID(), nodes=tuple(sorted(nodes)), x=sum(xs) / len(xs), y=sum(ys) / len(ys),
                   links=[links[k] for k in sorted(links)], groups=groups, offset_s=offset, incoming=incoming,
-                  detector_gap_s=_positive(gap), one_lane_edges=frozenset(one_lane), approaches=approaches,
+                  detector_gap_s=_positive(params.get("detector-gap")), max_gap_s=_positive(params.get("max-gap")),
+                  one_lane_edges=frozenset(one_lane), approaches=approaches,
                   travel_s=travel, foes=link_conflicts(tls)[1])
 
 
@@ -311,7 +313,7 @@ def _range(phase) -> tuple[int, int] | None:
 
 
 def _positive(value: str | None) -> float | None:
-    """A `detector-gap` value SUMO would use: a positive number, else its own default (None)."""
+    """A `detector-gap` or `max-gap` value SUMO would use: a positive number, else its own default (None)."""
     try:
         gap = float(value) if value is not None else 0.0
     except ValueError:

@@ -41,7 +41,7 @@ from pathlib import Path
 from pipeline.district import District, SignalSettings
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Intersection, Network
-from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
+from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
 from pipeline.signals import PED_PHASE, Signal
 
 PHASES_CSV = "phases.csv"
@@ -67,7 +67,7 @@ PHASE_FIELDS = ["signal", "phase", "name", "ring", "movements", "crosswalks", "c
 SCHEDULE_FIELDS = ["signal", "day_type", "start", "pattern"]
 ACTUATION_FIELDS = ["signal", "pattern", "phase", "min_green_s", "max_green_s", "skippable"]
 _PATTERN_HEAD = ["signal", "pattern", "cycle_s", "offset_s", "offset_reference", "sequence"]
-_PATTERN_TAIL = ["mode", "detector_gap_s", "rests", "changed_from_incumbent"]
+_PATTERN_TAIL = ["mode", "detector_gap_s", "max_gap_s", "rests", "changed_from_incumbent"]
 _REFERENCE = re.compile(r"^start of ([0-9+]+) (green|yellow)$")
 
 
@@ -102,6 +102,7 @@ class SheetPattern:
     splits: dict[int, int]
     actuated: bool
     detector_gap_s: float | None
+    max_gap_s: float | None        # the gap that ends an actuated green (a controller's passage time)
     rests: bool
     changed: dict[str, str]        # field -> the incumbent's value ("none": it has no such phase)
 
@@ -144,6 +145,7 @@ class TimingSheets:
                                                  *(p.splits.get(n, "") for n in numbers),
                                                  "actuated" if p.actuated else "fixed",
                                                  "" if p.detector_gap_s is None else _num(p.detector_gap_s),
+                                                 "" if p.max_gap_s is None else _num(p.max_gap_s),
                                                  "yes" if p.rests else "",
                                                  "; ".join(f"{k} {v}" for k, v in p.changed.items())]
                                                 for p in self.patterns)),
@@ -172,6 +174,11 @@ def _csv(fields: Sequence[str], rows: Iterable[Sequence[object]]) -> bytes:
     for row in rows:
         w.writerow(row)
     return buf.getvalue().encode()
+
+
+def _own_gap(gap_s: float | None) -> float | None:
+    """A sheet's gap as a plan holds it: SUMO's default (the sheet writes it out) is no gap of its own."""
+    return None if gap_s is None or gap_s == SUMO_MAX_GAP_S else gap_s
 
 
 def _num(x: float) -> str:
@@ -330,7 +337,8 @@ def sheets_from_plan(plan: Plan, network: Network, signal: SignalSettings,
             offset = _referenced_offset(period, ref, point)
             pattern = SheetPattern(sid, k, period.cycle_s, offset,
                                    f"start of {'+'.join(map(str, numbers[ref]))} {point.split('_')[0]}", seq, splits,
-                                   period.actuated, period.detector_gap_s, period.rests,
+                                   period.actuated, period.detector_gap_s,
+                                   (period.max_gap_s or SUMO_MAX_GAP_S) if period.actuated else None, period.rests,
                                    _changes(period, _at(theirs, period.start), ref, point, numbers, offset, splits))
             patterns.append(pattern)
             schedule.append(ScheduleEntry(sid, plan.target_date, period.start, k))
@@ -606,11 +614,14 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
             continue
         k = seq.index(ref_grp)
         lead = sum(p.duration_s for p in phases[:k]) + (phases[k].green_s if m.group(2) == "yellow" else 0)
-        gap = rec.get("detector_gap_s", "")
-        try:
-            detector_gap = float(gap) if gap else None
-        except ValueError:
-            errors.add(PATTERNS_CSV, row, "detector_gap_s", f"{gap!r}; expected seconds")
+        gaps: dict[str, float | None] = {}
+        for column in ("detector_gap_s", "max_gap_s"):
+            gap = rec.get(column, "")
+            try:
+                gaps[column] = float(gap) if gap else None
+            except ValueError:
+                errors.add(PATTERNS_CSV, row, column, f"{gap!r}; expected seconds")
+        if len(gaps) < 2:
             continue
         if (sid, pat) in programs:
             errors.add(PATTERNS_CSV, row, "pattern", f"pattern {pat} of {rec['signal']} given twice")
@@ -621,7 +632,8 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
         passing = signal.all_red_s if any(p.skippable for p in phases) else 0
         try:
             programs[(sid, pat)] = PeriodProgram("00:00", "24:00", cycle, (offset - lead) % cycle, tuple(phases),
-                                                 detector_gap if actuated else None, rests and actuated, passing)
+                                                 gaps["detector_gap_s"] if actuated else None, rests and actuated,
+                                                 passing, _own_gap(gaps["max_gap_s"]) if actuated else None)
         except ValueError as exc:
             errors.add(PATTERNS_CSV, row, "mode", str(exc))
 

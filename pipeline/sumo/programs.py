@@ -19,10 +19,10 @@ from sumolib.miscutils import parseTime
 from pipeline.daytime import WALL_DAY_S, LocalDay, local_day
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
-from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
+from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
 from pipeline.signals import PED_PHASE, Signal
 
-MAX_GAP_S = 3.0   # SUMO's default gap, written out so that the file says what the plan means
+MAX_GAP_S = SUMO_MAX_GAP_S   # written out where the plan sets no gap, so that the file says what it means
 
 
 def program_id(plan_name: str, period: PeriodProgram) -> str:
@@ -70,12 +70,12 @@ def plan_to_additional(plan: Plan, network: Network, out: Path, *, timezone: str
 
 def _tl_logic(root: ET.Element, tls_id: str, period: PeriodProgram, prog_id: str) -> ET.Element:
     """A period's program element: SUMO's `actuated` type (detectors it places on every incoming
-    lane, `detector-gap` seconds ahead of the stop line, a green ended at a `MAX_GAP_S` gap) where
-    the period's greens have ranges, else `static`."""
+    lane, `detector-gap` seconds ahead of the stop line, a green ended at the period's gap or
+    `MAX_GAP_S`) where the period's greens have ranges, else `static`."""
     tl = ET.SubElement(root, "tlLogic", id=tls_id, type="actuated" if period.actuated else "static",
                        programID=prog_id, offset=str(period.offset_s))
     if period.actuated:
-        ET.SubElement(tl, "param", key="max-gap", value=str(MAX_GAP_S))
+        ET.SubElement(tl, "param", key="max-gap", value=str(period.max_gap_s or MAX_GAP_S))
     if period.detector_gap_s is not None:
         ET.SubElement(tl, "param", key="detector-gap", value=str(period.detector_gap_s))
     return tl
@@ -249,11 +249,14 @@ def additional_to_periods(path: Path | IO[bytes], network: Network,
                             "phases; expected names NTST/NLSL/ETWT/ELWL with :y and :r parts")
         phases = _skippable(path, tl, params, phases)
         cycle = sum(p.duration_s for p in phases)
-        gap = _detector_gap(path, tl, params) if any(p.actuated for p in phases) else None
-        rests = params.get("rests") == "true" and any(p.actuated for p in phases)
+        actuated = any(p.actuated for p in phases)
+        gap = _seconds_param(path, tl, params, "detector-gap") if actuated else None
+        ends = _seconds_param(path, tl, params, "max-gap") if actuated else None
+        rests = params.get("rests") == "true" and actuated
         passing = _passing_all_red(path, tl, params) if any(p.skippable for p in phases) else 0
         out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
-                                                     tuple(phases), gap, rests, passing))
+                                                     tuple(phases), gap, rests, passing,
+                                                     None if ends == MAX_GAP_S else ends))
     for periods in out.values():
         periods.sort(key=lambda p: minutes(p.start))
     return out
@@ -277,9 +280,9 @@ def _passing_all_red(path: Path | IO[bytes], tl: ET.Element, params: dict) -> in
     return int(value)
 
 
-def _detector_gap(path: Path | IO[bytes], tl: ET.Element, params: dict) -> float | None:
-    """An actuated program's `detector-gap` parameter, where it has one."""
-    value = params.get("detector-gap")
+def _seconds_param(path: Path | IO[bytes], tl: ET.Element, params: dict, key: str) -> float | None:
+    """An actuated program's `detector-gap` or `max-gap` parameter, where it has one."""
+    value = params.get(key)
     if value is None:
         return None
     try:
@@ -287,7 +290,7 @@ def _detector_gap(path: Path | IO[bytes], tl: ET.Element, params: dict) -> float
     except ValueError:
         gap = 0.0
     if gap <= 0:
-        raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')}: detector-gap {value!r}; "
+        raise UserError(f"{path}: program {tl.get('programID')!r} of {tl.get('id')}: {key} {value!r}; "
                         "expected a positive number of seconds")
     return gap
 

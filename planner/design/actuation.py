@@ -52,7 +52,7 @@ def with_ranges(prog: PeriodProgram, mins: Mapping[str, int], max_cycle_s: int, 
 
 def fixed(prog: PeriodProgram) -> PeriodProgram:
     """The program with every green fixed at its nominal length."""
-    return replace(prog, detector_gap_s=None, passing_all_red_s=0, phases=tuple(
+    return replace(prog, detector_gap_s=None, passing_all_red_s=0, max_gap_s=None, phases=tuple(
         replace(p, min_green_s=None, max_green_s=None, skippable=False) for p in prog.phases))
 
 

@@ -240,10 +240,11 @@ def counted_near_capacity(signals: dict[str, Signal], flows: Mapping[str, float]
 
 def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str, Signal]) -> tuple[str, ...]:
     """What an actuated program needs on the street, named in the plan where it has one."""
-    gaps: dict[float, list[str]] = {}
+    gaps: dict[tuple[float, float], list[str]] = {}   # (detectors ahead, gap ending a green) -> signals
     for s, progs in sorted(programs.items()):
-        for gap in sorted({p.detectors_ahead_s for p in progs if p.detectors_ahead_s is not None}):
-            gaps.setdefault(gap, []).append(s)
+        for where in sorted({(p.detectors_ahead_s, p.max_gap_s or MAX_GAP_S) for p in progs
+                             if p.detectors_ahead_s is not None}):
+            gaps.setdefault(where, []).append(s)
     rests_at = [s for s, progs in sorted(programs.items()) if any(p.rests for p in progs)]
     skipped, sole = [], []
     for s, progs in sorted(programs.items()):
@@ -254,9 +255,9 @@ def _actuation_note(programs: dict[str, list[PeriodProgram]], signals: dict[str,
         if only:
             sole.append(f"{s} ({', '.join(sorted(only))})")
     return (*(f"actuated greens at {', '.join(on)}: each green ends between its minimum and maximum when "
-              f"its approaches' detectors see a {MAX_GAP_S:g} s gap; SUMO measured it with a detector on every "
-              f"incoming lane {gap:g} s of travel ahead of the stop line, so the street needs working "
-              "detectors there" for gap, on in sorted(gaps.items())),
+              f"its approaches' detectors see a {ends:g} s gap; SUMO measured it with a detector on every "
+              f"incoming lane {ahead:g} s of travel ahead of the stop line, so the street needs working "
+              "detectors there" for (ahead, ends), on in sorted(gaps.items())),
             *((f"phases passed over when no vehicle waits for them or fewer wait than for a later phase "
                f"(a detector kept waiting 180 s is served first): {'; '.join(skipped)}",) if skipped else ()),
             *((f"of these, the only green of some movement, whose vehicles may wait up to that 180 s when "

@@ -93,8 +93,8 @@ def program_key(progs: Programs) -> tuple:
     101.41 and 94.15 s on two seeds, exactly as unmoved), so a move that only shifts it is no move.
     There 28 of the walk's 31 runs had gone on per-signal cycle moves, 24 of them measuring exactly what
     the unmoved programs did."""
-    return tuple(sorted((s, p.offset_s, p.detector_gap_s or 0.0, p.rests, tuple(_phase_key(ph) for ph in p.phases))
-                        for s, p in progs.items()))
+    return tuple(sorted((s, p.offset_s, p.detector_gap_s or 0.0, p.max_gap_s or 0.0, p.rests,
+                         tuple(_phase_key(ph) for ph in p.phases)) for s, p in progs.items()))
 
 
 def _phase_key(ph: PhaseTiming) -> tuple:

@@ -118,6 +118,56 @@ def test_a_detector_gap_needs_actuated_greens_and_a_number(cross, tmp_path):
         plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate")
 
 
+def test_a_gap_ending_greens_round_trips_and_sumo_ends_the_greens_sooner_at_a_shorter_one(cross, tmp_path):
+    """Vehicles 3 s apart on the west-east road (2.5 s between one's rear and the next's front at the
+    detectors), 10 s apart on the other: at SUMO's 3 s gap the west-east green runs on to its
+    maximum, at 2 s the controller ends it once its queue has gone."""
+    sig = cross.signals["B1"]
+    prog = actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 3.0)
+    with pytest.raises(ValueError, match="needs actuated greens"):
+        replace(fixed(prog), max_gap_s=2.0)
+    assert fixed(replace(prog, max_gap_s=2.0)).max_gap_s is None
+    routes = tmp_path / "r.rou.xml"
+    routes.write_text("<routes>" + "".join(
+        f'<flow id="{a}{b}" from="{a}B1" to="B1{b}" begin="0" end="900" period="{t}"/>'
+        for a, b, t in (("A1", "C1", 3), ("C1", "A1", 3), ("B0", "B2", 10), ("B2", "B0", 10))) + "</routes>")
+    greens = {}
+    for gap in (None, 2.0):
+        plan = plan_of({"B1": [replace(prog, max_gap_s=gap)]}, district="cross", target_date="2026-12-17",
+                       name="candidate")
+        add = plan_to_additional(plan, cross, tmp_path / f"{gap}.add.xml", timezone="UTC")
+        assert plan_from_additional(add, cross, district="cross", target_date="2026-12-17", name="candidate",
+                                    policy=plan.policy).plan_id == plan.plan_id
+        assert (gap is None) == ("max_gap_s" not in json.dumps(plan.to_dict()))
+        out = tmp_path / f"{gap}.switches.xml"
+        event = tmp_path / f"{gap}.event.add.xml"
+        event.write_text(f'<additional><timedEvent type="SaveTLSSwitchTimes" source="B1" dest="{out}"/>'
+                         "</additional>")
+        run_binary("sumo", ["-n", str(cross.path), "-r", str(routes), "-a", f"{add},{event}", "--end", "900",
+                            "--no-step-log", "--no-warnings", "--seed", "1"])
+        # each green of a west-east link, from its start to its end
+        greens[gap] = mean(float(cast(str, e.get("duration"))) for e in ET.parse(out).getroot().iter("tlsSwitch")
+                           if cast(str, e.get("fromLane")).startswith(("A1B1", "C1B1")))
+    assert greens[2.0] < 0.85 * greens[None], greens   # 57 s against 72 s here
+
+
+def test_an_actuated_streets_own_gap_is_read_and_runs_on_in_its_program(cross, tmp_path):
+    """A street whose actuated controller ends its greens at 2.5 s: the signal is read with that gap,
+    and the incumbent's program the search starts from, and exports, keeps it (not SUMO's 3 s)."""
+    sig = cross.signals["B1"]
+    street = replace(actuated(sig, incumbent_program(sig, "00:00", "24:00"), SignalSettings(), 2.0), max_gap_s=2.5)
+    add = plan_to_additional(plan_of({"B1": [street]}, district="cross", target_date="", name="street"), cross,
+                             tmp_path / "street.add.xml", timezone="UTC")
+    on_street = load_network(cross.path, additional=(add,)).signals["B1"]
+    assert on_street.max_gap_s == 2.5
+    prog = incumbent_program(on_street, "00:00", "24:00")
+    assert prog.actuated and prog.max_gap_s == 2.5
+    again = plan_to_additional(plan_of({"B1": [prog]}, district="cross", target_date="", name="again"), cross,
+                               tmp_path / "again.add.xml", timezone="UTC")
+    assert 'key="max-gap" value="2.5"' in again.read_text()
+    assert incumbent_program(sig, "00:00", "24:00").max_gap_s is None   # a fixed-time street has none
+
+
 def test_sumo_ends_the_empty_roads_green_early_and_the_busy_road_waits_less(cross, tmp_path):
     """Traffic on the west-east road only: the actuated cross gives the empty north-south road its
     minimum, so the west-east drivers lose less time than on the same greens fixed."""

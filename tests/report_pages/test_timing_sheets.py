@@ -174,6 +174,31 @@ def test_round_trip_on_a_signals_own_phases(tmp_path: Path, district) -> None:
     assert _programs(a) == _programs(b) and len(_programs(a)) >= 2 * len(net.signals)
 
 
+def test_the_gap_ending_an_actuated_green_is_on_the_sheet_and_reads_back(tmp_path: Path, network, district) -> None:
+    """An actuated pattern's gap (a controller's passage time) is a column of patterns.csv: 2 s where
+    the plan sets it, SUMO's 3 s where it does not, blank for fixed time; it reads back as it was,
+    and a gap that is no number is named by file, row and column."""
+    from dataclasses import replace
+
+    from planner.design.retiming import actuated
+    sigs = dict(sorted(network.signals.items())[:3])
+    progs = {s: [actuated(sig, incumbent_program(sig, "00:00", "07:00"), district.signal, 2.0),
+                 incumbent_program(sig, "07:00", "24:00")] for s, sig in sigs.items()}
+    first = next(iter(progs))
+    progs[first][0] = replace(progs[first][0], max_gap_s=2.0)
+    plan = plan_of(progs, district="sample", target_date="2026-12-15", name="gap")
+    sheets = ts.sheets_from_plan(plan, network, district.signal)
+    assert [(p.signal, p.pattern, p.max_gap_s) for p in sheets.patterns if p.signal in sigs] == [
+        (s, k, (2.0 if s == first else 3.0) if k == 1 else None) for s in sigs for k in (1, 2)]
+    back = _import(sheets, tmp_path / "gap", network, district.signal, plan)
+    assert [ip.periods for ip in back.intersections] == [ip.periods for ip in plan.intersections]
+    rows = list(csv.DictReader((tmp_path / "gap" / ts.PATTERNS_CSV).open()))
+    assert (rows[0]["signal"], rows[0]["max_gap_s"]) == (first, "2")
+    _edit(tmp_path / "gap", ts.PATTERNS_CSV, lambda t: t.replace(",actuated,,2,", ",actuated,,soon,", 1))
+    with pytest.raises(UserError, match="patterns.csv row 2 max_gap_s: 'soon'; expected seconds"):
+        ts.plan_from_sheets(tmp_path / "gap", network, district.signal, district="sample", target_date="2026-12-15")
+
+
 # --- approval ---------------------------------------------------------------------------------------
 
 def _cli(capsys, *argv: str) -> tuple[int, str, str]:
