@@ -150,9 +150,10 @@ def test_nightly_stages_build_demand_from_detector_counts(tmp_path, capsys, zone
     assert excluded["intersection_id"] == dead and excluded["fallback"] == "own_profile", excluded
     forecast_task.fn(str(out), history, target, run)
     pieces = demand_counts_task.fn(str(out), str(run / rf.FORECAST), target, "p50", run, tmp_path / "cache")
-    parts = [demand_piece_task.fn(p["turns"], p["edges"], p["ratios"], p["candidates"], str(run / "pieces"),
-                                  p["key"], 1) for p in pieces]
-    demand_join_task.fn(parts, run, "p50", 1, "detector")
+    assert {p["region"] for p in pieces} == {None}   # no larger than one region: sampled whole
+    parts = [(p["region"], *demand_piece_task.fn(p["turns"], p["edges"], p["ratios"], p["candidates"],
+                                                 str(run / "pieces"), p["key"], 1)) for p in pieces]
+    demand_join_task.fn(parts, run, "p50", 1, "detector", str(net))
     forecast = pd.read_parquet(run / rf.FORECAST)
     assert set(forecast["intersection_id"]) == set(ids.values()) and set(forecast["approach"]) == {"-"}
     movements = pd.read_parquet(run / rf.MOVEMENT_FORECAST)
