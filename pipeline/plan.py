@@ -34,6 +34,12 @@ SUMO_DETECTOR_GAP_S = 2.0   # where SUMO places an actuated program's detectors 
 SUMO_MAX_GAP_S = 3.0        # the gap that ends an actuated green when the plan does not say (SUMO's default)
 
 
+def own_gap(gap_s: float | None) -> float | None:
+    """A gap ending greens as a plan holds it: SUMO's default, written out in files and sheets, is
+    no gap of the program's own (so plans read back keep their ids)."""
+    return None if gap_s is None or gap_s == SUMO_MAX_GAP_S else gap_s
+
+
 @dataclass(frozen=True)
 class PhaseTiming:
     name: str          # one of NTST, NLSL, ETWT, ELWL (or PED for a pedestrian phase)

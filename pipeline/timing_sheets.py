@@ -41,7 +41,7 @@ from pathlib import Path
 from pipeline.district import District, SignalSettings
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Intersection, Network
-from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
+from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes, own_gap
 from pipeline.signals import PED_PHASE, Signal
 
 PHASES_CSV = "phases.csv"
@@ -174,11 +174,6 @@ def _csv(fields: Sequence[str], rows: Iterable[Sequence[object]]) -> bytes:
     for row in rows:
         w.writerow(row)
     return buf.getvalue().encode()
-
-
-def _own_gap(gap_s: float | None) -> float | None:
-    """A sheet's gap as a plan holds it: SUMO's default (the sheet writes it out) is no gap of its own."""
-    return None if gap_s is None or gap_s == SUMO_MAX_GAP_S else gap_s
 
 
 def _num(x: float) -> str:
@@ -633,7 +628,7 @@ def plan_from_sheets(folder: Path, network: Network, signal: SignalSettings, *, 
         try:
             programs[(sid, pat)] = PeriodProgram("00:00", "24:00", cycle, (offset - lead) % cycle, tuple(phases),
                                                  gaps["detector_gap_s"] if actuated else None, rests and actuated,
-                                                 passing, _own_gap(gaps["max_gap_s"]) if actuated else None)
+                                                 passing, own_gap(gaps["max_gap_s"]) if actuated else None)
         except ValueError as exc:
             errors.add(PATTERNS_CSV, row, "mode", str(exc))
 

@@ -19,7 +19,7 @@ from sumolib.miscutils import parseTime
 from pipeline.daytime import WALL_DAY_S, LocalDay, local_day
 from pipeline.errors import UserError
 from pipeline.network import PHASES, Network
-from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes
+from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan, minutes, own_gap
 from pipeline.signals import PED_PHASE, Signal
 
 MAX_GAP_S = SUMO_MAX_GAP_S   # written out where the plan sets no gap, so that the file says what it means
@@ -256,7 +256,7 @@ def additional_to_periods(path: Path | IO[bytes], network: Network,
         passing = _passing_all_red(path, tl, params) if any(p.skippable for p in phases) else 0
         out.setdefault(iid, []).append(PeriodProgram(start, end, cycle, int(float(tl.get("offset", 0))),
                                                      tuple(phases), gap, rests, passing,
-                                                     None if ends == MAX_GAP_S else ends))
+                                                     own_gap(ends)))
     for periods in out.values():
         periods.sort(key=lambda p: minutes(p.start))
     return out

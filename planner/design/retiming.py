@@ -19,7 +19,7 @@ from typing import cast
 
 from pipeline.district import SignalSettings
 from pipeline.network import Intersection
-from pipeline.plan import SUMO_MAX_GAP_S, IntersectionPlan, PeriodProgram, PhaseTiming, Plan
+from pipeline.plan import IntersectionPlan, PeriodProgram, PhaseTiming, Plan, own_gap
 from pipeline.signals import PED_PHASE, PhaseGroup, Signal, crossing_seconds, is_green
 from pipeline.sumo import run_tool
 from pipeline.sumo.programs import skips
@@ -296,7 +296,7 @@ def incumbent_program(sig: Signal, start: str, end: str) -> PeriodProgram:
     actuated = any(p.actuated for p in phases)
     return PeriodProgram(start, end, cycle, sig.offset_s % cycle if cycle else 0, phases,
                          sig.detector_gap_s if actuated else None,
-                         max_gap_s=sig.max_gap_s if actuated and sig.max_gap_s != SUMO_MAX_GAP_S else None)
+                         max_gap_s=own_gap(sig.max_gap_s) if actuated else None)
 
 
 def lean_structures(sig: Signal, by_green: dict[str, float], settings: SignalSettings,
