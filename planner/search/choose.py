@@ -29,7 +29,7 @@ from pipeline.sumo.programs import on_day
 from planner.design.candidates import assert_safe, build_candidates, is_coordinated, is_screened
 from planner.design.distill import design_hour
 from planner.search.refine import refine
-from planner.search.rules import WARMUP_S
+from planner.search.rules import design_window
 from planner.search.selection import MapFn, by_variant, evaluate_windows, select_plan
 
 CHOSEN = "candidate"
@@ -89,7 +89,7 @@ def choose_plan(network: Network, district: District, forecast: pd.DataFrame, ta
     windows = {}
     for start, end in periods:
         b, e = design_hour(forecast, start, end, day)
-        windows[f"{start}-{end}"] = (max(0, b - WARMUP_S), e)
+        windows[f"{start}-{end}"] = design_window(b, e)
     t1 = time.perf_counter()
     rows, _ = evaluate_windows(variants, network, {"p50": routes_p50}, [seed], windows, work_dir / "screen", map_fn,
                                  timezone=district.timezone)

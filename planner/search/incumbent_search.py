@@ -57,7 +57,7 @@ from planner.search.period_search import (
     street_program,
 )
 from planner.search.probe import Probe, coordinated, design_hour_runs, whole_day
-from planner.search.rules import WARMUP_S
+from planner.search.rules import design_window
 from planner.search.selection import MapFn, side_by_side
 
 CAPPED_X_MAX = 1.0   # counts up to the street's capacity may be held to it; beyond it they are the demand
@@ -170,7 +170,7 @@ def _search_one_period(net: Network, planned: list[str], district: District, dem
     label = f"{start.replace(':', '')}"
     veh = design_vehicles(routes, b, e, work / f"veh-{label}.rou.xml")
     flows = {ln: n * 3600 / max(1, e - b) for ln, n in lane_flows(signals, veh).items()}
-    window = (max(0, b - WARMUP_S), e)
+    window = design_window(b, e)
     design, notes = design_routes(signals, flows, settings, start, end, routes, high, counted)
     if design != routes:
         veh = design_vehicles(design, b, e, work / f"veh-{label}-p90.rou.xml")

@@ -29,7 +29,7 @@ from planner.design.offsets import align_arterials, arterials, coordinate_period
 from planner.design.progression import cross_flows, through_flows
 from planner.design.synthesis import DesignFlows, design_flows, greens_of, program_from_greens
 from planner.judge.constraints import program_minimum_greens
-from planner.search.rules import WARMUP_S, cuts_delay
+from planner.search.rules import cuts_delay, design_window
 from planner.search.selection import MapFn, SimJob, loads, parallel_map, scratch_dir, simulate_job
 
 MIN_SHARE_OF_DELAY = 0.05   # periods with less of the day's total delay are left as they are
@@ -117,7 +117,7 @@ def refine(plan: Plan, network: Network, district: District, forecast: pd.DataFr
         b, e = design_hour(forecast, p0.start, p0.end, day)
         s0, e0 = day.span_s(p0.start, p0.end)
         volumes.append(float(forecast["p50"][(t >= s0) & (t < e0)].sum()))
-        windows.append((max(0, b - WARMUP_S), e))
+        windows.append(design_window(b, e))
         design.append({iid: design_flows(forecast, iid, s0, e0, day.midnight) for iid in progs})
     history: list[dict] = []
     counter = iter(range(10 ** 9))

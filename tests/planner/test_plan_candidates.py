@@ -132,7 +132,7 @@ def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     from pipeline.sumo.programs import plan_to_additional
     from planner.design.distill import design_hour
     from planner.search.refine import refine
-    from planner.search.rules import MIN_GAIN, QUEUE_SLACK, WARMUP_S
+    from planner.search.rules import MIN_GAIN, QUEUE_SLACK, design_window
     from planner.search.selection import SimJob, simulate_job
     net, routes = grid
     network, district = load_network(net), _district(net, tmp_path)
@@ -147,7 +147,7 @@ def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
     assert_safe(refined, network, district)
     b, e = design_hour(demand, "00:00", "24:00", LocalDay(DAY, "UTC"))
     add = plan_to_additional(refined, network, tmp_path / "refined.add.xml", timezone="UTC")
-    measured, _ = simulate_job(SimJob(str(net), str(routes), (str(add),), max(0, b - WARMUP_S), e, 1, {}))
+    measured, _ = simulate_job(SimJob(str(net), str(routes), (str(add),), *design_window(b, e), 1, {}))
     base = history[0]     # the starting plan; 9 runs leave room for one round of moves after it
     gains = [h["mean_delay_s"] for h in history[1:] if h["mean_delay_s"] < base["mean_delay_s"] * (1 - MIN_GAIN)
              and h["queue_max_veh"] <= base["queue_max_veh"] * (1 + QUEUE_SLACK)]
