@@ -5,7 +5,10 @@ on the scenario's own demand, then the incumbent, Webster (`tlsCycleAdaptation.p
 `tlsCoordinator.py`, the product's recommended plan and adaptive max-pressure on the incumbent's
 phases (a reference, not a plan) are simulated on the same demand and seeds. Printed per network:
 mean time loss, travel time, max queue, teleports, and whether the goals hold (plan <= 0.95 x the
-best of the three tools, <= 1.05 x max-pressure). Rows are appended to `--table` as they finish.
+best of the three tools, <= 1.05 x max-pressure). Max-pressure runs twice: leaving each green by the
+street's change after it, whatever comes next (the goal's reference), and changing as the plan's
+programs must where it goes to a green the street does not run next (`max-pressure, clearances`).
+Rows are appended to `--table` as they finish.
 
 With `--nightly` each network also gets the product's nightly row: a detector district built with
 `district init` from counts its own routes produce at loops on every signalised lane
@@ -42,22 +45,31 @@ from pipeline.sumo.user_demand import read_sumocfg, routed_demand
 
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE = "max-pressure"
+SAFE_REFERENCE = "max-pressure, clearances"   # the same controller, changing as the plan's programs must
 NIGHTLY = "nightly"
 NIGHTLY_DAYS = 35          # 30 days of history and the days after it
 DECISION_S = 5
 
 
 def max_pressure(job: tuple) -> dict:
-    """Adaptive max-pressure over each signal's incumbent phases, one run in this process."""
+    """Adaptive max-pressure over each signal's incumbent phases, one run in this process.
+
+    It leaves a green by the street's change after it, whatever green comes next. With `clearances`
+    it does so only where the street itself runs the next green after it; to any other green it
+    changes as the plan's programs must (`pipeline.sumo.programs.passing_change`: a yellow for each
+    link the next green does not serve, then the district's all-red where a foe turns green), since
+    on a street whose changes are yellow only the street's change before another green holds no red."""
     import libsumo
 
     from pipeline.district import SignalSettings
+    from pipeline.sumo.programs import passing_change
     from pipeline.sumo.simulation import Simulation
     from planner.design.retiming import min_greens
-    net, routes, begin, end, seed = job
+    net, routes, begin, end, seed, clearances = job
+    settings = SignalSettings()
     network = load_network(Path(net))
     signals = network.signals
-    mins = {s: min_greens(sig, SignalSettings()) for s, sig in signals.items()}
+    mins = {s: min_greens(sig, settings) for s, sig in signals.items()}
     state = {s: {"group": 0, "since": begin, "change": []} for s in signals}
     sim = Simulation(network, Path(routes), [], begin, end, seed)
     with sim:
@@ -83,7 +95,11 @@ def max_pressure(job: tuple) -> dict:
                 best = max(range(len(sig.groups)), key=lambda k: _pressure(sig, sig.groups[k].green_state))
                 if best != st["group"] and _pressure(sig, sig.groups[best].green_state) > _pressure(sig, g.green_state):
                     at, change = t, []
-                    for cs, d in g.change:
+                    steps = g.change
+                    if clearances and best != (st["group"] + 1) % len(sig.groups):
+                        steps = tuple(passing_change(sig, g.name, sig.groups[best].name, g.yellow_s, g.all_red_s,
+                                                     settings.all_red_s))
+                    for cs, d in steps:
                         at += d
                         change.append((cs, at))
                     st["group"] = best
@@ -95,7 +111,7 @@ def max_pressure(job: tuple) -> dict:
                         st["since"] = t
             sim.step()
         res = sim.result()
-    return {"variant": REFERENCE, "seed": seed, **res.network.__dict__}
+    return {"variant": SAFE_REFERENCE if clearances else REFERENCE, "seed": seed, **res.network.__dict__}
 
 
 def max_pressure_fresh(job: tuple) -> dict:
@@ -171,7 +187,8 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...], 
     decision = plan_any_network(network, district, demand, day, routes, work, budget_runs=budget)
     begin, end = demand_span(demand, day, district.timezone)
     window = (begin, end + CLEARANCE_S)
-    mp = parallel_map(max_pressure_fresh, [(str(network.path), str(routes), *window, s) for s in seeds])
+    mp = parallel_map(max_pressure_fresh, [(str(network.path), str(routes), *window, s, safe)
+                                           for safe in (False, True) for s in seeds])
     rows = decision.network_rows + mp
     extra = {}
     if nightly:
@@ -194,10 +211,13 @@ def bench(folder: Path, work: Path, budget: int | None, seeds: tuple[int, ...], 
            "budget": district.planning.refine_budget_runs if budget is None else budget,
            "table": table, "plan_vs_tools": round(table["plan"]["mean_delay_s"] / tools, 3),
            "plan_vs_max_pressure": round(table["plan"]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3),
+           "plan_vs_safe_max_pressure": round(table["plan"]["mean_delay_s"] / table[SAFE_REFERENCE]["mean_delay_s"], 3),
            "cpu_s_main": round(time.process_time() - t0, 1), **extra}
     if nightly:
         out["nightly_vs_tools"] = round(table[NIGHTLY]["mean_delay_s"] / tools, 3)
         out["nightly_vs_max_pressure"] = round(table[NIGHTLY]["mean_delay_s"] / table[REFERENCE]["mean_delay_s"], 3)
+        out["nightly_vs_safe_max_pressure"] = round(table[NIGHTLY]["mean_delay_s"]
+                                                    / table[SAFE_REFERENCE]["mean_delay_s"], 3)
         out["nightly_vs_plan"] = round(table[NIGHTLY]["mean_delay_s"] / table["plan"]["mean_delay_s"], 3)
     return out
 
@@ -231,11 +251,13 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{v:24s} {m['mean_delay_s']:9.1f} {m['mean_travel_time_s']:8.1f} {m['queue_max_veh']:6.0f} "
                   f"{m['teleports']:6.1f}")
         print(f"plan / best tool {r['plan_vs_tools']:.3f} (goal <= 0.95); plan / max-pressure "
-              f"{r['plan_vs_max_pressure']:.3f} (goal <= 1.05)", flush=True)
+              f"{r['plan_vs_max_pressure']:.3f} (goal <= 1.05); / max-pressure with the plan's clearances "
+              f"{r['plan_vs_safe_max_pressure']:.3f}", flush=True)
         if args.nightly:
             print(f"nightly ({r['nightly_verdict']}, {r['nightly_wall_s']:.0f} s): / best tool "
                   f"{r['nightly_vs_tools']:.3f} (goal <= 0.95); / max-pressure {r['nightly_vs_max_pressure']:.3f} "
-                  f"(goal <= 1.05); / plan {r['nightly_vs_plan']:.3f} (what planning from forecast counts costs)",
+                  f"(goal <= 1.05); / max-pressure with the plan's clearances {r['nightly_vs_safe_max_pressure']:.3f}; "
+                  f"/ plan {r['nightly_vs_plan']:.3f} (what planning from forecast counts costs)",
                   flush=True)
     return 0
 

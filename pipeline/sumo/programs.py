@@ -157,23 +157,31 @@ def skips(sig: Signal, period: PeriodProgram) -> dict[str, list[tuple[str, list[
     n = len(phases)
     out: dict[str, list[tuple[str, list[tuple[str, int]]]]] = {}
     for k, ph in enumerate(phases):
-        src = sig.group(ph.name).green_state
         t = (k + 1) % n
         while phases[t].skippable and (t + 1) % n != k:
             t = (t + 1) % n
             between = [phases[(k + i) % n] for i in range((t - k) % n)]   # the source and those passed over
-            dst = sig.group(phases[t].name).green_state
-            keep = [a in "Gg" and b in "Gg" for a, b in zip(src, dst)]
-            yellow = "".join(a if kp else ("y" if a in "Gg" else "r") for a, kp in zip(src, keep))
-            red = "".join(a if kp else "r" for a, kp in zip(src, keep))
-            ending = {i for i, (a, kp) in enumerate(zip(src, keep)) if a in "Gg" and not kp}
-            starting = {j for j, (a, b) in enumerate(zip(src, dst)) if b in "Gg" and a not in "Gg"}
-            foe_starts = any((min(i, j), max(i, j)) in sig.foes for i in ending for j in starting)
-            all_red = max(max(p.all_red_s for p in between), period.passing_all_red_s if foe_starts else 0)
-            change = [(s, d) for s, d in ((yellow, max(p.yellow_s for p in between)),
-                                          (red, all_red)) if d > 0 and s != src]
+            change = passing_change(sig, ph.name, phases[t].name, max(p.yellow_s for p in between),
+                                    max(p.all_red_s for p in between), period.passing_all_red_s)
             out.setdefault(ph.name, []).append((phases[t].name, change))
     return out
+
+
+def passing_change(sig: Signal, source: str, target: str, yellow_s: int, all_red_s: int,
+                   passing_all_red_s: int) -> list[tuple[str, int]]:
+    """The change interval from one green straight to another the street does not run next: a yellow
+    for every link the target does not serve, then red-only, the red at least `passing_all_red_s`
+    where a foe of a link it ends turns green in the target. Every state is the source green's with
+    links taken away, so it holds no conflict the source did not."""
+    src, dst = sig.group(source).green_state, sig.group(target).green_state
+    keep = [a in "Gg" and b in "Gg" for a, b in zip(src, dst)]
+    yellow = "".join(a if kp else ("y" if a in "Gg" else "r") for a, kp in zip(src, keep))
+    red = "".join(a if kp else "r" for a, kp in zip(src, keep))
+    ending = {i for i, (a, kp) in enumerate(zip(src, keep)) if a in "Gg" and not kp}
+    starting = {j for j, (a, b) in enumerate(zip(src, dst)) if b in "Gg" and a not in "Gg"}
+    foe_starts = any((min(i, j), max(i, j)) in sig.foes for i in ending for j in starting)
+    red_s = max(all_red_s, passing_all_red_s if foe_starts else 0)
+    return [(s, d) for s, d in ((yellow, yellow_s), (red, red_s)) if d > 0 and s != src]
 
 
 def _write_skips(tl: ET.Element, sig: Signal, period: PeriodProgram, first: list[int]) -> None:
