@@ -3,12 +3,12 @@
 Demand is route files (vehicles, trips, flows; routed with duarouter where they need it), a
 `.sumocfg` given with `--config`, or a Counts parquet file; the incumbent is the program SUMO runs
 there: the last one the scenario's additional files load for a signal, else the network's own. A
-scenario's additional files load in every run, before the plan's programs. A network of plain
-four-leg crosses is planned as the nightly plans (`planner.search.choose`); any other network is planned
-on each signal's own phases (`planner.judge.keep_or_change`): Webster, Webster + tlsCoordinator and a
-SUMO search from them, validated with the incumbent on the same demand and seeds, and never worse
-than the best of them. The result is written as JSON and as a
-SUMO additional file; when nothing beats the street, it says "keep the current plan" and why.
+scenario's additional files load in every run, before the plan's programs. Every signal is planned
+on its own phases by the nightly's one search (`planner.judge.keep_or_change`): Webster, Webster +
+tlsCoordinator, on plain crosses the four-phase plans, and a SUMO search from them, validated with
+the incumbent on the same demand and seeds, and never worse than the best of them. The result is
+written as JSON and as a SUMO additional file; when nothing beats the street, it says "keep the
+current plan" and why.
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ import tomllib
 import xml.etree.ElementTree as ET
 from collections import defaultdict
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
@@ -31,7 +30,6 @@ if TYPE_CHECKING:
     import pandas as pd
 
     from pipeline.daytime import LocalDay
-    from planner.search.choose import Choice
 
 INTERVAL_S = 900
 CLEARANCE_S = 900         # simulate past the demand so late trips are measured, not cut off
@@ -55,30 +53,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", metavar="DIR", default="plan-out", help="output folder (default: ./plan-out)")
     p.add_argument("--budget", type=int, metavar="RUNS", help="SUMO runs for refinement "
                                                               "(default: [planning] refine_budget_runs)")
-    p.add_argument("--four-phase", action="store_true",
-                   help="plan on the paper's four phases (plain four-leg crosses only; default: each signal "
-                        "on its incumbent's own phases, as the nightly plans)")
+    p.add_argument("--four-phase", action="store_true", help=argparse.SUPPRESS)   # retired: refused with why
     p.add_argument("--json", action="store_true", help="print a one-line JSON summary")
     p.set_defaults(func=run)
-
-
-@dataclass
-class Outcome:
-    """What a planning run produced: the plans, their validation and the choice."""
-
-    plans: dict
-    network_rows: list[dict]
-    approach_rows: list[dict]
-    chosen: str
-    reasons: list[str]
-    verdict: dict
-    seconds: float
-    choice: Choice | None = None   # the per-period screening behind the plan
 
 
 def run(args: argparse.Namespace) -> int:
     from pipeline.network import load_network
     t0 = time.perf_counter()
+    if args.four_phase:
+        raise UserError("plan --four-phase: the four-phase planner was retired; plan searches every signal on "
+                        "its own phases, with the four-phase plans of its plain crosses among the search's "
+                        "starts (the nightly's planner). Run it without --four-phase")
     scenario, settings = _config_files(args)
     net_path = Path(args.net) if args.net else scenario.net if scenario else None
     if net_path is None:
@@ -99,9 +85,9 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"--counts {args.counts}: counts are keyed by four-leg approaches, and "
                             f"{net_path.name} has other signals ({next(iter(network.skipped))}); expected --routes")
         out.mkdir(parents=True, exist_ok=True)
-        demand, day, routes = _routes_from_counts(Path(args.counts), network, district, out)
-        if not args.four_phase:   # the search reads each signal's turns in the routes sampled from the counts
-            demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
+        _, day, routes = _routes_from_counts(Path(args.counts), network, district, out)
+        # the search reads each signal's turns in the routes sampled from the counts
+        demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
     else:
         from pipeline.sumo.user_demand import routed_demand
         files = ([Path(r) for r in args.routes.split(",")] if args.routes else list(scenario.routes))
@@ -109,12 +95,9 @@ def run(args: argparse.Namespace) -> int:
         routes = routed_demand(network.path, files, list(network.additional), out / "routed.rou.xml", span,
                                notes=notes)
         day = dt.date(2000, 1, 1)
-        demand = counts_from_routes(routes, network, day, district.timezone, by_signal=not args.four_phase)
+        demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
     if demand.empty:
         raise UserError("the demand crosses none of the network's signals")
-    if args.four_phase and network.skipped:
-        tls, why = next(iter(sorted(network.skipped.items())))
-        raise UserError(f"--four-phase: {tls} is not a plain four-leg cross ({why}); plan it without --four-phase")
     out.mkdir(parents=True, exist_ok=True)
     if network.additional:   # planned on a copy whose own programs are the scenario's (`with_programs`)
         from pipeline.signals import with_programs
@@ -124,20 +107,12 @@ def run(args: argparse.Namespace) -> int:
             district = _district(network, settings, out)
     # a scenario is measured from its begin to its end, as `sumo -c` runs it
     window = (scenario.begin_s, scenario.end_s) if scenario else (None, None)
-    if not args.four_phase:
-        return _report_any(network, district, demand, day, routes, out, args, t0, notes, window)
-    outcome = plan_network(network, district, demand, day, routes, out, budget_runs=args.budget, window_s=window)
-    findings = [*notes, *(f"{tls}: kept its current program ({why})" for tls, why in sorted(network.skipped.items()))]
-    c = outcome.choice
-    assert c is not None   # plan_network always records its choice
-    screening = {"per_period": c.per_period, "reasons": c.reasons, "network": c.screening,
-                 "refinements": c.refinements}
-    return _write_outputs(out, network, district.timezone, outcome, findings, screening, t0, args.json)
+    return _report_any(network, district, demand, day, routes, out, args, t0, notes, window)
 
 
 def _write_outputs(out: Path, network, timezone: str, outcome, findings: list[str], screening: dict,
                    t0: float, as_json: bool) -> int:
-    """The plan, its SUMO export, validation, summary and screening files of either planning path."""
+    """The plan, its SUMO export, validation, summary and screening files."""
     from pipeline.sumo.programs import plan_to_additional
     plan = outcome.plans[outcome.chosen]
     plan.write(out / "plan.json")
@@ -216,7 +191,7 @@ def scenario_notes(scenario, network) -> list[str]:
 def _report_any(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, out: Path,
                 args: argparse.Namespace, t0: float, notes: list[str],
                 window: tuple[int | None, int | None]) -> int:
-    """Plan a network on its incumbent's phases and write what the four-phase path writes."""
+    """Plan a network on its incumbent's phases and write the plan, its validation and its evidence."""
     decision = plan_any_network(network, district, demand, day, routes, out, budget_runs=args.budget,
                                 window_s=window)
     findings = [*notes, *(n for n in decision.verdict["notes"] if ": kept on" in n or ": keep the current" in n)]
@@ -242,40 +217,6 @@ def plan_any_network(network, district, demand: pd.DataFrame, day: dt.date, rout
                                    day, periods, routes, work)
     return decide(network, district, demand, day, periods, routes, window, work, budget_runs=budget,
                   frozen=frozen, map_fn=map_fn, four_phase=four_phase)
-
-
-def plan_network(network, district, demand: pd.DataFrame, day: dt.date, routes: Path, work: Path, *,
-                 green_by_period: dict | None = None, budget_runs: int | None = None, map_fn=None,
-                 span_s: tuple[int, int] | None = None,
-                 window_s: tuple[int | None, int | None] = (None, None)) -> Outcome:
-    """The nightly's choice (per-period screening, composition, refinement), then every candidate
-    and the composed plan validated over the whole span (or `window_s`) against the incumbent."""
-    from dataclasses import replace
-
-    from pipeline.sumo.programs import on_day
-    from planner.judge.verdict import judge
-    from planner.search.choose import CHOSEN, choose_plan
-    from planner.search.selection import by_variant, evaluate, select_plan
-    t0 = time.perf_counter()
-    work.mkdir(parents=True, exist_ok=True)
-    begin, end = span_s or demand_span(demand, day, district.timezone)
-    periods = span_periods(demand, day, district.timezone, begin, end)
-    if budget_runs is not None:
-        district = replace(district, planning=replace(district.planning, refine_budget_runs=budget_runs))
-    policy = {"policy": district.planning.policy if green_by_period else "none"}
-    choice = choose_plan(network, district, demand, day, periods, routes, green_by_period or {},
-                         inputs={}, policy=policy, work_dir=work, map_fn=map_fn)
-    plans = {**choice.candidates, CHOSEN: choice.plan}
-    window = _window(begin, end, day, district.timezone, window_s)
-    incumbent = district.incumbent_additional
-    if incumbent is not None:   # the street's switch times at this day's local hours
-        incumbent = on_day(incumbent, _local_day(day, district.timezone), work / "incumbent-on-day.add.xml")
-    net_rows, app_rows = evaluate({"incumbent": incumbent, **plans}, network,
-                                  {"p50": routes}, list(district.planning.seeds), *window, work / "eval", map_fn,
-                                  timezone=district.timezone)
-    chosen, reasons = select_plan(by_variant(net_rows))
-    verdict = judge(plans[chosen], network, district, net_rows, app_rows, candidate=chosen)
-    return Outcome(plans, net_rows, app_rows, chosen, reasons, verdict, time.perf_counter() - t0, choice)
 
 
 def _window(begin: int, end: int, day: dt.date, timezone: str, given: tuple[int | None, int | None]

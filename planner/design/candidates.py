@@ -42,16 +42,6 @@ WEBSTER_ACTUATED = "webster+actuated"
 ACTUATED_FACTOR = 2.0       # each green up to twice its Webster length (planner/design/actuation.py)
 
 
-def is_screened(name: str) -> bool:
-    """Whether a candidate is screened against the incumbent: the coordinated ones and the actuated one."""
-    return is_coordinated(name) or name.endswith("+actuated")
-
-
-def is_coordinated(name: str) -> bool:
-    """Whether a candidate runs its arterials on a common cycle with green-wave offsets."""
-    return name.endswith(("+offsets", "+progression"))
-
-
 def design_vehicles(routes: Path, begin_s: int, end_s: int, out: Path) -> Path:
     """The vehicles departing in [begin, end) with embedded routes: what tlsCycleAdaptation reads.
 

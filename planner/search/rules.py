@@ -1,5 +1,5 @@
 """The planner's rules in one place: how a design-hour run is scored, the max-queue guard, and when
-a search keeps a move. Every search (`incumbent_search`, `refine`, `tpe_search`), the screening
+a search keeps a move. Every search (`incumbent_search`, `period_search`, `tpe_search`), the screening
 (`selection`) and the keep-or-change choice read them from here, so that no two of them drift apart.
 """
 

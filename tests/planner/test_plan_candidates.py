@@ -122,33 +122,3 @@ def test_select_plan_least_delay_within_the_queue_guard():
     assert name == "refined" and "no plan within the max-queue guard" in reasons[0]
     with pytest.raises(ValueError):
         select_plan({"incumbent": rows["incumbent"]})
-
-
-@pytest.mark.slow
-def test_refinement_returns_what_it_measured_within_its_budget(grid, tmp_path):
-    """Each evaluated move is distinct, the budget holds, and the plan returned is the best one measured."""
-    from flows.commands.plan import counts_from_routes
-    from pipeline.daytime import LocalDay
-    from pipeline.sumo.programs import plan_to_additional
-    from planner.design.distill import design_hour
-    from planner.search.refine import refine
-    from planner.search.rules import MIN_GAIN, QUEUE_SLACK, design_window
-    from planner.search.selection import SimJob, simulate_job
-    net, routes = grid
-    network, district = load_network(net), _district(net, tmp_path)
-    demand = counts_from_routes(routes, network, DAY, "UTC")
-    start = build_candidates(network, district, demand, DAY, [("00:00", "24:00")], routes, {},
-                             inputs={}, policy={})[WEBSTER_OFFSETS]
-    refined, history = refine(start, network, district, demand, DAY, routes, budget_runs=9, seeds=(1,),
-                              work_dir=tmp_path / "refine")
-    assert 1 < len(history) <= 9
-    knobs = [tuple(sorted(h["knobs"].items())) for h in history]
-    assert len(set(knobs)) == len(knobs)
-    assert_safe(refined, network, district)
-    b, e = design_hour(demand, "00:00", "24:00", LocalDay(DAY, "UTC"))
-    add = plan_to_additional(refined, network, tmp_path / "refined.add.xml", timezone="UTC")
-    measured, _ = simulate_job(SimJob(str(net), str(routes), (str(add),), *design_window(b, e), 1, {}))
-    base = history[0]     # the starting plan; 9 runs leave room for one round of moves after it
-    gains = [h["mean_delay_s"] for h in history[1:] if h["mean_delay_s"] < base["mean_delay_s"] * (1 - MIN_GAIN)
-             and h["queue_max_veh"] <= base["queue_max_veh"] * (1 + QUEUE_SLACK)]
-    assert measured["mean_delay_s"] == pytest.approx(min(gains, default=base["mean_delay_s"]))

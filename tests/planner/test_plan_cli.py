@@ -127,3 +127,12 @@ def test_plan_command_rejects_a_program_sumo_rejects(grid3, tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 2 and "SUMO rejects the network" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_plan_command_refuses_the_retired_four_phase_planner(grid3, tmp_path, capsys):
+    """`--four-phase` names why it is gone and what plans instead, and writes nothing."""
+    out = tmp_path / "o"
+    code = main(["plan", "--net", str(grid3[0]), "--routes", str(grid3[1]), "--four-phase", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2 and "four-phase planner was retired" in err and "without --four-phase" in err
+    assert len(err.strip().splitlines()) == 1 and not out.exists()
