@@ -85,9 +85,7 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"--counts {args.counts}: counts are keyed by four-leg approaches, and "
                             f"{net_path.name} has other signals ({next(iter(network.skipped))}); expected --routes")
         out.mkdir(parents=True, exist_ok=True)
-        _, day, routes = _routes_from_counts(Path(args.counts), network, district, out)
-        # the search reads each signal's turns in the routes sampled from the counts
-        demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
+        day, routes = _routes_from_counts(Path(args.counts), network, district, out)
     else:
         from pipeline.sumo.user_demand import routed_demand
         files = ([Path(r) for r in args.routes.split(",")] if args.routes else list(scenario.routes))
@@ -95,7 +93,8 @@ def run(args: argparse.Namespace) -> int:
         routes = routed_demand(network.path, files, list(network.additional), out / "routed.rou.xml", span,
                                notes=notes)
         day = dt.date(2000, 1, 1)
-        demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
+    # the search reads each signal's turns in the routes (those sampled from counts too)
+    demand = counts_from_routes(routes, network, day, district.timezone, by_signal=True)
     if demand.empty:
         raise UserError("the demand crosses none of the network's signals")
     out.mkdir(parents=True, exist_ok=True)
@@ -306,7 +305,7 @@ def _dense(df: pd.DataFrame, keys: list[tuple]) -> pd.DataFrame:
     return full.drop(columns="key")
 
 
-def _routes_from_counts(path: Path, network, district, out: Path) -> tuple[pd.DataFrame, dt.date, Path]:
+def _routes_from_counts(path: Path, network, district, out: Path) -> tuple[dt.date, Path]:
     import pandas as pd
 
     from pipeline.sumo.demand import candidate_routes, sample_routes, write_turn_counts
@@ -326,7 +325,7 @@ def _routes_from_counts(path: Path, network, district, out: Path) -> tuple[pd.Da
         counts["interval_s"] = INTERVAL_S
     turns = write_turn_counts(counts, network, day, district.timezone, out / "turns.xml")
     routes = sample_routes(turns, candidate_routes(network, out / ".cache"), out / "routes.rou.xml", seed=1)
-    return counts, day, routes
+    return day, routes
 
 
 def _district(network, config: Path | None, out: Path):

@@ -148,11 +148,9 @@ def _write_rests(tl: ET.Element, period: PeriodProgram, first: list[int]) -> Non
 
 def skips(sig: Signal, period: PeriodProgram) -> dict[str, list[tuple[str, list[tuple[str, int]]]]]:
     """Per green, the greens it may go to instead of the next when those between are skippable and
-    see no vehicle, each with its change interval: a yellow for every link the target does not
-    serve, then red-only, each as long as the longest of the changes it stands for, the red at
-    least the period's `passing_all_red_s` where a foe of a link it ends turns green in the target
-    (on a street whose changes are yellow only, the changes stand for no red at all). Every state is
-    the source green's with links taken away, so it holds no conflict the source did not."""
+    see no vehicle, each with its `passing_change`: its yellow and red each as long as the longest of
+    the changes it stands for (on a street whose changes are yellow only, they stand for no red at
+    all), the red at least the period's `passing_all_red_s` where a foe turns green."""
     phases = period.phases
     n = len(phases)
     out: dict[str, list[tuple[str, list[tuple[str, int]]]]] = {}
