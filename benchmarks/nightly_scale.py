@@ -15,7 +15,9 @@ to 1,000 signals on 32 workers: once with every stage's work spread over the wor
 each of the demand's two-hour pieces and the validation's whole-day runs one task that no worker
 splits. Each district's figures are kept in `WORK/results.jsonl` as it ends; `--reuse` takes a
 district's figures from there instead of running it again, so a run can be extended by a larger
-grid (or resumed after a stop) and the growth still read across every district.
+grid (or resumed after a stop) and the growth still read across every district. A nightly that a
+stop of this benchmark ended is resumed by the next run from the nightly's own task cache; the
+figures of each attempt (kept every 30 s) are summed and printed with the attempts.
 """
 
 from __future__ import annotations
@@ -36,6 +38,8 @@ sys.path.insert(0, str(REPO / "tools"))
 SAMPLE = REPO / "districts" / "sample"
 PARALLEL_STAGES = ("demand", "plan", "validate")   # their tasks go to the Dask workers
 POLL_S = 0.5
+PROGRESS_S = 30.0
+ATTEMPT, ATTEMPTS = "attempt.json", "attempts.jsonl"   # under a district's runs folder
 
 
 def like_sample(cfg: Path, seeds: list[int]) -> None:
@@ -94,19 +98,25 @@ def _stage(out: Path) -> str | None:
 
 def run_nightly(district: Path, out: Path, workers: int) -> dict:
     """The command on `district` in a session of its own: its summary, wall seconds, CPU seconds in all
-    and per stage."""
+    and per stage, and those of earlier attempts a stop ended (the rerun resumed from their cache)."""
     cmd = [sys.executable, "-m", "flows.cli", "nightly", "--district", str(district), "--out", str(out),
            "--runner", "dask", "--workers", str(workers), "--json"]
+    earlier = _earlier_attempts(out)
     t0 = time.perf_counter()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO,
                             start_new_session=True)
     cpu, last, busy0 = SessionCpu(proc.pid), 0.0, machine_busy_s()
     by_stage: dict[str, float] = {}
+    wall_by_stage: dict[str, float] = {}
+    tick, saved = t0, t0
     while proc.poll() is None:
-        now = cpu.sample()
-        stage = _stage(out) or "start"
+        now, stage = cpu.sample(), _stage(out) or "start"
         by_stage[stage] = by_stage.get(stage, 0.0) + now - last
-        last = now
+        wall_by_stage[stage] = wall_by_stage.get(stage, 0.0) + time.perf_counter() - tick
+        last, tick = now, time.perf_counter()
+        if tick - saved > PROGRESS_S:   # what a stop of this benchmark would otherwise lose
+            _save_attempt(out, tick - t0, last, by_stage, wall_by_stage, machine_busy_s() - busy0 - last)
+            saved = tick
         time.sleep(POLL_S)
     stdout, stderr = proc.communicate()
     wall = time.perf_counter() - t0
@@ -115,7 +125,44 @@ def run_nightly(district: Path, out: Path, workers: int) -> dict:
     summary = json.loads(stdout.strip().splitlines()[-1])
     # other work on the machine inflates the nightly's own CPU seconds (1.46x on the sample beside the tests)
     beside = max(0.0, machine_busy_s() - busy0 - last)
-    return {"summary": summary, "wall_s": wall, "cpu_s": last, "stage_cpu_s": by_stage, "beside_cpu_s": beside}
+    this = {"wall_s": wall, "cpu_s": last, "stage_cpu_s": by_stage, "stage_wall_s": wall_by_stage,
+            "beside_cpu_s": beside}
+    (out / ATTEMPT).unlink(missing_ok=True)
+    (out / ATTEMPTS).unlink(missing_ok=True)
+    if not earlier:
+        return {"summary": summary, **this}
+    every = [*earlier, this]
+    return {"summary": summary, "wall_s": sum(a["wall_s"] for a in every), "cpu_s": sum(a["cpu_s"] for a in every),
+            "stage_cpu_s": _summed(a["stage_cpu_s"] for a in every),
+            "stage_wall_s": _summed(a.get("stage_wall_s", {}) for a in every),
+            "beside_cpu_s": sum(a["beside_cpu_s"] for a in every), "attempts": every}
+
+
+def _save_attempt(out: Path, wall: float, cpu: float, by_stage: dict, wall_by_stage: dict, beside: float) -> None:
+    tmp = out / (ATTEMPT + ".tmp")
+    tmp.write_text(json.dumps({"wall_s": wall, "cpu_s": cpu, "stage_cpu_s": by_stage, "stage_wall_s": wall_by_stage,
+                               "beside_cpu_s": max(0.0, beside), "stopped": True}))
+    tmp.replace(out / ATTEMPT)
+
+
+def _earlier_attempts(out: Path) -> list[dict]:
+    """The figures of attempts on `out` a stop ended before the nightly did, the last one's included."""
+    out.mkdir(parents=True, exist_ok=True)
+    if (out / ATTEMPT).is_file():
+        with (out / ATTEMPTS).open("a") as fh:
+            fh.write((out / ATTEMPT).read_text() + "\n")
+        (out / ATTEMPT).unlink()
+    if not (out / ATTEMPTS).is_file():
+        return []
+    return [json.loads(line) for line in (out / ATTEMPTS).read_text().splitlines() if line.strip()]
+
+
+def _summed(dicts) -> dict[str, float]:
+    total: dict[str, float] = {}
+    for d in dicts:
+        for k, v in d.items():
+            total[k] = total.get(k, 0.0) + v
+    return total
 
 
 def grid(shape: str, work: Path, seeds: list[int]) -> tuple[Path, int]:
@@ -243,6 +290,10 @@ def _print(name: str, n: int, r: dict, base: float | None, base_name: str = "sam
              else "; other work on the machine not read")
     print(f"{name:>6} {n:4d} signals: wall {r['wall_s']:7.0f} s (stages: {stages}); CPU {r['cpu_s']:7.0f} s "
           f"({r['cpu_s'] / n:6.1f} s/signal{ratio}; by stage: {cpu}); {s['verdict']}{other}", flush=True)
+    for i, a in enumerate(r.get("attempts", []), 1):   # the stages' wall above is the last attempt's
+        walls = "  ".join(f"{k} {v:.0f}" for k, v in a.get("stage_wall_s", {}).items())
+        print(f"{'':>6} attempt {i}: wall {a['wall_s']:7.0f} s ({walls}), CPU {a['cpu_s']:7.0f} s"
+              + (", ended by a stop" if a.get("stopped") else ", completed"), flush=True)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ or `pipeline/`, and an upgraded forecaster must not hand back last version's for
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,9 +41,16 @@ CODE_VERSION = source_version()
 
 def _keyed(value: Any) -> Any:
     """A file path becomes (path, content hash), a policy its identity (model, weights' hash,
-    sampling); anything else is keyed as it is."""
+    sampling), a job's dataclass and a sequence of paths what each of their fields names; anything
+    else is keyed as it is."""
     if callable(getattr(value, "identity", None)) and callable(getattr(value, "decide", None)):
         return {"policy": value.identity()}
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        # a screening trial's programs are rewritten at one path: what a job runs is their content
+        return {"__job__": type(value).__qualname__,
+                **{f.name: _keyed(getattr(value, f.name)) for f in dataclasses.fields(value)}}
+    if isinstance(value, (list, tuple)):
+        return [_keyed(v) for v in value]
     if isinstance(value, (str, Path)) and str(value) and len(str(value)) < 4096:
         p = Path(value)
         try:

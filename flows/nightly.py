@@ -289,8 +289,9 @@ def simulate_task(district_dir: str | None, variant: str, additional: str, route
         return simulate_job(job)   # as its process's first simulation, like every fixed-time run
 
 
-# Not cached: screening files are rewritten in place, so a path is no key for their content.
-@task(name="simulate-candidate", cache_policy=NO_CACHE, **RETRY)
+# Cached by what the job simulates (its files' content), so a rerun after a stop in the plan or
+# validation stage replays the search's finished trials instead of running them again.
+@task(name="simulate-candidate", cache_policy=STAGE_CACHE, **RETRY)
 def simulate_job_task(job) -> tuple[dict, list[dict]]:
     """One screening or refinement run of a candidate plan (a planner.search.selection.SimJob)."""
     from planner.search.selection import simulate_job
