@@ -1,9 +1,11 @@
-"""A nightly run killed after the forecast and started again does not retrain: the forecast is a cache hit.
+"""A nightly run killed in its plan stage and started again does not retrain or re-run the search's
+finished trials: the forecast and those trials are cache hits.
 
 The flow runs as `signalplan nightly` in a subprocess (ephemeral Prefect, its own PREFECT_HOME).
-It is killed once the forecast task's result is in the result storage under the runs root; the
-rerun lands in the same run folder, reports the load and forecast tasks Cached, leaves
-forecast.parquet untouched and completes the plan. The completed folder is then checked file by
+It is killed once the plan stage has stored results of its own (policy rollouts, then candidate
+runs) in the result storage under the runs root; the rerun lands in the same run folder, reports
+the load and forecast tasks and some candidate runs Cached, leaves forecast.parquet untouched and
+completes the plan. The completed folder is then checked file by
 file (the nightly's whole chain: LightGBM, routeSampler, libsumo, the report), the report it wrote
 is opened in Chromium and shows the verdict, and its plan is approved: one nightly proves all of
 it, at the cost of one. Its demand is sampled in two regions of five signals each and joined
@@ -56,22 +58,25 @@ def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_
     first = subprocess.Popen(nightly_cmd(district, out), env=env_for(home), stdout=first_log,
                              stderr=subprocess.STDOUT, start_new_session=True)
     try:
-        deadline = time.monotonic() + 900
+        deadline, at_plan = time.monotonic() + 1200, None
         while True:
             forecasts = list(out.glob("sample/*/*/forecast.parquet"))
-            # two stored results: the load task's and the forecast task's (written after it returns)
-            stored = [p for p in results.glob("*") if p.is_file()] if results.is_dir() else []
-            if forecasts and len(stored) >= 2:
+            stored = len([p for p in results.glob("*") if p.is_file()]) if results.is_dir() else 0
+            states = [read_state(p.parent) or {} for p in out.glob("sample/*/*/state.json")]
+            if at_plan is None and any(st.get("stage") == "plan" for st in states):
+                at_plan = stored
+            # past the two periods' rollouts: at least two of the search's candidate runs are stored
+            if forecasts and at_plan is not None and stored >= at_plan + 4:
                 break
             assert first.poll() is None, (tmp_path / "first.log").read_text()[-3000:]
-            assert time.monotonic() < deadline, "the first run did not reach the forecast in 900 s"
+            assert time.monotonic() < deadline, "the first run did not reach the plan stage's trials in 1200 s"
             time.sleep(0.5)
     finally:
         if first.poll() is None:
             os.killpg(first.pid, signal.SIGKILL)   # as a crash or a lost machine would
         first.wait(30)
         first_log.close()
-    assert not list(out.glob("sample/*/*/plan.json")), "the first run got past the forecast before the kill"
+    assert not list(out.glob("sample/*/*/plan.json")), "the first run got past the plan stage before the kill"
     forecast = forecasts[0]
     mtime = forecast.stat().st_mtime_ns
 
@@ -81,6 +86,8 @@ def test_killed_run_resumes_without_retraining_and_completes_the_run_folder(tmp_
     assert second.returncode == 0, log[-4000:]
     assert re.search(r"forecast-\w+'? - Finished in state Cached", log), log[-4000:]
     assert re.search(r"load-and-check-history-\w+'? - Finished in state Cached", log), log[-4000:]
+    # the search proposes the trials it ran before the kill again, and takes them from the cache
+    assert re.search(r"simulate-candidate-\w+'? - Finished in state Cached", log), log[-4000:]
     assert forecast.stat().st_mtime_ns == mtime, "the forecast was recomputed"
     run = forecast.parent
     assert [p.name for p in out.glob("sample/*/*")] == [run.name]
