@@ -13,7 +13,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("nightly", help="forecast tomorrow, plan, validate in SUMO, write the HTML report",
                        description="Run the nightly planning flow on one district: check the count "
                                    "history, forecast the next day, plan per time-of-day period, "
-                                   "validate against the incumbent in SUMO, and write the report.")
+                                   "validate against the incumbent in SUMO, and write the report. "
+                                   "Run again after a stop, it resumes: the stages and simulations "
+                                   "that finished come from the task cache under --out.")
     p.add_argument("--district", metavar="DIR", help="district folder with district.toml "
                                                      "(default: the bundled sample district)")
     p.add_argument("--date", metavar="YYYY-MM-DD", help="day to plan (default: the day after the history)")
