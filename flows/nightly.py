@@ -364,7 +364,7 @@ def _stopped(run: Path, signum: int) -> None:
     import sys
     stage = _stage_of(run)
     detail = f"{signal.Signals(signum).name}: stopped by a signal in stage {stage}; a rerun resumes from the " \
-             "finished stages"
+             "stages and simulations that finished"
     write_state(run, "interrupted", stage=stage, detail=detail)
     LOG.warning("%s", detail)
     print(f"\nsignalplan nightly: {detail} ({run})", file=sys.stderr, flush=True)
