@@ -9,9 +9,8 @@ or `pipeline/`, and an upgraded forecaster must not hand back last version's for
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, is_dataclass
 from pathlib import Path
 from typing import Any
 
@@ -45,10 +44,10 @@ def _keyed(value: Any) -> Any:
     else is keyed as it is."""
     if callable(getattr(value, "identity", None)) and callable(getattr(value, "decide", None)):
         return {"policy": value.identity()}
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+    if is_dataclass(value) and not isinstance(value, type):
         # a screening trial's programs are rewritten at one path: what a job runs is their content
         return {"__job__": type(value).__qualname__,
-                **{f.name: _keyed(getattr(value, f.name)) for f in dataclasses.fields(value)}}
+                **{f.name: _keyed(getattr(value, f.name)) for f in fields(value)}}
     if isinstance(value, (list, tuple)):
         return [_keyed(v) for v in value]
     if isinstance(value, (str, Path)) and str(value) and len(str(value)) < 4096:
