@@ -282,15 +282,18 @@ def _projection(small: tuple[str, int, dict], large: tuple[str, int, dict], seed
 
 def _print(name: str, n: int, r: dict, base: float | None, base_name: str = "sample") -> None:
     s = r["summary"]
-    stages = "  ".join(f"{k} {v:.0f}" for k, v in s["stage_seconds"].items())
+    # a resumed nightly's own summary times only its last attempt; the attempts' sum is what it took
+    walls, over = ((r["stage_wall_s"], f" summed over {len(r['attempts'])} attempts") if r.get("attempts")
+                   else (s["stage_seconds"], ""))
+    stages = "  ".join(f"{k} {v:.0f}" for k, v in walls.items() if k != "start")
     cpu = "  ".join(f"{k} {v:.0f}" for k, v in r["stage_cpu_s"].items())
     ratio = f", {r['cpu_s'] / n / base:.2f}x the {base_name}'s" if base else ""
     beside = r.get("beside_cpu_s")
     other = (f"; other work on the machine meanwhile: {beside:.0f} CPU-s" if beside is not None
              else "; other work on the machine not read")
-    print(f"{name:>6} {n:4d} signals: wall {r['wall_s']:7.0f} s (stages: {stages}); CPU {r['cpu_s']:7.0f} s "
+    print(f"{name:>6} {n:4d} signals: wall {r['wall_s']:7.0f} s (stages{over}: {stages}); CPU {r['cpu_s']:7.0f} s "
           f"({r['cpu_s'] / n:6.1f} s/signal{ratio}; by stage: {cpu}); {s['verdict']}{other}", flush=True)
-    for i, a in enumerate(r.get("attempts", []), 1):   # the stages' wall above is the last attempt's
+    for i, a in enumerate(r.get("attempts", []), 1):
         walls = "  ".join(f"{k} {v:.0f}" for k, v in a.get("stage_wall_s", {}).items())
         print(f"{'':>6} attempt {i}: wall {a['wall_s']:7.0f} s ({walls}), CPU {a['cpu_s']:7.0f} s"
               + (", ended by a stop" if a.get("stopped") else ", completed"), flush=True)
