@@ -283,9 +283,9 @@ def _projection(small: tuple[str, int, dict], large: tuple[str, int, dict], seed
 def _print(name: str, n: int, r: dict, base: float | None, base_name: str = "sample") -> None:
     s = r["summary"]
     # a resumed nightly's own summary times only its last attempt; the attempts' sum is what it took
-    walls, over = ((r["stage_wall_s"], f" summed over {len(r['attempts'])} attempts") if r.get("attempts")
-                   else (s["stage_seconds"], ""))
-    stages = "  ".join(f"{k} {v:.0f}" for k, v in walls.items() if k != "start")
+    stage_walls, over = ((r["stage_wall_s"], f" summed over {len(r['attempts'])} attempts") if r.get("attempts")
+                         else (s["stage_seconds"], ""))
+    stages = "  ".join(f"{k} {v:.0f}" for k, v in stage_walls.items() if k != "start")
     cpu = "  ".join(f"{k} {v:.0f}" for k, v in r["stage_cpu_s"].items())
     ratio = f", {r['cpu_s'] / n / base:.2f}x the {base_name}'s" if base else ""
     beside = r.get("beside_cpu_s")
